@@ -1,0 +1,5 @@
+find_package(glm REQUIRED)
+file(GLOB anim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(papilio_anim STATIC ${anim_sources})
+set_target_properties(papilio_anim PROPERTIES LINKER_LANGUAGE CXX)
+target_link_libraries(papilio_anim PUBLIC papilio_physics glm::glm papilio_options)

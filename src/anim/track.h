@@ -1,0 +1,33 @@
+#pragma once
+// The baked animation: one Pose per output frame (DESIGN.md "bake"). Pure data,
+// shared by the renderer (through scene/) and the exporters (io/).
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "physics/flight.h"
+
+namespace papilio::anim {
+
+struct Pose {
+  double t_s = 0;                    // physics time shown
+  glm::dvec3 body_position_m{0.0};   // (0, y, z) in world axes (MODEL.md frame)
+  double body_pitch_rad = 0;         // φ, nose-up positive (rotation about +x by -φ)
+  double wing_theta_rad = 0;         // θ; left wing +θ, right wing -θ about the body's long axis
+  physics::State state;              // full physics state at t_s
+  physics::ForceSample forces;       // eq. 11's wing forces at t_s
+};
+
+struct Track {
+  double fps = 60;
+  double time_scale = 1;             // > 1 slows the clip (slow motion)
+  std::int64_t first_frame = 0;
+  std::vector<Pose> poses;           // poses[i] is frame first_frame + i
+  // Motion blur: shutter_samples[i] holds the sub-frame poses of frame i
+  // (empty when blur is off).
+  std::vector<std::vector<Pose>> shutter_samples;
+};
+
+}  // namespace papilio::anim

@@ -1,0 +1,50 @@
+#pragma once
+// Fixed parameters of a flight (MODEL.md "Parameters and defaults").
+// Plain structs, SI units inside; degrees appear only in the scene file.
+
+#include <numbers>
+
+namespace papilio::physics {
+
+enum class WingShape { narrowing, widening, rectangle };
+
+struct AirParams {
+  double density_kg_m3 = 1.28;
+  double drag_coefficient = 2.2;
+  double gravity_m_s2 = 9.8;
+};
+
+struct ButterflyParams {
+  double mass_kg = 0.319e-3;
+  double wing_length_m = 0.055;
+  double wing_width_m = 0.05;
+  WingShape wing_shape = WingShape::widening;
+  double body_area_m2 = 1.0e-4;
+};
+
+struct StrokeParams {
+  double frequency_hz = 10.0;
+  double amplitude_rad = std::numbers::pi / 2.0;
+  double phi_up_rad = 12.77 * std::numbers::pi / 180.0;
+  double phi_down_rad = 0.0;
+};
+
+struct SimulationParams {
+  double duration_s = 20.0;
+  double time_step_s = 1.0 / 12000.0;
+};
+
+struct FlightParams {
+  AirParams air;
+  ButterflyParams butterfly;
+  StrokeParams stroke;
+  SimulationParams simulation;
+};
+
+// The paper's swallowtail (MODEL.md table); equal to the embedded default scene.
+inline FlightParams paper_defaults() { return FlightParams{}; }
+
+constexpr double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
+constexpr double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+}  // namespace papilio::physics

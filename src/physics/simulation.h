@@ -1,0 +1,69 @@
+#pragma once
+// Running a whole flight: a fixed number of RK4 steps from rest (MODEL.md §6).
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "physics/flight.h"
+
+namespace papilio::physics {
+
+// Thrown when the state stops being finite; names the step so a user can find it.
+class NonFiniteStateError : public std::runtime_error {
+ public:
+  NonFiniteStateError(std::int64_t step_index, double t_s);
+  std::int64_t step_index;
+  double t_s;
+};
+
+// Number of steps of h in the duration; the caller validates divisibility.
+std::int64_t step_count(const SimulationParams& s);
+
+// Calls observer(step_index, t_s, state) for the initial state and after each step.
+template <typename Observer>
+State run_flight(const FlightModel& m, Observer&& observer) {
+  const std::int64_t n = step_count(m.params.simulation);
+  const double h = m.params.simulation.time_step_s;
+  State x{};
+  observer(std::int64_t{0}, 0.0, x);
+  // t from the index, not by accumulation, so step k is at exactly k h; the end
+  // of one step is the start of the next, so its stroke is computed once.
+  StrokeKinematics at_start = kinematics_at(m, 0.0);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) * h;
+    const StrokeKinematics at_end = kinematics_at(m, static_cast<double>(i + 1) * h);
+    x = step_with(m, at_start, kinematics_at(m, t + 0.5 * h), at_end, h, x);
+    at_start = at_end;
+    if (!std::isfinite(x.y_m) || !std::isfinite(x.z_m) || !std::isfinite(x.vy_m_s) ||
+        !std::isfinite(x.vz_m_s))
+      throw NonFiniteStateError(i + 1, static_cast<double>(i + 1) * h);
+    observer(i + 1, static_cast<double>(i + 1) * h, x);
+  }
+  return x;
+}
+
+struct TrajectorySample {
+  double t_s = 0;
+  State state;
+  ForceSample forces;
+};
+
+// Every stride-th step of the run (and always the last), with the forces at each.
+std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t stride = 1);
+
+struct FlightSummary {
+  double mean_forward_speed_m_s = 0;  // over the second half of the run
+  double mean_climb_rate_m_s = 0;     // over the second half of the run
+  double min_y_m = 0;
+  double min_y_time_s = 0;
+  double max_y_m = 0;
+  State final_state;
+  double final_t_s = 0;
+  std::int64_t steps = 0;
+};
+
+FlightSummary summarize_flight(const FlightModel& m);
+
+}  // namespace papilio::physics

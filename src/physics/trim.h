@@ -1,0 +1,34 @@
+#pragma once
+// Automatic control search (the paper's §6 future work, MODEL.md §8): find the
+// upstroke tilt φ_up, φ_down held, that gives level flight, i.e. zero mean
+// climb rate over the second half of the run.
+
+#include <optional>
+#include <string>
+
+#include "physics/params.h"
+
+namespace papilio::physics {
+
+struct TrimOptions {
+  double phi_min_deg = 0.0;
+  double phi_max_deg = 45.0;
+  double scan_step_deg = 1.0;        // coarse scan that brackets the root
+  double tolerance_deg = 1e-4;       // width of the final bracket
+};
+
+struct TrimResult {
+  bool found = false;
+  double phi_up_deg = 0;
+  double residual_climb_rate_m_s = 0;  // mean climb rate at phi_up_deg
+  double mean_forward_speed_m_s = 0;
+  int simulations = 0;
+  std::string message;                 // why no trim exists, when found is false
+};
+
+// Mean climb rate over the second half of the run for a given φ_up.
+double level_flight_residual_m_s(const FlightParams& p, double phi_up_deg);
+
+TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& options = {});
+
+}  // namespace papilio::physics

@@ -1,0 +1,5 @@
+find_package(glm REQUIRED)
+file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(papilio_scene STATIC ${scene_sources} model.h draw_list.h)
+set_target_properties(papilio_scene PROPERTIES LINKER_LANGUAGE CXX)
+target_link_libraries(papilio_scene PUBLIC papilio_anim papilio_physics glm::glm papilio_options)

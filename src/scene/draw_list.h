@@ -1,0 +1,58 @@
+#pragma once
+// One frame to draw, as plain data (DESIGN.md: Poses + camera + lights -> draw list).
+// render/ turns this into pixels; it knows nothing of how the poses came about.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace papilio::scene {
+
+struct CameraView {
+  glm::mat4 view{1.0f};        // world -> camera
+  glm::mat4 projection{1.0f};  // camera -> clip (OpenGL convention, right-handed)
+  glm::vec3 position_m{0.0f};
+  float vertical_fov_rad = 0.6f;
+  float near_m = 0.01f;
+  float far_m = 200.0f;
+};
+
+struct SunLight {
+  glm::vec3 direction_to_sun{0.3f, 1.0f, 0.2f};  // world space, need not be unit
+  glm::vec3 color_linear{1.0f, 0.97f, 0.9f};
+  float intensity = 3.0f;
+  float ambient = 0.35f;  // sky fill, multiplies the sky colour
+};
+
+struct Environment {
+  bool transparent = false;                  // no sky, no ground, straight alpha out
+  glm::vec3 sky_zenith_linear{0.18f, 0.36f, 0.75f};
+  glm::vec3 sky_horizon_linear{0.70f, 0.80f, 0.92f};
+  glm::vec3 ground_linear_a{0.22f, 0.38f, 0.12f};  // ground checker colours
+  glm::vec3 ground_linear_b{0.30f, 0.46f, 0.16f};
+  float ground_height_m = -4.0f;             // y of the ground plane
+  float ground_tile_m = 1.0f;                // checker size, shows motion
+};
+
+struct DrawItem {
+  int mesh = 0;                      // index into Model::meshes
+  glm::mat4 model_to_world{1.0f};
+};
+
+struct Trail {
+  std::vector<glm::vec3> points_m;   // polyline in world space; empty = none
+  glm::vec4 color_linear{1.0f, 0.35f, 0.1f, 1.0f};
+  float width_px = 2.0f;
+};
+
+struct FrameDrawList {
+  CameraView camera;
+  SunLight sun;
+  Environment environment;
+  std::vector<DrawItem> items;
+  Trail trail;
+  glm::vec3 shadow_focus_m{0.0f};    // centre of the shadow map's coverage
+  float shadow_radius_m = 3.0f;
+};
+
+}  // namespace papilio::scene

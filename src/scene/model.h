@@ -1,0 +1,62 @@
+#pragma once
+// A butterfly model as plain data: what io/ loads through assimp and what
+// render/ uploads to GL. No GL or assimp types appear here.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace papilio::scene {
+
+struct Vertex {
+  glm::vec3 position{0.0f};  // metres, in the owning node's frame
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+  glm::vec2 uv{0.0f};
+};
+
+// 8-bit RGBA, rows top to bottom, colour channels sRGB-encoded (as in PNG/glTF).
+struct Texture {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+struct Material {
+  std::string name;
+  glm::vec4 base_color{1.0f};  // linear RGB, alpha; multiplies the texture
+  int texture = -1;            // index into Model::textures, -1 for none
+  bool double_sided = false;
+  float alpha_cutoff = 0.0f;   // fragments with alpha below this are discarded; 0 = opaque
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;  // triangles
+  int material = 0;
+};
+
+struct ModelNode {
+  std::string name;
+  int parent = -1;                 // index into Model::nodes, -1 for a root
+  glm::mat4 local_transform{1.0f};  // rest pose relative to the parent
+  std::vector<int> meshes;         // indices into Model::meshes
+};
+
+struct Model {
+  std::vector<ModelNode> nodes;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+};
+
+// Which nodes the animation drives ([model] section of the scene).
+struct ModelBinding {
+  int body = -1;
+  int left_wing = -1;
+  int right_wing = -1;
+};
+
+}  // namespace papilio::scene
