@@ -31,3 +31,10 @@ struct Track {
 };
 
 }  // namespace papilio::anim
+
+namespace papilio::anim {
+
+// Physics time shown by output frame k: k / (fps * time_scale).
+double frame_time_s(double fps, double time_scale, std::int64_t frame);
+
+}  // namespace papilio::anim
