@@ -35,6 +35,8 @@ struct Track {
 namespace papilio::anim {
 
 // Physics time shown by output frame k: k / (fps * time_scale).
-double frame_time_s(double fps, double time_scale, std::int64_t frame);
+inline double frame_time_s(double fps, double time_scale, std::int64_t frame) {
+  return static_cast<double>(frame) / (fps * time_scale);
+}
 
 }  // namespace papilio::anim

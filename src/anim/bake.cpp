@@ -1,0 +1,106 @@
+#include "anim/bake.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "physics/input_error.h"
+#include "physics/simulation.h"
+
+namespace papilio::anim {
+namespace {
+
+using physics::State;
+
+Pose pose_at(const physics::FlightModel& m, double t, const State& x, double smoothing_s) {
+  Pose p;
+  p.t_s = t;
+  p.state = x;
+  p.forces = physics::forces_at(m, t, x);
+  p.body_position_m = {0.0, x.y_m, x.z_m};
+  p.body_pitch_rad = rendered_pitch_rad(m, t, smoothing_s);
+  p.wing_theta_rad = p.forces.stroke.theta_rad;
+  return p;
+}
+
+}  // namespace
+
+std::int64_t frame_count(const physics::FlightModel& m, double fps, double time_scale) {
+  const double frames = m.params.simulation.duration_s * fps * time_scale;
+  return static_cast<std::int64_t>(std::floor(frames + 1e-9)) + 1;
+}
+
+double rendered_pitch_rad(const physics::FlightModel& m, double t, double smoothing_s) {
+  if (smoothing_s <= 0) return physics::stroke_at(m.params.stroke, t).phi_rad;
+  // Box filter: the mean of the two-valued φ over [t - w/2, t + w/2] (midpoint rule).
+  constexpr int samples = 64;
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double ti = t + smoothing_s * ((i + 0.5) / samples - 0.5);
+    sum += physics::stroke_at(m.params.stroke, ti).phi_rad;
+  }
+  return sum / samples;
+}
+
+Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
+  if (!(o.fps > 0) || !std::isfinite(o.fps))
+    throw InputError("--fps must be a finite number > 0, got " + std::to_string(o.fps));
+  if (!(o.time_scale > 0) || !std::isfinite(o.time_scale))
+    throw InputError("--time-scale must be a finite number > 0, got " +
+                     std::to_string(o.time_scale));
+  const std::int64_t total = frame_count(m, o.fps, o.time_scale);
+  const std::int64_t last = o.last_frame < 0 ? total - 1 : o.last_frame;
+  if (o.first_frame < 0 || last < o.first_frame || last >= total)
+    throw InputError("frame range " + std::to_string(o.first_frame) + "-" + std::to_string(last) +
+                     " is outside the clip's frames 0-" + std::to_string(total - 1));
+
+  Track track;
+  track.fps = o.fps;
+  track.time_scale = o.time_scale;
+  track.first_frame = o.first_frame;
+  const std::size_t n = static_cast<std::size_t>(last - o.first_frame + 1);
+  track.poses.resize(n);
+  const int blur = o.motion_blur_samples > 1 ? o.motion_blur_samples : 0;
+  if (blur) track.shutter_samples.assign(n, std::vector<Pose>(static_cast<std::size_t>(blur)));
+
+  // Every time to sample, keyed by the step it falls in; filled in one run.
+  struct Target {
+    double t_s;
+    Pose* pose;
+  };
+  const double h = m.params.simulation.time_step_s;
+  const double duration = m.params.simulation.duration_s;
+  std::multimap<std::int64_t, Target> targets;
+  auto want = [&](double t, Pose* pose) {
+    t = std::clamp(t, 0.0, duration);
+    const auto step = std::min(static_cast<std::int64_t>(std::floor(t / h + 1e-9)),
+                               physics::step_count(m.params.simulation));
+    targets.insert({step, {t, pose}});
+  };
+  const double frame_interval_s = 1.0 / (o.fps * o.time_scale);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = frame_time_s(o.fps, o.time_scale, o.first_frame + static_cast<std::int64_t>(i));
+    want(t, &track.poses[i]);
+    for (int j = 0; j < blur; ++j) {
+      const double offset = ((j + 0.5) / blur - 0.5) * o.shutter_fraction * frame_interval_s;
+      want(t + offset, &track.shutter_samples[i][static_cast<std::size_t>(j)]);
+    }
+  }
+  const std::int64_t last_step = targets.empty() ? 0 : targets.rbegin()->first;
+  physics::FlightModel run = m;
+  run.params.simulation.duration_s = static_cast<double>(last_step) * h;
+  auto sample = [&](std::int64_t i, double t_step, const State& x) {
+    for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
+      const double dt = it->second.t_s - t_step;
+      const State at = std::abs(dt) < 1e-12 ? x : physics::step(m, t_step, dt, x);
+      *it->second.pose = pose_at(m, it->second.t_s, at, o.pitch_smoothing_s);
+    }
+  };
+  if (last_step == 0)
+    sample(0, 0.0, State{});
+  else
+    physics::run_flight(run, sample);
+  return track;
+}
+
+}  // namespace papilio::anim
