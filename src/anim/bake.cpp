@@ -86,20 +86,43 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
       want(t + offset, &track.shutter_samples[i][static_cast<std::size_t>(j)]);
     }
   }
-  const std::int64_t last_step = targets.empty() ? 0 : targets.rbegin()->first;
-  physics::FlightModel run = m;
-  run.params.simulation.duration_s = static_cast<double>(last_step) * h;
+  // Prefix sums of (y, z) per step give window means in O(1) (trapezoid rule).
+  const std::int64_t steps = physics::step_count(m.params.simulation);
+  std::vector<glm::dvec2> prefix(static_cast<std::size_t>(steps) + 1);
+  std::vector<glm::dvec2> position(static_cast<std::size_t>(steps) + 1);
+  const auto path_stride = std::max<std::int64_t>(1, std::llround(track.path_interval_s / h));
+  track.path_interval_s = static_cast<double>(path_stride) * h;
   auto sample = [&](std::int64_t i, double t_step, const State& x) {
+    const auto k = static_cast<std::size_t>(i);
+    position[k] = {x.y_m, x.z_m};
+    prefix[k] = k == 0 ? glm::dvec2(0.0) : prefix[k - 1] + 0.5 * h * (position[k - 1] + position[k]);
+    if (i % path_stride == 0) track.path_m.push_back({0.0, x.y_m, x.z_m});
     for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
       const double dt = it->second.t_s - t_step;
       const State at = std::abs(dt) < 1e-12 ? x : physics::step(m, t_step, dt, x);
       *it->second.pose = pose_at(m, it->second.t_s, at, o.pitch_smoothing_s);
     }
   };
-  if (last_step == 0)
-    sample(0, 0.0, State{});
-  else
-    physics::run_flight(run, sample);
+  physics::run_flight(m, sample);
+
+  const double period_s = 1.0 / m.params.stroke.frequency_hz;
+  auto add_beat_mean = [&](Pose& p) {
+    const std::int64_t i1 = std::min(steps, static_cast<std::int64_t>(std::floor(p.t_s / h + 1e-9)));
+    const std::int64_t i0 = std::max<std::int64_t>(0, i1 - std::llround(period_s / h));
+    const auto a = static_cast<std::size_t>(i0), b = static_cast<std::size_t>(i1);
+    if (i1 == i0) {
+      p.beat_mean_position_m = p.body_position_m;
+      return;
+    }
+    const double span = static_cast<double>(i1 - i0) * h;
+    const glm::dvec2 mean = (prefix[b] - prefix[a]) / span;
+    const glm::dvec2 velocity = (position[b] - position[a]) / span;
+    p.beat_mean_position_m = {0.0, mean.x, mean.y};
+    p.beat_mean_velocity_m_s = {0.0, velocity.x, velocity.y};
+  };
+  for (Pose& p : track.poses) add_beat_mean(p);
+  for (auto& frame : track.shutter_samples)
+    for (Pose& p : frame) add_beat_mean(p);
   return track;
 }
 

@@ -18,6 +18,10 @@ struct Pose {
   double wing_theta_rad = 0;         // θ; left wing +θ, right wing -θ about the body's long axis
   physics::State state;              // full physics state at t_s
   physics::ForceSample forces;       // eq. 11's wing forces at t_s
+  // Body position averaged over the stroke period before t_s (the wing-beat
+  // bob averages out) and the mean velocity over that window; cameras use them.
+  glm::dvec3 beat_mean_position_m{0.0};
+  glm::dvec3 beat_mean_velocity_m_s{0.0};
 };
 
 struct Track {
@@ -28,6 +32,10 @@ struct Track {
   // Motion blur: shutter_samples[i] holds the sub-frame poses of frame i
   // (empty when blur is off).
   std::vector<std::vector<Pose>> shutter_samples;
+  // The body's whole path at a fixed interval (for trails), independent of the
+  // frame range so any shard of a clip sees the same path.
+  double path_interval_s = 1.0 / 120.0;
+  std::vector<glm::dvec3> path_m;
 };
 
 }  // namespace papilio::anim

@@ -1,0 +1,58 @@
+#include "scene/camera_rig.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace papilio::scene {
+
+std::string_view camera_mode_name(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::follow: return "follow";
+    case CameraMode::side: return "side";
+    case CameraMode::fixed: return "fixed";
+  }
+  return "?";
+}
+
+std::optional<CameraMode> parse_camera_mode(std::string_view name) {
+  for (CameraMode m : {CameraMode::follow, CameraMode::side, CameraMode::fixed})
+    if (camera_mode_name(m) == name) return m;
+  return std::nullopt;
+}
+
+glm::dvec3 tracked_point_m(const anim::Pose& pose, double lag_s, double period_s) {
+  // The beat mean sits half a period behind the body; move it forward by the
+  // mean velocity so it trails by lag_s instead, without the wing-beat bob.
+  return pose.beat_mean_position_m + pose.beat_mean_velocity_m_s * (0.5 * period_s - lag_s);
+}
+
+CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double period_s,
+                       double aspect) {
+  const glm::dvec3 target = tracked_point_m(pose, s.follow_lag_s, period_s);
+  glm::dvec3 eye{0.0}, look_at = target;
+  switch (s.mode) {
+    case CameraMode::follow:
+      eye = target + s.follow_offset_m;
+      break;
+    case CameraMode::side: {
+      const glm::dvec3 centre = tracked_point_m(pose, 0.0, period_s);
+      eye = centre + glm::dvec3(s.side_distance_m, 0.0, 0.0);
+      look_at = centre;
+      break;
+    }
+    case CameraMode::fixed:
+      eye = s.fixed_position_m;
+      look_at = pose.body_position_m;
+      break;
+  }
+  CameraView v;
+  v.position_m = glm::vec3(eye);
+  v.vertical_fov_rad = static_cast<float>(glm::radians(s.vertical_fov_deg));
+  v.near_m = static_cast<float>(s.near_m);
+  v.far_m = static_cast<float>(s.far_m);
+  // Built in double, then rounded: keeps precision far along the flight (z ~ 70 m).
+  v.view = glm::mat4(glm::lookAt(eye, look_at, glm::dvec3(0.0, 1.0, 0.0)));
+  v.projection = glm::mat4(glm::perspective(glm::radians(s.vertical_fov_deg), aspect, s.near_m, s.far_m));
+  return v;
+}
+
+}  // namespace papilio::scene

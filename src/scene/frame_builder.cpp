@@ -1,0 +1,35 @@
+#include "scene/frame_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/pose_transforms.h"
+
+namespace papilio::scene {
+
+FrameDrawList build_frame(const Model& model, const ModelBinding& binding,
+                          const anim::Track& track, const anim::Pose& pose,
+                          const anim::Pose& camera_pose, const FrameSettings& s) {
+  FrameDrawList f;
+  f.camera = camera_view(s.camera, camera_pose, s.stroke_period_s, s.aspect_ratio);
+  f.environment = s.environment;
+  f.sun = s.sun;
+  const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
+  for (std::size_t n = 0; n < model.nodes.size(); ++n)
+    for (int mesh : model.nodes[n].meshes) f.items.push_back({mesh, world[n]});
+  f.shadow_focus_m = glm::vec3(pose.body_position_m.x, s.environment.ground_height_m,
+                               pose.body_position_m.z);
+  if (s.trail && !track.path_m.empty()) {
+    // The path up to this instant, then the body itself, so the trail meets it.
+    const double dt = track.path_interval_s;
+    const auto last = std::min(track.path_m.size() - 1,
+                               static_cast<std::size_t>(std::floor(pose.t_s / dt + 1e-9)));
+    const auto span = static_cast<std::size_t>(std::llround(s.trail_length_s / dt));
+    const std::size_t first = last > span ? last - span : 0;
+    for (std::size_t i = first; i <= last; ++i) f.trail.points_m.emplace_back(track.path_m[i]);
+    f.trail.points_m.emplace_back(pose.body_position_m);
+  }
+  return f;
+}
+
+}  // namespace papilio::scene

@@ -1,0 +1,68 @@
+#include "scene/pose_transforms.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace papilio::scene {
+namespace {
+
+// Parents come before children in assimp's and our own order, but do not rely
+// on it: resolve each node recursively with memoisation.
+std::vector<glm::dmat4> evaluate(const Model& model, const std::vector<glm::dmat4>& local) {
+  std::vector<glm::dmat4> world(model.nodes.size());
+  std::vector<bool> done(model.nodes.size(), false);
+  auto resolve = [&](auto&& self, std::size_t i) -> const glm::dmat4& {
+    if (!done[i]) {
+      const int parent = model.nodes[i].parent;
+      world[i] = parent < 0 ? local[i] : self(self, static_cast<std::size_t>(parent)) * local[i];
+      done[i] = true;
+    }
+    return world[i];
+  };
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) resolve(resolve, i);
+  return world;
+}
+
+std::vector<glm::dmat4> rest_locals(const Model& model) {
+  std::vector<glm::dmat4> local;
+  local.reserve(model.nodes.size());
+  for (const ModelNode& n : model.nodes) local.emplace_back(n.local_transform);
+  return local;
+}
+
+}  // namespace
+
+std::vector<glm::mat4> rest_world_transforms(const Model& model) {
+  std::vector<glm::mat4> out;
+  for (const glm::dmat4& m : evaluate(model, rest_locals(model))) out.emplace_back(m);
+  return out;
+}
+
+glm::dmat4 body_motion(const Model& model, const ModelBinding& binding, const anim::Pose& pose) {
+  const glm::dmat4 body_rest = binding.body >= 0
+                                   ? evaluate(model, rest_locals(model))[static_cast<std::size_t>(binding.body)]
+                                   : glm::dmat4(1.0);
+  const glm::dvec3 body_origin(body_rest[3]);
+  // Nose (+z) up (+y) is a rotation by -φ about +x (MODEL.md frame).
+  return glm::translate(glm::dmat4(1.0), pose.body_position_m) *
+         glm::rotate(glm::dmat4(1.0), -pose.body_pitch_rad, glm::dvec3(1, 0, 0)) *
+         glm::translate(glm::dmat4(1.0), -body_origin);
+}
+
+std::vector<glm::mat4> node_world_transforms(const Model& model, const ModelBinding& binding,
+                                             const anim::Pose& pose) {
+  std::vector<glm::dmat4> local = rest_locals(model);
+  const glm::dvec3 long_axis(0, 0, 1);
+  if (binding.left_wing >= 0)
+    local[static_cast<std::size_t>(binding.left_wing)] *=
+        glm::rotate(glm::dmat4(1.0), pose.wing_theta_rad, long_axis);
+  if (binding.right_wing >= 0)
+    local[static_cast<std::size_t>(binding.right_wing)] *=
+        glm::rotate(glm::dmat4(1.0), -pose.wing_theta_rad, long_axis);
+  const glm::dmat4 motion = body_motion(model, binding, pose);
+  std::vector<glm::mat4> out;
+  out.reserve(model.nodes.size());
+  for (const glm::dmat4& w : evaluate(model, local)) out.emplace_back(motion * w);
+  return out;
+}
+
+}  // namespace papilio::scene
