@@ -1,0 +1,75 @@
+// make_butterfly: writes the default butterfly asset (assets/butterfly.glb).
+// Deterministic: the same options give the same bytes, so the committed asset
+// can be regenerated and checked.
+//
+//   make_butterfly [--out assets/butterfly.glb] [--wing-length-m 0.055]
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "io/gltf_writer.h"
+#include "physics/input_error.h"
+#include "tools/butterfly_model.h"
+
+namespace {
+
+struct Options {
+  std::filesystem::path out = "assets/butterfly.glb";
+  papilio::tools::ButterflyOptions butterfly;
+};
+
+double parse_length(std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0.005 ||
+      value > 0.5) {
+    throw papilio::InputError("--wing-length-m " + std::string(text) +
+                              " is not allowed; give a length in metres between 0.005 and 0.5");
+  }
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    const auto value = [&]() -> std::string_view {
+      if (i + 1 >= argc) throw papilio::InputError(std::string(arg) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--out") {
+      options.out = std::string(value());
+    } else if (arg == "--wing-length-m") {
+      options.butterfly.wing_length_m = parse_length(value());
+    } else if (arg == "--help" || arg == "-h") {
+      std::puts("usage: make_butterfly [--out assets/butterfly.glb] [--wing-length-m 0.055]");
+      std::exit(0);
+    } else {
+      throw papilio::InputError("unknown option '" + std::string(arg) + "'; allowed: --out, --wing-length-m");
+    }
+  }
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parse(argc, argv);
+    const papilio::io::GltfFormat format = papilio::io::gltf_format_for_path(options.out);  // fail fast
+    const papilio::scene::Model model = papilio::tools::make_butterfly_model(options.butterfly);
+    papilio::io::write_gltf(model, options.out, format);
+    return 0;
+  } catch (const papilio::InputError& e) {
+    std::fprintf(stderr, "make_butterfly: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_butterfly: internal error: %s\n", e.what());
+    return 1;
+  }
+}
