@@ -1,0 +1,7 @@
+// The resolved model layer (premultiplied linear colour, coverage in alpha),
+// one texel per pixel; blended "over" the environment with (ONE, ONE_MINUS_SRC_ALPHA).
+uniform sampler2D u_layer;
+
+out vec4 o_color;
+
+void main() { o_color = texelFetch(u_layer, ivec2(gl_FragCoord.xy), 0); }

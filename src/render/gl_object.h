@@ -1,0 +1,40 @@
+#pragma once
+// Internal: move-only owner of one GL object name, deleted on destruction
+// (the context must still be current then; Renderer makes sure of it).
+
+#include <glad/gl.h>
+
+#include <utility>
+
+namespace papilio::render::detail {
+
+enum class GlKind { buffer, vertex_array, texture, renderbuffer, framebuffer, program, shader };
+
+class GlObject {
+ public:
+  GlObject() = default;
+  // Creates a new object of `kind` (for shaders, `shader_type` is its stage).
+  explicit GlObject(GlKind kind, GLenum shader_type = 0);
+  ~GlObject() { reset(); }
+  GlObject(GlObject&& other) noexcept
+      : kind_(other.kind_), id_(std::exchange(other.id_, 0u)) {}
+  GlObject& operator=(GlObject&& other) noexcept {
+    if (this != &other) {
+      reset();
+      kind_ = other.kind_;
+      id_ = std::exchange(other.id_, 0u);
+    }
+    return *this;
+  }
+  GlObject(const GlObject&) = delete;
+  GlObject& operator=(const GlObject&) = delete;
+
+  GLuint id() const { return id_; }
+  void reset();
+
+ private:
+  GlKind kind_ = GlKind::buffer;
+  GLuint id_ = 0;
+};
+
+}  // namespace papilio::render::detail

@@ -1,0 +1,41 @@
+#pragma once
+// Internal: a scene::Model uploaded to GL once (vertex/index buffers per mesh,
+// sRGB mipmapped textures). Validates the model first: bad indices or texture
+// sizes come from the user's asset, so they are InputErrors.
+
+#include <vector>
+
+#include "render/gl_object.h"
+#include "scene/model.h"
+
+namespace papilio::render::detail {
+
+struct GpuMesh {
+  GlObject vertex_array;
+  GlObject vertices;
+  GlObject indices;
+  GLsizei index_count = 0;
+  int material = 0;
+};
+
+class GpuModel {
+ public:
+  GpuModel(const scene::Model& model, GLint max_texture_size_px);
+
+  int mesh_count() const { return static_cast<int>(meshes_.size()); }
+  const GpuMesh& mesh(int index) const { return meshes_[static_cast<std::size_t>(index)]; }
+  const scene::Material& material(int index) const {
+    return materials_[static_cast<std::size_t>(index)];
+  }
+  // GL texture name of material.texture, 0 for none.
+  GLuint texture(int index) const {
+    return index < 0 ? 0u : textures_[static_cast<std::size_t>(index)].id();
+  }
+
+ private:
+  std::vector<GpuMesh> meshes_;
+  std::vector<scene::Material> materials_;
+  std::vector<GlObject> textures_;
+};
+
+}  // namespace papilio::render::detail

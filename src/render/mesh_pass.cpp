@@ -1,0 +1,89 @@
+#include "render/mesh_pass.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+namespace papilio::render::detail {
+namespace {
+constexpr int kAlbedoUnit = 0;
+
+void bind_albedo(const GpuModel& model, const scene::Material& material) {
+  glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
+  glBindTexture(GL_TEXTURE_2D, model.texture(material.texture));
+}
+}  // namespace
+
+MeshPass::MeshPass()
+    : lit_("mesh", {{GL_VERTEX_SHADER, {"mesh.vert"}},
+                    {GL_FRAGMENT_SHADER, {"lighting.glsl", "mesh.frag"}}}),
+      lighting_(lit_),
+      model_to_world_(lit_.uniform("u_model_to_world")),
+      normal_to_world_(lit_.uniform("u_normal_to_world")),
+      world_to_clip_(lit_.uniform("u_world_to_clip")),
+      base_color_(lit_.uniform("u_base_color")),
+      use_texture_(lit_.uniform("u_use_texture")),
+      alpha_cutoff_(lit_.uniform("u_alpha_cutoff")),
+      shadow_("shadow", {{GL_VERTEX_SHADER, {"shadow.vert"}},
+                         {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
+      shadow_model_to_world_(shadow_.uniform("u_model_to_world")),
+      shadow_world_to_light_(shadow_.uniform("u_world_to_light_clip")),
+      shadow_base_alpha_(shadow_.uniform("u_base_alpha")),
+      shadow_use_texture_(shadow_.uniform("u_use_texture")),
+      shadow_alpha_cutoff_(shadow_.uniform("u_alpha_cutoff")) {
+  lit_.use();
+  set_uniform(lit_.uniform("u_albedo"), kAlbedoUnit);
+  shadow_.use();
+  set_uniform(shadow_.uniform("u_albedo"), kAlbedoUnit);
+  glUseProgram(0);
+}
+
+void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
+                                   const FrameConstants& constants) const {
+  shadow_.use();
+  set_uniform(shadow_world_to_light_, constants.world_to_light_clip);
+  // Both faces cast: wings are thin and seen by the sun from either side.
+  glDisable(GL_CULL_FACE);
+  for (const scene::DrawItem& item : frame.items) {
+    const GpuMesh& mesh = model.mesh(item.mesh);
+    if (mesh.index_count == 0) continue;
+    const scene::Material& material = model.material(mesh.material);
+    set_uniform(shadow_model_to_world_, item.model_to_world);
+    set_uniform(shadow_base_alpha_, material.base_color.a);
+    set_uniform(shadow_use_texture_, material.texture >= 0 ? 1 : 0);
+    set_uniform(shadow_alpha_cutoff_, material.alpha_cutoff);
+    bind_albedo(model, material);
+    glBindVertexArray(mesh.vertex_array.id());
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+}
+
+void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
+                        const FrameConstants& constants) const {
+  lit_.use();
+  lighting_.set(frame, constants);
+  set_uniform(world_to_clip_, constants.world_to_clip);
+  for (const scene::DrawItem& item : frame.items) {
+    const GpuMesh& mesh = model.mesh(item.mesh);
+    if (mesh.index_count == 0) continue;
+    const scene::Material& material = model.material(mesh.material);
+    if (material.double_sided) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+    }
+    // A mirroring transform (say, one wing reflected from the other) flips the
+    // winding, so front faces turn clockwise.
+    glFrontFace(glm::determinant(glm::mat3(item.model_to_world)) < 0.0f ? GL_CW : GL_CCW);
+    set_uniform(model_to_world_, item.model_to_world);
+    set_uniform(normal_to_world_, glm::inverseTranspose(glm::mat3(item.model_to_world)));
+    set_uniform(base_color_, material.base_color);
+    set_uniform(use_texture_, material.texture >= 0 ? 1 : 0);
+    set_uniform(alpha_cutoff_, material.alpha_cutoff);
+    bind_albedo(model, material);
+    glBindVertexArray(mesh.vertex_array.id());
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+}
+
+}  // namespace papilio::render::detail

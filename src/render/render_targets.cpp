@@ -1,0 +1,128 @@
+#include "render/render_targets.h"
+
+#include <algorithm>
+#include <string>
+
+#include "physics/input_error.h"
+#include "render/gl_check.h"
+
+namespace papilio::render::detail {
+namespace {
+
+// Largest side every stage accepts: the renderbuffers, the viewport and
+// (for later texture-based passes) textures.
+GLint max_side_px() {
+  GLint viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  return std::min({get_gl_int(GL_MAX_RENDERBUFFER_SIZE), get_gl_int(GL_MAX_TEXTURE_SIZE),
+                   viewport[0], viewport[1]});
+}
+
+void validate(int width_px, int height_px, int msaa) {
+  const GLint max_px = max_side_px();
+  if (width_px <= 0 || height_px <= 0 || width_px > max_px || height_px > max_px) {
+    throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
+                     " px is not allowed; width and height must each be 1.." +
+                     std::to_string(max_px) +
+                     " px (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS, GL_MAX_TEXTURE_SIZE)");
+  }
+  const GLint max_samples = get_gl_int(GL_MAX_SAMPLES);
+  if (msaa < 0 || msaa > max_samples) {
+    throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
+                     "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
+  }
+}
+
+GlObject make_renderbuffer(GLsizei samples, GLenum format, GLsizei w, GLsizei h) {
+  GlObject rb(GlKind::renderbuffer);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
+  if (samples > 0) {
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+  } else {
+    glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+  }
+  return rb;
+}
+
+}  // namespace
+
+RenderTargets::RenderTargets(int width_px, int height_px, int msaa)
+    : width_px_(width_px), height_px_(height_px) {
+  validate(width_px, height_px, msaa);
+  const int requested = msaa <= 1 ? 0 : msaa;
+  const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
+  if (requested > 0) {
+    msaa_fbo_ = GlObject(GlKind::framebuffer);
+    msaa_color_ = make_renderbuffer(requested, GL_SRGB8_ALPHA8, width_px, height_px);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
+    msaa_depth_ = make_renderbuffer(requested, GL_DEPTH_COMPONENT24, width_px, height_px);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              msaa_color_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              msaa_depth_.id());
+    check_framebuffer(GL_FRAMEBUFFER, "multisampled model layer (" + std::to_string(requested) +
+                                          " samples, " + size + ")");
+  }
+
+  layer_fbo_ = GlObject(GlKind::framebuffer);
+  layer_texture_ = GlObject(GlKind::texture);
+  glBindTexture(GL_TEXTURE_2D, layer_texture_.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, width_px, height_px, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                         layer_texture_.id(), 0);
+  if (requested == 0) {
+    layer_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              layer_depth_.id());
+  }
+  check_framebuffer(GL_FRAMEBUFFER, "single-sample model layer (" + size + ")");
+
+  output_fbo_ = GlObject(GlKind::framebuffer);
+  output_color_ = make_renderbuffer(0, GL_SRGB8_ALPHA8, width_px, height_px);
+  output_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            output_color_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            output_depth_.id());
+  check_framebuffer(GL_FRAMEBUFFER, "output colour+depth (" + size + ")");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  check_gl("creating the render targets");
+}
+
+void RenderTargets::bind_layer_for_drawing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id() != 0 ? msaa_fbo_.id() : layer_fbo_.id());
+  glViewport(0, 0, width_px_, height_px_);
+}
+
+void RenderTargets::resolve_layer() const {
+  if (msaa_fbo_.id() == 0) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layer_fbo_.id());
+  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void RenderTargets::bind_layer_for_reading() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, layer_fbo_.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+}
+
+void RenderTargets::bind_output_for_drawing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_.id());
+  glViewport(0, 0, width_px_, height_px_);
+}
+
+void RenderTargets::bind_output_for_reading() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, output_fbo_.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+}
+
+}  // namespace papilio::render::detail

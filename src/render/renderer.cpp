@@ -1,0 +1,122 @@
+#include "render/renderer.h"
+
+#include <glad/gl.h>
+
+#include "render/environment_pass.h"
+#include "render/frame_constants.h"
+#include "render/gl_check.h"
+#include "render/gpu_model.h"
+#include "render/mesh_pass.h"
+#include "render/readback.h"
+#include "render/render_targets.h"
+#include "render/shadow_map.h"
+#include "render/trail_pass.h"
+
+namespace papilio::render {
+namespace {
+// 1024^2 covers shadow_radius_m = 3 m at ~6 mm per texel and keeps the depth
+// pass cheap on llvmpipe.
+constexpr int kShadowMapSizePx = 1024;
+}  // namespace
+
+struct Renderer::Impl {
+  Impl(const scene::Model& model, const RenderSettings& settings)
+      : targets(settings.width, settings.height, settings.msaa),
+        gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE)),
+        shadow_map(kShadowMapSizePx) {
+    detail::check_gl("building the renderer");
+  }
+
+  detail::RenderTargets targets;
+  detail::GpuModel gpu_model;
+  detail::ShadowMap shadow_map;
+  detail::MeshPass meshes;
+  detail::EnvironmentPass environment;
+  detail::TrailPass trail;
+};
+
+Renderer::Renderer(GlContext& context, const scene::Model& model, RenderSettings settings)
+    : context_(context), settings_(settings) {
+  context_.make_current();
+  detail::check_gl("entering the renderer (error left by earlier GL use)");
+  impl_ = std::make_unique<Impl>(model, settings_);
+}
+
+Renderer::~Renderer() {
+  // GL objects are deleted in the context that made them.
+  try {
+    context_.make_current();
+  } catch (...) {
+    // Nothing sensible to do in a destructor; the driver frees them with the context.
+  }
+}
+
+int Renderer::samples() const { return impl_->targets.samples(); }
+
+scene::Image Renderer::render(const scene::FrameDrawList& frame) {
+  scene::Image image;
+  render(frame, image);
+  return image;
+}
+
+void Renderer::render(const scene::FrameDrawList& frame, scene::Image& out) {
+  context_.make_current();
+  Impl& r = *impl_;
+  const detail::FrameConstants constants =
+      detail::prepare_frame(frame, r.gpu_model.mesh_count(), kShadowMapSizePx);
+  const bool transparent = frame.environment.transparent;
+
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+
+  if (constants.shadows) {
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    r.shadow_map.begin();
+    r.meshes.draw_shadow_casters(r.gpu_model, frame, constants);
+    detail::check_gl("the shadow pass");
+  }
+
+  // Shading is linear; the sRGB targets encode on write and blend in linear.
+  glEnable(GL_FRAMEBUFFER_SRGB);
+  // Model layer: meshes and trail, multisampled, over alpha 0 (premultiplied).
+  r.targets.bind_layer_for_drawing();
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  r.meshes.draw_lit(r.gpu_model, frame, constants);
+  r.trail.draw(frame, constants, settings_.width, settings_.height);
+  r.targets.resolve_layer();
+  detail::check_gl("the model layer");
+
+  if (transparent) {
+    r.targets.bind_layer_for_reading();
+  } else {
+    // Environment at one sample per pixel, then the layer over it. The ground
+    // therefore never hides the model: the butterfly flies above it.
+    r.targets.bind_output_for_drawing();
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    r.environment.draw_ground(frame, constants, r.shadow_map);
+    r.environment.draw_sky(frame, constants);
+    r.environment.composite_layer(r.targets.layer_texture());
+    detail::check_gl("the environment pass");
+    r.targets.bind_output_for_reading();
+  }
+  out.width = settings_.width;
+  out.height = settings_.height;
+  out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4u);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, out.width, out.height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+  detail::check_gl("resolving and reading back the frame");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+
+  detail::flip_rows_in_place(out);
+  if (transparent) detail::unpremultiply_srgb_in_place(out);
+}
+
+}  // namespace papilio::render
