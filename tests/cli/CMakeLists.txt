@@ -1,4 +1,4 @@
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(cli_tests)
-  papilio_add_test(papilio_cli_tests SOURCES ${cli_tests} LIBS papilio_cli_lib)
-endif()
+papilio_add_test(papilio_cli_tests SOURCES ${cli_tests} LIBS papilio_cli_lib)
+# The tests run the real binary.
+add_dependencies(papilio_cli_tests papilio)

@@ -1,0 +1,157 @@
+// papilio analyze shapes|forces|max-speed: the paper's §3-4 analyses.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/scene_options.h"
+#include "io/atomic_file.h"
+#include "physics/analysis.h"
+#include "physics/input_error.h"
+#include "physics/max_speed.h"
+
+namespace papilio::cli {
+namespace {
+
+struct AnalyzeOptions {
+  SceneOptions scene;
+  bool json = false;
+  std::vector<double> vz_m_s{0.0, 2.0, 4.0};
+  double phi_step_deg = 1.0;
+  std::string out;
+};
+
+int analyze_shapes(const AnalyzeOptions& o) {
+  const io::SceneConfig c = load_scene(o.scene);
+  const auto reports = physics::analyze_shapes(c.flight.air, c.flight.butterfly.wing_length_m,
+                                               c.flight.butterfly.wing_width_m);
+  std::size_t best_speed = 0, best_torque = 0;
+  for (std::size_t i = 1; i < reports.size(); ++i) {
+    if (reports[i].speed_efficiency_kg_m > reports[best_speed].speed_efficiency_kg_m) best_speed = i;
+    if (reports[i].torque_efficiency_per_m > reports[best_torque].torque_efficiency_per_m)
+      best_torque = i;
+  }
+  const auto name = [&](std::size_t i) {
+    return std::string(physics::wing_shape_name(reports[i].shape));
+  };
+  if (o.json) {
+    nlohmann::ordered_json j;
+    for (const auto& r : reports)
+      j["shapes"].push_back({{"shape", physics::wing_shape_name(r.shape)},
+                             {"s2_m4", r.moments.s2_m4},
+                             {"s3_m5", r.moments.s3_m5},
+                             {"force_per_alpha_vw2", r.force_coefficient},
+                             {"paper_force_per_alpha_vw2", r.paper_force_coefficient},
+                             {"torque_per_alpha_L_vw2", r.torque_coefficient},
+                             {"paper_torque_per_alpha_L_vw2", r.paper_torque_coefficient},
+                             {"speed_efficiency_kg_m", r.speed_efficiency_kg_m},
+                             {"torque_efficiency_per_m", r.torque_efficiency_per_m}});
+    j["best_speed_efficiency"] = name(best_speed);
+    j["best_torque_efficiency"] = name(best_torque);
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << std::left << std::setw(11) << "shape" << std::setw(26) << "F/(a vw^2) [paper]"
+            << std::setw(26) << "tau/(a L vw^2) [paper]" << std::setw(18) << "F/vw^2 [kg/m]"
+            << "F/tau [1/m]\n";
+  for (const auto& r : reports) {
+    std::ostringstream f, t;
+    f << std::setprecision(10) << r.force_coefficient << " [1/" << std::setprecision(3)
+      << 1.0 / r.paper_force_coefficient << "]";
+    t << std::setprecision(10) << r.torque_coefficient << " [1/" << std::setprecision(3)
+      << 1.0 / r.paper_torque_coefficient << "]";
+    std::cout << std::setw(11) << physics::wing_shape_name(r.shape) << std::setw(26) << f.str()
+              << std::setw(26) << t.str() << std::setw(18) << r.speed_efficiency_kg_m
+              << r.torque_efficiency_per_m << "\n";
+  }
+  std::cout << "best speed efficiency (F/vw^2): " << name(best_speed) << "\n"
+            << "best torque efficiency (F/tau): " << name(best_torque) << "\n";
+  return 0;
+}
+
+int analyze_forces(const AnalyzeOptions& o) {
+  if (!(o.phi_step_deg > 0 && o.phi_step_deg <= 90))
+    throw InputError("--phi-step-deg must be in (0, 90], got " + std::to_string(o.phi_step_deg));
+  const io::SceneConfig c = load_scene(o.scene);
+  const auto points = physics::force_curves(physics::make_flight_model(c.flight), o.vz_m_s,
+                                            physics::deg_to_rad(o.phi_step_deg));
+  std::ostringstream text;
+  text << std::setprecision(17);
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["omega_rad_s"] = physics::mean_angular_speed_rad_s(c.flight.stroke);
+    for (const auto& p : points)
+      j["points"].push_back({{"vz_m_s", p.vz_m_s},
+                             {"stroke", p.upstroke ? "up" : "down"},
+                             {"phi_deg", physics::rad_to_deg(p.phi_rad)},
+                             {"fy_n", p.fy_n},
+                             {"fz_n", p.fz_n}});
+    text << j.dump(2) << "\n";
+  } else {
+    text << "vz_m_s,stroke,phi_deg,fy_n,fz_n\n";
+    for (const auto& p : points)
+      text << p.vz_m_s << ',' << (p.upstroke ? "up" : "down") << ','
+           << physics::rad_to_deg(p.phi_rad) << ',' << p.fy_n << ',' << p.fz_n << "\n";
+  }
+  const std::string s = text.str();
+  if (o.out.empty())
+    std::cout << s;
+  else
+    io::write_file_atomically(o.out, std::span(reinterpret_cast<const std::uint8_t*>(s.data()),
+                                               s.size()));
+  return 0;
+}
+
+int analyze_max_speed(const AnalyzeOptions& o) {
+  const io::SceneConfig c = load_scene(o.scene);
+  const physics::MaxSpeed m = physics::max_forward_speed(physics::make_flight_model(c.flight));
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["body_area_m2"] = c.flight.butterfly.body_area_m2;
+    j["omega_rad_s"] = m.omega_rad_s;
+    j["sweep_max_speed_m_s"] = m.sweep_m_s;
+    j["closed_form_max_speed_m_s"] = m.closed_form_m_s;
+    j["closed_form_valid"] = m.closed_form_valid;
+    j["best_phi_deg"] = m.best_phi_deg;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "body area A_b = " << c.flight.butterfly.body_area_m2 * 1e4 << " cm^2, omega = "
+            << m.omega_rad_s << " rad/s\n"
+            << "largest forward speed, 1 cm/s sweep: " << m.sweep_m_s * 100 << " cm/s (best tilt "
+            << m.best_phi_deg << " deg)\n"
+            << "closed form L w (8 S2 / (27 L^2 A_b))^(1/3): " << m.closed_form_m_s * 100
+            << " cm/s" << (m.closed_form_valid ? "" : " (outside its validity: sin phi* > 1)")
+            << "\n"
+            << "(the paper reports 380 cm/s, which this model gives at A_b = 1.53 cm^2)\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_analyze(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  CLI::App* c = app.add_subcommand("analyze", "The paper's analyses: shapes, forces, max-speed");
+  c->require_subcommand(1);
+  auto add = [&](const char* name, const char* help, int (*run)(const AnalyzeOptions&)) {
+    CLI::App* s = c->add_subcommand(name, help);
+    add_scene_options(*s, o->scene);
+    s->add_flag("--json", o->json, "Print JSON");
+    s->callback([o, run, &action] { action = [o, run] { return run(*o); }; });
+    return s;
+  };
+  add("shapes", "Force and torque of the three planforms (eqs. 4, 6) and their efficiencies",
+      analyze_shapes);
+  CLI::App* forces = add("forces", "Fig. 3: F_y, F_z against phi for several v_z (CSV or JSON)",
+                         analyze_forces);
+  forces->add_option("--vz", o->vz_m_s, "Forward speeds in m/s (default 0 2 4)")->delimiter(',');
+  forces->add_option("--phi-step-deg", o->phi_step_deg, "Step in phi (default 1)");
+  forces->add_option("--out", o->out, "Write to a file instead of stdout");
+  add("max-speed", "Largest forward speed (section 4): 1 cm/s sweep and closed form",
+      analyze_max_speed);
+}
+
+}  // namespace papilio::cli

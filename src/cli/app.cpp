@@ -1,0 +1,48 @@
+#include "cli/app.h"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "physics/input_error.h"
+#include "physics/simulation.h"
+
+namespace papilio::cli {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"papilio: physically simulated butterfly flight, rendered headlessly"};
+  app.set_version_flag("--version", std::string("papilio ") + PAPILIO_VERSION);
+  app.require_subcommand(0, 1);
+  CommandAction action;
+  register_simulate(app, action);
+  register_analyze(app, action);
+  register_trim(app, action);
+  register_render(app, action);
+  register_info(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help or the parse error
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  if (!action) {
+    std::cout << app.help();
+    return kExitOk;
+  }
+  try {
+    return action();
+  } catch (const InputError& e) {
+    std::cerr << "papilio: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const physics::NonFiniteStateError& e) {
+    // The parameters, not the program, drove the run out of range.
+    std::cerr << "papilio: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "papilio: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace papilio::cli

@@ -1,0 +1,62 @@
+#pragma once
+// Progress of long work (rendering, baking) on stderr, as DESIGN.md asks: on
+// a terminal a live bar redrawn in place with '\r' (at most ~10 times a
+// second, so a fast loop does not spend its time printing); otherwise (logs,
+// CI, render-farm job output) one plain line every few seconds, since '\r'
+// redraws turn into thousands of lines there. quiet prints nothing at all.
+//
+// update() and finish() may be called from any thread.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <mutex>
+#include <string>
+
+namespace papilio::cli {
+
+class ProgressReporter {
+ public:
+  using TimePoint = std::chrono::steady_clock::time_point;
+  using Clock = std::function<TimePoint()>;  // injectable for tests
+
+  static bool stderr_is_terminal();  // isatty(2)
+
+  // `label` prefixes every line ("render"). An empty clock means steady_clock.
+  ProgressReporter(std::int64_t total, std::string label, bool quiet,
+                   bool is_terminal = stderr_is_terminal(), std::ostream* out = nullptr,
+                   Clock clock = {});
+  // Ends a live bar's line so the shell prompt does not land on it; prints no summary.
+  ~ProgressReporter();
+  ProgressReporter(const ProgressReporter&) = delete;
+  ProgressReporter& operator=(const ProgressReporter&) = delete;
+
+  void update(std::int64_t done);
+  // The summary: count, elapsed time and mean rate. Only the first call prints.
+  void finish();
+
+  static constexpr std::chrono::milliseconds kTerminalRedrawInterval{100};
+  static constexpr std::chrono::seconds kLogLineInterval{5};
+
+ private:
+  std::string status_text(TimePoint now, bool bar) const;
+  void draw_bar(TimePoint now);
+
+  const std::int64_t total_;
+  const std::string label_;
+  const bool quiet_;
+  const bool is_terminal_;
+  std::ostream& out_;
+  const Clock clock_;
+  const TimePoint start_;
+
+  std::mutex mutex_;
+  std::int64_t done_ = 0;
+  TimePoint last_output_;
+  bool drawn_ = false;        // a live bar is on screen, its line not yet ended
+  std::size_t bar_length_ = 0;  // characters of the last bar, to blank leftovers
+  bool finished_ = false;
+};
+
+}  // namespace papilio::cli

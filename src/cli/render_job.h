@@ -1,0 +1,40 @@
+#pragma once
+// `papilio render` as a library call: scene -> bake -> draw lists -> GL ->
+// PNG files. The GL thread draws while an encode pool compresses and writes,
+// joined by a bounded queue so memory stays flat whatever the clip's length.
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "io/scene_config.h"
+
+namespace papilio::cli {
+
+struct RenderJobOptions {
+  io::SceneConfig scene;                 // [render] etc. already holds overrides
+  std::optional<std::string> frames;     // "A-B[:STEP]"; empty: the whole clip
+  std::string gl_backend = "osmesa";
+  bool quiet = false;
+  bool output_is_default = true;         // the default folder is created if missing
+  unsigned encode_threads = 0;           // 0: one per core
+  const std::atomic<bool>* interrupted = nullptr;  // set by a signal handler
+};
+
+struct RenderJobResult {
+  std::int64_t frames_written = 0;
+  std::uint64_t bytes_written = 0;
+  double seconds = 0;
+  bool interrupted = false;
+  std::string gl_renderer;
+  std::string gl_version;
+};
+
+// The model file a scene names, resolved against the scene's folder, or the bundled asset.
+std::filesystem::path model_path(const io::SceneConfig& scene);
+
+RenderJobResult run_render_job(const RenderJobOptions& options);
+
+}  // namespace papilio::cli

@@ -1,0 +1,55 @@
+// papilio simulate: run the flight, write the trajectory, print a summary.
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/json_output.h"
+#include "cli/scene_options.h"
+#include "io/trajectory_file.h"
+#include "physics/input_error.h"
+
+namespace papilio::cli {
+namespace {
+
+struct SimulateOptions {
+  SceneOptions scene;
+  std::string out;
+  bool summary = false;
+  std::int64_t stride = 1;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  const io::SceneConfig config = load_scene(o.scene);
+  const physics::FlightModel model = physics::make_flight_model(config.flight);
+  if (!o.out.empty()) {
+    io::trajectory_format_for(o.out);  // reject a bad extension before the run
+    io::write_trajectory(o.out, physics::record_flight(model, o.stride));
+  }
+  const physics::FlightSummary s = physics::summarize_flight(model);
+  if (o.summary) {
+    std::cout << summary_json(s).dump(2) << "\n";
+  } else if (o.out.empty()) {
+    std::cout << "simulated " << s.final_t_s << " s in " << s.steps << " RK4 steps\n"
+              << "mean forward speed (second half): " << s.mean_forward_speed_m_s * 100
+              << " cm/s\n"
+              << "mean climb rate (second half):    " << s.mean_climb_rate_m_s * 100 << " cm/s\n"
+              << "lowest point: y = " << s.min_y_m << " m at t = " << s.min_y_time_s << " s\n"
+              << "final position: y = " << s.final_state.y_m << " m, z = " << s.final_state.z_m
+              << " m\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* c = app.add_subcommand("simulate", "Run the flight model (MODEL.md) and report it");
+  add_scene_options(*c, o->scene);
+  c->add_option("--out", o->out, "Write the trajectory to a .csv or .json file");
+  c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
+  c->add_option("--stride", o->stride, "Write every Nth RK4 step to --out (default 1: all)")
+      ->check(CLI::PositiveNumber);
+  c->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
+}
+
+}  // namespace papilio::cli

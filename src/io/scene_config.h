@@ -1,0 +1,43 @@
+#pragma once
+// Everything a scene file sets (DESIGN.md "Scene file"), as plain structs.
+
+#include <optional>
+#include <string>
+
+#include "physics/params.h"
+#include "scene/frame_builder.h"
+
+namespace papilio::io {
+
+// [render]: how frames are made (command-line options override these).
+struct RenderConfig {
+  int width_px = 1280;
+  int height_px = 720;
+  double fps = 60;
+  int msaa = 4;
+  double time_scale = 1;          // > 1: slow motion (4 shows the 10 Hz beat at 2.5 Hz)
+  bool transparent = false;
+  int motion_blur_samples = 0;    // 0 or 1: off
+  double shutter_fraction = 0.5;  // of the frame interval
+  double pitch_smoothing_s = 0;   // 0: φ switches sharply, as in the physics
+  std::string output = "renders/default/frame_####.png";
+};
+
+// [model]: which mesh, and which of its nodes the animation drives.
+struct ModelConfig {
+  std::string file;               // empty: the bundled assets/butterfly.glb
+  std::string body_node = "body";
+  std::string left_wing_node = "wing_left";
+  std::string right_wing_node = "wing_right";
+};
+
+struct SceneConfig {
+  physics::FlightParams flight;
+  RenderConfig render;
+  ModelConfig model;
+  scene::FrameSettings frame;     // [camera] and [environment]
+  std::optional<bool> trail;      // unset: drawn for the side camera only
+  std::string source_dir;         // folder of the scene file, for relative paths
+};
+
+}  // namespace papilio::io

@@ -1,0 +1,151 @@
+// The physics commands from the outside: output formats, exit codes, messages.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_papilio.h"
+
+namespace papilio::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(PAPILIO_BINARY_DIR) / "test_scratch" / "cli";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(SimulateCommand, SummaryIsJsonWithTheDocumentedKeys) {
+  const CommandResult r = run_papilio("simulate --summary");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["mean_forward_speed_m_s"].get<double>(), 3.40, 0.03);
+  EXPECT_NEAR(j["mean_climb_rate_m_s"].get<double>(), 0.0, 0.01);
+  EXPECT_LT(j["min_y_m"].get<double>(), -1.0);
+  for (const char* k : {"t", "y", "z", "vy", "vz"}) EXPECT_TRUE(j["final"].contains(k)) << k;
+  EXPECT_NEAR(j["final"]["t"].get<double>(), 20.0, 1e-9);
+}
+
+TEST(SimulateCommand, WritesCsvWithTheDocumentedColumns) {
+  const fs::path out = scratch("traj.csv");
+  const CommandResult r = run_papilio("simulate --stride 120 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out);
+  std::string header, first, line;
+  std::getline(in, header);
+  std::getline(in, first);
+  int rows = 1;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(header, "t,y,z,vy,vz,theta,omega,phi,fy,fz");
+  EXPECT_EQ(first.substr(0, 8), "0,0,0,0,");
+  EXPECT_EQ(rows, 240000 / 120 + 1);
+}
+
+TEST(SimulateCommand, WritesJsonColumns) {
+  const fs::path out = scratch("traj.json");
+  ASSERT_EQ(run_papilio("simulate --stride 1200 --out " + out.string()).exit_code, 0);
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["columns"]["t"].size(), 201u);
+  EXPECT_NEAR(j["columns"]["t"].back().get<double>(), 20.0, 1e-9);
+}
+
+TEST(SimulateCommand, GravityZeroViaSetClimbs) {
+  const CommandResult r = run_papilio("simulate --summary --set air.gravity_m_s2=0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(nlohmann::json::parse(r.out)["final"]["y"].get<double>(), 10.0);
+}
+
+TEST(AnalyzeCommand, MaxSpeedJsonForBothBodyAreas) {
+  CommandResult r = run_papilio("analyze max-speed --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["sweep_max_speed_m_s"].get<double>(), 4.38, 0.01);
+  EXPECT_NEAR(j["closed_form_max_speed_m_s"].get<double>(), 4.38, 0.01);
+  r = run_papilio("analyze max-speed --json --set butterfly.body_area_m2=1.53e-4");
+  j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["sweep_max_speed_m_s"].get<double>(), 3.80, 0.01);
+}
+
+TEST(AnalyzeCommand, ShapesNameTheBestShapes) {
+  const CommandResult r = run_papilio("analyze shapes --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["best_speed_efficiency"], "widening");
+  EXPECT_EQ(j["best_torque_efficiency"], "narrowing");
+  EXPECT_NEAR(j["shapes"][1]["force_per_alpha_vw2"].get<double>(), 1.0 / 8, 1e-10);
+  const CommandResult text = run_papilio("analyze shapes");
+  EXPECT_NE(text.out.find("1/24"), std::string::npos) << text.out;
+}
+
+TEST(AnalyzeCommand, ForcesCsvCoversBothStrokesAndTheGivenSpeeds) {
+  const CommandResult r = run_papilio("analyze forces --vz 0,2,4 --phi-step-deg 10");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "vz_m_s,stroke,phi_deg,fy_n,fz_n");
+  int rows = 0, down = 0;
+  while (std::getline(in, line)) ++rows, down += line.find(",down,") != std::string::npos;
+  EXPECT_EQ(rows, 3 * 2 * 19);
+  EXPECT_EQ(down, 3 * 19);
+}
+
+TEST(TrimCommand, JsonReportsAngleAndResidual) {
+  const CommandResult r = run_papilio("trim --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["phi_up_deg"].get<double>(), 12.77, 0.02);
+  EXPECT_LT(std::abs(j["residual_mean_climb_rate_m_s"].get<double>()), 1e-4);
+}
+
+TEST(TrimCommand, NoLevelFlightIsAClearBadInputError) {
+  const CommandResult r = run_papilio("trim --set butterfly.mass_kg=5e-3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no phi_up in [0, 45] deg gives level flight"), std::string::npos) << r.err;
+}
+
+struct BadInput {
+  std::string args;
+  std::string message;  // a piece the error must contain
+  friend void PrintTo(const BadInput& b, std::ostream* os) { *os << "papilio " << b.args; }
+};
+
+class BadInputExitsTwo : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputExitsTwo, WithAMessageNamingTheKey) {
+  const CommandResult r = run_papilio(GetParam().args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SceneErrors, BadInputExitsTwo,
+    ::testing::Values(
+        BadInput{"simulate --set butterfly.mas_kg=1", "did you mean 'butterfly.mass_kg'"},
+        BadInput{"simulate --set butterfly.mass_kg=abc", "butterfly.mass_kg"},
+        BadInput{"simulate --set butterfly.mass_kg=-1", "butterfly.mass_kg"},
+        BadInput{"simulate --set butterfly.mass_kg=nan", "butterfly.mass_kg"},
+        BadInput{"simulate --set butterfly.wing_length_m=0", "butterfly.wing_length_m"},
+        BadInput{"simulate --set stroke.frequency_hz=-10", "stroke.frequency_hz"},
+        BadInput{"simulate --set simulation.time_step_s=0", "simulation.time_step_s"},
+        BadInput{"simulate --set simulation.time_step_s=0.0003", "whole number of steps"},
+        BadInput{"simulate --set butterfly.wing_shape=oval", "butterfly.wing_shape"},
+        BadInput{"simulate --scene /nonexistent.toml", "/nonexistent.toml"},
+        BadInput{"simulate --set butterfly.mass_kg=1e-300 --summary", "non-finite at step"},
+        BadInput{"simulate --out x.txt", "must be .csv or .json"},
+        BadInput{"simulate --no-such-option", "no-such-option"}));
+
+TEST(SceneFileErrors, MalformedFileExitsTwoWithLineAndColumn) {
+  const fs::path scene = scratch("bad.toml");
+  std::ofstream(scene) << "[air]\ndensity_kg_m3 = [1.28\n";
+  const CommandResult r = run_papilio("simulate --scene " + scene.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(scene.string() + ":2:"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace papilio::testing
