@@ -1,0 +1,113 @@
+// papilio render and info from the outside: bad input exits 2 and leaves no file.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "run_papilio.h"
+
+namespace papilio::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path dir = fs::path(PAPILIO_BINARY_DIR) / "test_scratch" / "render_cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::size_t files_in(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::recursive_directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(RenderCommandGLTest, WritesCompletePngFramesNamedByThePattern) {
+  const fs::path dir = fresh_folder("ok");
+  const CommandResult r =
+      run_papilio("render --frames 3-7:2 --size 96x54 --quiet --output " + (dir / "f_###.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
+  for (const char* name : {"f_003.png", "f_005.png", "f_007.png"}) {
+    std::ifstream in(dir / name, std::ios::binary);
+    ASSERT_TRUE(in) << name;
+    char magic[8];
+    in.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
+  }
+  EXPECT_EQ(files_in(dir), 3u);  // no temporary files left behind
+}
+
+TEST(RenderCommandGLTest, ProgressSummaryOnStderr) {
+  const fs::path dir = fresh_folder("progress");
+  const CommandResult r =
+      run_papilio("render --frames 0-1 --size 64x36 --output " + (dir / "f_#.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("2 frames"), std::string::npos) << r.err;
+}
+
+TEST(InfoCommandGLTest, PrintsBackendRendererVersionAndAssimp) {
+  for (const char* backend : {"osmesa", "egl"}) {
+    const CommandResult r = run_papilio(std::string("info --gl ") + backend);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::string("gl backend: ") + backend), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("GL_RENDERER: llvmpipe"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("GL_VERSION: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("assimp: 5."), std::string::npos) << r.out;
+  }
+}
+
+TEST(RenderCommandGLTest, EglBackendRendersTheSameFrame) {
+  const fs::path dir = fresh_folder("egl");
+  const std::string common = " --frames 30 --size 64x36 --quiet --output ";
+  ASSERT_EQ(run_papilio("render --gl osmesa" + common + (dir / "osmesa.png").string()).exit_code, 0);
+  ASSERT_EQ(run_papilio("render --gl egl" + common + (dir / "egl.png").string()).exit_code, 0);
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_GT(bytes(dir / "osmesa.png").size(), 100u);
+  EXPECT_EQ(bytes(dir / "osmesa.png"), bytes(dir / "egl.png"));
+}
+
+struct BadRender {
+  std::string args;     // {} is replaced by the test's output folder
+  std::string message;  // a piece the error must contain
+  friend void PrintTo(const BadRender& b, std::ostream* os) { *os << "papilio render " << b.args; }
+};
+
+class BadRenderInputGLTest : public ::testing::TestWithParam<BadRender> {};
+
+TEST_P(BadRenderInputGLTest, ExitsTwoWithAClearMessageAndWritesNothing) {
+  const fs::path dir = fresh_folder("bad");
+  std::string args = GetParam().args;
+  if (const auto at = args.find("{}"); at != std::string::npos) args.replace(at, 2, dir.string());
+  const bool sized = args.find("--size") != std::string::npos;
+  const CommandResult r = run_papilio("render --quiet " + std::string(sized ? "" : "--size 64x36 ") + args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Render, BadRenderInputGLTest,
+    ::testing::Values(
+        BadRender{"--size 0x36 --output {}/f_#.png", "--size '0x36'"},
+        BadRender{"--size 99999x36 --frames 0 --output {}/f_#.png", "render size 99999x36"},
+        BadRender{"--frames 0 --output {}/missing/f_#.png", "does not exist"},
+        BadRender{"--frames 0 --output {}/file.txt/f_#.png", "file.txt"},
+        BadRender{"--frames 0-3 --output {}/f.png", "has no '#'"},
+        BadRender{"--frames 5-2 --output {}/f_#.png", "the range is empty"},
+        BadRender{"--frames 0-99999 --output {}/f_#.png", "outside the clip"},
+        BadRender{"--frames 0 --set model.file=" PAPILIO_SOURCE_DIR "/README.md --output {}/f_#.png",
+                  "cannot be read by assimp"},
+        BadRender{"--frames 0 --set model.body_node=Torso --output {}/f_#.png",
+                  "has no node 'Torso'"},
+        BadRender{"--fps 0 --output {}/f_#.png", "--fps"},
+        BadRender{"--frames 0 --msaa 99 --output {}/f_#.png", "msaa 99"},
+        BadRender{"--camera top --output {}/f_#.png", "--camera 'top'"},
+        BadRender{"--gl vulkan --output {}/f_#.png", "GL backend 'vulkan'"}));
+
+}  // namespace
+}  // namespace papilio::testing
