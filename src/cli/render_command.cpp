@@ -20,6 +20,8 @@ struct RenderCommandOptions {
   std::optional<double> fps, time_scale;
   std::optional<int> msaa, motion_blur;
   bool transparent = false, quiet = false;
+  std::string sidecar;  // "", "frame" or "clip"
+  bool sidecar_given = false;
   unsigned threads = 0;
 };
 
@@ -62,6 +64,14 @@ int run_render(const RenderCommandOptions& o) {
   job.quiet = o.quiet;
   job.encode_threads = o.threads;
   job.interrupted = &g_interrupted;
+  if (o.sidecar_given) {
+    if (o.sidecar.empty() || o.sidecar == "frame")
+      job.sidecar = SidecarMode::per_frame;
+    else if (o.sidecar == "clip")
+      job.sidecar = SidecarMode::clip;
+    else
+      throw InputError("--sidecar '" + o.sidecar + "': allowed are frame (one JSON per frame, the default) or clip (one JSON)");
+  }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const RenderJobResult r = run_render_job(job);
@@ -91,7 +101,13 @@ void register_render(CLI::App& app, CommandAction& action) {
   c->add_option("--gl", o->gl, "GL backend: osmesa (default) or egl");
   c->add_option("--threads", o->threads, "PNG encode threads (default: one per core)");
   c->add_flag("--quiet", o->quiet, "No progress on stderr");
-  c->callback([o, &action] { action = [o] { return run_render(*o); }; });
+  c->add_option("--sidecar", o->sidecar,
+                "Camera, pose and physics JSON: frame (one per PNG, default) or clip (one file)")
+      ->expected(0, 1);
+  c->callback([o, c, &action] {
+    o->sidecar_given = c->count("--sidecar") > 0;
+    action = [o] { return run_render(*o); };
+  });
 }
 
 }  // namespace papilio::cli

@@ -6,6 +6,7 @@
 #include "cli/progress.h"
 #include "io/frame_pattern.h"
 #include "io/frame_range.h"
+#include "io/frame_sidecar.h"
 #include "io/frame_writer.h"
 #include "io/model_binding.h"
 #include "io/model_import.h"
@@ -14,6 +15,7 @@
 #include "render/renderer.h"
 #include "scene/frame_builder.h"
 #include "scene/image_average.h"
+#include "scene/pose_transforms.h"
 
 namespace papilio::cli {
 
@@ -23,6 +25,43 @@ std::filesystem::path model_path(const io::SceneConfig& scene) {
   if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
   return p;
 }
+
+std::filesystem::path clip_sidecar_path(const std::string& pattern) {
+  std::filesystem::path p(pattern);
+  std::string name = p.filename().string();
+  const auto last = name.find_last_of('#');
+  if (last != std::string::npos) {
+    auto first = last;
+    while (first > 0 && name[first - 1] == '#') --first;
+    name.replace(first, last - first + 1, "clip");
+  }
+  p.replace_filename(name);
+  p.replace_extension(".json");
+  return p;
+}
+
+namespace {
+
+io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& image,
+                              const io::RenderConfig& rc, const scene::FrameDrawList& draw,
+                              const scene::Model& model, const scene::ModelBinding& binding,
+                              const anim::Pose& pose) {
+  io::FrameSidecar s;
+  s.frame = frame;
+  s.image = image.filename().string();
+  s.width_px = rc.width_px;
+  s.height_px = rc.height_px;
+  s.camera = draw.camera;
+  const auto world = scene::node_world_transforms(model, binding, pose);
+  auto at = [&world](int node) { return node >= 0 ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f); };
+  s.body_to_world = at(binding.body);
+  s.left_wing_to_world = at(binding.left_wing);
+  s.right_wing_to_world = at(binding.right_wing);
+  s.pose = pose;
+  return s;
+}
+
+}  // namespace
 
 RenderJobResult run_render_job(const RenderJobOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -74,6 +113,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   result.gl_renderer = context->renderer();
   result.gl_version = context->version();
   std::vector<scene::Image> sub_frames;
+  std::vector<io::FrameSidecar> sidecars;
   std::int64_t done = 0;
   for (const std::int64_t f : range.frames()) {
     if (o.interrupted && o.interrupted->load()) {
@@ -84,8 +124,20 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     const auto i = static_cast<std::size_t>(f - track.first_frame);
     const anim::Pose& pose = track.poses[i];
     scene::Image image;
+    const scene::FrameDrawList draw = scene::build_frame(model, binding, track, pose, pose, frame);
+    if (o.sidecar != SidecarMode::none) {
+      io::FrameSidecar side = make_sidecar(f, pattern.path_for(f), rc, draw, model, binding, pose);
+      if (o.sidecar == SidecarMode::per_frame) {
+        nlohmann::ordered_json j = io::sidecar_json(side);
+        j["fps"] = rc.fps;
+        j["time_scale"] = rc.time_scale;
+        io::write_json_atomically(io::sidecar_path_for(pattern.path_for(f)), j);
+      } else {
+        sidecars.push_back(std::move(side));
+      }
+    }
     if (track.shutter_samples.empty()) {
-      image = renderer.render(scene::build_frame(model, binding, track, pose, pose, frame));
+      image = renderer.render(draw);
     } else {
       sub_frames.clear();
       for (const anim::Pose& sub : track.shutter_samples[i])
@@ -96,6 +148,9 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     progress.update(static_cast<std::size_t>(++done));
   }
   if (!result.interrupted) writer.finish();
+  if (!result.interrupted && o.sidecar == SidecarMode::clip)
+    io::write_json_atomically(clip_sidecar_path(rc.output),
+                              io::clip_sidecar_json(sidecars, rc.fps, rc.time_scale));
   if (!result.interrupted) progress.finish();
   result.frames_written = writer.frames_written();
   result.bytes_written = writer.bytes_written();

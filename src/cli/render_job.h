@@ -13,6 +13,8 @@
 
 namespace papilio::cli {
 
+enum class SidecarMode { none, per_frame, clip };
+
 struct RenderJobOptions {
   io::SceneConfig scene;                 // [render] etc. already holds overrides
   std::optional<std::string> frames;     // "A-B[:STEP]"; empty: the whole clip
@@ -20,6 +22,7 @@ struct RenderJobOptions {
   bool quiet = false;
   bool output_is_default = true;         // the default folder is created if missing
   unsigned encode_threads = 0;           // 0: one per core
+  SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
   const std::atomic<bool>* interrupted = nullptr;  // set by a signal handler
 };
 
@@ -31,6 +34,9 @@ struct RenderJobResult {
   std::string gl_renderer;
   std::string gl_version;
 };
+
+// Where the one-file sidecar goes: the pattern with its '#' run replaced by "clip", as .json.
+std::filesystem::path clip_sidecar_path(const std::string& output_pattern);
 
 // The model file a scene names, resolved against the scene's folder, or the bundled asset.
 std::filesystem::path model_path(const io::SceneConfig& scene);

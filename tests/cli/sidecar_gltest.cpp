@@ -1,0 +1,99 @@
+// --sidecar: the camera and body transforms it records locate the butterfly in
+// the rendered PNG, per frame or in one clip file.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "run_papilio.h"
+
+namespace papilio::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path dir = fs::path(PAPILIO_BINARY_DIR) / "test_scratch" / "sidecar" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// Column vector p through a matrix stored as rows.
+std::array<double, 4> apply(const nlohmann::json& rows, std::array<double, 4> p) {
+  std::array<double, 4> out{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out[r] += rows[r][c].get<double>() * p[c];
+  return out;
+}
+
+TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
+  const fs::path dir = fresh_folder("frame");
+  const CommandResult r = run_papilio("render --frames 40-41 --size 256x144 --transparent --quiet --sidecar --output " +
+                                      (dir / "f_####.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = read_json(dir / "f_0040.json");
+  EXPECT_EQ(j["frame"], 40);
+  EXPECT_EQ(j["image"], "f_0040.png");
+  EXPECT_NEAR(j["time_s"].get<double>(), 40.0 / 60.0, 1e-12);
+  EXPECT_NEAR(j["physics"]["t_s"].get<double>(), 40.0 / 60.0, 1e-12);
+  // Body origin: world from body_to_world, camera frame from world_to_camera,
+  // pixels from the pinhole intrinsics.
+  const auto world = apply(j["body_to_world"], {0, 0, 0, 1});
+  EXPECT_NEAR(world[1], j["physics"]["y_m"].get<double>(), 1e-5);
+  EXPECT_NEAR(world[2], j["physics"]["z_m"].get<double>(), 1e-5);
+  const auto cam = apply(j["camera"]["extrinsics"]["world_to_camera"], world);
+  const auto& k = j["camera"]["intrinsics"];
+  ASSERT_LT(cam[2], 0.0);  // in front of the camera
+  const double u = k["cx_px"].get<double>() + k["fx_px"].get<double>() * cam[0] / -cam[2];
+  const double v = k["cy_px"].get<double>() - k["fy_px"].get<double>() * cam[1] / -cam[2];
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load((dir / "f_0040.png").c_str(), &w, &h, &n, 4);
+  ASSERT_NE(px, nullptr);
+  // Opaque butterfly pixels within 2 px of the projected body origin.
+  int opaque_near = 0;
+  for (int y = static_cast<int>(v) - 2; y <= static_cast<int>(v) + 2; ++y)
+    for (int x = static_cast<int>(u) - 2; x <= static_cast<int>(u) + 2; ++x)
+      if (x >= 0 && y >= 0 && x < w && y < h && px[(y * w + x) * 4 + 3] > 128) ++opaque_near;
+  // And the empty corner is transparent, so the check can fail.
+  EXPECT_EQ(px[3], 0);
+  stbi_image_free(px);
+  EXPECT_GT(opaque_near, 0) << "projected body origin at (" << u << ", " << v << ")";
+}
+
+TEST(SidecarGLTest, ClipModeWritesOneFileWithEveryFrame) {
+  const fs::path dir = fresh_folder("clip");
+  const CommandResult r = run_papilio("render --frames 10-14 --size 64x36 --quiet --sidecar clip --output " +
+                                      (dir / "f_####.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = read_json(dir / "f_clip.json");
+  ASSERT_EQ(j["frames"].size(), 5u);
+  EXPECT_EQ(j["frames"][0]["frame"], 10);
+  EXPECT_EQ(j["fps"], 60.0);
+  EXPECT_TRUE(j.contains("conventions"));
+  EXPECT_FALSE(fs::exists(dir / "f_0010.json"));
+}
+
+TEST(SidecarGLTest, UnknownModeIsBadInput) {
+  const fs::path dir = fresh_folder("bad");
+  const CommandResult r = run_papilio("render --frames 0 --size 64x36 --quiet --sidecar=sometimes --output " +
+                                      (dir / "f_#.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--sidecar 'sometimes'"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace papilio::testing
