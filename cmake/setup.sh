@@ -50,12 +50,8 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPAPILIO_WERROR="$werror"
 cmake --build "$build_dir" -j"$(nproc)"
 
 if [[ "$mode" == render ]]; then
-  if "$build_dir/papilio" render --help >/dev/null 2>&1; then
-    "$build_dir/papilio" render
-  else
-    # Until the renderer lands, the default clip is the simulation's summary.
-    "$build_dir/papilio" simulate --summary
-  fi
+  # The paper's flight, 20 s at 60 fps, into renders/default/frame_####.png.
+  "$build_dir/papilio" render
 else
   ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
 fi

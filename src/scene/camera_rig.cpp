@@ -35,7 +35,7 @@ CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double p
       break;
     case CameraMode::side: {
       const glm::dvec3 centre = tracked_point_m(pose, 0.0, period_s);
-      eye = centre + glm::dvec3(s.side_distance_m, 0.0, 0.0);
+      eye = centre - glm::dvec3(s.side_distance_m, 0.0, 0.0);
       look_at = centre;
       break;
     }

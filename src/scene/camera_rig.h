@@ -25,8 +25,12 @@ struct CameraSettings {
   glm::dvec3 follow_offset_m{0.18, 0.10, -0.42};
   // How far the follow camera's aim trails the beat-averaged body, in seconds.
   double follow_lag_s = 0.02;
-  double side_distance_m = 1.6;       // side: distance along +x (the butterfly's left)
-  glm::dvec3 fixed_position_m{0.8, -2.0, 30.0};  // fixed: where the camera stands
+  // side: distance along -x (the butterfly's right), so the flight runs left to
+  // right on screen as in the paper's Fig. 4.
+  double side_distance_m = 1.0;
+  // fixed: where the camera stands; by default beside the path the default
+  // flight passes about 10 s in.
+  glm::dvec3 fixed_position_m{0.5, -2.9, 34.0};
   double near_m = 0.02;
   double far_m = 400.0;
 };

@@ -15,7 +15,7 @@ struct FrameSettings {
   Environment environment;
   SunLight sun;
   bool trail = false;            // draw the flight path (default on for the side camera)
-  double trail_length_s = 8.0;   // how much of the past path to draw
+  double trail_length_s = 4.0;   // how much of the past path to draw
   double aspect_ratio = 16.0 / 9.0;
   double stroke_period_s = 0.1;  // 1 / stroke frequency
 };

@@ -57,13 +57,15 @@ TEST(PoseTransforms, PositiveThetaRaisesBothWingTips) {
   EXPECT_NEAR(right_tip.x, -left_tip.x, 1e-6);
 }
 
-TEST(CameraRig, SideCameraLooksAlongMinusXFromTheButterflysLeft) {
+TEST(CameraRig, SideCameraLooksAlongPlusXSoTheFlightRunsLeftToRight) {
   anim::Pose pose;
   pose.beat_mean_position_m = {0, -1, 10};
   CameraSettings s;
   s.mode = CameraMode::side;
   const CameraView v = camera_view(s, pose, 0.1, 16.0 / 9.0);
-  EXPECT_NEAR(v.position_m.x, s.side_distance_m, 1e-6);
+  EXPECT_NEAR(v.position_m.x, -s.side_distance_m, 1e-6);
+  const glm::vec4 ahead = v.projection * v.view * glm::vec4(0, -1, 10.1f, 1);
+  EXPECT_GT(ahead.x / ahead.w, 0.0);  // forward (+z) is to the right
   const glm::vec4 centre = v.projection * v.view * glm::vec4(0, -1, 10, 1);
   EXPECT_NEAR(centre.x / centre.w, 0.0, 1e-5);
   EXPECT_NEAR(centre.y / centre.w, 0.0, 1e-5);
