@@ -30,7 +30,7 @@ struct CameraSettings {
   double side_distance_m = 1.0;
   // fixed: where the camera stands; by default beside the path the default
   // flight passes about 10 s in.
-  glm::dvec3 fixed_position_m{0.5, -2.9, 34.0};
+  glm::dvec3 fixed_position_m{0.6, -2.45, 34.6};
   double near_m = 0.02;
   double far_m = 400.0;
 };
