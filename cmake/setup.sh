@@ -20,7 +20,11 @@ packages=(
   python3-glad libglm-dev libassimp-dev libstb-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # export: FBX through Blender (its glTF importer needs numpy), the glTF validator on node
+  blender python3-numpy nodejs
 )
+# npm ships inside some nodejs builds (NodeSource); Debian's own is a separate package.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -53,5 +57,12 @@ if [[ "$mode" == render ]]; then
   # The paper's flight, 20 s at 60 fps, into renders/default/frame_####.png.
   "$build_dir/papilio" render
 else
+  # The Khronos glTF validator for the export tests, into the build folder.
+  if [[ ! -f "$build_dir/npm/node_modules/gltf-validator/package.json" ]]; then
+    if ! npm install --prefix "$build_dir/npm" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10; then
+      echo "papilio setup: npm could not install gltf-validator (is the npm registry reachable?)" >&2
+      exit 1
+    fi
+  fi
   ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
 fi

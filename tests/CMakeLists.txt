@@ -12,7 +12,7 @@ function(papilio_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(layer physics anim scene io render cli tools golden bench)
+foreach(layer physics anim scene io render cli tools golden export bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -6,7 +6,9 @@ target_link_libraries(papilio_cli_lib PUBLIC papilio_render papilio_io papilio_s
   papilio_physics CLI11::CLI11 papilio_options)
 target_compile_definitions(papilio_cli_lib PRIVATE
   PAPILIO_VERSION="${PROJECT_VERSION}"
-  PAPILIO_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/assets/butterfly.glb")
+  PAPILIO_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/assets/butterfly.glb"
+  # export --format fbx runs the Blender conversion script that ships in src/tools/blender/.
+  PAPILIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(papilio main.cpp)
 target_link_libraries(papilio PRIVATE papilio_cli_lib papilio_options)

@@ -20,6 +20,7 @@ int run_cli(int argc, char** argv) {
   register_trim(app, action);
   register_render(app, action);
   register_info(app, action);
+  register_export(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

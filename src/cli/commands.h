@@ -15,5 +15,6 @@ void register_analyze(CLI::App& app, CommandAction& action);
 void register_trim(CLI::App& app, CommandAction& action);
 void register_render(CLI::App& app, CommandAction& action);
 void register_info(CLI::App& app, CommandAction& action);
+void register_export(CLI::App& app, CommandAction& action);
 
 }  // namespace papilio::cli

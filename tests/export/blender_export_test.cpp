@@ -1,0 +1,132 @@
+// Blender reads papilio's exports (issue 4): the .glb's body world position
+// at several frames matches the Track, and `export --format fbx` (Blender's
+// FBX exporter) keeps all 61 keys of a 1 s, 60 fps run (frames 0-60), read
+// back by assimp and by Blender (whose FBX re-import starts at frame 1), with
+// the values. Skipped with a visible notice where `blender` is not on PATH.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/run_papilio.h"
+#include "export/export_test_support.h"
+#include "io/fbx_export.h"
+
+namespace papilio::testing {
+namespace {
+
+const std::filesystem::path kCheckScript =
+    std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests" / "export" / "blender_check_body.py";
+
+std::optional<std::filesystem::path> blender_or_skip_notice() {
+  auto blender = io::find_program_on_path("blender");
+  if (!blender) {
+    std::cerr << "NOTICE: blender is not on PATH: skipping the Blender export checks "
+                 "(apt-get install blender to run them)\n";
+  }
+  return blender;
+}
+
+CommandResult run(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::filesystem::path fresh_folder(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("papilio_blender_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Runs the Blender check script; prints its per-frame lines (the recorded result).
+void check_in_blender(const std::filesystem::path& blender, const std::filesystem::path& file,
+                      const ExpectedExport& e, int frame_offset, const std::filesystem::path& dir) {
+  nlohmann::json expected;
+  expected["fps"] = e.track.fps;
+  expected["frame_offset"] = frame_offset;
+  expected["body"] = "body";
+  expected["tolerance_m"] = 1e-5;
+  for (const std::int64_t f : {0, 1, 7, 15, 30, 45, 59, 60}) {
+    if (f < e.track.first_frame || f >= e.track.first_frame + static_cast<std::int64_t>(e.track.poses.size())) continue;
+    const glm::dvec3 p = e.pose(f).body_position_m;
+    expected["frames"][std::to_string(f)] = {p.x, p.y, p.z};
+  }
+  const auto expected_file = dir / "expected.json";
+  std::ofstream(expected_file) << expected.dump(1);
+  const CommandResult r = run(blender.string() + " -b --factory-startup --python-exit-code 1 --python " +
+                              kCheckScript.string() + " -- " + file.string() + " " + expected_file.string());
+  std::string lines;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("check_body:", 0) == 0) lines += line + "\n";
+  std::cout << lines;
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(lines.find("\"ok\": true"), std::string::npos) << r.out;
+}
+
+TEST(BlenderExport, GlbBodyWorldPositionMatchesTheTrack) {
+  const auto blender = blender_or_skip_notice();
+  if (!blender) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
+  const auto dir = fresh_folder("glb");
+  const CommandResult e = run_papilio("export --format glb --out " + (dir / "flight.glb").string() +
+                                      " --set simulation.duration_s=1");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  // glTF key time k / fps lands on Blender frame k when the scene runs at the export fps.
+  check_in_blender(*blender, dir / "flight.glb", expected_export({"simulation.duration_s=1"}, 60, 0, 60), 0, dir);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
+  const auto blender = blender_or_skip_notice();
+  if (!blender) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
+  const auto dir = fresh_folder("fbx");
+  const auto fbx = dir / "flight.fbx";
+  const CommandResult e = run_papilio("export --format fbx --fps 60 --out " + fbx.string() +
+                                      " --set simulation.duration_s=1");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  std::cout << e.err;
+  EXPECT_NE(e.err.find("61 of 61 keys"), std::string::npos) << e.err;
+  std::vector<std::string> files;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) files.push_back(f.path().filename().string());
+  EXPECT_EQ(files, std::vector<std::string>{"flight.fbx"});
+
+  // assimp reads Blender's FBX: 61 keys on the body, 1 frame apart.
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFile(fbx.string(), 0);
+  ASSERT_NE(s, nullptr) << importer.GetErrorString();
+  ASSERT_GE(s->mNumAnimations, 1u);
+  const aiAnimation& a = *s->mAnimations[0];
+  unsigned body_keys = 0;
+  double step_s = 0;
+  for (unsigned i = 0; i < a.mNumChannels; ++i) {
+    const std::string name = a.mChannels[i]->mNodeName.C_Str();
+    if (name.rfind("body", 0) == 0 && a.mChannels[i]->mNumPositionKeys > body_keys) {
+      body_keys = a.mChannels[i]->mNumPositionKeys;
+      step_s = (a.mChannels[i]->mPositionKeys[1].mTime - a.mChannels[i]->mPositionKeys[0].mTime) /
+               (a.mTicksPerSecond > 0 ? a.mTicksPerSecond : 1.0);
+    }
+  }
+  EXPECT_EQ(body_keys, 61u);
+  EXPECT_NEAR(step_s, 1.0 / 60.0, 1e-6);
+
+  // Blender re-imports it with the animation starting at frame 1: papilio frame k is Blender frame k + 1.
+  check_in_blender(*blender, fbx, expected_export({"simulation.duration_s=1"}, 60, 0, 60), 1, dir);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace papilio::testing
