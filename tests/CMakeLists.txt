@@ -6,6 +6,7 @@ function(papilio_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} papilio_options GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE
     PAPILIO_SOURCE_DIR="${PAPILIO_SOURCE_DIR}"
     PAPILIO_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/gltf_scene_builder.h"
+#include "io/frame_pattern.h"
 #include "physics/input_error.h"
 #include "scene/pose_transforms.h"
 
@@ -228,11 +229,7 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
   const scene::Model& model = *in.model;
   const anim::Track& track = *in.track;
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code error;
-  if (!std::filesystem::is_directory(folder, error))
-    throw InputError("output folder " + folder.string() + " (for " + path.string() + ") does not exist");
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw InputError("output folder " + folder.string() + " (for " + path.string() + ") is not writable");
+  check_output_folder(folder);
 
   std::vector<std::int64_t> frames;
   for (std::size_t i = 0; i < track.poses.size(); ++i)
@@ -318,7 +315,8 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
     std::filesystem::rename(staging / internal, path);
     std::filesystem::remove(staging);
   } catch (...) {
-    std::filesystem::remove_all(staging, error);
+    std::error_code ignored;  // already failing; keep the original error
+    std::filesystem::remove_all(staging, ignored);
     throw;
   }
 }

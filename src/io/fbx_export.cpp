@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/frame_pattern.h"
 #include "physics/input_error.h"
 
 extern char** environ;
@@ -102,11 +103,8 @@ FbxReport write_fbx(const AnimationExportInput& in, const std::filesystem::path&
                     const std::filesystem::path& conversion_script) {
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  check_output_folder(folder);
   std::error_code error;
-  if (!std::filesystem::is_directory(folder, error))
-    throw InputError("output folder " + folder.string() + " (for " + path.string() + ") does not exist");
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw InputError("output folder " + folder.string() + " (for " + path.string() + ") is not writable");
   const std::optional<std::filesystem::path> blender = find_program_on_path("blender");
   if (!blender)
     throw InputError("--format fbx needs Blender (its FBX exporter writes the file), and `blender` is not on PATH; "

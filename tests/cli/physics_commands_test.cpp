@@ -4,18 +4,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "run_papilio.h"
+#include "support/command_line.h"
 
 namespace papilio::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(PAPILIO_BINARY_DIR) / "test_scratch" / "cli";
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path scratch(const std::string& name) { return fresh_folder("cli", name) / name; }
 
 TEST(SimulateCommand, SummaryIsJsonWithTheDocumentedKeys) {
   const CommandResult r = run_papilio("simulate --summary");

@@ -3,19 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include "run_papilio.h"
+#include "support/command_line.h"
 
 namespace papilio::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::path(PAPILIO_BINARY_DIR) / "test_scratch" / "render_cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_folder(const std::string& name) { return testing::fresh_folder("render_cli", name); }
 
 std::size_t files_in(const fs::path& dir) {
   std::size_t n = 0;

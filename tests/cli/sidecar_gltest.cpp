@@ -13,19 +13,14 @@
 #include <stb/stb_image.h>
 #pragma GCC diagnostic pop
 
-#include "run_papilio.h"
+#include "support/command_line.h"
 
 namespace papilio::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::path(PAPILIO_BINARY_DIR) / "test_scratch" / "sidecar" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_folder(const std::string& name) { return testing::fresh_folder("sidecar", name); }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);

@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_papilio.h"
+#include "support/command_line.h"
 #include "export/export_test_support.h"
 #include "io/fbx_export.h"
 
@@ -33,24 +33,9 @@ std::optional<std::filesystem::path> blender_or_skip_notice() {
   return blender;
 }
 
-CommandResult run(const std::string& command) {
-  CommandResult r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandResult run(const std::string& command) { return run_command(command, true); }
 
-std::filesystem::path fresh_folder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("papilio_blender_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path fresh_folder(const std::string& name) { return testing::fresh_folder("blender", name); }
 
 // Runs the Blender check script; prints its per-frame lines (the recorded result).
 void check_in_blender(const std::filesystem::path& blender, const std::filesystem::path& file,

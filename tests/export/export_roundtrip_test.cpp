@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_papilio.h"
+#include "support/command_line.h"
 #include "export/export_test_support.h"
 #include "io/chan_writer.h"
 
@@ -26,12 +26,7 @@ constexpr double kTol = 1e-5;
 const std::vector<std::string> kOneSecond = {"simulation.duration_s=1"};
 const std::string kOneSecondArgs = " --set simulation.duration_s=1";
 
-std::filesystem::path fresh_folder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("papilio_export_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path fresh_folder(const std::string& name) { return testing::fresh_folder("export", name); }
 
 std::vector<std::string> folder_listing(const std::filesystem::path& dir) {
   std::vector<std::string> names;

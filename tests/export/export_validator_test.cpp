@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_papilio.h"
+#include "support/command_line.h"
 #include "io/fbx_export.h"
 
 namespace papilio::testing {
@@ -18,17 +18,7 @@ namespace {
 const std::filesystem::path kNpmPrefix = std::filesystem::path(PAPILIO_BINARY_DIR) / "npm";
 const std::filesystem::path kScript = std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests" / "export" / "validate_gltf.js";
 
-CommandResult run(const std::string& command) {
-  CommandResult r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandResult run(const std::string& command) { return run_command(command, true); }
 
 void validate(const std::string& format) {
   const auto node = io::find_program_on_path("node");
