@@ -53,6 +53,19 @@ TEST(InfoCommandGLTest, PrintsBackendRendererVersionAndAssimp) {
   }
 }
 
+TEST(InfoCommandGLTest, AFailedContextNamesBackendRequestAndMesasAnswer) {
+  // Capping Mesa at GL 2.1 makes the 3.3 core context we ask for impossible.
+  CommandResult r = run_command("MESA_GL_VERSION_OVERRIDE=2.1 " + std::string(PAPILIO_BINARY_DIR) +
+                                "/papilio info --gl osmesa");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("osmesa: OSMesaCreateContextAttribs(RGBA, core profile, GL 3.3)"),
+            std::string::npos) << r.err;
+  r = run_command("MESA_GL_VERSION_OVERRIDE=2.1 " + std::string(PAPILIO_BINARY_DIR) + "/papilio info --gl egl");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("egl: eglCreateContext(desktop GL 3.3 core)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("EGL_BAD_MATCH"), std::string::npos) << r.err;
+}
+
 TEST(RenderCommandGLTest, EglBackendRendersTheSameFrame) {
   const fs::path dir = fresh_folder("egl");
   const std::string common = " --frames 30 --size 64x36 --quiet --output ";
