@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/model_image_codec.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -77,6 +78,22 @@ TEST(RenderCommandGLTest, EglBackendRendersTheSameFrame) {
   };
   EXPECT_GT(bytes(dir / "osmesa.png").size(), 100u);
   EXPECT_EQ(bytes(dir / "osmesa.png"), bytes(dir / "egl.png"));
+}
+
+TEST(RenderCommandGLTest, MotionBlurSmearsTheBeatingWings) {
+  // Frame 3 (t = 0.05 s) is mid-downstroke: the wings sweep fastest there.
+  const fs::path dir = fresh_folder("blur");
+  const std::string common = " --frames 3 --size 160x90 --transparent --quiet --output ";
+  ASSERT_EQ(run_papilio("render" + common + (dir / "sharp.png").string()).exit_code, 0);
+  ASSERT_EQ(run_papilio("render --motion-blur 8" + common + (dir / "blur.png").string()).exit_code, 0);
+  auto partly_covered = [](const fs::path& p) {
+    const scene::Texture t = io::detail::read_image_file(p);
+    int n = 0;
+    for (std::size_t i = 3; i < t.rgba.size(); i += 4) n += t.rgba[i] > 0 && t.rgba[i] < 255;
+    return n;
+  };
+  // MSAA edges give a few partial pixels; the blur's sweep gives many more.
+  EXPECT_GT(partly_covered(dir / "blur.png"), 3 * partly_covered(dir / "sharp.png"));
 }
 
 struct BadRender {

@@ -5,14 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
-
+#include "io/model_image_codec.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -55,9 +48,9 @@ TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
   ASSERT_LT(cam[2], 0.0);  // in front of the camera
   const double u = k["cx_px"].get<double>() + k["fx_px"].get<double>() * cam[0] / -cam[2];
   const double v = k["cy_px"].get<double>() - k["fy_px"].get<double>() * cam[1] / -cam[2];
-  int w = 0, h = 0, n = 0;
-  unsigned char* px = stbi_load((dir / "f_0040.png").c_str(), &w, &h, &n, 4);
-  ASSERT_NE(px, nullptr);
+  const scene::Texture image = io::detail::read_image_file(dir / "f_0040.png");
+  const int w = image.width, h = image.height;
+  const std::uint8_t* px = image.rgba.data();
   // Opaque butterfly pixels within 2 px of the projected body origin.
   int opaque_near = 0;
   for (int y = static_cast<int>(v) - 2; y <= static_cast<int>(v) + 2; ++y)
@@ -65,7 +58,6 @@ TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
       if (x >= 0 && y >= 0 && x < w && y < h && px[(y * w + x) * 4 + 3] > 128) ++opaque_near;
   // And the empty corner is transparent, so the check can fail.
   EXPECT_EQ(px[3], 0);
-  stbi_image_free(px);
   EXPECT_GT(opaque_near, 0) << "projected body origin at (" << u << ", " << v << ")";
 }
 
