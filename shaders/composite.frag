@@ -1,5 +1,5 @@
-// The resolved model layer (premultiplied linear colour, coverage in alpha),
-// one texel per pixel; blended "over" the environment with (ONE, ONE_MINUS_SRC_ALPHA).
+// The model layer (premultiplied linear colour, coverage in alpha), blended
+// "over" the environment with (ONE, ONE_MINUS_SRC_ALPHA). Single-sample layer.
 uniform sampler2D u_layer;
 
 out vec4 o_color;

@@ -1,7 +1,9 @@
 #pragma once
-// Internal: the ground plane (checker, sun shadow), the sky gradient and the
-// composite of the model layer over them. None is drawn in transparent mode.
+// Internal: the environment behind the model layer (ground with the sun's
+// shadow, sky), and the composite of the model layer over what is drawn.
+// Ground and sky are not drawn in transparent mode; the composite always is.
 
+#include "render/frame_bounds.h"
 #include "render/frame_constants.h"
 #include "render/shader_program.h"
 #include "render/shadow_map.h"
@@ -12,26 +14,38 @@ class EnvironmentPass {
  public:
   EnvironmentPass();
 
-  void draw_ground(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                   const ShadowMap& shadow_map) const;
-  // Draw last, depth test GL_LEQUAL: the sky sits exactly at the far plane.
-  void draw_sky(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
-  // Blends the resolved model layer (premultiplied) over what is drawn.
-  void composite_layer(GLuint layer_texture) const;
+  // Ground (unshadowed) or sky on every pixel of the bound target, one
+  // full-screen pass ray cast per pixel; no depth buffer needed.
+  void draw_background(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
+  // The ground again with PCF shadow taps, only over bounds.shadow_screen and
+  // only where the ground lies in bounds.shadow_region_uv.
+  void draw_ground_shadow(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                          const FrameBounds& bounds, const ShadowMap& shadow_map) const;
+  // Blends the model layer (premultiplied) over what is drawn, inside `box`.
+  // `samples` > 0: the layer is a GL_TEXTURE_2D_MULTISAMPLE averaged here.
+  void composite_layer(GLuint layer_texture, int samples, const PixelBox& box) const;
 
  private:
+  struct GroundUniforms {
+    GroundUniforms(const ShaderProgram& program);
+    void set(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
+    LightingUniforms lighting;
+    GLint clip_to_world, ground_y, half_extent, tile, ground_a, ground_b, camera,
+        fade_start, fade_end;
+  };
+
   GlObject empty_vertex_array_;  // core profile needs a VAO bound even without attributes
 
-  ShaderProgram ground_;
-  LightingUniforms ground_lighting_;
-  GLint center_xz_, half_extent_, ground_y_, ground_world_to_clip_, tile_, ground_a_, ground_b_,
-      camera_, fade_start_, fade_end_, shadows_, world_to_shadow_uv_, shadow_texel_;
+  ShaderProgram background_;
+  GroundUniforms background_uniforms_;
 
-  ShaderProgram sky_;
-  LightingUniforms sky_lighting_;
-  GLint clip_to_world_;
+  ShaderProgram shadowed_;
+  GroundUniforms shadowed_uniforms_;
+  GLint world_to_shadow_uv_, shadow_texel_, region_uv_;
 
   ShaderProgram composite_;
+  ShaderProgram composite_ms_;
+  GLint composite_ms_samples_;
 };
 
 }  // namespace papilio::render::detail

@@ -102,6 +102,13 @@ GpuMesh upload_mesh(const scene::Mesh& mesh) {
                mesh.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+  if (!mesh.indices.empty()) {
+    gpu.bounds_min_m = gpu.bounds_max_m = mesh.vertices[mesh.indices.front()].position;
+    for (std::uint32_t index : mesh.indices) {
+      gpu.bounds_min_m = glm::min(gpu.bounds_min_m, mesh.vertices[index].position);
+      gpu.bounds_max_m = glm::max(gpu.bounds_max_m, mesh.vertices[index].position);
+    }
+  }
   return gpu;
 }
 

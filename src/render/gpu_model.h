@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "render/gl_object.h"
 #include "scene/model.h"
 
@@ -16,6 +18,9 @@ struct GpuMesh {
   GlObject indices;
   GLsizei index_count = 0;
   int material = 0;
+  // Bounds of the vertices the indices use, model space (for scissor boxes).
+  glm::vec3 bounds_min_m{0.0f};
+  glm::vec3 bounds_max_m{0.0f};
 };
 
 class GpuModel {

@@ -26,7 +26,8 @@ void validate(int width_px, int height_px, int msaa) {
                      std::to_string(max_px) +
                      " px (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS, GL_MAX_TEXTURE_SIZE)");
   }
-  const GLint max_samples = get_gl_int(GL_MAX_SAMPLES);
+  // The layer is a multisampled colour texture beside a depth renderbuffer.
+  const GLint max_samples = std::min(get_gl_int(GL_MAX_SAMPLES), get_gl_int(GL_MAX_COLOR_TEXTURE_SAMPLES));
   if (msaa < 0 || msaa > max_samples) {
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
                      "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
@@ -51,68 +52,55 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa)
   validate(width_px, height_px, msaa);
   const int requested = msaa <= 1 ? 0 : msaa;
   const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
-  if (requested > 0) {
-    msaa_fbo_ = GlObject(GlKind::framebuffer);
-    msaa_color_ = make_renderbuffer(requested, GL_SRGB8_ALPHA8, width_px, height_px);
-    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
-    msaa_depth_ = make_renderbuffer(requested, GL_DEPTH_COMPONENT24, width_px, height_px);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              msaa_color_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                              msaa_depth_.id());
-    check_framebuffer(GL_FRAMEBUFFER, "multisampled model layer (" + std::to_string(requested) +
-                                          " samples, " + size + ")");
-  }
 
   layer_fbo_ = GlObject(GlKind::framebuffer);
   layer_texture_ = GlObject(GlKind::texture);
-  glBindTexture(GL_TEXTURE_2D, layer_texture_.id());
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, width_px, height_px, 0, GL_RGBA,
-               GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                         layer_texture_.id(), 0);
-  if (requested == 0) {
+  if (requested > 0) {
+    // A multisampled texture, not a renderbuffer: the composite pass reads
+    // its samples directly, so no resolve blit and no resolved copy.
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, layer_texture_.id());
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, requested, GL_SRGB8_ALPHA8, width_px,
+                            height_px, GL_TRUE);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &samples_);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    layer_depth_ = make_renderbuffer(requested, GL_DEPTH_COMPONENT24, width_px, height_px);
+    glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                           layer_texture_.id(), 0);
+  } else {
+    glBindTexture(GL_TEXTURE_2D, layer_texture_.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, width_px, height_px, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
     layer_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                              layer_depth_.id());
+    glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                           layer_texture_.id(), 0);
   }
-  check_framebuffer(GL_FRAMEBUFFER, "single-sample model layer (" + size + ")");
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            layer_depth_.id());
+  check_framebuffer(GL_FRAMEBUFFER,
+                    requested > 0 ? "multisampled model layer (" + std::to_string(requested) +
+                                        " samples, " + size + ")"
+                                  : "single-sample model layer (" + size + ")");
 
+  // Colour only: the environment is ray cast per pixel and needs no depth.
   output_fbo_ = GlObject(GlKind::framebuffer);
   output_color_ = make_renderbuffer(0, GL_SRGB8_ALPHA8, width_px, height_px);
-  output_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             output_color_.id());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                            output_depth_.id());
-  check_framebuffer(GL_FRAMEBUFFER, "output colour+depth (" + size + ")");
+  check_framebuffer(GL_FRAMEBUFFER, "output colour (" + size + ")");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   check_gl("creating the render targets");
 }
 
 void RenderTargets::bind_layer_for_drawing() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id() != 0 ? msaa_fbo_.id() : layer_fbo_.id());
+  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
   glViewport(0, 0, width_px_, height_px_);
-}
-
-void RenderTargets::resolve_layer() const {
-  if (msaa_fbo_.id() == 0) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.id());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layer_fbo_.id());
-  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_,
-                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
-}
-
-void RenderTargets::bind_layer_for_reading() const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, layer_fbo_.id());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
 }
 
 void RenderTargets::bind_output_for_drawing() const {

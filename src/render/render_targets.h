@@ -1,14 +1,14 @@
 #pragma once
 // Internal: our own framebuffers, in two layers.
 //
-// The model layer (meshes + trail) is drawn into a multisampled FBO
-// (GL_SRGB8_ALPHA8 + depth) cleared to alpha 0 and resolved by
-// glBlitFramebuffer into a single-sample texture. The environment (ground,
-// sky) is drawn at one sample per pixel into the output FBO and the layer is
-// composited over it. Why: on llvmpipe, multisampled rasterisation costs about
-// 4x per covered pixel, and the environment needs no MSAA (its checker is
-// analytically filtered, its far edge fades into the horizon colour).
-// With msaa 0 or 1 the layer is drawn single-sample straight into its texture.
+// The model layer (meshes + trail) is drawn into its own FBO (GL_SRGB8_ALPHA8
+// + depth) cleared to alpha 0: a multisampled texture when msaa > 1, else a
+// plain texture. The environment (ground, sky) is drawn at one sample per
+// pixel into the output FBO (colour only) and the layer is composited over it,
+// its samples averaged in the composite shader (no resolve blit). Why: on
+// llvmpipe, multisampled rasterisation costs about 4x per covered pixel, and
+// the environment needs no MSAA (its checker is analytically filtered, its far
+// edge fades into the horizon colour).
 
 #include "render/gl_object.h"
 
@@ -20,11 +20,8 @@ class RenderTargets {
   RenderTargets(int width_px, int height_px, int msaa);
 
   void bind_layer_for_drawing() const;
-  // Resolves the layer (if multisampled) into layer_texture().
-  void resolve_layer() const;
+  // GL_TEXTURE_2D_MULTISAMPLE when samples() > 0, else GL_TEXTURE_2D.
   GLuint layer_texture() const { return layer_texture_.id(); }
-  // Leaves the resolved layer bound for glReadPixels (transparent frames).
-  void bind_layer_for_reading() const;
 
   void bind_output_for_drawing() const;
   void bind_output_for_reading() const;
@@ -35,9 +32,8 @@ class RenderTargets {
   int width_px_;
   int height_px_;
   int samples_ = 0;
-  GlObject msaa_fbo_, msaa_color_, msaa_depth_;        // only when multisampled
-  GlObject layer_fbo_, layer_texture_, layer_depth_;   // depth only when single-sample
-  GlObject output_fbo_, output_color_, output_depth_;
+  GlObject layer_fbo_, layer_texture_, layer_depth_;
+  GlObject output_fbo_, output_color_;
 };
 
 }  // namespace papilio::render::detail

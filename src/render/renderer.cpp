@@ -3,6 +3,7 @@
 #include <glad/gl.h>
 
 #include "render/environment_pass.h"
+#include "render/frame_bounds.h"
 #include "render/frame_constants.h"
 #include "render/gl_check.h"
 #include "render/gpu_model.h"
@@ -62,55 +63,70 @@ scene::Image Renderer::render(const scene::FrameDrawList& frame) {
 void Renderer::render(const scene::FrameDrawList& frame, scene::Image& out) {
   context_.make_current();
   Impl& r = *impl_;
+  const int width = settings_.width;
+  const int height = settings_.height;
   const detail::FrameConstants constants =
       detail::prepare_frame(frame, r.gpu_model.mesh_count(), kShadowMapSizePx);
+  // Boxes outside which a pass changes nothing (frame_bounds.h): llvmpipe
+  // pays per pixel touched, and the butterfly covers a few % of the frame.
+  const detail::FrameBounds bounds =
+      detail::frame_bounds(frame, constants, r.gpu_model, width, height, kShadowMapSizePx);
   const bool transparent = frame.environment.transparent;
 
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
 
-  if (constants.shadows) {
+  if (constants.shadows && bounds.shadow) {
     glDisable(GL_FRAMEBUFFER_SRGB);
-    r.shadow_map.begin();
+    const detail::PixelBox& c = bounds.shadow_clear;
+    r.shadow_map.begin(c.x0, c.y0, c.width(), c.height());
     r.meshes.draw_shadow_casters(r.gpu_model, frame, constants);
+    glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the shadow pass");
   }
 
   // Shading is linear; the sRGB targets encode on write and blend in linear.
   glEnable(GL_FRAMEBUFFER_SRGB);
-  // Model layer: meshes and trail, multisampled, over alpha 0 (premultiplied).
-  r.targets.bind_layer_for_drawing();
-  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  r.meshes.draw_lit(r.gpu_model, frame, constants);
-  r.trail.draw(frame, constants, settings_.width, settings_.height);
-  r.targets.resolve_layer();
-  detail::check_gl("the model layer");
+  // Model layer: meshes and trail, multisampled, over alpha 0 (premultiplied),
+  // cleared, drawn and later composited only inside bounds.layer.
+  const detail::PixelBox& layer = bounds.layer;
+  if (!layer.empty()) {
+    r.targets.bind_layer_for_drawing();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(layer.x0, layer.y0, layer.width(), layer.height());
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    r.meshes.draw_lit(r.gpu_model, frame, constants);
+    r.trail.draw(frame, constants, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    detail::check_gl("the model layer");
+  }
 
+  r.targets.bind_output_for_drawing();
   if (transparent) {
-    r.targets.bind_layer_for_reading();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
   } else {
     // Environment at one sample per pixel, then the layer over it. The ground
     // therefore never hides the model: the butterfly flies above it.
-    r.targets.bind_output_for_drawing();
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    r.environment.draw_ground(frame, constants, r.shadow_map);
-    r.environment.draw_sky(frame, constants);
-    r.environment.composite_layer(r.targets.layer_texture());
-    detail::check_gl("the environment pass");
-    r.targets.bind_output_for_reading();
+    r.environment.draw_background(frame, constants);
+    if (constants.shadows)
+      r.environment.draw_ground_shadow(frame, constants, bounds, r.shadow_map);
   }
+  r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);
+  detail::check_gl("the environment and composite passes");
+  r.targets.bind_output_for_reading();
   out.width = settings_.width;
   out.height = settings_.height;
   out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4u);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, out.width, out.height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-  detail::check_gl("resolving and reading back the frame");
+  detail::check_gl("reading back the frame");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);

@@ -5,3 +5,8 @@ endif()
 find_package(benchmark REQUIRED)
 add_executable(papilio_physics_bench physics_bench.cpp)
 target_link_libraries(papilio_physics_bench PRIVATE papilio_physics benchmark::benchmark papilio_options)
+
+# End-to-end render throughput and peak memory (plain program, not Google
+# Benchmark): build/tests/bench/papilio_render_bench [--reps N] [--no-long]
+add_executable(papilio_render_bench render_bench.cpp)
+target_link_libraries(papilio_render_bench PRIVATE papilio_cli_lib papilio_options)

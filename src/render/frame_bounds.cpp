@@ -1,0 +1,198 @@
+#include "render/frame_bounds.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace papilio::render::detail {
+namespace {
+
+// Pixels added around every screen box: MSAA samples and rasterisation rules
+// reach at most one pixel beyond the projected vertices; two is generous.
+constexpr float kScreenMarginPx = 2.0f;
+// Shadow texels around the casters' footprint that the ground pass shades:
+// rasterisation reaches ~1 texel beyond the footprint, the PCF taps
+// (bilinear at +-0.5 texel) another 1.5.
+constexpr int kShadowRegionMarginTexels = 3;
+// Texels cleared around that region: the PCF taps of its pixels read up to
+// 1.5 texels further out.
+constexpr int kShadowClearMarginTexels = 3;
+
+// Accumulates the window-space box of line segments given in clip space,
+// each clipped to the near plane first (the part behind the camera projects
+// nowhere). A convex shape is bounded by its edges. Becomes "whole target"
+// for non-finite input.
+class ScreenBox {
+ public:
+  ScreenBox(int width_px, int height_px) : width_(width_px), height_(height_px) {}
+
+  void add_segment(glm::vec4 a, glm::vec4 b) {
+    if (!finite(a) || !finite(b)) {
+      whole_ = true;
+      return;
+    }
+    // In front of the near plane: z + w >= 0 (GL clip space).
+    const float da = a.z + a.w;
+    const float db = b.z + b.w;
+    if (da < 0.0f && db < 0.0f) return;
+    if (da < 0.0f) a = glm::mix(a, b, da / (da - db));
+    if (db < 0.0f) b = glm::mix(b, a, db / (db - da));
+    add_point(a);
+    add_point(b);
+  }
+  void set_whole() { whole_ = true; }
+  void grow(float px) { margin_ = std::max(margin_, px); }
+
+  PixelBox box() const {
+    if (whole_) return {0, 0, width_, height_};
+    if (!any_) return {};
+    const auto clamp_to = [](float v, int hi) {
+      // Clamp in float first: the box may lie far outside the target.
+      return static_cast<int>(std::clamp(v, 0.0f, static_cast<float>(hi)));
+    };
+    const float m = kScreenMarginPx + margin_;
+    return {clamp_to(std::floor(lo_.x - m), width_), clamp_to(std::floor(lo_.y - m), height_),
+            clamp_to(std::ceil(hi_.x + m), width_), clamp_to(std::ceil(hi_.y + m), height_)};
+  }
+
+ private:
+  static bool finite(const glm::vec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+  }
+  void add_point(const glm::vec4& clip) {
+    // On or in front of the near plane w > 0 for any sane projection; guard anyway.
+    if (!(clip.w > 1e-12f)) {
+      whole_ = true;
+      return;
+    }
+    const float x = (clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(width_);
+    const float y = (clip.y / clip.w * 0.5f + 0.5f) * static_cast<float>(height_);
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      whole_ = true;
+      return;
+    }
+    lo_ = glm::min(lo_, glm::vec2(x, y));
+    hi_ = glm::max(hi_, glm::vec2(x, y));
+    any_ = true;
+  }
+
+  int width_, height_;
+  glm::vec2 lo_{INFINITY}, hi_{-INFINITY};
+  float margin_ = 0.0f;
+  bool any_ = false, whole_ = false;
+};
+
+std::array<glm::vec4, 8> box_corners(const GpuMesh& mesh) {
+  std::array<glm::vec4, 8> c;
+  for (int i = 0; i < 8; ++i) {
+    c[static_cast<std::size_t>(i)] = glm::vec4(i & 1 ? mesh.bounds_max_m.x : mesh.bounds_min_m.x,
+                                               i & 2 ? mesh.bounds_max_m.y : mesh.bounds_min_m.y,
+                                               i & 4 ? mesh.bounds_max_m.z : mesh.bounds_min_m.z,
+                                               1.0f);
+  }
+  return c;
+}
+
+PixelBox grow_clamped(const PixelBox& b, int margin, int size) {
+  return {std::max(0, b.x0 - margin), std::max(0, b.y0 - margin), std::min(size, b.x1 + margin),
+          std::min(size, b.y1 + margin)};
+}
+
+}  // namespace
+
+FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                         const GpuModel& model, int width_px, int height_px,
+                         int shadow_map_size_px) {
+  FrameBounds b;
+
+  // Model layer on screen.
+  ScreenBox layer(width_px, height_px);
+  // Caster footprint in shadow-map texels (float, then rounded outwards).
+  glm::vec2 uv_lo{INFINITY}, uv_hi{-INFINITY};
+  bool casters_finite = true;
+  for (const scene::DrawItem& item : frame.items) {
+    const GpuMesh& mesh = model.mesh(item.mesh);
+    if (mesh.index_count == 0) continue;
+    const glm::mat4 to_clip = constants.world_to_clip * item.model_to_world;
+    const glm::mat4 to_uv = constants.world_to_shadow_uv * item.model_to_world;
+    const std::array<glm::vec4, 8> corners = box_corners(mesh);
+    std::array<glm::vec4, 8> clip;
+    for (std::size_t i = 0; i < 8; ++i) clip[i] = to_clip * corners[i];
+    // The box's 12 edges: corners differing in one bit.
+    for (std::size_t i = 0; i < 8; ++i) {
+      for (std::size_t bit = 1; bit < 8; bit <<= 1) {
+        if ((i & bit) == 0) layer.add_segment(clip[i], clip[i | bit]);
+      }
+    }
+    for (const glm::vec4& corner : corners) {
+      if (constants.shadows) {
+        const glm::vec4 uv = to_uv * corner;
+        if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) casters_finite = false;
+        uv_lo = glm::min(uv_lo, glm::vec2(uv));
+        uv_hi = glm::max(uv_hi, glm::vec2(uv));
+      }
+    }
+  }
+  const std::vector<glm::vec3>& trail = frame.trail.points_m;
+  if (trail.size() >= 2) {
+    glm::vec4 previous = constants.world_to_clip * glm::vec4(trail.front(), 1.0f);
+    for (std::size_t i = 1; i < trail.size(); ++i) {
+      const glm::vec4 next = constants.world_to_clip * glm::vec4(trail[i], 1.0f);
+      layer.add_segment(previous, next);
+      previous = next;
+    }
+    layer.grow(frame.trail.width_px);  // the quad's half width is width_px / 2
+  }
+  b.layer = layer.box();
+
+  if (!constants.shadows) return b;
+  const int n = shadow_map_size_px;
+  PixelBox footprint;
+  if (!casters_finite) {
+    footprint = {0, 0, n, n};
+  } else {
+    const float nf = static_cast<float>(n);
+    // Clamp in float first: a caster far outside the map must not overflow int.
+    const auto texel = [nf](float t) { return static_cast<int>(std::clamp(t, -16.0f, nf + 16.0f)); };
+    footprint = {texel(std::floor(uv_lo.x * nf)), texel(std::floor(uv_lo.y * nf)),
+                 texel(std::ceil(uv_hi.x * nf)), texel(std::ceil(uv_hi.y * nf))};
+  }
+  const PixelBox region = grow_clamped(footprint, kShadowRegionMarginTexels, n);
+  if (region.empty()) return b;  // every caster is outside the map: no shadow on the ground
+  b.shadow = true;
+  b.shadow_clear = grow_clamped(region, kShadowClearMarginTexels, n);
+  const float inv_n = 1.0f / static_cast<float>(n);
+  b.shadow_region_uv = glm::vec4(static_cast<float>(region.x0) * inv_n, static_cast<float>(region.y0) * inv_n,
+                                 static_cast<float>(region.x1) * inv_n, static_cast<float>(region.y1) * inv_n);
+
+  // The region's corners on the ground plane: solve the affine world -> uv
+  // map restricted to y = ground height for (x, z).
+  const glm::mat4& w = constants.world_to_shadow_uv;  // w[column][row]
+  const float g = frame.environment.ground_height_m;
+  const double a = w[0][0], bx = w[2][0], c = w[0][1], d = w[2][1];
+  const double det = a * d - bx * c;
+  ScreenBox ground(width_px, height_px);
+  if (!(std::fabs(det) > 1e-9) || !std::isfinite(det)) {
+    ground.set_whole();
+  } else {
+    const double ou = static_cast<double>(w[1][0]) * g + w[3][0];
+    const double ov = static_cast<double>(w[1][1]) * g + w[3][1];
+    std::array<glm::vec4, 4> clip;
+    for (std::size_t i = 0; i < 4; ++i) {
+      // Corners in order around the quad: (u0,v0) (u1,v0) (u1,v1) (u0,v1).
+      const bool hi_u = i == 1 || i == 2;
+      const bool hi_v = i >= 2;
+      const double u = (hi_u ? b.shadow_region_uv.z : b.shadow_region_uv.x) - ou;
+      const double v = (hi_v ? b.shadow_region_uv.w : b.shadow_region_uv.y) - ov;
+      const double x = (d * u - bx * v) / det;
+      const double z = (a * v - c * u) / det;
+      clip[i] = constants.world_to_clip *
+                glm::vec4(static_cast<float>(x), g, static_cast<float>(z), 1.0f);
+    }
+    for (std::size_t i = 0; i < 4; ++i) ground.add_segment(clip[i], clip[(i + 1) % 4]);
+  }
+  b.shadow_screen = ground.box();
+  return b;
+}
+
+}  // namespace papilio::render::detail

@@ -1,0 +1,240 @@
+// End-to-end render throughput and peak memory: the default scene through
+// cli::run_render_job (bake -> GL draw -> readback -> PNG encode pool -> files),
+// exactly what `papilio render` does. Not a test: it prints figures and is
+// never run by ctest.
+//
+// Targets (2-core machine, Mesa llvmpipe): >= 20 fps at 1280x720 msaa 4,
+// >= 10 fps at 1920x1080 msaa 4, peak memory < 200 MB whatever the clip length.
+//
+// Each run happens in a fresh child process (fork before any GL or thread is
+// made), so its peak resident memory (VmHWM, /proc/self/status) is that run's
+// alone, like one `papilio render` invocation. fps = frames / run_render_job's
+// own wall time (it includes loading the model, baking the track and creating
+// the GL context: a few tens of ms). The figures printed are medians over the
+// repetitions; min and max are shown beside them.
+//
+// Run:  build/tests/bench/papilio_render_bench [--reps N] [--frames A-B]
+//                                              [--long-frames A-B] [--gl osmesa|egl]
+//                                              [--encode-threads N] [--no-long]
+// Output PNGs go to a temporary folder that is removed after each run.
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/render_job.h"
+#include "io/scene_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  int width = 1280;
+  int height = 720;
+  int msaa = 4;
+  std::string frames = "0-239";
+};
+
+struct Figures {
+  bool ok = false;
+  double fps = 0;            // frames / wall seconds of run_render_job
+  double cpu_ms_per_frame = 0;  // process CPU time (all threads) / frames
+  double peak_mb = 0;        // VmHWM, MiB
+  long long frames = 0;
+  double mean_png_kb = 0;
+};
+
+double vm_hwm_mib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // kB on Linux
+}
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Runs in the child process.
+Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("papilio_render_bench_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  papilio::cli::RenderJobOptions job;
+  job.scene = papilio::io::load_scene(std::nullopt);
+  job.scene.render.width_px = c.width;
+  job.scene.render.height_px = c.height;
+  job.scene.render.msaa = c.msaa;
+  job.scene.render.output = (dir / "frame_####.png").string();
+  job.frames = c.frames;
+  job.gl_backend = gl;
+  job.quiet = true;
+  job.output_is_default = false;
+  job.encode_threads = encode_threads;
+  const double cpu0 = process_cpu_seconds();
+  const papilio::cli::RenderJobResult r = papilio::cli::run_render_job(job);
+  const double cpu = process_cpu_seconds() - cpu0;
+  Figures f;
+  f.frames = r.frames_written;
+  f.fps = static_cast<double>(r.frames_written) / r.seconds;
+  f.cpu_ms_per_frame = 1e3 * cpu / static_cast<double>(std::max<long long>(1, r.frames_written));
+  f.peak_mb = vm_hwm_mib();
+  f.mean_png_kb = static_cast<double>(r.bytes_written) / 1024.0 /
+                  static_cast<double>(std::max<long long>(1, r.frames_written));
+  f.ok = r.frames_written > 0 && !r.interrupted;
+  fs::remove_all(dir);
+  return f;
+}
+
+// Forks, runs one job in the child, reads its figures back through a pipe.
+Figures run_in_child(const Case& c, const std::string& gl, unsigned encode_threads) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("fork failed");
+  if (child == 0) {
+    close(fds[0]);
+    Figures f;
+    try {
+      f = run_once(c, gl, encode_threads);
+    } catch (const std::exception& e) {
+      std::cerr << "render job failed: " << e.what() << "\n";
+      f.ok = false;
+    }
+    const ssize_t n = write(fds[1], &f, sizeof f);
+    close(fds[1]);
+    _exit(n == static_cast<ssize_t>(sizeof f) ? 0 : 1);
+  }
+  close(fds[1]);
+  Figures f;
+  std::size_t got = 0;
+  auto* bytes = reinterpret_cast<char*>(&f);
+  while (got < sizeof f) {
+    const ssize_t n = read(fds[0], bytes + got, sizeof f - got);
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (got != sizeof f || !WIFEXITED(status) || WEXITSTATUS(status) != 0) f.ok = false;
+  return f;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Summary {
+  double fps = 0, fps_min = 0, fps_max = 0, cpu_ms = 0, peak_mb = 0, peak_max_mb = 0, png_kb = 0;
+  long long frames = 0;
+};
+
+Summary measure(const Case& c, int reps, const std::string& gl, unsigned encode_threads) {
+  std::vector<double> fps, cpu, peak;
+  Summary s;
+  for (int i = 0; i < reps; ++i) {
+    const Figures f = run_in_child(c, gl, encode_threads);
+    if (!f.ok) throw std::runtime_error("a render run failed");
+    fps.push_back(f.fps);
+    cpu.push_back(f.cpu_ms_per_frame);
+    peak.push_back(f.peak_mb);
+    s.frames = f.frames;
+    s.png_kb = f.mean_png_kb;
+  }
+  s.fps = median(fps);
+  s.fps_min = *std::min_element(fps.begin(), fps.end());
+  s.fps_max = *std::max_element(fps.begin(), fps.end());
+  s.cpu_ms = median(cpu);
+  s.peak_mb = median(peak);
+  s.peak_max_mb = *std::max_element(peak.begin(), peak.end());
+  return s;
+}
+
+void print_row(const std::string& label, const Case& c, int reps, const Summary& s,
+               double fps_target) {
+  std::printf("%-16s %4dx%-4d msaa %d frames %-8s x%d  fps %6.2f (min %6.2f max %6.2f)  "
+              "cpu %6.1f ms/frame  peak %6.1f MB (max %6.1f)  png %5.0f KB  %s\n",
+              label.c_str(), c.width, c.height, c.msaa, c.frames.c_str(), reps, s.fps, s.fps_min,
+              s.fps_max, s.cpu_ms, s.peak_mb, s.peak_max_mb, s.png_kb,
+              (s.fps >= fps_target && s.peak_max_mb < 200.0) ? "meets target" : "BELOW TARGET");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int reps = 3;
+  std::string frames = "0-239";
+  std::string long_frames = "0-1199";
+  std::string gl = "osmesa";
+  unsigned encode_threads = 0;
+  bool run_long = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--reps") reps = std::max(1, std::atoi(value().c_str()));
+    else if (a == "--frames") frames = value();
+    else if (a == "--long-frames") long_frames = value();
+    else if (a == "--gl") gl = value();
+    else if (a == "--encode-threads") encode_threads = static_cast<unsigned>(std::atoi(value().c_str()));
+    else if (a == "--no-long") run_long = false;
+    else {
+      std::cerr << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
+                   "[--gl osmesa|egl] [--encode-threads N] [--no-long]\n";
+      return 2;
+    }
+  }
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  std::printf("papilio_render_bench: default scene through cli::run_render_job, gl %s, "
+              "LP_NUM_THREADS=%s, encode threads %s, %ld cores; medians over %d runs, "
+              "each in a fresh process\n",
+              gl.c_str(), lp ? lp : "(unset)",
+              encode_threads == 0 ? "one per core" : std::to_string(encode_threads).c_str(),
+              sysconf(_SC_NPROCESSORS_ONLN), reps);
+  std::fflush(stdout);
+  try {
+    const Case hd{1280, 720, 4, frames};
+    print_row("720p", hd, reps, measure(hd, reps, gl, encode_threads), 20.0);
+    const Case full_hd{1920, 1080, 4, frames};
+    print_row("1080p", full_hd, reps, measure(full_hd, reps, gl, encode_threads), 10.0);
+    if (run_long) {
+      // The whole clip: peak memory must not grow with the clip's length.
+      const Case whole{1280, 720, 4, long_frames};
+      print_row("720p long clip", whole, 1, measure(whole, 1, gl, encode_threads), 20.0);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "papilio_render_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
