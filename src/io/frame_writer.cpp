@@ -127,8 +127,8 @@ void FrameWriter::run_worker() {
   }
 }
 
-void FrameWriter::write_job(const Job& job) {
-  const std::vector<std::uint8_t> png = encode_png(job.image, with_alpha_);
+void FrameWriter::write_job(Job& job) {
+  const std::vector<std::uint8_t> png = encode_png(std::move(job.image), with_alpha_);
   write_file_(pattern_.path_for(job.frame_number), png);
   bytes_written_.fetch_add(png.size());
   frames_written_.fetch_add(1);

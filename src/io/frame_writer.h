@@ -77,7 +77,7 @@ class FrameWriter {
   };
 
   void run_worker();
-  void write_job(const Job& job);
+  void write_job(Job& job);
   void drop_queued_locked();
 
   const FramePattern pattern_;

@@ -190,7 +190,9 @@ void configure_stb_once() {
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_png(const scene::Image& image, bool with_alpha) {
+namespace {
+
+void check_encodable(const scene::Image& image) {
   if (image.width <= 0 || image.height <= 0) {
     throw std::runtime_error("encode_png: empty image " + std::to_string(image.width) + "x" +
                              std::to_string(image.height));
@@ -207,30 +209,47 @@ std::vector<std::uint8_t> encode_png(const scene::Image& image, bool with_alpha)
     throw std::runtime_error("encode_png: image " + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + " is too large for the PNG encoder");
   }
-  configure_stb_once();
+}
 
-  const std::uint8_t* data = image.rgba.data();
-  // Kept per thread for the same page-fault reason as the block cache.
-  thread_local std::vector<std::uint8_t> rgb;
-  int channels = 4;
-  if (!with_alpha) {
-    rgb.resize(pixels * 3);
-    for (std::size_t i = 0; i < pixels; ++i) {
-      rgb[i * 3 + 0] = image.rgba[i * 4 + 0];
-      rgb[i * 3 + 1] = image.rgba[i * 4 + 1];
-      rgb[i * 3 + 2] = image.rgba[i * 4 + 2];
-    }
-    data = rgb.data();
-    channels = 3;
+// Drops alpha: RGBA pixels from `rgba` packed as RGB into `rgb` (which may be
+// the same buffer: each write lands at or before the bytes it reads).
+void pack_rgb(const std::uint8_t* rgba, std::uint8_t* rgb, std::size_t pixels) {
+  for (std::size_t i = 0; i < pixels; ++i) {
+    rgb[i * 3 + 0] = rgba[i * 4 + 0];
+    rgb[i * 3 + 1] = rgba[i * 4 + 1];
+    rgb[i * 3 + 2] = rgba[i * 4 + 2];
   }
+}
 
+std::vector<std::uint8_t> encode_pixels(const std::uint8_t* data, int width, int height, int channels) {
+  configure_stb_once();
   std::vector<std::uint8_t> png;
-  if (stbi_write_png_to_func(append_bytes, &png, image.width, image.height, channels, data,
-                             image.width * channels) == 0) {
-    throw std::runtime_error("encode_png: PNG encoding failed for a " + std::to_string(image.width) +
-                             "x" + std::to_string(image.height) + " image (out of memory?)");
+  if (stbi_write_png_to_func(append_bytes, &png, width, height, channels, data, width * channels) == 0) {
+    throw std::runtime_error("encode_png: PNG encoding failed for a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " image (out of memory?)");
   }
   return png;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(const scene::Image& image, bool with_alpha) {
+  check_encodable(image);
+  if (with_alpha) return encode_pixels(image.rgba.data(), image.width, image.height, 4);
+  const auto pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  // Kept per thread for the same page-fault reason as the block cache.
+  thread_local std::vector<std::uint8_t> rgb;
+  rgb.resize(pixels * 3);
+  pack_rgb(image.rgba.data(), rgb.data(), pixels);
+  return encode_pixels(rgb.data(), image.width, image.height, 3);
+}
+
+std::vector<std::uint8_t> encode_png(scene::Image&& image, bool with_alpha) {
+  check_encodable(image);
+  if (with_alpha) return encode_pixels(image.rgba.data(), image.width, image.height, 4);
+  const auto pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  pack_rgb(image.rgba.data(), image.rgba.data(), pixels);
+  return encode_pixels(image.rgba.data(), image.width, image.height, 3);
 }
 
 }  // namespace papilio::io

@@ -20,4 +20,8 @@ namespace papilio::io {
 
 std::vector<std::uint8_t> encode_png(const scene::Image& image, bool with_alpha);
 
+// The same bytes, consuming the image: RGB is packed in place in its own
+// buffer, which spares a frame-sized copy per encode thread.
+std::vector<std::uint8_t> encode_png(scene::Image&& image, bool with_alpha);
+
 }  // namespace papilio::io

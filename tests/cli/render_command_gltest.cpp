@@ -1,5 +1,6 @@
 // papilio render and info from the outside: bad input exits 2 and leaves no file.
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -105,7 +106,9 @@ struct BadRender {
 class BadRenderInputGLTest : public ::testing::TestWithParam<BadRender> {};
 
 TEST_P(BadRenderInputGLTest, ExitsTwoWithAClearMessageAndWritesNothing) {
-  const fs::path dir = fresh_folder("bad");
+  // One folder per case: ctest runs the cases in parallel processes.
+  const fs::path dir = fresh_folder("bad_" + std::to_string(GetParam().args.size()) + "_" +
+                                    std::to_string(std::hash<std::string>{}(GetParam().args)));
   std::string args = GetParam().args;
   if (const auto at = args.find("{}"); at != std::string::npos) args.replace(at, 2, dir.string());
   const bool sized = args.find("--size") != std::string::npos;

@@ -75,7 +75,7 @@ TEST(SidecarGLTest, ClipModeWritesOneFileWithEveryFrame) {
 }
 
 TEST(SidecarGLTest, UnknownModeIsBadInput) {
-  const fs::path dir = fresh_folder("bad");
+  const fs::path dir = fresh_folder("bad_mode");
   const CommandResult r = run_papilio("render --frames 0 --size 64x36 --quiet --sidecar=sometimes --output " +
                                       (dir / "f_#.png").string());
   EXPECT_EQ(r.exit_code, 2);

@@ -136,6 +136,14 @@ TEST(PngWriter, UsesLibdeflateNotStbsOwnDeflate) {
   EXPECT_EQ(decode(ours).pixels, decode(stb_own).pixels);
 }
 
+TEST(PngWriter, ConsumingOverloadGivesTheSameBytes) {
+  for (bool alpha : {false, true}) {
+    const scene::Image image = test_image(97, 41, true);
+    scene::Image copy = image;
+    EXPECT_EQ(encode_png(std::move(copy), alpha), encode_png(image, alpha)) << alpha;
+  }
+}
+
 TEST(PngWriter, RejectsMalformedImages) {
   EXPECT_THROW(encode_png(scene::Image{}, false), std::runtime_error);
   scene::Image short_buffer{4, 4, std::vector<std::uint8_t>(10)};
