@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/alpha_coverage.h"
+
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -84,28 +86,9 @@ bool is_wing(const Asset& a, int n) {
 
 // --- measurement ---------------------------------------------------------------
 
-struct Silhouette {
-  double area_px = 0.0;
-  double x_px = 0.0;  // centroid, from the left
-  double y_px = 0.0;  // centroid, from the top
-};
+using Silhouette = testing::AlphaCoverage;
 
-Silhouette measure(const scene::Image& image) {
-  Silhouette s;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const double a = image.rgba[(std::size_t(y) * image.width + x) * 4 + 3] / 255.0;
-      s.area_px += a;
-      s.x_px += a * (x + 0.5);
-      s.y_px += a * (y + 0.5);
-    }
-  }
-  if (s.area_px > 0) {
-    s.x_px /= s.area_px;
-    s.y_px /= s.area_px;
-  }
-  return s;
-}
+Silhouette measure(const scene::Image& image) { return testing::alpha_coverage(image); }
 
 int alpha_at_pixel(const scene::Image& image, double x_px, double y_px) {
   const int x = static_cast<int>(std::floor(x_px));

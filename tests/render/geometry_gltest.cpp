@@ -4,33 +4,15 @@
 #include <gtest/gtest.h>
 
 #include "render/renderer.h"
+#include "support/alpha_coverage.h"
 #include "test_scenes.h"
 
 namespace papilio::render {
 namespace {
 
-struct Coverage {
-  double area_px = 0.0;  // sum of alpha / 255
-  double centroid_x_px = 0.0;
-  double centroid_y_px = 0.0;  // from the top
-};
+using Coverage = papilio::testing::AlphaCoverage;
 
-Coverage measure_coverage(const scene::Image& image) {
-  Coverage c;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const double a = testing::pixel(image, x, y)[3] / 255.0;
-      c.area_px += a;
-      c.centroid_x_px += a * (x + 0.5);
-      c.centroid_y_px += a * (y + 0.5);
-    }
-  }
-  if (c.area_px > 0.0) {
-    c.centroid_x_px /= c.area_px;
-    c.centroid_y_px /= c.area_px;
-  }
-  return c;
-}
+Coverage measure_coverage(const scene::Image& image) { return papilio::testing::alpha_coverage(image); }
 
 scene::FrameDrawList transparent_flat_frame(const scene::CameraView& camera) {
   scene::FrameDrawList frame;
@@ -66,8 +48,8 @@ TEST(ProjectionGLTest, SmallQuadLandsWhereProjectionViewModelPutsIt) {
     const Coverage c = measure_coverage(renderer.render(frame));
     ASSERT_GT(c.area_px, 4.0) << "quad not visible at " << place.x << "," << place.y << ","
                               << place.z;
-    EXPECT_NEAR(c.centroid_x_px, expected_x, 1.0);
-    EXPECT_NEAR(c.centroid_y_px, expected_y, 1.0);
+    EXPECT_NEAR(c.x_px, expected_x, 1.0);
+    EXPECT_NEAR(c.y_px, expected_y, 1.0);
   }
 }
 
@@ -80,8 +62,8 @@ TEST(ProjectionGLTest, ImageTopIsCameraUpAndRightIsCameraRight) {
   frame.items.push_back({0, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 0.5f))});
   Renderer renderer(*context, model, {100, 100, 0});
   const Coverage c = measure_coverage(renderer.render(frame));
-  EXPECT_NEAR(c.centroid_x_px, 50.0, 0.5);
-  EXPECT_NEAR(c.centroid_y_px, 25.0, 0.5);  // z = +0.5 of a [-1, 1] view: a quarter down
+  EXPECT_NEAR(c.x_px, 50.0, 0.5);
+  EXPECT_NEAR(c.y_px, 25.0, 0.5);  // z = +0.5 of a [-1, 1] view: a quarter down
 }
 
 TEST(AreaGLTest, SquareFromAboveOrthographicCoversPredictedArea) {
