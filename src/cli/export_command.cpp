@@ -8,15 +8,13 @@
 #include <string>
 
 #include "anim/bake.h"
+#include "cli/clip_setup.h"
 #include "cli/commands.h"
-#include "cli/render_job.h"
 #include "cli/scene_options.h"
 #include "io/animation_export.h"
 #include "io/chan_writer.h"
 #include "io/fbx_export.h"
 #include "io/frame_range.h"
-#include "io/model_binding.h"
-#include "io/model_import.h"
 #include "physics/input_error.h"
 
 namespace papilio::cli {
@@ -72,32 +70,26 @@ int run_export(const ExportCommandOptions& o) {
     rc.fps = *o.fps;
   }
   const physics::FlightModel flight = physics::make_flight_model(sc.flight);
-  const std::int64_t clip_frames = anim::frame_count(flight, rc.fps, rc.time_scale);
-  const io::FrameRange range = o.frames.empty() ? io::whole_clip(0, clip_frames) : io::parse_frame_range(o.frames);
+  const std::optional<std::string> frames_text =
+      o.frames.empty() ? std::nullopt : std::optional<std::string>(o.frames);
+  const io::FrameRange range = clip_frame_range(sc, flight, frames_text);
   if (range.step != 1)
     throw InputError("--frames " + o.frames + ": an export keys every frame of its range; give A-B without a step");
-  io::check_within_clip(range, 0, clip_frames);
-
-  const std::filesystem::path model_file = model_path(sc);
-  const scene::Model model = io::load_model(model_file);
-  const scene::ModelBinding binding = io::bind_model_nodes(model, sc.model.body_node, sc.model.left_wing_node,
-                                                           sc.model.right_wing_node, model_file.string());
-  anim::BakeOptions bake;
-  bake.fps = rc.fps;
-  bake.time_scale = rc.time_scale;
-  bake.first_frame = range.first;
-  bake.last_frame = range.last;
-  bake.pitch_smoothing_s = rc.pitch_smoothing_s;
+  const BoundModel bound = load_bound_model(sc);
+  // Keys are the frames' own poses: no motion-blur sub-samples.
+  anim::BakeOptions bake = bake_options(rc, range.first, range.last);
+  bake.motion_blur_samples = 0;
   const anim::Track track = anim::bake_track(flight, bake);
 
-  // The camera exactly as `papilio render` sets it up (render_job.cpp).
+  // The camera exactly as `papilio render` sets it up.
+  const scene::FrameSettings frame = frame_settings(sc);
   io::AnimationExportInput in;
-  in.model = &model;
-  in.binding = binding;
+  in.model = &bound.model;
+  in.binding = bound.binding;
   in.track = &track;
-  in.camera = sc.frame.camera;
-  in.aspect_ratio = static_cast<double>(rc.width_px) / rc.height_px;
-  in.stroke_period_s = 1.0 / sc.flight.stroke.frequency_hz;
+  in.camera = frame.camera;
+  in.aspect_ratio = frame.aspect_ratio;
+  in.stroke_period_s = frame.stroke_period_s;
 
   std::string written = out.string();
   switch (format) {

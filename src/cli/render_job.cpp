@@ -3,13 +3,12 @@
 #include <chrono>
 
 #include "anim/bake.h"
+#include "cli/clip_setup.h"
 #include "cli/progress.h"
 #include "io/frame_pattern.h"
 #include "io/frame_range.h"
 #include "io/frame_sidecar.h"
 #include "io/frame_writer.h"
-#include "io/model_binding.h"
-#include "io/model_import.h"
 #include "physics/input_error.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
@@ -19,12 +18,6 @@
 
 namespace papilio::cli {
 
-std::filesystem::path model_path(const io::SceneConfig& scene) {
-  if (scene.model.file.empty()) return PAPILIO_DEFAULT_MODEL;
-  std::filesystem::path p = scene.model.file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  return p;
-}
 
 std::filesystem::path clip_sidecar_path(const std::string& pattern) {
   std::filesystem::path p(pattern);
@@ -70,35 +63,18 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
 
   // Everything a user can get wrong is checked before the first frame.
   const physics::FlightModel flight = physics::make_flight_model(sc.flight);
-  const std::int64_t clip_frames = anim::frame_count(flight, rc.fps, rc.time_scale);
-  const io::FrameRange range =
-      o.frames ? io::parse_frame_range(*o.frames) : io::whole_clip(0, clip_frames);
-  io::check_within_clip(range, 0, clip_frames);
+  const io::FrameRange range = clip_frame_range(sc, flight, o.frames);
+  const std::vector<std::int64_t> frames = range.frames();
   const io::FramePattern pattern(rc.output);
-  pattern.check_frame_count(range.count());
+  pattern.check_frame_count(frames.size());
   if (o.output_is_default) std::filesystem::create_directories(pattern.folder());
   io::check_output_folder(pattern.folder());
-  const std::filesystem::path model_file = model_path(sc);
-  const scene::Model model = io::load_model(model_file);
-  const scene::ModelBinding binding =
-      io::bind_model_nodes(model, sc.model.body_node, sc.model.left_wing_node,
-                           sc.model.right_wing_node, model_file.string());
+  const BoundModel bound = load_bound_model(sc);
+  const scene::Model& model = bound.model;
+  const scene::ModelBinding& binding = bound.binding;
 
-  anim::BakeOptions bake;
-  bake.fps = rc.fps;
-  bake.time_scale = rc.time_scale;
-  bake.first_frame = range.first;
-  bake.last_frame = range.frames().back();
-  bake.motion_blur_samples = rc.motion_blur_samples;
-  bake.shutter_fraction = rc.shutter_fraction;
-  bake.pitch_smoothing_s = rc.pitch_smoothing_s;
-  const anim::Track track = anim::bake_track(flight, bake);
-
-  scene::FrameSettings frame = sc.frame;
-  frame.environment.transparent = rc.transparent;
-  frame.trail = sc.trail.value_or(frame.camera.mode == scene::CameraMode::side);
-  frame.aspect_ratio = static_cast<double>(rc.width_px) / rc.height_px;
-  frame.stroke_period_s = 1.0 / sc.flight.stroke.frequency_hz;
+  const anim::Track track = anim::bake_track(flight, bake_options(rc, range.first, frames.back()));
+  const scene::FrameSettings frame = frame_settings(sc);
 
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
   render::Renderer renderer(*context, model, {rc.width_px, rc.height_px, rc.msaa});
@@ -107,7 +83,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   writer_options.with_alpha = rc.transparent;
   writer_options.encode_threads = o.encode_threads;
   io::FrameWriter writer(pattern, writer_options);
-  ProgressReporter progress(range.count(), "render", o.quiet);
+  ProgressReporter progress(static_cast<std::int64_t>(frames.size()), "render", o.quiet);
 
   RenderJobResult result;
   result.gl_renderer = context->renderer();
@@ -115,7 +91,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   std::vector<scene::Image> sub_frames;
   std::vector<io::FrameSidecar> sidecars;
   std::int64_t done = 0;
-  for (const std::int64_t f : range.frames()) {
+  for (const std::int64_t f : frames) {
     if (o.interrupted && o.interrupted->load()) {
       writer.cancel();
       result.interrupted = true;

@@ -38,9 +38,6 @@ struct RenderJobResult {
 // Where the one-file sidecar goes: the pattern with its '#' run replaced by "clip", as .json.
 std::filesystem::path clip_sidecar_path(const std::string& output_pattern);
 
-// The model file a scene names, resolved against the scene's folder, or the bundled asset.
-std::filesystem::path model_path(const io::SceneConfig& scene);
-
 RenderJobResult run_render_job(const RenderJobOptions& options);
 
 }  // namespace papilio::cli

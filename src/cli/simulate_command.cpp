@@ -20,11 +20,15 @@ struct SimulateOptions {
 int run_simulate(const SimulateOptions& o) {
   const io::SceneConfig config = load_scene(o.scene);
   const physics::FlightModel model = physics::make_flight_model(config.flight);
+  physics::FlightSummary s;
   if (!o.out.empty()) {
     io::trajectory_format_for(o.out);  // reject a bad extension before the run
-    io::write_trajectory(o.out, physics::record_flight(model, o.stride));
+    physics::RecordedFlight run = physics::record_and_summarize_flight(model, o.stride);
+    io::write_trajectory(o.out, run.samples);
+    s = run.summary;
+  } else {
+    s = physics::summarize_flight(model);
   }
-  const physics::FlightSummary s = physics::summarize_flight(model);
   if (o.summary) {
     std::cout << summary_json(s).dump(2) << "\n";
   } else if (o.out.empty()) {

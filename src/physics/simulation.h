@@ -66,4 +66,11 @@ struct FlightSummary {
 
 FlightSummary summarize_flight(const FlightModel& m);
 
+// One run gives both the recorded steps and the summary.
+struct RecordedFlight {
+  std::vector<TrajectorySample> samples;
+  FlightSummary summary;
+};
+RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t stride = 1);
+
 }  // namespace papilio::physics

@@ -7,32 +7,46 @@
 
 namespace papilio::physics {
 
-double level_flight_residual_m_s(const FlightParams& p, double phi_up_deg) {
+namespace {
+
+FlightSummary summary_at(const FlightParams& p, double phi_up_deg) {
   FlightParams q = p;
   q.stroke.phi_up_rad = deg_to_rad(phi_up_deg);
-  return summarize_flight(make_flight_model(q)).mean_climb_rate_m_s;
+  return summarize_flight(make_flight_model(q));
+}
+
+}  // namespace
+
+double level_flight_residual_m_s(const FlightParams& p, double phi_up_deg) {
+  return summary_at(p, phi_up_deg).mean_climb_rate_m_s;
 }
 
 TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& o) {
   TrimResult r;
+  // The last run's summary, kept so the bracket's ends need no second run.
+  FlightSummary last;
   auto residual = [&](double phi) {
     ++r.simulations;
-    return level_flight_residual_m_s(p, phi);
+    last = summary_at(p, phi);
+    return last.mean_climb_rate_m_s;
   };
   // Scan upward for the first sign change: the lowest tilt that levels the flight.
   double a = o.phi_min_deg, fa = residual(a);
+  FlightSummary sa = last;
   double best_phi = a, best_abs = std::abs(fa);
   double b = a, fb = fa;
+  FlightSummary sb = last;
   bool bracketed = fa == 0.0;
   while (!bracketed && a < o.phi_max_deg) {
     b = std::min(a + o.scan_step_deg, o.phi_max_deg);
     fb = residual(b);
+    sb = last;
     if (std::abs(fb) < best_abs) best_abs = std::abs(fb), best_phi = b;
     if ((fa < 0) != (fb < 0) || fb == 0.0) {
       bracketed = true;
       break;
     }
-    a = b, fa = fb;
+    a = b, fa = fb, sa = sb;
   }
   if (!bracketed) {
     std::ostringstream msg;
@@ -50,21 +64,19 @@ TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& o) {
     const double c = (a * fb - b * fa) / (fb - fa);
     const double fc = residual(c);
     if ((fc < 0) == (fb < 0)) {
-      b = c, fb = fc;
+      b = c, fb = fc, sb = last;
       if (side == -1) fa *= 0.5;
       side = -1;
     } else {
-      a = c, fa = fc;
+      a = c, fa = fc, sa = last;
       if (side == +1) fb *= 0.5;
       side = +1;
     }
     if (r.simulations > 200) break;
   }
-  const double phi = std::abs(fa) < std::abs(fb) ? a : b;
-  FlightParams q = p;
-  q.stroke.phi_up_rad = deg_to_rad(phi);
-  const FlightSummary s = summarize_flight(make_flight_model(q));
-  ++r.simulations;
+  const bool pick_a = std::abs(fa) < std::abs(fb);
+  const double phi = pick_a ? a : b;
+  const FlightSummary& s = pick_a ? sa : sb;
   r.found = true;
   r.phi_up_deg = phi;
   r.residual_climb_rate_m_s = s.mean_climb_rate_m_s;

@@ -27,18 +27,16 @@ glm::dvec3 tracked_point_m(const anim::Pose& pose, double lag_s, double period_s
 
 CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double period_s,
                        double aspect) {
-  const glm::dvec3 target = tracked_point_m(pose, s.follow_lag_s, period_s);
-  glm::dvec3 eye{0.0}, look_at = target;
+  glm::dvec3 eye{0.0}, look_at{0.0};
   switch (s.mode) {
     case CameraMode::follow:
-      eye = target + s.follow_offset_m;
+      look_at = tracked_point_m(pose, s.follow_lag_s, period_s);
+      eye = look_at + s.follow_offset_m;
       break;
-    case CameraMode::side: {
-      const glm::dvec3 centre = tracked_point_m(pose, 0.0, period_s);
-      eye = centre - glm::dvec3(s.side_distance_m, 0.0, 0.0);
-      look_at = centre;
+    case CameraMode::side:
+      look_at = tracked_point_m(pose, 0.0, period_s);
+      eye = look_at - glm::dvec3(s.side_distance_m, 0.0, 0.0);
       break;
-    }
     case CameraMode::fixed:
       eye = s.fixed_position_m;
       look_at = pose.body_position_m;

@@ -14,7 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "anim/bake.h"
-#include "cli/render_job.h"
+#include "cli/clip_setup.h"
 #include "io/model_binding.h"
 #include "io/model_import.h"
 #include "io/scene_file.h"

@@ -1,0 +1,53 @@
+#include "cli/clip_setup.h"
+
+#include "io/model_binding.h"
+#include "io/model_import.h"
+
+namespace papilio::cli {
+
+std::filesystem::path model_path(const io::SceneConfig& scene) {
+  if (scene.model.file.empty()) return PAPILIO_DEFAULT_MODEL;
+  std::filesystem::path p = scene.model.file;
+  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
+  return p;
+}
+
+BoundModel load_bound_model(const io::SceneConfig& scene) {
+  BoundModel b;
+  b.file = model_path(scene);
+  b.model = io::load_model(b.file);
+  b.binding = io::bind_model_nodes(b.model, scene.model.body_node, scene.model.left_wing_node,
+                                   scene.model.right_wing_node, b.file.string());
+  return b;
+}
+
+io::FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
+                                const std::optional<std::string>& frames) {
+  const std::int64_t clip_frames = anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
+  const io::FrameRange range = frames ? io::parse_frame_range(*frames) : io::whole_clip(0, clip_frames);
+  io::check_within_clip(range, 0, clip_frames);
+  return range;
+}
+
+anim::BakeOptions bake_options(const io::RenderConfig& rc, std::int64_t first, std::int64_t last) {
+  anim::BakeOptions bake;
+  bake.fps = rc.fps;
+  bake.time_scale = rc.time_scale;
+  bake.first_frame = first;
+  bake.last_frame = last;
+  bake.motion_blur_samples = rc.motion_blur_samples;
+  bake.shutter_fraction = rc.shutter_fraction;
+  bake.pitch_smoothing_s = rc.pitch_smoothing_s;
+  return bake;
+}
+
+scene::FrameSettings frame_settings(const io::SceneConfig& sc) {
+  scene::FrameSettings frame = sc.frame;
+  frame.environment.transparent = sc.render.transparent;
+  frame.trail = sc.trail.value_or(frame.camera.mode == scene::CameraMode::side);
+  frame.aspect_ratio = static_cast<double>(sc.render.width_px) / sc.render.height_px;
+  frame.stroke_period_s = 1.0 / sc.flight.stroke.frequency_hz;
+  return frame;
+}
+
+}  // namespace papilio::cli

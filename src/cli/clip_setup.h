@@ -1,0 +1,41 @@
+#pragma once
+// What `render` and `export` both derive from a scene, so the two line up by
+// construction: the flight, the clip's frames, the bound model, the bake and
+// the camera's frame settings.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "anim/bake.h"
+#include "io/frame_range.h"
+#include "io/scene_config.h"
+#include "scene/frame_builder.h"
+#include "scene/model.h"
+
+namespace papilio::cli {
+
+// The model file a scene names, resolved against the scene's folder, or the bundled asset.
+std::filesystem::path model_path(const io::SceneConfig& scene);
+
+struct BoundModel {
+  std::filesystem::path file;
+  scene::Model model;
+  scene::ModelBinding binding;
+};
+
+// Loads the scene's model and finds its body and wing nodes (InputError otherwise).
+BoundModel load_bound_model(const io::SceneConfig& scene);
+
+// The frames asked for ("A-B[:STEP]", or the whole clip), checked against the clip.
+io::FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
+                                const std::optional<std::string>& frames);
+
+// [render]'s timing and pose options for frames first..last.
+anim::BakeOptions bake_options(const io::RenderConfig& render, std::int64_t first, std::int64_t last);
+
+// [camera] and [environment] with what [render] and the stroke imply.
+scene::FrameSettings frame_settings(const io::SceneConfig& scene);
+
+}  // namespace papilio::cli
