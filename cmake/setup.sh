@@ -12,10 +12,13 @@ if [[ "$mode" != render && "$mode" != test ]]; then
 fi
 cd "$(dirname "$0")/.."
 build_dir="${BUILD_DIR:-build}"
+source cmake/find_npm.sh
 
 # Build tools and libraries, all from Debian 12's archive.
 packages=(
   g++ cmake make git pkg-config ca-certificates python3
+  # assimp's CMake config links libz.so, which only zlib1g-dev provides
+  zlib1g-dev
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgbm-dev
   python3-glad libglm-dev libassimp-dev libstb-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libdeflate-dev
@@ -23,8 +26,19 @@ packages=(
   # export: FBX through Blender (its glTF importer needs numpy), the glTF validator on node
   blender python3-numpy nodejs
 )
-# npm ships inside some nodejs builds (NodeSource); Debian's own is a separate package.
-command -v npm >/dev/null 2>&1 || packages+=(npm)
+# npm ships inside some nodejs builds (NodeSource); Debian's own is a separate
+# package that conflicts with those, so it is added only where it fits.
+if ! find_npm >/dev/null; then
+  if debian_npm_fits; then
+    packages+=(npm)
+  else
+    echo "papilio setup: node is installed ($(command -v node || echo 'package nodejs'), not Debian's) without npm," >&2
+    echo "  and Debian's npm package would replace that nodejs. Either install the npm that goes with it" >&2
+    echo "  (NodeSource's nodejs package bundles it), or remove it (apt-get remove nodejs) and rerun:" >&2
+    echo "  this set-up then installs Debian's nodejs and npm." >&2
+    exit 1
+  fi
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -48,9 +62,10 @@ if ((${#missing[@]})); then
   fi
 fi
 
-werror=OFF
-[[ "${CI:-}" == true || "$mode" == test ]] && werror=ON
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPAPILIO_WERROR="$werror" >/dev/null
+# Both modes configure the same build, so switching between them rebuilds
+# nothing. Warnings are errors in both: the set-up targets Debian 12's GCC,
+# on which CI keeps the tree warning-free.
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPAPILIO_WERROR=ON >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 
 if [[ "$mode" == render ]]; then
@@ -59,7 +74,8 @@ if [[ "$mode" == render ]]; then
 else
   # The Khronos glTF validator for the export tests, into the build folder.
   if [[ ! -f "$build_dir/npm/node_modules/gltf-validator/package.json" ]]; then
-    if ! npm install --prefix "$build_dir/npm" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10; then
+    read -r -a npm_command <<<"$(find_npm)"
+    if ! "${npm_command[@]}" install --prefix "$build_dir/npm" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10; then
       echo "papilio setup: npm could not install gltf-validator (is the npm registry reachable?)" >&2
       exit 1
     fi

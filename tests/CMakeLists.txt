@@ -18,3 +18,6 @@ foreach(layer physics anim scene io render cli tools golden export bench)
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# The set-up script's npm lookup, on fake machines (cmake/find_npm.sh).
+add_test(NAME SetupFindNpm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup/find_npm_test.sh)
