@@ -1,7 +1,6 @@
 # One library per layer of DESIGN.md; the link graph enforces the one-way
-# arrows: physics <- anim <- scene <- render, io uses physics/anim/scene, cli uses all.
-foreach(layer physics anim scene io render cli tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+# arrows: base <- physics <- anim <- scene <- render, io's parts use
+# physics/anim/scene, cli uses all.
+foreach(layer base physics anim scene io render cli tools)
+  add_subdirectory(${layer})
 endforeach()

@@ -13,10 +13,24 @@ function(papilio_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(layer physics anim scene io render cli tools golden export bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
+# papilio_add_test_folder(PREFIX LIBS ...): every *_test.cpp of the calling
+# folder in PREFIX_tests, every *_gltest.cpp (a live GL context, Magnum's
+# *GLTest convention) in PREFIX_gltests with the gl label, so a new test file
+# always builds and `ctest -L gl` selects the GL ones.
+function(papilio_add_test_folder prefix)
+  cmake_parse_arguments(T "" "" "LIBS;LABELS" ${ARGN})
+  file(GLOB cpu_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  file(GLOB gl_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_gltest.cpp)
+  if(cpu_tests)
+    papilio_add_test(${prefix}_tests SOURCES ${cpu_tests} LIBS ${T_LIBS} LABELS ${T_LABELS})
   endif()
+  if(gl_tests)
+    papilio_add_test(${prefix}_gltests SOURCES ${gl_tests} LIBS ${T_LIBS} LABELS gl ${T_LABELS})
+  endif()
+endfunction()
+
+foreach(layer physics anim scene io render cli tools golden export bench)
+  add_subdirectory(${layer})
 endforeach()
 
 # The set-up script's npm lookup, on fake machines (cmake/find_npm.sh).

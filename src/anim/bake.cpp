@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "physics/simulation.h"
 
 namespace papilio::anim {
@@ -43,11 +43,14 @@ double rendered_pitch_rad(const physics::FlightModel& m, double t, double smooth
 }
 
 Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
+  // Preconditions: the scene's keys (render.fps, render.time_scale) are checked where they are
+  // read.
   if (!(o.fps > 0) || !std::isfinite(o.fps))
-    throw InputError("--fps must be a finite number > 0, got " + std::to_string(o.fps));
+    throw std::invalid_argument("bake_track: fps must be finite and > 0, got " +
+                                std::to_string(o.fps));
   if (!(o.time_scale > 0) || !std::isfinite(o.time_scale))
-    throw InputError("--time-scale must be a finite number > 0, got " +
-                     std::to_string(o.time_scale));
+    throw std::invalid_argument("bake_track: time_scale must be finite and > 0, got " +
+                                std::to_string(o.time_scale));
   const std::int64_t total = frame_count(m, o.fps, o.time_scale);
   const std::int64_t last = o.last_frame < 0 ? total - 1 : o.last_frame;
   if (o.first_frame < 0 || last < o.first_frame || last >= total)
@@ -79,7 +82,8 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
   };
   const double frame_interval_s = 1.0 / (o.fps * o.time_scale);
   for (std::size_t i = 0; i < n; ++i) {
-    const double t = frame_time_s(o.fps, o.time_scale, o.first_frame + static_cast<std::int64_t>(i));
+    const double t =
+        frame_time_s(o.fps, o.time_scale, o.first_frame + static_cast<std::int64_t>(i));
     want(t, &track.poses[i]);
     for (int j = 0; j < blur; ++j) {
       const double offset = ((j + 0.5) / blur - 0.5) * o.shutter_fraction * frame_interval_s;
@@ -95,7 +99,8 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
   auto sample = [&](std::int64_t i, double t_step, const State& x) {
     const auto k = static_cast<std::size_t>(i);
     position[k] = {x.y_m, x.z_m};
-    prefix[k] = k == 0 ? glm::dvec2(0.0) : prefix[k - 1] + 0.5 * h * (position[k - 1] + position[k]);
+    prefix[k] =
+        k == 0 ? glm::dvec2(0.0) : prefix[k - 1] + 0.5 * h * (position[k - 1] + position[k]);
     if (i % path_stride == 0) track.path_m.push_back({0.0, x.y_m, x.z_m});
     for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
       const double dt = it->second.t_s - t_step;
@@ -107,7 +112,8 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
 
   const double period_s = 1.0 / m.params.stroke.frequency_hz;
   auto add_beat_mean = [&](Pose& p) {
-    const std::int64_t i1 = std::min(steps, static_cast<std::int64_t>(std::floor(p.t_s / h + 1e-9)));
+    const std::int64_t i1 =
+        std::min(steps, static_cast<std::int64_t>(std::floor(p.t_s / h + 1e-9)));
     const std::int64_t i0 = std::max<std::int64_t>(0, i1 - std::llround(period_s / h));
     const auto a = static_cast<std::size_t>(i0), b = static_cast<std::size_t>(i1);
     if (i1 == i0) {

@@ -38,10 +38,6 @@ struct Track {
   std::vector<glm::dvec3> path_m;
 };
 
-}  // namespace papilio::anim
-
-namespace papilio::anim {
-
 // Physics time shown by output frame k: k / (fps * time_scale).
 inline double frame_time_s(double fps, double time_scale, std::int64_t frame) {
   return static_cast<double>(frame) / (fps * time_scale);

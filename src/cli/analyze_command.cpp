@@ -6,11 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/scene_options.h"
-#include "io/atomic_file.h"
+#include "io/file/atomic_file.h"
+#include "io/file/file_names.h"
+#include "io/file/output_folder.h"
 #include "physics/analysis.h"
-#include "physics/input_error.h"
 #include "physics/max_speed.h"
 
 namespace papilio::cli {
@@ -30,7 +32,8 @@ int analyze_shapes(const AnalyzeOptions& o) {
                                                c.flight.butterfly.wing_width_m);
   std::size_t best_speed = 0, best_torque = 0;
   for (std::size_t i = 1; i < reports.size(); ++i) {
-    if (reports[i].speed_efficiency_kg_m > reports[best_speed].speed_efficiency_kg_m) best_speed = i;
+    if (reports[i].speed_efficiency_kg_m > reports[best_speed].speed_efficiency_kg_m)
+      best_speed = i;
     if (reports[i].torque_efficiency_per_m > reports[best_torque].torque_efficiency_per_m)
       best_torque = i;
   }
@@ -96,12 +99,12 @@ int analyze_forces(const AnalyzeOptions& o) {
       text << p.vz_m_s << ',' << (p.upstroke ? "up" : "down") << ','
            << physics::rad_to_deg(p.phi_rad) << ',' << p.fy_n << ',' << p.fz_n << "\n";
   }
-  const std::string s = text.str();
-  if (o.out.empty())
-    std::cout << s;
-  else
-    io::write_file_atomically(o.out, std::span(reinterpret_cast<const std::uint8_t*>(s.data()),
-                                               s.size()));
+  if (o.out.empty()) {
+    std::cout << text.str();
+  } else {
+    io::prepare_output_folder(io::folder_of(o.out));
+    io::write_file_atomically(o.out, text.str());
+  }
   return 0;
 }
 
@@ -140,7 +143,7 @@ void register_analyze(CLI::App& app, CommandAction& action) {
     CLI::App* s = c->add_subcommand(name, help);
     add_scene_options(*s, o->scene);
     s->add_flag("--json", o->json, "Print JSON");
-    s->callback([o, run, &action] { action = [o, run] { return run(*o); }; });
+    s->callback([o, run, &action] { action = [o, run](const CommonOptions&) { return run(*o); }; });
     return s;
   };
   add("shapes", "Force and torque of the three planforms (eqs. 4, 6) and their efficiencies",

@@ -4,11 +4,23 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/input_error.h"
 #include "cli/commands.h"
-#include "physics/input_error.h"
 #include "physics/simulation.h"
 
 namespace papilio::cli {
+namespace {
+
+// Every command, at every depth (analyze shapes), takes the shared options.
+void add_common_options(CLI::App& app, CommonOptions& common) {
+  for (CLI::App* command : app.get_subcommands({})) {
+    command->add_flag("--quiet", common.quiet,
+                      "No progress or notes on stderr (results still go to stdout)");
+    add_common_options(*command, common);
+  }
+}
+
+}  // namespace
 
 int run_cli(int argc, char** argv) {
   CLI::App app{"papilio: physically simulated butterfly flight, rendered headlessly"};
@@ -21,6 +33,8 @@ int run_cli(int argc, char** argv) {
   register_render(app, action);
   register_info(app, action);
   register_export(app, action);
+  CommonOptions common;
+  add_common_options(app, common);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,7 +46,7 @@ int run_cli(int argc, char** argv) {
     return kExitOk;
   }
   try {
-    return action();
+    return action(common);
   } catch (const InputError& e) {
     std::cerr << "papilio: error: " << e.what() << "\n";
     return kExitBadInput;

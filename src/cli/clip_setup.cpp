@@ -1,7 +1,8 @@
 #include "cli/clip_setup.h"
 
-#include "io/model_binding.h"
-#include "io/model_import.h"
+#include "base/input_error.h"
+#include "io/model/model_binding.h"
+#include "io/model/model_import.h"
 
 namespace papilio::cli {
 
@@ -21,11 +22,24 @@ BoundModel load_bound_model(const io::SceneConfig& scene) {
   return b;
 }
 
-io::FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                                const std::optional<std::string>& frames) {
-  const std::int64_t clip_frames = anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
-  const io::FrameRange range = frames ? io::parse_frame_range(*frames) : io::whole_clip(0, clip_frames);
-  io::check_within_clip(range, 0, clip_frames);
+std::vector<std::int64_t> clip_frames(const io::SceneConfig& scene,
+                                      const physics::FlightModel& flight,
+                                      const std::optional<std::string>& frames) {
+  const std::int64_t count = anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
+  if (!frames) return whole_clip(0, count).frames();
+  return frames_in_clip(parse_frame_list(*frames), 0, count);
+}
+
+FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
+                            const std::optional<std::string>& frames) {
+  const std::int64_t count = anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
+  if (frames &&
+      (frames->find(',') != std::string::npos || frames->find(':') != std::string::npos)) {
+    throw InputError("--frames " + *frames +
+                     ": an export keys every frame of one range; give A-B (no list, no step)");
+  }
+  const FrameRange range = frames ? parse_frame_range(*frames) : whole_clip(0, count);
+  check_within_clip(range, 0, count);
   return range;
 }
 

@@ -7,10 +7,11 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "anim/bake.h"
-#include "io/frame_range.h"
-#include "io/scene_config.h"
+#include "cli/frame_range.h"
+#include "io/scene/scene_config.h"
 #include "scene/frame_builder.h"
 #include "scene/model.h"
 
@@ -28,12 +29,19 @@ struct BoundModel {
 // Loads the scene's model and finds its body and wing nodes (InputError otherwise).
 BoundModel load_bound_model(const io::SceneConfig& scene);
 
-// The frames asked for ("A-B[:STEP]", or the whole clip), checked against the clip.
-io::FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                                const std::optional<std::string>& frames);
+// The frames a render asks for (a --frames list, or the whole clip), ascending,
+// checked against the clip.
+std::vector<std::int64_t> clip_frames(const io::SceneConfig& scene,
+                                      const physics::FlightModel& flight,
+                                      const std::optional<std::string>& frames);
+
+// The one range an export keys (A-B without a step, or the whole clip), checked against the clip.
+FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
+                            const std::optional<std::string>& frames);
 
 // [render]'s timing and pose options for frames first..last.
-anim::BakeOptions bake_options(const io::RenderConfig& render, std::int64_t first, std::int64_t last);
+anim::BakeOptions bake_options(const io::RenderConfig& render, std::int64_t first,
+                               std::int64_t last);
 
 // [camera] and [environment] with what [render] and the stroke imply.
 scene::FrameSettings frame_settings(const io::SceneConfig& scene);

@@ -1,6 +1,7 @@
 #pragma once
 // Each command registers its options on the app and returns the action to run
-// once parsing succeeded.
+// once parsing succeeded. Options every command shares (--quiet) are added by
+// run_cli to every command, so none can miss them, and reach the action here.
 
 #include <functional>
 
@@ -8,7 +9,11 @@
 
 namespace papilio::cli {
 
-using CommandAction = std::function<int()>;
+struct CommonOptions {
+  bool quiet = false;  // no progress or notes on stderr; results still go to stdout
+};
+
+using CommandAction = std::function<int(const CommonOptions&)>;
 
 void register_simulate(CLI::App& app, CommandAction& action);
 void register_analyze(CLI::App& app, CommandAction& action);

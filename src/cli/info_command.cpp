@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "io/library_versions.h"
+#include "io/model/library_versions.h"
 #include "render/gl_context.h"
 
 namespace papilio::cli {
@@ -12,7 +12,7 @@ void register_info(CLI::App& app, CommandAction& action) {
   CLI::App* c = app.add_subcommand("info", "Version, GL backend and renderer, assimp version");
   c->add_option("--gl", *backend, "GL backend: osmesa (default) or egl");
   c->callback([backend, &action] {
-    action = [backend] {
+    action = [backend](const CommonOptions&) {
       const auto context = render::create_gl_context(render::parse_gl_backend(*backend));
       std::cout << "papilio " << PAPILIO_VERSION << "\n"
                 << "gl backend: " << context->backend_name() << "\n"

@@ -18,7 +18,8 @@ std::string clock_text(double seconds) {
   const auto whole = std::llround(std::max(0.0, seconds));
   char text[32];
   if (whole >= 3600) {
-    std::snprintf(text, sizeof text, "%lld:%02lld:%02lld", whole / 3600, whole / 60 % 60, whole % 60);
+    std::snprintf(text, sizeof text, "%lld:%02lld:%02lld", whole / 3600, whole / 60 % 60,
+                  whole % 60);
   } else {
     std::snprintf(text, sizeof text, "%lld:%02lld", whole / 60, whole % 60);
   }
@@ -66,7 +67,8 @@ ProgressReporter::~ProgressReporter() {
 
 std::string ProgressReporter::status_text(TimePoint now, bool bar) const {
   const double elapsed_s = Seconds(now - start_).count();
-  const double fraction = total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
+  const double fraction =
+      total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
   std::string text = label_;
   if (bar) {
     constexpr int kWidth = 24;

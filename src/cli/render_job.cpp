@@ -1,15 +1,15 @@
 #include "cli/render_job.h"
 
 #include <chrono>
+#include <vector>
 
 #include "anim/bake.h"
 #include "cli/clip_setup.h"
 #include "cli/progress.h"
-#include "io/frame_pattern.h"
-#include "io/frame_range.h"
-#include "io/frame_sidecar.h"
-#include "io/frame_writer.h"
-#include "physics/input_error.h"
+#include "io/file/output_folder.h"
+#include "io/frames/frame_pattern.h"
+#include "io/frames/frame_sidecar.h"
+#include "io/frames/frame_writer.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
 #include "scene/frame_builder.h"
@@ -17,36 +17,40 @@
 #include "scene/pose_transforms.h"
 
 namespace papilio::cli {
-
-
-std::filesystem::path clip_sidecar_path(const std::string& pattern) {
-  std::filesystem::path p(pattern);
-  std::string name = p.filename().string();
-  const auto last = name.find_last_of('#');
-  if (last != std::string::npos) {
-    auto first = last;
-    while (first > 0 && name[first - 1] == '#') --first;
-    name.replace(first, last - first + 1, "clip");
-  }
-  p.replace_filename(name);
-  p.replace_extension(".json");
-  return p;
-}
-
 namespace {
+
+// Everything a user can get wrong, checked before the first frame.
+struct CheckedJob {
+  physics::FlightModel flight;
+  std::vector<std::int64_t> frames;
+  io::FramePattern pattern;
+  BoundModel bound;
+};
+
+CheckedJob check_job(const RenderJobOptions& o) {
+  const io::SceneConfig& sc = o.scene;
+  physics::FlightModel flight = physics::make_flight_model(sc.flight);
+  std::vector<std::int64_t> frames = clip_frames(sc, flight, o.frames);
+  io::FramePattern pattern(sc.render.output);
+  pattern.check_frame_count(frames.size());
+  BoundModel bound = load_bound_model(sc);
+  return {std::move(flight), std::move(frames), std::move(pattern), std::move(bound)};
+}
 
 io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& image,
                               const io::RenderConfig& rc, const scene::FrameDrawList& draw,
-                              const scene::Model& model, const scene::ModelBinding& binding,
-                              const anim::Pose& pose) {
+                              const BoundModel& bound, const anim::Pose& pose) {
   io::FrameSidecar s;
   s.frame = frame;
   s.image = image.filename().string();
   s.width_px = rc.width_px;
   s.height_px = rc.height_px;
   s.camera = draw.camera;
-  const auto world = scene::node_world_transforms(model, binding, pose);
-  auto at = [&world](int node) { return node >= 0 ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f); };
+  const scene::ModelBinding& binding = bound.binding;
+  const auto world = scene::node_world_transforms(bound.model, binding, pose);
+  auto at = [&world](int node) {
+    return node >= 0 ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f);
+  };
   s.body_to_world = at(binding.body);
   s.left_wing_to_world = at(binding.left_wing);
   s.right_wing_to_world = at(binding.right_wing);
@@ -54,44 +58,49 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
   return s;
 }
 
+// One frame's image: its own pose, or the mean of its shutter's sub-frame poses.
+Image render_frame(render::Renderer& renderer, const BoundModel& bound, const anim::Track& track,
+                   std::size_t index, const scene::FrameDrawList& draw,
+                   const scene::FrameSettings& frame) {
+  if (track.shutter_samples.empty()) return renderer.render(draw);
+  const anim::Pose& pose = track.poses[index];
+  std::vector<Image> sub_frames;
+  for (const anim::Pose& sub : track.shutter_samples[index])
+    sub_frames.push_back(
+        renderer.render(scene::build_frame(bound.model, bound.binding, track, sub, pose, frame)));
+  return scene::average_images(sub_frames);
+}
+
 }  // namespace
 
 RenderJobResult run_render_job(const RenderJobOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const io::SceneConfig& sc = o.scene;
-  const io::RenderConfig& rc = sc.render;
+  const io::RenderConfig& rc = o.scene.render;
 
-  // Everything a user can get wrong is checked before the first frame.
-  const physics::FlightModel flight = physics::make_flight_model(sc.flight);
-  const io::FrameRange range = clip_frame_range(sc, flight, o.frames);
-  const std::vector<std::int64_t> frames = range.frames();
-  const io::FramePattern pattern(rc.output);
-  pattern.check_frame_count(frames.size());
-  if (o.output_is_default) std::filesystem::create_directories(pattern.folder());
-  io::check_output_folder(pattern.folder());
-  const BoundModel bound = load_bound_model(sc);
-  const scene::Model& model = bound.model;
-  const scene::ModelBinding& binding = bound.binding;
+  // Stage 1: check every input, then make the output folder (nothing is written before).
+  const CheckedJob job = check_job(o);
+  io::prepare_output_folder(job.pattern.folder());
 
-  const anim::Track track = anim::bake_track(flight, bake_options(rc, range.first, frames.back()));
-  const scene::FrameSettings frame = frame_settings(sc);
-
+  // Stage 2: bake the poses of the frames' span, set up GL and the encode pool.
+  const anim::Track track =
+      anim::bake_track(job.flight, bake_options(rc, job.frames.front(), job.frames.back()));
+  const scene::FrameSettings frame = frame_settings(o.scene);
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
-  render::Renderer renderer(*context, model, {rc.width_px, rc.height_px, rc.msaa});
-
+  render::Renderer renderer(*context, job.bound.model, {rc.width_px, rc.height_px, rc.msaa});
   io::FrameWriterOptions writer_options;
   writer_options.with_alpha = rc.transparent;
   writer_options.encode_threads = o.encode_threads;
-  io::FrameWriter writer(pattern, writer_options);
-  ProgressReporter progress(static_cast<std::int64_t>(frames.size()), "render", o.quiet);
+  io::FrameWriter writer(job.pattern, writer_options);
+  ProgressReporter progress(static_cast<std::int64_t>(job.frames.size()), "render", o.quiet);
 
   RenderJobResult result;
   result.gl_renderer = context->renderer();
   result.gl_version = context->version();
-  std::vector<scene::Image> sub_frames;
-  std::vector<io::FrameSidecar> sidecars;
+
+  // Stage 3: draw each frame (and its sidecar) and hand it to the encoders.
+  std::vector<io::FrameSidecar> clip_sidecars;
   std::int64_t done = 0;
-  for (const std::int64_t f : frames) {
+  for (const std::int64_t f : job.frames) {
     if (o.interrupted && o.interrupted->load()) {
       writer.cancel();
       result.interrupted = true;
@@ -99,35 +108,31 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
     const anim::Pose& pose = track.poses[i];
-    scene::Image image;
-    const scene::FrameDrawList draw = scene::build_frame(model, binding, track, pose, pose, frame);
+    const scene::FrameDrawList draw =
+        scene::build_frame(job.bound.model, job.bound.binding, track, pose, pose, frame);
     if (o.sidecar != SidecarMode::none) {
-      io::FrameSidecar side = make_sidecar(f, pattern.path_for(f), rc, draw, model, binding, pose);
+      io::FrameSidecar side = make_sidecar(f, job.pattern.path_for(f), rc, draw, job.bound, pose);
       if (o.sidecar == SidecarMode::per_frame) {
         nlohmann::ordered_json j = io::sidecar_json(side);
         j["fps"] = rc.fps;
         j["time_scale"] = rc.time_scale;
-        io::write_json_atomically(io::sidecar_path_for(pattern.path_for(f)), j);
+        io::write_json_atomically(io::sidecar_path_for(job.pattern.path_for(f)), j);
       } else {
-        sidecars.push_back(std::move(side));
+        clip_sidecars.push_back(std::move(side));
       }
     }
-    if (track.shutter_samples.empty()) {
-      image = renderer.render(draw);
-    } else {
-      sub_frames.clear();
-      for (const anim::Pose& sub : track.shutter_samples[i])
-        sub_frames.push_back(renderer.render(scene::build_frame(model, binding, track, sub, pose, frame)));
-      image = scene::average_images(sub_frames);
-    }
-    writer.submit(f, std::move(image));
+    writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame));
     progress.update(static_cast<std::size_t>(++done));
   }
-  if (!result.interrupted) writer.finish();
-  if (!result.interrupted && o.sidecar == SidecarMode::clip)
-    io::write_json_atomically(clip_sidecar_path(rc.output),
-                              io::clip_sidecar_json(sidecars, rc.fps, rc.time_scale));
-  if (!result.interrupted) progress.finish();
+
+  // Stage 4: wait for the encoders; the clip sidecar and the summary only for a whole run.
+  if (!result.interrupted) {
+    writer.finish();
+    if (o.sidecar == SidecarMode::clip)
+      io::write_json_atomically(io::clip_sidecar_path_for(job.pattern),
+                                io::clip_sidecar_json(clip_sidecars, rc.fps, rc.time_scale));
+    progress.finish();
+  }
   result.frames_written = writer.frames_written();
   result.bytes_written = writer.bytes_written();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "io/scene_config.h"
+#include "io/scene/scene_config.h"
 
 namespace papilio::cli {
 
@@ -17,10 +17,9 @@ enum class SidecarMode { none, per_frame, clip };
 
 struct RenderJobOptions {
   io::SceneConfig scene;                 // [render] etc. already holds overrides
-  std::optional<std::string> frames;     // "A-B[:STEP]"; empty: the whole clip
+  std::optional<std::string> frames;  // a --frames list ("0,30,300-310:2"); empty: the whole clip
   std::string gl_backend = "osmesa";
   bool quiet = false;
-  bool output_is_default = true;         // the default folder is created if missing
   unsigned encode_threads = 0;           // 0: one per core
   SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
   const std::atomic<bool>* interrupted = nullptr;  // set by a signal handler
@@ -35,8 +34,6 @@ struct RenderJobResult {
   std::string gl_version;
 };
 
-// Where the one-file sidecar goes: the pattern with its '#' run replaced by "clip", as .json.
-std::filesystem::path clip_sidecar_path(const std::string& output_pattern);
 
 RenderJobResult run_render_job(const RenderJobOptions& options);
 

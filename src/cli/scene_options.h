@@ -1,5 +1,8 @@
 #pragma once
-// --scene and --set, shared by every command that reads a scene.
+// --scene and --set, shared by every command that reads a scene, and the
+// dedicated flags (--fps, --size, ...) that set one scene key each. A flag's
+// value is checked by its key's rule when the scene loads, so each value is
+// validated once, with one message, whichever way it was given.
 
 #include <filesystem>
 #include <optional>
@@ -8,13 +11,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "io/scene_file.h"
+#include "io/scene/scene_file.h"
 
 namespace papilio::cli {
 
 struct SceneOptions {
-  std::string scene_file;          // empty: the embedded default
-  std::vector<std::string> overrides;
+  std::string scene_file;                  // empty: the embedded default
+  std::vector<std::string> overrides;      // --set section.key=value, in order
+  std::vector<io::SceneOverride> flags;    // the command's own flags, in order
 };
 
 inline void add_scene_options(CLI::App& command, SceneOptions& o) {
@@ -23,10 +27,30 @@ inline void add_scene_options(CLI::App& command, SceneOptions& o) {
       ->take_all();
 }
 
+// `--flag VALUE` sets scene key `key`. A string key (a path, a camera mode)
+// takes the text as it is; other keys read it as a TOML value.
+inline CLI::Option* add_key_option(CLI::App& command, SceneOptions& o, const std::string& flag,
+                                   const std::string& key, const std::string& help,
+                                   bool is_string = false) {
+  return command.add_option_function<std::string>(
+      flag,
+      [&o, flag, key, is_string](const std::string& value) {
+        o.flags.push_back({key, value, is_string, flag + " " + value});
+      },
+      help);
+}
+
+// `--flag` (no value) sets boolean scene key `key` to true.
+inline CLI::Option* add_key_flag(CLI::App& command, SceneOptions& o, const std::string& flag,
+                                 const std::string& key, const std::string& help) {
+  return command.add_flag_function(
+      flag, [&o, flag, key](std::int64_t) { o.flags.push_back({key, "true", false, flag}); }, help);
+}
+
 inline io::SceneConfig load_scene(const SceneOptions& o) {
   std::optional<std::filesystem::path> file;
   if (!o.scene_file.empty()) file = o.scene_file;
-  return io::load_scene(file, o.overrides);
+  return io::load_scene(file, o.overrides, o.flags);
 }
 
 }  // namespace papilio::cli

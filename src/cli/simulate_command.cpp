@@ -1,11 +1,13 @@
 // papilio simulate: run the flight, write the trajectory, print a summary.
 #include <iostream>
 
+#include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
-#include "io/trajectory_file.h"
-#include "physics/input_error.h"
+#include "io/export/trajectory_file.h"
+#include "io/file/file_names.h"
+#include "io/file/output_folder.h"
 
 namespace papilio::cli {
 namespace {
@@ -17,14 +19,17 @@ struct SimulateOptions {
   std::int64_t stride = 1;
 };
 
-int run_simulate(const SimulateOptions& o) {
+int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
   const physics::FlightModel model = physics::make_flight_model(config.flight);
   physics::FlightSummary s;
   if (!o.out.empty()) {
     io::trajectory_format_for(o.out);  // reject a bad extension before the run
     physics::RecordedFlight run = physics::record_and_summarize_flight(model, o.stride);
+    io::prepare_output_folder(io::folder_of(o.out));
     io::write_trajectory(o.out, run.samples);
+    if (!common.quiet)
+      std::cerr << "papilio: wrote " << run.samples.size() << " samples to " << o.out << "\n";
     s = run.summary;
   } else {
     s = physics::summarize_flight(model);
@@ -53,7 +58,9 @@ void register_simulate(CLI::App& app, CommandAction& action) {
   c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
   c->add_option("--stride", o->stride, "Write every Nth RK4 step to --out (default 1: all)")
       ->check(CLI::PositiveNumber);
-  c->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
+  c->callback([o, &action] {
+    action = [o](const CommonOptions& common) { return run_simulate(*o, common); };
+  });
 }
 
 }  // namespace papilio::cli

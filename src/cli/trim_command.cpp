@@ -3,9 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/scene_options.h"
-#include "physics/input_error.h"
 #include "physics/trim.h"
 
 namespace papilio::cli {
@@ -17,7 +17,7 @@ struct TrimCommandOptions {
   bool json = false;
 };
 
-int run_trim(const TrimCommandOptions& o) {
+int run_trim(const TrimCommandOptions& o, const CommonOptions&) {
   const io::SceneConfig config = load_scene(o.scene);
   if (!(o.search.phi_min_deg < o.search.phi_max_deg) || o.search.phi_min_deg < -90 ||
       o.search.phi_max_deg > 90)
@@ -53,7 +53,8 @@ void register_trim(CLI::App& app, CommandAction& action) {
   c->add_option("--min-deg", o->search.phi_min_deg, "Lowest phi_up searched (default 0)");
   c->add_option("--max-deg", o->search.phi_max_deg, "Highest phi_up searched (default 45)");
   c->add_flag("--json", o->json, "Print JSON");
-  c->callback([o, &action] { action = [o] { return run_trim(*o); }; });
+  c->callback(
+      [o, &action] { action = [o](const CommonOptions& common) { return run_trim(*o, common); }; });
 }
 
 }  // namespace papilio::cli

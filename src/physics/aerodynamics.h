@@ -13,7 +13,8 @@ double flap_torque_n_m(const AirParams& air, const SpanMoments& moments, double 
 
 // The paper's two efficiencies (§3). Both are independent of ω.
 // speed efficiency = F / v_w² = ½ ρ C_d S2 / L²;  torque efficiency = F / τ = S2 / S3.
-double speed_efficiency_kg_m(const AirParams& air, const SpanMoments& moments, double wing_length_m);
+double speed_efficiency_kg_m(const AirParams& air, const SpanMoments& moments,
+                             double wing_length_m);
 double torque_efficiency_per_m(const SpanMoments& moments);
 
 struct WingForces {

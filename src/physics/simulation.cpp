@@ -79,8 +79,8 @@ std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t s
 
 FlightSummary summarize_flight(const FlightModel& m) {
   SummaryBuilder summary(m);
-  const State end =
-      run_flight(m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); });
+  const State end = run_flight(
+      m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); });
   return summary.finish(end);
 }
 

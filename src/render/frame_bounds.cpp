@@ -153,7 +153,9 @@ FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants
   } else {
     const float nf = static_cast<float>(n);
     // Clamp in float first: a caster far outside the map must not overflow int.
-    const auto texel = [nf](float t) { return static_cast<int>(std::clamp(t, -16.0f, nf + 16.0f)); };
+    const auto texel = [nf](float t) {
+      return static_cast<int>(std::clamp(t, -16.0f, nf + 16.0f));
+    };
     footprint = {texel(std::floor(uv_lo.x * nf)), texel(std::floor(uv_lo.y * nf)),
                  texel(std::ceil(uv_hi.x * nf)), texel(std::ceil(uv_hi.y * nf))};
   }
@@ -162,8 +164,9 @@ FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants
   b.shadow = true;
   b.shadow_clear = grow_clamped(region, kShadowClearMarginTexels, n);
   const float inv_n = 1.0f / static_cast<float>(n);
-  b.shadow_region_uv = glm::vec4(static_cast<float>(region.x0) * inv_n, static_cast<float>(region.y0) * inv_n,
-                                 static_cast<float>(region.x1) * inv_n, static_cast<float>(region.y1) * inv_n);
+  b.shadow_region_uv =
+      glm::vec4(static_cast<float>(region.x0) * inv_n, static_cast<float>(region.y0) * inv_n,
+                static_cast<float>(region.x1) * inv_n, static_cast<float>(region.y1) * inv_n);
 
   // The region's corners on the ground plane: solve the affine world -> uv
   // map restricted to y = ground height for (x, z).

@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 
 namespace papilio::render::detail {
 namespace {
@@ -27,8 +27,8 @@ void validate(const scene::FrameDrawList& frame, int mesh_count) {
     throw InputError("sun direction_to_sun " + vec_text(sun) + " must be finite and non-zero");
   }
   if (!(frame.environment.ground_tile_m > 0.0f)) {
-    throw InputError("environment ground_tile_m " + std::to_string(frame.environment.ground_tile_m) +
-                     " must be > 0 m");
+    throw InputError("environment ground_tile_m " +
+                     std::to_string(frame.environment.ground_tile_m) + " must be > 0 m");
   }
   if (!(frame.shadow_radius_m > 0.0f)) {
     throw InputError("shadow_radius_m " + std::to_string(frame.shadow_radius_m) +

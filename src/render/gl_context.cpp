@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "render/gl_backends.h"
 
 namespace papilio::render {

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <string>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "render/gl_check.h"
 
 namespace papilio::render::detail {
@@ -18,7 +18,7 @@ std::string mesh_label(const scene::Mesh& mesh, std::size_t index) {
 
 void validate(const scene::Model& model, GLint max_texture_size_px) {
   for (std::size_t t = 0; t < model.textures.size(); ++t) {
-    const scene::Texture& tex = model.textures[t];
+    const Image& tex = model.textures[t];
     if (tex.width <= 0 || tex.height <= 0 || tex.width > max_texture_size_px ||
         tex.height > max_texture_size_px) {
       throw InputError("texture " + std::to_string(t) + " is " + std::to_string(tex.width) + "x" +
@@ -62,7 +62,7 @@ void validate(const scene::Model& model, GLint max_texture_size_px) {
   }
 }
 
-GlObject upload_texture(const scene::Texture& tex) {
+GlObject upload_texture(const Image& tex) {
   GlObject texture(GlKind::texture);
   glBindTexture(GL_TEXTURE_2D, texture.id());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -117,7 +117,7 @@ GpuMesh upload_mesh(const scene::Mesh& mesh) {
 GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px)
     : materials_(model.materials) {
   validate(model, max_texture_size_px);
-  for (const scene::Texture& tex : model.textures) textures_.push_back(upload_texture(tex));
+  for (const Image& tex : model.textures) textures_.push_back(upload_texture(tex));
   for (const scene::Mesh& mesh : model.meshes) meshes_.push_back(upload_mesh(mesh));
   check_gl("uploading the model (meshes and textures)");
 }

@@ -6,18 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "base/srgb.h"
+
 namespace papilio::render::detail {
 namespace {
-
-float srgb_to_linear(float s) {
-  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
-}
-
-std::uint8_t linear_to_srgb_byte(float linear) {
-  const float l = std::clamp(linear, 0.0f, 1.0f);
-  const float s = l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
-  return static_cast<std::uint8_t>(std::lround(s * 255.0f));
-}
 
 const std::array<float, 256>& srgb_decode_table() {
   static const std::array<float, 256> table = [] {
@@ -32,7 +24,7 @@ const std::array<float, 256>& srgb_decode_table() {
 
 }  // namespace
 
-void flip_rows_in_place(scene::Image& image) {
+void flip_rows_in_place(Image& image) {
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 4u;
   std::uint8_t* data = image.rgba.data();
   for (int top = 0, bottom = image.height - 1; top < bottom; ++top, --bottom) {
@@ -42,7 +34,7 @@ void flip_rows_in_place(scene::Image& image) {
   }
 }
 
-void unpremultiply_srgb_in_place(scene::Image& image) {
+void unpremultiply_srgb_in_place(Image& image) {
   const std::array<float, 256>& decode = srgb_decode_table();
   std::uint8_t* p = image.rgba.data();
   const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "render/gl_check.h"
 
 namespace papilio::render::detail {
@@ -27,7 +27,8 @@ void validate(int width_px, int height_px, int msaa) {
                      " px (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS, GL_MAX_TEXTURE_SIZE)");
   }
   // The layer is a multisampled colour texture beside a depth renderbuffer.
-  const GLint max_samples = std::min(get_gl_int(GL_MAX_SAMPLES), get_gl_int(GL_MAX_COLOR_TEXTURE_SAMPLES));
+  const GLint max_samples =
+      std::min(get_gl_int(GL_MAX_SAMPLES), get_gl_int(GL_MAX_COLOR_TEXTURE_SAMPLES));
   if (msaa < 0 || msaa > max_samples) {
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
                      "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");

@@ -54,13 +54,13 @@ Renderer::~Renderer() {
 
 int Renderer::samples() const { return impl_->targets.samples(); }
 
-scene::Image Renderer::render(const scene::FrameDrawList& frame) {
-  scene::Image image;
+Image Renderer::render(const scene::FrameDrawList& frame) {
+  Image image;
   render(frame, image);
   return image;
 }
 
-void Renderer::render(const scene::FrameDrawList& frame, scene::Image& out) {
+void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
   context_.make_current();
   Impl& r = *impl_;
   const int width = settings_.width;

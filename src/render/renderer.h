@@ -1,5 +1,5 @@
 #pragma once
-// Draws a scene::FrameDrawList into a scene::Image with GL (DESIGN.md
+// Draws a scene::FrameDrawList into a Image with GL (DESIGN.md
 // "Rendering"): sun + shadow map onto the ground, sky gradient, checker
 // ground, lit textured double-sided alpha-cut materials, optional trail, MSAA,
 // sRGB-correct output, optional straight alpha. Always into our own FBOs.
@@ -8,9 +8,9 @@
 
 #include <memory>
 
+#include "base/image.h"
 #include "render/gl_context.h"
 #include "scene/draw_list.h"
-#include "scene/image.h"
 #include "scene/model.h"
 
 namespace papilio::render {
@@ -31,9 +31,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  scene::Image render(const scene::FrameDrawList& frame);
+  Image render(const scene::FrameDrawList& frame);
   // Same, reusing `out`'s storage (no allocation once it has the right size).
-  void render(const scene::FrameDrawList& frame, scene::Image& out);
+  void render(const scene::FrameDrawList& frame, Image& out);
 
   const RenderSettings& settings() const { return settings_; }
   int samples() const;  // actual MSAA samples the driver gave, 0 = none

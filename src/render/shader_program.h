@@ -33,8 +33,12 @@ class ShaderProgram {
   GlObject program_;
 };
 
-inline void set_uniform(GLint loc, const glm::mat4& m) { glUniformMatrix4fv(loc, 1, GL_FALSE, &m[0][0]); }
-inline void set_uniform(GLint loc, const glm::mat3& m) { glUniformMatrix3fv(loc, 1, GL_FALSE, &m[0][0]); }
+inline void set_uniform(GLint loc, const glm::mat4& m) {
+  glUniformMatrix4fv(loc, 1, GL_FALSE, &m[0][0]);
+}
+inline void set_uniform(GLint loc, const glm::mat3& m) {
+  glUniformMatrix3fv(loc, 1, GL_FALSE, &m[0][0]);
+}
 inline void set_uniform(GLint loc, const glm::vec4& v) { glUniform4fv(loc, 1, &v[0]); }
 inline void set_uniform(GLint loc, const glm::vec3& v) { glUniform3fv(loc, 1, &v[0]); }
 inline void set_uniform(GLint loc, const glm::vec2& v) { glUniform2fv(loc, 1, &v[0]); }

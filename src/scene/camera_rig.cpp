@@ -49,7 +49,8 @@ CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double p
   v.far_m = static_cast<float>(s.far_m);
   // Built in double, then rounded: keeps precision far along the flight (z ~ 70 m).
   v.view = glm::mat4(glm::lookAt(eye, look_at, glm::dvec3(0.0, 1.0, 0.0)));
-  v.projection = glm::mat4(glm::perspective(glm::radians(s.vertical_fov_deg), aspect, s.near_m, s.far_m));
+  v.projection =
+      glm::mat4(glm::perspective(glm::radians(s.vertical_fov_deg), aspect, s.near_m, s.far_m));
   return v;
 }
 

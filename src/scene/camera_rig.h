@@ -1,5 +1,5 @@
 #pragma once
-// Cameras that watch the flight (issue 3): follow (a chase camera that lags a
+// Cameras that watch the flight: follow (a chase camera that lags a
 // little), side (tracks the flight from the side, the paper's Fig. 4 as an
 // animation), fixed (a point in the world watching it pass).
 

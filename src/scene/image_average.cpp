@@ -5,21 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/srgb.h"
+
 namespace papilio::scene {
-namespace {
-
-double srgb_to_linear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
-std::uint8_t linear_to_srgb_byte(double l) {
-  l = std::clamp(l, 0.0, 1.0);
-  const double c = l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-  return static_cast<std::uint8_t>(std::lround(c * 255.0));
-}
-
-}  // namespace
-
 Image average_images(const std::vector<Image>& images) {
   if (images.empty()) throw std::invalid_argument("average_images: no images");
   if (images.size() == 1) return images.front();
@@ -29,7 +17,8 @@ Image average_images(const std::vector<Image>& images) {
     return t;
   }();
   const Image& first = images.front();
-  const std::size_t pixels = static_cast<std::size_t>(first.width) * static_cast<std::size_t>(first.height);
+  const std::size_t pixels =
+      static_cast<std::size_t>(first.width) * static_cast<std::size_t>(first.height);
   std::vector<double> sum(pixels * 4, 0.0);
   for (const Image& im : images) {
     if (im.width != first.width || im.height != first.height)

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "scene/image.h"
+#include "base/image.h"
 
 namespace papilio::scene {
 

@@ -8,19 +8,14 @@
 
 #include <glm/glm.hpp>
 
+#include "base/image.h"
+
 namespace papilio::scene {
 
 struct Vertex {
   glm::vec3 position{0.0f};  // metres, in the owning node's frame
   glm::vec3 normal{0.0f, 1.0f, 0.0f};
   glm::vec2 uv{0.0f};
-};
-
-// 8-bit RGBA, rows top to bottom, colour channels sRGB-encoded (as in PNG/glTF).
-struct Texture {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;
 };
 
 struct Material {
@@ -49,7 +44,7 @@ struct Model {
   std::vector<ModelNode> nodes;
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
-  std::vector<Texture> textures;
+  std::vector<Image> textures;  // sRGB colour, as in PNG/glTF
 };
 
 // Which nodes the animation drives ([model] section of the scene).

@@ -37,11 +37,20 @@ std::vector<glm::mat4> rest_world_transforms(const Model& model) {
   return out;
 }
 
+glm::dmat4 rest_world_transform(const Model& model, int node) {
+  if (node < 0) return glm::dmat4(1.0);
+  std::vector<int> chain;  // node, its parent, ..., the root
+  for (int n = node; n >= 0; n = model.nodes[static_cast<std::size_t>(n)].parent)
+    chain.push_back(n);
+  glm::dmat4 world(model.nodes[static_cast<std::size_t>(chain.back())].local_transform);
+  for (auto it = chain.rbegin() + 1; it != chain.rend(); ++it)
+    world = world * glm::dmat4(model.nodes[static_cast<std::size_t>(*it)].local_transform);
+  return world;
+}
+
 glm::dmat4 body_motion(const Model& model, const ModelBinding& binding, const anim::Pose& pose) {
-  const glm::dmat4 body_rest = binding.body >= 0
-                                   ? evaluate(model, rest_locals(model))[static_cast<std::size_t>(binding.body)]
-                                   : glm::dmat4(1.0);
-  const glm::dvec3 body_origin(body_rest[3]);
+  // Only the body's own chain: the whole hierarchy is not needed to place one node.
+  const glm::dvec3 body_origin(rest_world_transform(model, binding.body)[3]);
   // Nose (+z) up (+y) is a rotation by -φ about +x (MODEL.md frame).
   return glm::translate(glm::dmat4(1.0), pose.body_position_m) *
          glm::rotate(glm::dmat4(1.0), -pose.body_pitch_rad, glm::dvec3(1, 0, 0)) *

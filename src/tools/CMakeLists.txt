@@ -4,4 +4,4 @@ add_library(papilio_butterfly_asset STATIC
 target_link_libraries(papilio_butterfly_asset PUBLIC papilio_scene papilio_options)
 
 add_executable(make_butterfly make_butterfly.cpp)
-target_link_libraries(make_butterfly PRIVATE papilio_butterfly_asset papilio_io papilio_options)
+target_link_libraries(make_butterfly PRIVATE papilio_butterfly_asset papilio_io_export papilio_options)

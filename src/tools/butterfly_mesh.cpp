@@ -33,7 +33,8 @@ void smooth_normals(scene::Mesh& mesh) {
 
 }  // namespace
 
-scene::Mesh make_tube(const std::string& name, const std::vector<TubeSection>& sections, int segments, int material) {
+scene::Mesh make_tube(const std::string& name, const std::vector<TubeSection>& sections,
+                      int segments, int material) {
   scene::Mesh mesh;
   mesh.name = name;
   mesh.material = material;
@@ -44,7 +45,8 @@ scene::Mesh make_tube(const std::string& name, const std::vector<TubeSection>& s
     return glm::normalize(d);
   };
   const auto ring_vertex = [&](std::uint32_t ring, int j) {
-    return 1u + ring * static_cast<std::uint32_t>(segments) + static_cast<std::uint32_t>(j % segments);
+    return 1u + ring * static_cast<std::uint32_t>(segments) +
+           static_cast<std::uint32_t>(j % segments);
   };
   // Pole at the start, rings, pole at the end.
   mesh.vertices.push_back({sections.front().centre, {}, {0.5f, 0.0f}});
@@ -56,7 +58,8 @@ scene::Mesh make_tube(const std::string& name, const std::vector<TubeSection>& s
     const TubeSection& s = sections[static_cast<std::size_t>(i)];
     for (int j = 0; j < segments; ++j) {
       const float a = 2.0f * std::numbers::pi_v<float> * float(j) / float(segments);
-      const glm::vec3 p = s.centre + s.radius_side_m * std::cos(a) * side + s.radius_up_m * std::sin(a) * up;
+      const glm::vec3 p =
+          s.centre + s.radius_side_m * std::cos(a) * side + s.radius_up_m * std::sin(a) * up;
       mesh.vertices.push_back({p, {}, {float(j) / float(segments), float(i) / float(n - 1)}});
     }
   }
@@ -76,7 +79,8 @@ scene::Mesh make_tube(const std::string& name, const std::vector<TubeSection>& s
   return mesh;
 }
 
-scene::Mesh make_ellipsoid(const std::string& name, glm::vec3 radii_m, int rings, int segments, int material) {
+scene::Mesh make_ellipsoid(const std::string& name, glm::vec3 radii_m, int rings, int segments,
+                           int material) {
   std::vector<TubeSection> sections;
   for (int i = 0; i < rings; ++i) {
     // Sections at the ring latitudes, poles excluded (make_tube adds them).
@@ -92,8 +96,8 @@ scene::Mesh make_ellipsoid(const std::string& name, glm::vec3 radii_m, int rings
   return mesh;
 }
 
-scene::Mesh make_wing(const std::string& name, float wing_length_m, float side, int cells_x, int cells_z,
-                      int material) {
+scene::Mesh make_wing(const std::string& name, float wing_length_m, float side, int cells_x,
+                      int cells_z, int material) {
   scene::Mesh mesh;
   mesh.name = name;
   mesh.material = material;
@@ -112,7 +116,8 @@ scene::Mesh make_wing(const std::string& name, float wing_length_m, float side, 
   };
   std::map<std::pair<int, int>, std::uint32_t> vertex_of;  // grid corner -> vertex, shared by cells
   const auto corner = [&](int gx, int gz) {
-    const auto [it, inserted] = vertex_of.try_emplace({gx, gz}, static_cast<std::uint32_t>(mesh.vertices.size()));
+    const auto [it, inserted] =
+        vertex_of.try_emplace({gx, gz}, static_cast<std::uint32_t>(mesh.vertices.size()));
     if (inserted) {
       const float u = float(gx) / float(cells_x);
       const float v = float(gz) / float(cells_z);
@@ -126,7 +131,8 @@ scene::Mesh make_wing(const std::string& name, float wing_length_m, float side, 
       if (!cell_on_wing(cx, cz)) continue;
       const std::uint32_t a = corner(cx, cz), b = corner(cx + 1, cz), c = corner(cx + 1, cz + 1),
                           d = corner(cx, cz + 1);
-      // a-b runs outward, a-d backward: (a, c, d) faces +Y on the left wing; mirroring to -X flips it.
+      // a-b runs outward, a-d backward: (a, c, d) faces +Y on the left wing; mirroring to -X flips
+      // it.
       if (side > 0.0f) {
         add_triangle(mesh, a, c, d);
         add_triangle(mesh, a, b, c);

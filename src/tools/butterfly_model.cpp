@@ -21,7 +21,8 @@ struct BodySize {
   glm::vec3 hinge() const { return s * glm::vec3(0.0021f, 0.0011f, 0.0012f); }  // left hinge
 };
 
-int add_node(scene::Model& model, const std::string& name, int parent, glm::vec3 translation_m, int mesh = -1) {
+int add_node(scene::Model& model, const std::string& name, int parent, glm::vec3 translation_m,
+             int mesh = -1) {
   scene::ModelNode node;
   node.name = name;
   node.parent = parent;

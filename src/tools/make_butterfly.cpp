@@ -12,8 +12,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/gltf_writer.h"
-#include "physics/input_error.h"
+#include "base/input_error.h"
+#include "io/export/gltf_writer.h"
 #include "tools/butterfly_model.h"
 
 namespace {
@@ -26,8 +26,8 @@ struct Options {
 double parse_length(std::string_view text) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0.005 ||
-      value > 0.5) {
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) ||
+      value < 0.005 || value > 0.5) {
     throw papilio::InputError("--wing-length-m " + std::string(text) +
                               " is not allowed; give a length in metres between 0.005 and 0.5");
   }
@@ -50,7 +50,8 @@ Options parse(int argc, char** argv) {
       std::puts("usage: make_butterfly [--out assets/butterfly.glb] [--wing-length-m 0.055]");
       std::exit(0);
     } else {
-      throw papilio::InputError("unknown option '" + std::string(arg) + "'; allowed: --out, --wing-length-m");
+      throw papilio::InputError("unknown option '" + std::string(arg) +
+                                "'; allowed: --out, --wing-length-m");
     }
   }
   return options;
@@ -61,7 +62,8 @@ Options parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
-    const papilio::io::GltfFormat format = papilio::io::gltf_format_for_path(options.out);  // fail fast
+    const papilio::io::GltfFormat format =
+        papilio::io::gltf_format_for_path(options.out);  // fail fast
     const papilio::scene::Model model = papilio::tools::make_butterfly_model(options.butterfly);
     papilio::io::write_gltf(model, options.out, format);
     return 0;

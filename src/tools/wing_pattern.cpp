@@ -13,14 +13,17 @@ using glm::dvec2;
 Polyline smooth(const Polyline& control, int samples_per_span = 8) {
   if (control.size() < 3) return control;
   Polyline out;
-  const auto at = [&](int i) { return control[static_cast<std::size_t>(std::clamp(i, 0, int(control.size()) - 1))]; };
+  const auto at = [&](int i) {
+    return control[static_cast<std::size_t>(std::clamp(i, 0, int(control.size()) - 1))];
+  };
   for (int i = 0; i + 1 < static_cast<int>(control.size()); ++i) {
     const dvec2 p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
     for (int s = 0; s < samples_per_span; ++s) {
       const double t = double(s) / samples_per_span;
       const double t2 = t * t, t3 = t2 * t;
-      out.push_back(0.5 * ((2.0 * p1) + (-p0 + p2) * t + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2 +
-                           (-p0 + 3.0 * p1 - 3.0 * p2 + p3) * t3));
+      out.push_back(0.5 *
+                    ((2.0 * p1) + (-p0 + p2) * t + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2 +
+                     (-p0 + 3.0 * p1 - 3.0 * p2 + p3) * t3));
     }
   }
   out.push_back(control.back());
@@ -38,7 +41,8 @@ dvec2 point_at(const Polyline& line, double t) {
   double remaining = std::clamp(t, 0.0, 1.0) * length(line);
   for (std::size_t i = 1; i < line.size(); ++i) {
     const double segment = glm::distance(line[i - 1], line[i]);
-    if (remaining <= segment && segment > 0.0) return glm::mix(line[i - 1], line[i], remaining / segment);
+    if (remaining <= segment && segment > 0.0)
+      return glm::mix(line[i - 1], line[i], remaining / segment);
     remaining -= segment;
   }
   return line.back();
@@ -64,18 +68,46 @@ dvec2 inset(const Polyline& margin, double t, dvec2 centre, double depth) {
 
 WingPattern make_pattern() {
   WingPattern w;
-  w.fore_costa = smooth({{0.00, 0.05}, {0.12, 0.10}, {0.30, 0.145}, {0.50, 0.175}, {0.70, 0.195}, {0.86, 0.20},
-                         {0.95, 0.192}, {1.00, 0.17}});
+  w.fore_costa = smooth({{0.00, 0.05},
+                         {0.12, 0.10},
+                         {0.30, 0.145},
+                         {0.50, 0.175},
+                         {0.70, 0.195},
+                         {0.86, 0.20},
+                         {0.95, 0.192},
+                         {1.00, 0.17}});
   w.fore_termen = smooth({{1.00, 0.17}, {0.995, 0.12}, {0.975, 0.05}, {0.94, -0.03}, {0.895, -0.10},
                           {0.845, -0.155}, {0.80, -0.185}});
-  w.fore_inner = smooth({{0.80, -0.185}, {0.64, -0.17}, {0.45, -0.125}, {0.26, -0.075}, {0.10, -0.03}, {0.00, -0.01}});
+  w.fore_inner = smooth({{0.80, -0.185},
+                         {0.64, -0.17},
+                         {0.45, -0.125},
+                         {0.26, -0.075},
+                         {0.10, -0.03},
+                         {0.00, -0.01}});
 
-  w.hind_front = smooth({{0.00, 0.01}, {0.16, -0.01}, {0.36, -0.05}, {0.53, -0.10}, {0.63, -0.165}});
-  w.hind_termen = smooth({{0.63, -0.165}, {0.685, -0.26}, {0.67, -0.37}, {0.615, -0.47}, {0.535, -0.545}});
-  w.hind_tail = smooth({{0.535, -0.545}, {0.522, -0.61}, {0.505, -0.675}, {0.49, -0.72}, {0.47, -0.73},
-                        {0.455, -0.71}, {0.458, -0.645}, {0.462, -0.59}}, 6);
-  w.hind_inner = smooth({{0.462, -0.59}, {0.40, -0.60}, {0.33, -0.615}, {0.26, -0.61}, {0.20, -0.575},
-                         {0.14, -0.50}, {0.085, -0.38}, {0.045, -0.23}, {0.015, -0.09}, {0.00, 0.01}});
+  w.hind_front =
+      smooth({{0.00, 0.01}, {0.16, -0.01}, {0.36, -0.05}, {0.53, -0.10}, {0.63, -0.165}});
+  w.hind_termen =
+      smooth({{0.63, -0.165}, {0.685, -0.26}, {0.67, -0.37}, {0.615, -0.47}, {0.535, -0.545}});
+  w.hind_tail = smooth({{0.535, -0.545},
+                        {0.522, -0.61},
+                        {0.505, -0.675},
+                        {0.49, -0.72},
+                        {0.47, -0.73},
+                        {0.455, -0.71},
+                        {0.458, -0.645},
+                        {0.462, -0.59}},
+                       6);
+  w.hind_inner = smooth({{0.462, -0.59},
+                         {0.40, -0.60},
+                         {0.33, -0.615},
+                         {0.26, -0.61},
+                         {0.20, -0.575},
+                         {0.14, -0.50},
+                         {0.085, -0.38},
+                         {0.045, -0.23},
+                         {0.015, -0.09},
+                         {0.00, 0.01}});
 
   // Forewing venation: a discal cell, veins radiating from its end to the margins.
   const dvec2 fore_cell_top_end{0.50, 0.105};
@@ -95,7 +127,8 @@ WingPattern make_pattern() {
   w.fore_veins.push_back(vein({0.02, -0.01}, {0.79, -0.178}, 0.03));                 // anal vein
   // Pale spots between the veins, inside the black margin.
   const double fore_spot_ts[] = {0.075, 0.21, 0.355, 0.505, 0.66, 0.815, 0.945};
-  for (const double t : fore_spot_ts) w.fore_margin_spots.push_back(inset(w.fore_termen, t, fore_cell_end, 0.05));
+  for (const double t : fore_spot_ts)
+    w.fore_margin_spots.push_back(inset(w.fore_termen, t, fore_cell_end, 0.05));
 
   // Hind wing venation: cell near the base, veins fanning out, one into the tail.
   const dvec2 hind_cell_end{0.30, -0.23};
@@ -150,7 +183,8 @@ bool inside_polygon(const Polyline& polygon, glm::dvec2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const glm::dvec2 a = polygon[i], b = polygon[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+      inside = !inside;
   }
   return inside;
 }

@@ -58,8 +58,9 @@ dvec3 hindwing_colour(const WingPattern& w, dvec2 p) {
   const double d_eye = glm::distance(p, w.eyespot);
   if (d_eye < 0.034) return d_eye < 0.013 ? kBlack : kOrange;  // orange eyespot with a black pupil
   if (min_distance(w.hind_veins, p) < vein_half_width(p)) return kBlack;
-  const double d_margin = std::min({distance_to_polyline(w.hind_termen, p), distance_to_polyline(w.hind_tail, p),
-                                    p.x > 0.3 ? distance_to_polyline(w.hind_inner, p) : 1e9});
+  const double d_margin =
+      std::min({distance_to_polyline(w.hind_termen, p), distance_to_polyline(w.hind_tail, p),
+                p.x > 0.3 ? distance_to_polyline(w.hind_inner, p) : 1e9});
   const bool in_tail = p.y < -0.585 && p.x > 0.43;
   if (d_margin < 0.125 || in_tail) {
     if (nearest(w.hind_lunules, p) < 0.02) return kYellow;
@@ -73,13 +74,14 @@ dvec3 hindwing_colour(const WingPattern& w, dvec2 p) {
 
 }  // namespace
 
-scene::Texture paint_wing_texture(int width_px, int height_px) {
+Image paint_wing_texture(int width_px, int height_px) {
   const WingPattern& w = wing_pattern();
   const Polyline fore = w.fore_outline();
-  scene::Texture texture;
+  Image texture;
   texture.width = width_px;
   texture.height = height_px;
-  texture.rgba.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 4, 0);
+  texture.rgba.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 4,
+                      0);
   const double z_span = kWingZTop - kWingZBottom;
   const auto to_wing = [&](double column, double row) {
     return dvec2(column / width_px, kWingZTop - row / height_px * z_span);
@@ -89,13 +91,15 @@ scene::Texture paint_wing_texture(int width_px, int height_px) {
       // 2x2 supersampled coverage: alpha-to-coverage and mipmaps get a smooth edge.
       int covered = 0;
       for (const double dy : {0.25, 0.75}) {
-        for (const double dx : {0.25, 0.75}) covered += inside_wing(to_wing(column + dx, row + dy)) ? 1 : 0;
+        for (const double dx : {0.25, 0.75})
+          covered += inside_wing(to_wing(column + dx, row + dy)) ? 1 : 0;
       }
       if (covered == 0) continue;  // transparent black: no bright fringe when filtered
       const dvec2 p = to_wing(column + 0.5, row + 0.5);
       const dvec3 colour = inside_polygon(fore, p) ? forewing_colour(w, p) : hindwing_colour(w, p);
       std::uint8_t* texel = &texture.rgba[(static_cast<std::size_t>(row) * width_px + column) * 4];
-      for (int c = 0; c < 3; ++c) texel[c] = static_cast<std::uint8_t>(std::lround(std::clamp(colour[c], 0.0, 255.0)));
+      for (int c = 0; c < 3; ++c)
+        texel[c] = static_cast<std::uint8_t>(std::lround(std::clamp(colour[c], 0.0, 255.0)));
       texel[3] = static_cast<std::uint8_t>(covered * 255 / 4);
     }
   }

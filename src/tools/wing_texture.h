@@ -7,6 +7,6 @@
 
 namespace papilio::tools {
 
-scene::Texture paint_wing_texture(int width_px, int height_px);
+Image paint_wing_texture(int width_px, int height_px);
 
 }  // namespace papilio::tools

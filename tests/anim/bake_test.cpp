@@ -1,11 +1,11 @@
-// Baking the run into frames (issue 3 "Pose from physics").
+// Baking the run into frames.
 #include "anim/bake.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "physics/simulation.h"
 
 namespace papilio::anim {
@@ -69,7 +69,8 @@ TEST(Bake, PoseCarriesPositionPitchAndFlap) {
 TEST(Bake, PitchIsSharpByDefaultAndSmoothedOnlyWhenAsked) {
   const auto m = short_flight();
   // At the reversal t = 0.025 s the physics switches φ; a smoothed pitch lies between.
-  EXPECT_NEAR(rendered_pitch_rad(m, 0.025, 0.01), 0.5 * m.params.stroke.phi_up_rad, 0.05 * m.params.stroke.phi_up_rad);
+  EXPECT_NEAR(rendered_pitch_rad(m, 0.025, 0.01), 0.5 * m.params.stroke.phi_up_rad,
+              0.05 * m.params.stroke.phi_up_rad);
   const double sharp = rendered_pitch_rad(m, 0.0249, 0.0);
   EXPECT_EQ(sharp, m.params.stroke.phi_up_rad);
 }
@@ -106,10 +107,18 @@ TEST(Bake, BeatMeanRemovesTheBob) {
   EXPECT_GT(t.poses.back().beat_mean_velocity_m_s.z, 0.5);
 }
 
-TEST(Bake, BadRatesAndRangesAreInputErrors) {
+TEST(Bake, BadRatesArePreconditionsAndBadRangesInputErrors) {
   const auto m = short_flight();
-  EXPECT_THROW(bake_track(m, {.fps = 0}), InputError);
-  EXPECT_THROW(bake_track(m, {.fps = -1}), InputError);
+  // render.fps and render.time_scale are checked where the scene is read; here they are a bug.
+  try {
+    bake_track(m, {.fps = 0});
+    FAIL() << "no exception";
+  } catch (const InputError&) {
+    FAIL() << "a bad fps reaching bake_track is a precondition failure, not bad input";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << "names a flag: " << e.what();
+  }
+  EXPECT_THROW(bake_track(m, {.fps = -1}), std::invalid_argument);
   EXPECT_THROW(bake_track(m, {.fps = 60, .first_frame = 5, .last_frame = 4}), InputError);
   EXPECT_THROW(bake_track(m, {.fps = 60, .first_frame = 0, .last_frame = 121}), InputError);
 }

@@ -35,7 +35,7 @@
 #include <vector>
 
 #include "cli/render_job.h"
-#include "io/scene_file.h"
+#include "io/scene/scene_file.h"
 
 namespace {
 
@@ -89,7 +89,6 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;
-  job.output_is_default = false;
   job.encode_threads = encode_threads;
   const double cpu0 = process_cpu_seconds();
   const papilio::cli::RenderJobResult r = papilio::cli::run_render_job(job);
@@ -206,7 +205,8 @@ int main(int argc, char** argv) {
     else if (a == "--frames") frames = value();
     else if (a == "--long-frames") long_frames = value();
     else if (a == "--gl") gl = value();
-    else if (a == "--encode-threads") encode_threads = static_cast<unsigned>(std::atoi(value().c_str()));
+    else if (a == "--encode-threads")
+      encode_threads = static_cast<unsigned>(std::atoi(value().c_str()));
     else if (a == "--no-long") run_long = false;
     else {
       std::cerr << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "

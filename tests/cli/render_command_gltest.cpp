@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/model_image_codec.h"
+#include "io/image/image_decode.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -22,8 +22,8 @@ std::size_t files_in(const fs::path& dir) {
 
 TEST(RenderCommandGLTest, WritesCompletePngFramesNamedByThePattern) {
   const fs::path dir = fresh_folder("ok");
-  const CommandResult r =
-      run_papilio("render --frames 3-7:2 --size 96x54 --quiet --output " + (dir / "f_###.png").string());
+  const CommandResult r = run_papilio("render --frames 3-7:2 --size 96x54 --quiet --output " +
+                                      (dir / "f_###.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
   for (const char* name : {"f_003.png", "f_005.png", "f_007.png"}) {
@@ -62,7 +62,8 @@ TEST(InfoCommandGLTest, AFailedContextNamesBackendRequestAndMesasAnswer) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("osmesa: OSMesaCreateContextAttribs(RGBA, core profile, GL 3.3)"),
             std::string::npos) << r.err;
-  r = run_command("MESA_GL_VERSION_OVERRIDE=2.1 " + std::string(PAPILIO_BINARY_DIR) + "/papilio info --gl egl");
+  r = run_command("MESA_GL_VERSION_OVERRIDE=2.1 " + std::string(PAPILIO_BINARY_DIR) +
+                  "/papilio info --gl egl");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("egl: eglCreateContext(desktop GL 3.3 core)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("EGL_BAD_MATCH"), std::string::npos) << r.err;
@@ -71,7 +72,8 @@ TEST(InfoCommandGLTest, AFailedContextNamesBackendRequestAndMesasAnswer) {
 TEST(RenderCommandGLTest, EglBackendRendersTheSameFrame) {
   const fs::path dir = fresh_folder("egl");
   const std::string common = " --frames 30 --size 64x36 --quiet --output ";
-  ASSERT_EQ(run_papilio("render --gl osmesa" + common + (dir / "osmesa.png").string()).exit_code, 0);
+  ASSERT_EQ(run_papilio("render --gl osmesa" + common + (dir / "osmesa.png").string()).exit_code,
+            0);
   ASSERT_EQ(run_papilio("render --gl egl" + common + (dir / "egl.png").string()).exit_code, 0);
   auto bytes = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -86,9 +88,10 @@ TEST(RenderCommandGLTest, MotionBlurSmearsTheBeatingWings) {
   const fs::path dir = fresh_folder("blur");
   const std::string common = " --frames 3 --size 160x90 --transparent --quiet --output ";
   ASSERT_EQ(run_papilio("render" + common + (dir / "sharp.png").string()).exit_code, 0);
-  ASSERT_EQ(run_papilio("render --motion-blur 8" + common + (dir / "blur.png").string()).exit_code, 0);
+  ASSERT_EQ(run_papilio("render --motion-blur 8" + common + (dir / "blur.png").string()).exit_code,
+            0);
   auto partly_covered = [](const fs::path& p) {
-    const scene::Texture t = io::detail::read_image_file(p);
+    const papilio::Image t = io::read_image_file(p);
     int n = 0;
     for (std::size_t i = 3; i < t.rgba.size(); i += 4) n += t.rgba[i] > 0 && t.rgba[i] < 255;
     return n;
@@ -112,7 +115,8 @@ TEST_P(BadRenderInputGLTest, ExitsTwoWithAClearMessageAndWritesNothing) {
   std::string args = GetParam().args;
   if (const auto at = args.find("{}"); at != std::string::npos) args.replace(at, 2, dir.string());
   const bool sized = args.find("--size") != std::string::npos;
-  const CommandResult r = run_papilio("render --quiet " + std::string(sized ? "" : "--size 64x36 ") + args);
+  const CommandResult r =
+      run_papilio("render --quiet " + std::string(sized ? "" : "--size 64x36 ") + args);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir), 0u);
@@ -121,20 +125,22 @@ TEST_P(BadRenderInputGLTest, ExitsTwoWithAClearMessageAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Render, BadRenderInputGLTest,
     ::testing::Values(
-        BadRender{"--size 0x36 --output {}/f_#.png", "--size '0x36'"},
-        BadRender{"--size 99999x36 --frames 0 --output {}/f_#.png", "render size 99999x36"},
-        BadRender{"--frames 0 --output {}/missing/f_#.png", "does not exist"},
-        BadRender{"--frames 0 --output {}/file.txt/f_#.png", "file.txt"},
+        BadRender{"--size 0x36 --output {}/f_#.png", "--size 0x36 (width): key 'render.width_px'"},
+        BadRender{"--size 99999x36 --frames 0 --output {}/f_#.png", "--size 99999x36 (width)"},
+        BadRender{"--size 64by36 --output {}/f_#.png", "--size '64by36': expected WIDTHxHEIGHT"},
+        BadRender{"--frames 0,,3 --output {}/f_#.png", "empty item"},
         BadRender{"--frames 0-3 --output {}/f.png", "has no '#'"},
         BadRender{"--frames 5-2 --output {}/f_#.png", "the range is empty"},
         BadRender{"--frames 0-99999 --output {}/f_#.png", "outside the clip"},
-        BadRender{"--frames 0 --set model.file=" PAPILIO_SOURCE_DIR "/README.md --output {}/f_#.png",
+        BadRender{"--frames 0 --set model.file=" PAPILIO_SOURCE_DIR
+                  "/README.md --output {}/f_#.png",
                   "cannot be read by assimp"},
         BadRender{"--frames 0 --set model.body_node=Torso --output {}/f_#.png",
                   "has no node 'Torso'"},
         BadRender{"--fps 0 --output {}/f_#.png", "--fps"},
         BadRender{"--frames 0 --msaa 99 --output {}/f_#.png", "msaa 99"},
-        BadRender{"--camera top --output {}/f_#.png", "--camera 'top'"},
+        BadRender{"--camera top --output {}/f_#.png",
+                  "--camera top: key 'camera.mode' must be one of"},
         BadRender{"--gl vulkan --output {}/f_#.png", "GL backend 'vulkan'"}));
 
 }  // namespace

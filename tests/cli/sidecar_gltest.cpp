@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/model_image_codec.h"
+#include "io/image/image_decode.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -30,8 +30,9 @@ std::array<double, 4> apply(const nlohmann::json& rows, std::array<double, 4> p)
 
 TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
   const fs::path dir = fresh_folder("frame");
-  const CommandResult r = run_papilio("render --frames 40-41 --size 256x144 --transparent --quiet --sidecar --output " +
-                                      (dir / "f_####.png").string());
+  const CommandResult r =
+      run_papilio("render --frames 40-41 --size 256x144 --transparent --quiet --sidecar --output " +
+                  (dir / "f_####.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = read_json(dir / "f_0040.json");
   EXPECT_EQ(j["frame"], 40);
@@ -48,7 +49,7 @@ TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
   ASSERT_LT(cam[2], 0.0);  // in front of the camera
   const double u = k["cx_px"].get<double>() + k["fx_px"].get<double>() * cam[0] / -cam[2];
   const double v = k["cy_px"].get<double>() - k["fy_px"].get<double>() * cam[1] / -cam[2];
-  const scene::Texture image = io::detail::read_image_file(dir / "f_0040.png");
+  const papilio::Image image = io::read_image_file(dir / "f_0040.png");
   const int w = image.width, h = image.height;
   const std::uint8_t* px = image.rgba.data();
   // Opaque butterfly pixels within 2 px of the projected body origin.
@@ -63,8 +64,9 @@ TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
 
 TEST(SidecarGLTest, ClipModeWritesOneFileWithEveryFrame) {
   const fs::path dir = fresh_folder("clip");
-  const CommandResult r = run_papilio("render --frames 10-14 --size 64x36 --quiet --sidecar clip --output " +
-                                      (dir / "f_####.png").string());
+  const CommandResult r =
+      run_papilio("render --frames 10-14 --size 64x36 --quiet --sidecar clip --output " +
+                  (dir / "f_####.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = read_json(dir / "f_clip.json");
   ASSERT_EQ(j["frames"].size(), 5u);
@@ -76,8 +78,9 @@ TEST(SidecarGLTest, ClipModeWritesOneFileWithEveryFrame) {
 
 TEST(SidecarGLTest, UnknownModeIsBadInput) {
   const fs::path dir = fresh_folder("bad_mode");
-  const CommandResult r = run_papilio("render --frames 0 --size 64x36 --quiet --sidecar=sometimes --output " +
-                                      (dir / "f_#.png").string());
+  const CommandResult r =
+      run_papilio("render --frames 0 --size 64x36 --quiet --sidecar=sometimes --output " +
+                  (dir / "f_#.png").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--sidecar 'sometimes'"), std::string::npos) << r.err;
 }

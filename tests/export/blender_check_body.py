@@ -1,4 +1,4 @@
-# Blender-side check of papilio's exports (issue 4), run by blender_export_test:
+# Blender-side check of papilio's exports, run by blender_export_test:
 #
 #   blender -b --factory-startup --python-exit-code 1 --python blender_check_body.py -- \
 #       FILE(.glb|.fbx) EXPECTED.json

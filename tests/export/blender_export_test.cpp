@@ -1,4 +1,4 @@
-// Blender reads papilio's exports (issue 4): the .glb's body world position
+// Blender reads papilio's exports: the .glb's body world position
 // at several frames matches the Track, and `export --format fbx` (Blender's
 // FBX exporter) keeps all 61 keys of a 1 s, 60 fps run (frames 0-60), read
 // back by assimp and by Blender (whose FBX re-import starts at frame 1), with
@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/command_line.h"
 #include "export/export_test_support.h"
-#include "io/fbx_export.h"
+#include "io/export/fbx_export.h"
+#include "support/command_line.h"
 
 namespace papilio::testing {
 namespace {
@@ -35,7 +35,9 @@ std::optional<std::filesystem::path> blender_or_skip_notice() {
 
 CommandResult run(const std::string& command) { return run_command(command, true); }
 
-std::filesystem::path fresh_folder(const std::string& name) { return testing::fresh_folder("blender", name); }
+std::filesystem::path fresh_folder(const std::string& name) {
+  return testing::fresh_folder("blender", name);
+}
 
 // Runs the Blender check script; prints its per-frame lines (the recorded result).
 void check_in_blender(const std::filesystem::path& blender, const std::filesystem::path& file,
@@ -46,14 +48,17 @@ void check_in_blender(const std::filesystem::path& blender, const std::filesyste
   expected["body"] = "body";
   expected["tolerance_m"] = 1e-5;
   for (const std::int64_t f : {0, 1, 7, 15, 30, 45, 59, 60}) {
-    if (f < e.track.first_frame || f >= e.track.first_frame + static_cast<std::int64_t>(e.track.poses.size())) continue;
+    if (f < e.track.first_frame ||
+        f >= e.track.first_frame + static_cast<std::int64_t>(e.track.poses.size()))
+      continue;
     const glm::dvec3 p = e.pose(f).body_position_m;
     expected["frames"][std::to_string(f)] = {p.x, p.y, p.z};
   }
   const auto expected_file = dir / "expected.json";
   std::ofstream(expected_file) << expected.dump(1);
-  const CommandResult r = run(blender.string() + " -b --factory-startup --python-exit-code 1 --python " +
-                              kCheckScript.string() + " -- " + file.string() + " " + expected_file.string());
+  const CommandResult r =
+      run(blender.string() + " -b --factory-startup --python-exit-code 1 --python " +
+          kCheckScript.string() + " -- " + file.string() + " " + expected_file.string());
   std::string lines;
   std::istringstream in(r.out);
   for (std::string line; std::getline(in, line);)
@@ -71,7 +76,8 @@ TEST(BlenderExport, GlbBodyWorldPositionMatchesTheTrack) {
                                       " --set simulation.duration_s=1");
   ASSERT_EQ(e.exit_code, 0) << e.err;
   // glTF key time k / fps lands on Blender frame k when the scene runs at the export fps.
-  check_in_blender(*blender, dir / "flight.glb", expected_export({"simulation.duration_s=1"}, 60, 0, 60), 0, dir);
+  check_in_blender(*blender, dir / "flight.glb",
+                   expected_export({"simulation.duration_s=1"}, 60, 0, 60), 0, dir);
   std::filesystem::remove_all(dir);
 }
 
@@ -86,7 +92,8 @@ TEST(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
   std::cout << e.err;
   EXPECT_NE(e.err.find("61 of 61 keys"), std::string::npos) << e.err;
   std::vector<std::string> files;
-  for (const auto& f : std::filesystem::directory_iterator(dir)) files.push_back(f.path().filename().string());
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    files.push_back(f.path().filename().string());
   EXPECT_EQ(files, std::vector<std::string>{"flight.fbx"});
 
   // assimp reads Blender's FBX: 61 keys on the body, 1 frame apart.
@@ -108,7 +115,8 @@ TEST(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
   EXPECT_EQ(body_keys, 61u);
   EXPECT_NEAR(step_s, 1.0 / 60.0, 1e-6);
 
-  // Blender re-imports it with the animation starting at frame 1: papilio frame k is Blender frame k + 1.
+  // Blender re-imports it with the animation starting at frame 1: papilio frame k is Blender frame
+  // k + 1.
   check_in_blender(*blender, fbx, expected_export({"simulation.duration_s=1"}, 60, 0, 60), 1, dir);
   std::filesystem::remove_all(dir);
 }

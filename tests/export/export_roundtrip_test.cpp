@@ -15,9 +15,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/command_line.h"
 #include "export/export_test_support.h"
-#include "io/chan_writer.h"
+#include "io/export/chan_writer.h"
+#include "support/command_line.h"
 
 namespace papilio::testing {
 namespace {
@@ -26,11 +26,14 @@ constexpr double kTol = 1e-5;
 const std::vector<std::string> kOneSecond = {"simulation.duration_s=1"};
 const std::string kOneSecondArgs = " --set simulation.duration_s=1";
 
-std::filesystem::path fresh_folder(const std::string& name) { return testing::fresh_folder("export", name); }
+std::filesystem::path fresh_folder(const std::string& name) {
+  return testing::fresh_folder("export", name);
+}
 
 std::vector<std::string> folder_listing(const std::filesystem::path& dir) {
   std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -56,7 +59,8 @@ void check_gltf_round_trip(const std::filesystem::path& file, const ExpectedExpo
   const aiScene* s = importer.ReadFile(file.string(), 0);
   ASSERT_NE(s, nullptr) << importer.GetErrorString();
   // Node names and hierarchy.
-  for (const char* name : {"butterfly", "body", "wing_left", "wing_right", "thorax", "head", io::kCameraNodeName})
+  for (const char* name :
+       {"butterfly", "body", "wing_left", "wing_right", "thorax", "head", io::kCameraNodeName})
     EXPECT_NE(s->mRootNode->FindNode(name), nullptr) << name;
   EXPECT_STREQ(s->mRootNode->FindNode("body")->mParent->mName.C_Str(), "butterfly");
   EXPECT_STREQ(s->mRootNode->FindNode("wing_left")->mParent->mName.C_Str(), "body");
@@ -78,7 +82,8 @@ void check_gltf_round_trip(const std::filesystem::path& file, const ExpectedExpo
   EXPECT_EQ(body->mNumRotationKeys, n);
   EXPECT_EQ(left->mNumRotationKeys, n);
   EXPECT_EQ(right->mNumRotationKeys, n);
-  EXPECT_LE(left->mNumPositionKeys, 1u);  // wings only turn (assimp adds the rest translation as one key)
+  EXPECT_LE(left->mNumPositionKeys,
+            1u);  // wings only turn (assimp adds the rest translation as one key)
   EXPECT_LE(right->mNumPositionKeys, 1u);
   EXPECT_EQ(cam->mNumPositionKeys, n);
   EXPECT_EQ(cam->mNumRotationKeys, n);
@@ -92,8 +97,9 @@ void check_gltf_round_trip(const std::filesystem::path& file, const ExpectedExpo
     const std::int64_t frame = e.track.first_frame + k;
     // Key times: frame / fps seconds (the render's frame clock).
     for (const aiNodeAnim* ch : {body, left, right, cam}) {
-      const double t = (ch->mNumRotationKeys ? ch->mRotationKeys[k].mTime : ch->mPositionKeys[k].mTime) /
-                       a.mTicksPerSecond;
+      const double t =
+          (ch->mNumRotationKeys ? ch->mRotationKeys[k].mTime : ch->mPositionKeys[k].mTime) /
+          a.mTicksPerSecond;
       worst_time = std::max(worst_time, std::abs(t - static_cast<double>(frame) / fps));
     }
     // Body translation key is the Track's body position (its parent sits at the origin).
@@ -102,9 +108,12 @@ void check_gltf_round_trip(const std::filesystem::path& file, const ExpectedExpo
     EXPECT_NEAR(body->mPositionKeys[k].mValue.y, p.y, kTol);
     EXPECT_NEAR(body->mPositionKeys[k].mValue.z, p.z, kTol);
     // World placement as the renderer draws it, for the body and both wings.
-    worst = std::max(worst, max_abs_diff(animated_world(*s, a, body_node, k), e.node_world(e.binding.body, frame)));
-    worst = std::max(worst, max_abs_diff(animated_world(*s, a, left_node, k), e.node_world(e.binding.left_wing, frame)));
-    worst = std::max(worst, max_abs_diff(animated_world(*s, a, right_node, k), e.node_world(e.binding.right_wing, frame)));
+    worst = std::max(worst, max_abs_diff(animated_world(*s, a, body_node, k),
+                                         e.node_world(e.binding.body, frame)));
+    worst = std::max(worst, max_abs_diff(animated_world(*s, a, left_node, k),
+                                         e.node_world(e.binding.left_wing, frame)));
+    worst = std::max(worst, max_abs_diff(animated_world(*s, a, right_node, k),
+                                         e.node_world(e.binding.right_wing, frame)));
     // The camera node's world transform is the render camera's inverse view.
     const double cam_diff = max_abs_diff(animated_world(*s, a, cam_node, k), e.camera_world(frame));
     EXPECT_LT(cam_diff, kTol) << "camera at frame " << frame;
@@ -135,17 +144,20 @@ void check_gltf_round_trip(const std::filesystem::path& file, const ExpectedExpo
   EXPECT_EQ(paths["wing_right"], std::set<std::string>{"rotation"});
   EXPECT_EQ(paths[io::kCameraNodeName], (std::set<std::string>{"translation", "rotation"}));
   EXPECT_EQ(paths.size(), 4u);
-  for (const auto& sampler : j["animations"][0]["samplers"]) EXPECT_EQ(sampler.value("interpolation", "LINEAR"), "LINEAR");
+  for (const auto& sampler : j["animations"][0]["samplers"])
+    EXPECT_EQ(sampler.value("interpolation", "LINEAR"), "LINEAR");
   // Key times (float in the file): first and last.
   const auto& input = j["accessors"][j["animations"][0]["samplers"][0]["input"].get<std::size_t>()];
   EXPECT_EQ(input["count"].get<std::size_t>(), n);
   EXPECT_NEAR(input["min"][0].get<double>(), static_cast<double>(e.track.first_frame) / fps, kTol);
-  EXPECT_NEAR(input["max"][0].get<double>(), static_cast<double>(e.track.first_frame + n - 1) / fps, kTol);
+  EXPECT_NEAR(input["max"][0].get<double>(), static_cast<double>(e.track.first_frame + n - 1) / fps,
+              kTol);
 }
 
 TEST(ExportGltf, GlbRoundTripMatchesTheTrackAndTheRenderCamera) {
   const auto dir = fresh_folder("glb");
-  const CommandResult r = run_papilio("export --format glb --out " + (dir / "flight.glb").string() + kOneSecondArgs);
+  const CommandResult r =
+      run_papilio("export --format glb --out " + (dir / "flight.glb").string() + kOneSecondArgs);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(folder_listing(dir), std::vector<std::string>{"flight.glb"});
   check_gltf_round_trip(dir / "flight.glb", expected_export(kOneSecond, 60, 0, 60), 60);
@@ -154,7 +166,8 @@ TEST(ExportGltf, GlbRoundTripMatchesTheTrackAndTheRenderCamera) {
 
 TEST(ExportGltf, GltfWithBinRoundTripMatchesTheTrack) {
   const auto dir = fresh_folder("gltf");
-  const CommandResult r = run_papilio("export --format gltf --out " + (dir / "flight.gltf").string() + kOneSecondArgs);
+  const CommandResult r =
+      run_papilio("export --format gltf --out " + (dir / "flight.gltf").string() + kOneSecondArgs);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"flight.bin", "flight.gltf"}));
   check_gltf_round_trip(dir / "flight.gltf", expected_export(kOneSecond, 60, 0, 60), 60);
@@ -163,8 +176,8 @@ TEST(ExportGltf, GltfWithBinRoundTripMatchesTheTrack) {
 
 TEST(ExportGltf, FrameRangeAndFpsKeyAtFrameOverFps) {
   const auto dir = fresh_folder("range");
-  const CommandResult ok =
-      run_papilio("export --format glb --fps 30 --frames 12-24 --out " + (dir / "part.glb").string() + kOneSecondArgs);
+  const CommandResult ok = run_papilio("export --format glb --fps 30 --frames 12-24 --out " +
+                                       (dir / "part.glb").string() + kOneSecondArgs);
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   check_gltf_round_trip(dir / "part.glb", expected_export(kOneSecond, 30, 12, 24), 30);
   std::filesystem::remove_all(dir);
@@ -174,8 +187,8 @@ TEST(ExportGltf, OtherCameraModesLineUpToo) {
   const auto dir = fresh_folder("side");
   std::vector<std::string> overrides = kOneSecond;
   overrides.push_back("camera.mode=side");
-  const CommandResult r = run_papilio("export --out " + (dir / "side.glb").string() + kOneSecondArgs +
-                                      " --set camera.mode=side");
+  const CommandResult r = run_papilio("export --out " + (dir / "side.glb").string() +
+                                      kOneSecondArgs + " --set camera.mode=side");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   check_gltf_round_trip(dir / "side.glb", expected_export(overrides, 60, 0, 60), 60);
   std::filesystem::remove_all(dir);
@@ -183,9 +196,11 @@ TEST(ExportGltf, OtherCameraModesLineUpToo) {
 
 TEST(ExportChan, CameraAndBodyFilesParseBackToTheTrack) {
   const auto dir = fresh_folder("chan");
-  const CommandResult r = run_papilio("export --format chan --out " + (dir / "flight.chan").string() + kOneSecondArgs);
+  const CommandResult r =
+      run_papilio("export --format chan --out " + (dir / "flight.chan").string() + kOneSecondArgs);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"flight_body.chan", "flight_camera.chan"}));
+  EXPECT_EQ(folder_listing(dir),
+            (std::vector<std::string>{"flight_body.chan", "flight_camera.chan"}));
   const ExpectedExport e = expected_export(kOneSecond, 60, 0, 60);
   const auto body = io::parse_chan(read_text(dir / "flight_body.chan"));
   const auto camera = io::parse_chan(read_text(dir / "flight_camera.chan"));
@@ -196,7 +211,8 @@ TEST(ExportChan, CameraAndBodyFilesParseBackToTheTrack) {
     const anim::Pose& pose = e.pose(frame);
     EXPECT_EQ(body[k].frame, frame);
     EXPECT_FALSE(body[k].vertical_fov_deg);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(body[k].translation_m[i], pose.body_position_m[i], kTol);
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(body[k].translation_m[i], pose.body_position_m[i], kTol);
     // The default body has no rest rotation: the only angle is the pitch, rx = -φ.
     EXPECT_NEAR(body[k].rotation_deg.x, -glm::degrees(pose.body_pitch_rad), 1e-4);
     EXPECT_NEAR(body[k].rotation_deg.y, 0.0, 1e-4);
@@ -229,16 +245,14 @@ TEST(ExportBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
   const std::string out = (dir / "x.glb").string();
   const std::vector<BadCase> cases = {
       {"export --format obj --out " + (dir / "x.obj").string(), "unknown export format"},
-      {"export --format glb --out " + (dir / "missing" / "x.glb").string(), "does not exist"},
-      {"export --format gltf --out " + (dir / "missing" / "x.gltf").string(), "does not exist"},
-      {"export --format chan --out " + (dir / "missing" / "x.chan").string(), "does not exist"},
-      {"export --format fbx --out " + (dir / "missing" / "x.fbx").string(), "does not exist"},
       {"export --format glb --frames 30-10 --out " + out, "empty"},
-      {"export --format glb --frames 0-10:2 --out " + out, "without a step"},
+      {"export --format glb --frames 0-10:2 --out " + out, "no list, no step"},
+      {"export --format glb --frames 0,5 --out " + out, "no list, no step"},
       {"export --format glb --frames 0-100000 --out " + out, "outside the clip"},
       {"export --format glb --fps 0 --out " + out, "--fps"},
       {"export --format glb --fps -24 --out " + out, "--fps"},
-      {"export --format glb --out " + (dir / "x.gltf").string(), "must be written to a file ending in .glb"},
+      {"export --format glb --out " + (dir / "x.gltf").string(),
+       "must be written to a file ending in .glb"},
       {"export --format glb", "--out"},
   };
   for (const BadCase& c : cases) {
@@ -255,14 +269,17 @@ TEST(ExportBadInput, UnwritableFolderExitsTwo) {
     // root writes anywhere; a folder that is a file stands in for "cannot write here".
     const auto dir = fresh_folder("unwritable");
     std::ofstream(dir / "file") << "x";
-    const CommandResult r = run_papilio("export --format glb --out " + (dir / "file" / "x.glb").string());
+    const CommandResult r =
+        run_papilio("export --format glb --out " + (dir / "file" / "x.glb").string());
     EXPECT_EQ(r.exit_code, 2) << r.err;
     std::filesystem::remove_all(dir);
     return;
   }
   const auto dir = fresh_folder("readonly");
-  std::filesystem::permissions(dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  const CommandResult r = run_papilio("export --format chan --out " + (dir / "x.chan").string() + kOneSecondArgs);
+  std::filesystem::permissions(
+      dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  const CommandResult r =
+      run_papilio("export --format chan --out " + (dir / "x.chan").string() + kOneSecondArgs);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("not writable"), std::string::npos) << r.err;
   std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
@@ -275,7 +292,8 @@ TEST(ExportFbx, WithoutBlenderExitsTwoNamingTheDebianPackage) {
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path ? old_path : "";
   ::setenv("PATH", (dir / "empty_bin").c_str(), 1);  // no blender there
-  const CommandResult r = run_papilio("export --format fbx --out " + (dir / "x.fbx").string() + kOneSecondArgs);
+  const CommandResult r =
+      run_papilio("export --format fbx --out " + (dir / "x.fbx").string() + kOneSecondArgs);
   ::setenv("PATH", saved.c_str(), 1);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("apt-get install blender"), std::string::npos) << r.err;

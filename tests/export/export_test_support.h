@@ -15,9 +15,9 @@
 
 #include "anim/bake.h"
 #include "cli/clip_setup.h"
-#include "io/model_binding.h"
-#include "io/model_import.h"
-#include "io/scene_file.h"
+#include "io/model/model_binding.h"
+#include "io/model/model_import.h"
+#include "io/scene/scene_file.h"
 #include "scene/camera_rig.h"
 #include "scene/pose_transforms.h"
 
@@ -35,7 +35,8 @@ struct ExpectedExport {
     return track.poses[static_cast<std::size_t>(frame - track.first_frame)];
   }
   glm::dmat4 node_world(int node, std::int64_t frame) const {
-    return glm::dmat4(scene::node_world_transforms(model, binding, pose(frame))[static_cast<std::size_t>(node)]);
+    return glm::dmat4(
+        scene::node_world_transforms(model, binding, pose(frame))[static_cast<std::size_t>(node)]);
   }
   glm::dmat4 camera_world(std::int64_t frame) const {
     const scene::CameraView v = scene::camera_view(scene.frame.camera, pose(frame),
@@ -49,8 +50,8 @@ struct ExpectedExport {
   }
 };
 
-inline ExpectedExport expected_export(const std::vector<std::string>& overrides, double fps, std::int64_t first,
-                                      std::int64_t last) {
+inline ExpectedExport expected_export(const std::vector<std::string>& overrides, double fps,
+                                      std::int64_t first, std::int64_t last) {
   ExpectedExport e;
   e.scene = io::load_scene(std::nullopt, overrides);
   const auto model_file = cli::model_path(e.scene);
@@ -80,7 +81,8 @@ inline const aiNodeAnim* channel_for(const aiAnimation& a, const std::string& no
 
 // The node's world transform at key `k` of `anim`: keyed channels replace the
 // node's own translation / rotation (as glTF says), ancestors likewise.
-inline glm::dmat4 animated_world(const aiScene& s, const aiAnimation& anim, const aiNode* node, unsigned k) {
+inline glm::dmat4 animated_world(const aiScene& s, const aiAnimation& anim, const aiNode* node,
+                                 unsigned k) {
   glm::dmat4 world(1.0);
   for (const aiNode* n = node; n != nullptr; n = n->mParent) {
     aiVector3D scale, pos;

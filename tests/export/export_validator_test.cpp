@@ -9,31 +9,36 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/export/fbx_export.h"
 #include "support/command_line.h"
-#include "io/fbx_export.h"
 
 namespace papilio::testing {
 namespace {
 
 const std::filesystem::path kNpmPrefix = std::filesystem::path(PAPILIO_BINARY_DIR) / "npm";
-const std::filesystem::path kScript = std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests" / "export" / "validate_gltf.js";
+const std::filesystem::path kScript =
+    std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests" / "export" / "validate_gltf.js";
 
 CommandResult run(const std::string& command) { return run_command(command, true); }
 
 void validate(const std::string& format) {
   const auto node = io::find_program_on_path("node");
   ASSERT_TRUE(node) << "node is not on PATH; `bash cmake/setup.sh test` installs nodejs";
-  ASSERT_TRUE(std::filesystem::exists(kNpmPrefix / "node_modules" / "gltf-validator" / "package.json"))
+  ASSERT_TRUE(
+      std::filesystem::exists(kNpmPrefix / "node_modules" / "gltf-validator" / "package.json"))
       << "gltf-validator is missing under " << kNpmPrefix
-      << "; `bash cmake/setup.sh test` installs it (npm install --prefix <build>/npm gltf-validator)";
-  const auto dir = std::filesystem::temp_directory_path() / ("papilio_validate_" + format + std::to_string(::getpid()));
+      << "; `bash cmake/setup.sh test` installs it (npm install --prefix <build>/npm "
+         "gltf-validator)";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("papilio_validate_" + format + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto file = dir / ("flight." + format);
   const CommandResult e = run_papilio("export --format " + format + " --out " + file.string() +
                                       " --set simulation.duration_s=2");
   ASSERT_EQ(e.exit_code, 0) << e.err;
-  const CommandResult v = run(node->string() + " " + kScript.string() + " " + kNpmPrefix.string() + " " + file.string());
+  const CommandResult v = run(node->string() + " " + kScript.string() + " " + kNpmPrefix.string() +
+                              " " + file.string());
   ASSERT_EQ(v.exit_code, 0) << v.out;
   const auto report = nlohmann::json::parse(v.out);
   EXPECT_EQ(report["numErrors"], 0) << v.out;

@@ -8,7 +8,7 @@ papilio_add_test(papilio_golden_gltests
     ${CMAKE_CURRENT_SOURCE_DIR}/golden_gltest.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/analytic_gltest.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/split_render_gltest.cpp
-  LIBS papilio_cli_lib papilio_butterfly_asset papilio_io papilio_render papilio_scene papilio_anim
+  LIBS papilio_cli_lib papilio_butterfly_asset papilio_io_image papilio_io_model papilio_render papilio_scene papilio_anim
   LABELS gl)
 # The split-render test runs the real binary.
 add_dependencies(papilio_golden_gltests papilio)

@@ -32,9 +32,9 @@
 #include <numbers>
 
 #include "anim/bake.h"
-#include "io/model_binding.h"
-#include "io/model_import.h"
-#include "io/scene_file.h"
+#include "io/model/model_binding.h"
+#include "io/model/model_import.h"
+#include "io/scene/scene_file.h"
 #include "render/renderer.h"
 #include "scene/frame_builder.h"
 #include "scene/pose_transforms.h"
@@ -81,16 +81,17 @@ int count_meshes(const scene::Model& m) {
 }
 
 bool is_wing(const Asset& a, int n) {
-  return is_in_subtree(a.model, n, a.binding.left_wing) || is_in_subtree(a.model, n, a.binding.right_wing);
+  return is_in_subtree(a.model, n, a.binding.left_wing) ||
+         is_in_subtree(a.model, n, a.binding.right_wing);
 }
 
 // --- measurement ---------------------------------------------------------------
 
 using Silhouette = testing::AlphaCoverage;
 
-Silhouette measure(const scene::Image& image) { return testing::alpha_coverage(image); }
+Silhouette measure(const papilio::Image& image) { return testing::alpha_coverage(image); }
 
-int alpha_at_pixel(const scene::Image& image, double x_px, double y_px) {
+int alpha_at_pixel(const papilio::Image& image, double x_px, double y_px) {
   const int x = static_cast<int>(std::floor(x_px));
   const int y = static_cast<int>(std::floor(y_px));
   if (x < 0 || y < 0 || x >= image.width || y >= image.height) return -1;
@@ -112,13 +113,14 @@ glm::dvec2 to_pixels(glm::dvec2 ndc, int width, int height) {
   return {(ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height};
 }
 
-glm::dvec2 project_px(const scene::CameraView& camera, const glm::dvec3& world, int width, int height) {
+glm::dvec2 project_px(const scene::CameraView& camera, const glm::dvec3& world, int width,
+                      int height) {
   const glm::dmat4 vp = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
   return to_pixels(project(vp, world).ndc, width, height);
 }
 
 // Texture alpha as the GPU samples the base level: bilinear, repeat, texel centres at +0.5.
-double texture_alpha(const scene::Texture& t, glm::dvec2 uv) {
+double texture_alpha(const papilio::Image& t, glm::dvec2 uv) {
   const double x = uv.x * t.width - 0.5;
   const double y = uv.y * t.height - 0.5;
   const int x0 = static_cast<int>(std::floor(x));
@@ -139,7 +141,8 @@ double texture_alpha(const scene::Texture& t, glm::dvec2 uv) {
 // (counter-clockwise on screen, GL's default), which for a closed convex mesh
 // tile its silhouette exactly once.
 Silhouette predict_silhouette(const scene::Model& model, const std::vector<glm::mat4>& world,
-                              const scene::CameraView& camera, int width, int height, int subdivisions = 16) {
+                              const scene::CameraView& camera, int width, int height,
+                              int subdivisions = 16) {
   const glm::dmat4 vp = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
   const double px_per_ndc2 = 0.25 * width * height;
   double area = 0, sx = 0, sy = 0;
@@ -149,8 +152,9 @@ Silhouette predict_silhouette(const scene::Model& model, const std::vector<glm::
     for (int mesh_index : model.nodes[node].meshes) {
       const scene::Mesh& mesh = model.meshes[static_cast<std::size_t>(mesh_index)];
       const scene::Material& material = model.materials[static_cast<std::size_t>(mesh.material)];
-      const scene::Texture* texture =
-          material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)] : nullptr;
+      const papilio::Image* texture =
+          material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)]
+                                : nullptr;
       for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         glm::dvec2 p[3];
         glm::dvec2 uv[3];
@@ -166,12 +170,14 @@ Silhouette predict_silhouette(const scene::Model& model, const std::vector<glm::
         };
         auto add = [&](double a0, double b0, double a1, double b1, double a2, double b2) {
           const glm::dvec2 s0 = grid(p, a0, b0), s1 = grid(p, a1, b1), s2 = grid(p, a2, b2);
-          double signed_area = 0.5 * ((s1.x - s0.x) * (s2.y - s0.y) - (s2.x - s0.x) * (s1.y - s0.y));
+          double signed_area =
+              0.5 * ((s1.x - s0.x) * (s2.y - s0.y) - (s2.x - s0.x) * (s1.y - s0.y));
           if (material.double_sided) signed_area = std::abs(signed_area);
           if (signed_area <= 0) return;
           if (material.alpha_cutoff > 0) {
             const glm::dvec2 uvc = grid(uv, (a0 + a1 + a2) / 3, (b0 + b1 + b2) / 3);
-            const double alpha = material.base_color.a * (texture ? texture_alpha(*texture, uvc) : 1.0);
+            const double alpha =
+                material.base_color.a * (texture ? texture_alpha(*texture, uvc) : 1.0);
             if (alpha < material.alpha_cutoff) return;
           }
           const glm::dvec2 c = to_pixels((s0 + s1 + s2) / 3.0, width, height);
@@ -252,7 +258,8 @@ void check_body_centre(scene::CameraMode mode) {
   ASSERT_LT(count_meshes(body), count_meshes(a.model));
 
   const auto context = render::create_gl_context(render::GlBackend::osmesa);
-  const scene::FrameDrawList thorax_frame = scene::build_frame(thorax, a.binding, track, pose, pose, settings);
+  const scene::FrameDrawList thorax_frame =
+      scene::build_frame(thorax, a.binding, track, pose, pose, settings);
   render::Renderer thorax_renderer(*context, thorax, {kW, kH, 4});
   const Silhouette measured = measure(thorax_renderer.render(thorax_frame));
   const std::vector<glm::mat4> world = scene::node_world_transforms(thorax, a.binding, pose);
@@ -262,9 +269,9 @@ void check_body_centre(scene::CameraMode mode) {
   SCOPED_TRACE(describe("measured", measured) + "; " + describe("predicted", predicted) +
                "; body origin projects to (" + std::to_string(origin_px.x) + ", " +
                std::to_string(origin_px.y) + ")");
-  std::cout << scene::camera_mode_name(mode) << ": thorax " << describe("measured", measured) << "; "
-            << describe("predicted", predicted) << "; body origin at (" << origin_px.x << ", " << origin_px.y
-            << ")\n";
+  std::cout << scene::camera_mode_name(mode) << ": thorax " << describe("measured", measured)
+            << "; " << describe("predicted", predicted) << "; body origin at (" << origin_px.x
+            << ", " << origin_px.y << ")\n";
   ASSERT_GT(measured.area_px, 10.0) << "thorax not visible";
   EXPECT_NEAR(measured.area_px, predicted.area_px, 0.05 * predicted.area_px + 2.0);
   EXPECT_NEAR(measured.x_px, predicted.x_px, 0.5);
@@ -273,15 +280,21 @@ void check_body_centre(scene::CameraMode mode) {
   EXPECT_NEAR(measured.y_px, origin_px.y, 2.0);
 
   render::Renderer body_renderer(*context, body, {kW, kH, 4});
-  const scene::Image body_image =
+  const papilio::Image body_image =
       body_renderer.render(scene::build_frame(body, a.binding, track, pose, pose, settings));
   EXPECT_GE(alpha_at_pixel(body_image, origin_px.x, origin_px.y), 128)
       << "the projected body origin should land on a body pixel";
 }
 
-TEST(BodyCentreGLTest, FollowCameraProjectsBodyOriginOntoBody) { check_body_centre(scene::CameraMode::follow); }
-TEST(BodyCentreGLTest, SideCameraProjectsBodyOriginOntoBody) { check_body_centre(scene::CameraMode::side); }
-TEST(BodyCentreGLTest, FixedCameraProjectsBodyOriginOntoBody) { check_body_centre(scene::CameraMode::fixed); }
+TEST(BodyCentreGLTest, FollowCameraProjectsBodyOriginOntoBody) {
+  check_body_centre(scene::CameraMode::follow);
+}
+TEST(BodyCentreGLTest, SideCameraProjectsBodyOriginOntoBody) {
+  check_body_centre(scene::CameraMode::side);
+}
+TEST(BodyCentreGLTest, FixedCameraProjectsBodyOriginOntoBody) {
+  check_body_centre(scene::CameraMode::fixed);
+}
 
 // --- (b) the wings' silhouette from above ------------------------------------------
 
@@ -313,27 +326,28 @@ TEST(WingSilhouetteGLTest, TopViewAtZeroThetaCoversPredictedArea) {
   frame.camera.position_m = {0.0f, 1.0f, 0.0f};
   frame.camera.view = glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0), glm::vec3(0, 0, 1));
   const float hh = static_cast<float>(kHalfWidthM * kH / kW);
-  frame.camera.projection = glm::ortho(-float(kHalfWidthM), float(kHalfWidthM), -hh, hh, 0.5f, 1.5f);
+  frame.camera.projection =
+      glm::ortho(-float(kHalfWidthM), float(kHalfWidthM), -hh, hh, 0.5f, 1.5f);
 
   const auto context = render::create_gl_context(render::GlBackend::osmesa);
   render::Renderer renderer(*context, wings, {kW, kH, 4});
-  const scene::Image image = renderer.render(frame);
+  const papilio::Image image = renderer.render(frame);
   const Silhouette measured = measure(image);
-  const Silhouette predicted =
-      predict_silhouette(wings, scene::node_world_transforms(wings, a.binding, pose), frame.camera, kW, kH, 24);
+  const Silhouette predicted = predict_silhouette(
+      wings, scene::node_world_transforms(wings, a.binding, pose), frame.camera, kW, kH, 24);
   SCOPED_TRACE(describe("measured", measured) + "; " + describe("predicted", predicted));
   const double m2_per_px = (2 * kHalfWidthM / kW) * (2 * kHalfWidthM / kW);
-  std::cout << "wing area from above: measured " << measured.area_px * m2_per_px * 1e4 << " cm^2, predicted "
-            << predicted.area_px * m2_per_px * 1e4 << " cm^2 (" << measured.area_px << " vs "
-            << predicted.area_px << " px)\n";
+  std::cout << "wing area from above: measured " << measured.area_px * m2_per_px * 1e4
+            << " cm^2, predicted " << predicted.area_px * m2_per_px * 1e4 << " cm^2 ("
+            << measured.area_px << " vs " << predicted.area_px << " px)\n";
   ASSERT_GT(predicted.area_px, 2000.0);
   EXPECT_NEAR(measured.area_px, predicted.area_px, 0.02 * predicted.area_px);
   // The outline lives in the texture's alpha: the bare wing grids cover far more,
   // so the 2 % above really measures the alpha cut.
   scene::Model uncut = wings;
   for (scene::Material& m : uncut.materials) m.alpha_cutoff = 0.0f;
-  const Silhouette grid =
-      predict_silhouette(uncut, scene::node_world_transforms(uncut, a.binding, pose), frame.camera, kW, kH, 1);
+  const Silhouette grid = predict_silhouette(
+      uncut, scene::node_world_transforms(uncut, a.binding, pose), frame.camera, kW, kH, 1);
   std::cout << "wing grids without the alpha cut: " << grid.area_px << " px\n";
   EXPECT_LT(measured.area_px, 0.9 * grid.area_px);
   EXPECT_NEAR(measured.x_px, predicted.x_px, 1.0);
@@ -362,8 +376,8 @@ TEST(WingSilhouetteGLTest, TopViewAtZeroThetaCoversPredictedArea) {
 TEST(WingStrokeGLTest, SideViewWingPixelsRiseAndFallWithTheta) {
   constexpr int kW = 320, kH = 240;
   const Asset& a = asset();
-  const scene::Model left_wing =
-      with_meshes_where(a.model, [&](int n) { return is_in_subtree(a.model, n, a.binding.left_wing); });
+  const scene::Model left_wing = with_meshes_where(
+      a.model, [&](int n) { return is_in_subtree(a.model, n, a.binding.left_wing); });
   ASSERT_EQ(count_meshes(left_wing), 1);
   io::SceneConfig sc = io::load_scene(std::nullopt, {});
   const scene::FrameSettings settings = transparent_settings(sc, kW, kH);
@@ -383,7 +397,8 @@ TEST(WingStrokeGLTest, SideViewWingPixelsRiseAndFallWithTheta) {
   for (int stroke = 0; stroke < 2; ++stroke) {
     const bool up = stroke == 0;
     const anim::Pose pose = still_pose(up ? theta : -theta, up ? phi_up : 0.0);
-    scene::FrameDrawList frame = scene::build_frame(left_wing, a.binding, track, pose, pose, settings);
+    scene::FrameDrawList frame =
+        scene::build_frame(left_wing, a.binding, track, pose, pose, settings);
     frame.camera = camera;
     const Silhouette measured = measure(renderer.render(frame));
     const std::vector<glm::mat4> world = scene::node_world_transforms(left_wing, a.binding, pose);

@@ -24,8 +24,8 @@
 
 #include "cli/render_job.h"
 #include "golden_image.h"
-#include "io/gltf_writer.h"
-#include "io/scene_file.h"
+#include "io/export/gltf_writer.h"
+#include "io/scene/scene_file.h"
 #include "tools/butterfly_model.h"
 
 namespace papilio::golden {
@@ -46,13 +46,24 @@ struct GoldenCase {
 // Every golden, so any one test can write the whole GOLDEN_INFO.txt.
 const std::vector<GoldenCase>& golden_cases() {
   static const std::vector<GoldenCase> cases = {
-      {"follow_upstroke", kUpstrokeFrame, "default scene, --camera follow", {"camera.mode=\"follow\""}},
-      {"side_upstroke", kUpstrokeFrame, "default scene, --camera side (trail on)", {"camera.mode=\"side\""}},
-      {"fixed_upstroke", kFixedUpstrokeFrame, "default scene, --camera fixed", {"camera.mode=\"fixed\""}},
-      {"transparent_upstroke", kUpstrokeFrame,
+      {"follow_upstroke",
+       kUpstrokeFrame,
+       "default scene, --camera follow",
+       {"camera.mode=\"follow\""}},
+      {"side_upstroke",
+       kUpstrokeFrame,
+       "default scene, --camera side (trail on)",
+       {"camera.mode=\"side\""}},
+      {"fixed_upstroke",
+       kFixedUpstrokeFrame,
+       "default scene, --camera fixed",
+       {"camera.mode=\"fixed\""}},
+      {"transparent_upstroke",
+       kUpstrokeFrame,
        "default scene, --camera follow --transparent (RGBA, straight alpha)",
        {"camera.mode=\"follow\"", "render.transparent=true"}},
-      {"user_model_upstroke", kUpstrokeFrame,
+      {"user_model_upstroke",
+       kUpstrokeFrame,
        "user scene file: [model] a generated .gltf+.bin (wing length 0.07 m, nodes Thorax/LeftWing/"
        "RightWing), --camera follow",
        {}},
@@ -71,11 +82,13 @@ void write_golden_info(const cli::RenderJobResult& r) {
   s << "# Goldens of tests/golden/golden_gltest.cpp, " << kWidth << "x" << kHeight
     << ", msaa 4, fps 60; frames 6k (t = 0.1 k s) are mid-upstroke (theta = 0, omega max).\n"
     << "# Regenerate: PAPILIO_UPDATE_GOLDENS=1 ctest --test-dir BUILD -R GoldenGLTest\n"
-    << "# Tolerance when not byte-identical: max channel diff <= 8 and <= 0.5 % of pixels off by > 2.\n"
+    << "# Tolerance when not byte-identical: max channel diff <= 8 and <= 0.5 % of pixels off by > "
+       "2.\n"
     << "GL_RENDERER: " << r.gl_renderer << "\n"
     << "GL_VERSION: " << r.gl_version << "\n";
   for (const GoldenCase& c : golden_cases())
-    s << c.name << ".png: frame " << c.frame << " (t = " << c.frame / 60.0 << " s), " << c.what << "\n";
+    s << c.name << ".png: frame " << c.frame << " (t = " << c.frame / 60.0 << " s), " << c.what
+      << "\n";
   const std::string text = s.str();
   write_bytes_atomically(golden_dir() / "GOLDEN_INFO.txt", {text.begin(), text.end()});
 }
@@ -91,7 +104,8 @@ std::string recorded_renderer() {
 // Renders one frame of `scene_file` (or the default scene) with the case's
 // overrides through run_render_job, then compares it with (or, in update
 // mode, stores it as) tests/golden/<name>.png.
-void check_golden(const std::string& name, const std::optional<fs::path>& scene_file = std::nullopt) {
+void check_golden(const std::string& name,
+                  const std::optional<fs::path>& scene_file = std::nullopt) {
   const GoldenCase& gc = golden_case(name);
   const fs::path out_dir = work_dir(name);
   for (const char* suffix : {"_actual.png", "_diff.png", "_expected.png"})
@@ -107,7 +121,6 @@ void check_golden(const std::string& name, const std::optional<fs::path>& scene_
   job.scene = io::load_scene(scene_file, overrides);
   job.frames = std::to_string(gc.frame) + "-" + std::to_string(gc.frame);
   job.quiet = true;
-  job.output_is_default = false;
   const cli::RenderJobResult r = cli::run_render_job(job);
   ASSERT_EQ(r.frames_written, 1);
   char number[16];
@@ -128,8 +141,8 @@ void check_golden(const std::string& name, const std::optional<fs::path>& scene_
       << "missing golden " << golden_path << "; create it with PAPILIO_UPDATE_GOLDENS=1";
   if (read_bytes(golden_path) == actual_bytes) return;  // exact: the normal case
 
-  const scene::Image expected = read_png(golden_path);
-  const scene::Image actual = decode_png(actual_bytes, actual_path.string());
+  const papilio::Image expected = read_png(golden_path);
+  const papilio::Image actual = decode_png(actual_bytes, actual_path.string());
   const Tolerance tolerance;
   const Comparison c = compare_images(expected, actual, tolerance);
   const std::string figures = c.describe(tolerance);
@@ -143,7 +156,8 @@ void check_golden(const std::string& name, const std::optional<fs::path>& scene_
   const fs::path kept_expected = failure_dir() / (name + "_expected.png");
   write_bytes_atomically(kept_actual, actual_bytes);
   write_bytes_atomically(kept_expected, read_bytes(golden_path));
-  if (c.same_size) write_bytes_atomically(kept_diff, io::encode_png(diff_image(expected, actual), false));
+  if (c.same_size)
+    write_bytes_atomically(kept_diff, io::encode_png(diff_image(expected, actual), false));
   ADD_FAILURE() << name << " differs from its golden beyond the tolerance: " << figures
                 << "\n  expected: " << golden_path << "\n  actual:   " << kept_actual
                 << "\n  diff (|expected - actual| x16): "
@@ -162,7 +176,7 @@ TEST(GoldenGLTest, FixedCameraMidUpstroke) { check_golden("fixed_upstroke"); }
 TEST(GoldenGLTest, TransparentStraightAlphaMidUpstroke) {
   check_golden("transparent_upstroke");
   // The transparent golden is RGBA with a background of alpha 0 and an opaque butterfly.
-  const scene::Image golden = read_png(golden_dir() / "transparent_upstroke.png");
+  const papilio::Image golden = read_png(golden_dir() / "transparent_upstroke.png");
   std::int64_t clear = 0, opaque = 0;
   for (std::size_t p = 3; p < golden.rgba.size(); p += 4) {
     clear += golden.rgba[p] == 0;

@@ -17,8 +17,8 @@
 
 #include <unistd.h>
 
-#include "io/png_writer.h"
-#include "scene/image.h"
+#include "base/image.h"
+#include "io/image/png_encoder.h"
 
 namespace papilio::golden {
 
@@ -53,15 +53,18 @@ inline void write_bytes_atomically(const fs::path& path, const std::vector<std::
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
   }
   fs::rename(tmp, path);
 }
 
 // Decodes a PNG to 8-bit RGBA (RGB files get alpha 255). Defined in golden_image.cpp.
-scene::Image decode_png(const std::vector<std::uint8_t>& encoded, const std::string& what);
-inline scene::Image read_png(const fs::path& path) { return decode_png(read_bytes(path), path.string()); }
+papilio::Image decode_png(const std::vector<std::uint8_t>& encoded, const std::string& what);
+inline papilio::Image read_png(const fs::path& path) {
+  return decode_png(read_bytes(path), path.string());
+}
 
 // The stated tolerance for a golden that is not byte-identical:
 //   * no channel of any pixel may differ by more than 8 (of 255), and
@@ -80,7 +83,9 @@ struct Comparison {
   int max_channel_diff = 0;             // over every channel (alpha included) of every pixel
   std::int64_t differing_pixels = 0;    // pixels with a channel off by more than the threshold
   std::int64_t pixels = 0;
-  double differing_fraction() const { return pixels ? double(differing_pixels) / double(pixels) : 0.0; }
+  double differing_fraction() const {
+    return pixels ? double(differing_pixels) / double(pixels) : 0.0;
+  }
   bool within(const Tolerance& t) const {
     return same_size && max_channel_diff <= t.max_channel_diff &&
            differing_fraction() <= t.max_differing_fraction;
@@ -89,14 +94,14 @@ struct Comparison {
     std::ostringstream s;
     if (!same_size) return "image sizes differ";
     s << "largest channel difference " << max_channel_diff << " (allowed " << t.max_channel_diff
-      << "); pixels differing by more than " << t.pixel_threshold << ": " << differing_pixels << " of "
-      << pixels << " = " << 100.0 * differing_fraction() << " % (allowed "
+      << "); pixels differing by more than " << t.pixel_threshold << ": " << differing_pixels
+      << " of " << pixels << " = " << 100.0 * differing_fraction() << " % (allowed "
       << 100.0 * t.max_differing_fraction << " %)";
     return s.str();
   }
 };
 
-inline Comparison compare_images(const scene::Image& expected, const scene::Image& actual,
+inline Comparison compare_images(const papilio::Image& expected, const papilio::Image& actual,
                                  const Tolerance& t) {
   Comparison c;
   c.same_size = expected.width == actual.width && expected.height == actual.height &&
@@ -106,7 +111,8 @@ inline Comparison compare_images(const scene::Image& expected, const scene::Imag
   for (std::size_t p = 0; p < expected.rgba.size(); p += 4) {
     int pixel_max = 0;
     for (int ch = 0; ch < 4; ++ch)
-      pixel_max = std::max(pixel_max, std::abs(int(expected.rgba[p + ch]) - int(actual.rgba[p + ch])));
+      pixel_max =
+          std::max(pixel_max, std::abs(int(expected.rgba[p + ch]) - int(actual.rgba[p + ch])));
     c.max_channel_diff = std::max(c.max_channel_diff, pixel_max);
     if (pixel_max > t.pixel_threshold) ++c.differing_pixels;
   }
@@ -115,8 +121,8 @@ inline Comparison compare_images(const scene::Image& expected, const scene::Imag
 
 // |expected - actual| per channel, amplified 16x, on black; opaque. Pixels
 // that differ in alpha only show in all three colour channels.
-inline scene::Image diff_image(const scene::Image& expected, const scene::Image& actual) {
-  scene::Image d;
+inline papilio::Image diff_image(const papilio::Image& expected, const papilio::Image& actual) {
+  papilio::Image d;
   d.width = actual.width;
   d.height = actual.height;
   d.rgba.assign(actual.rgba.size(), 0);

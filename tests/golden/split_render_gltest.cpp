@@ -16,9 +16,11 @@
 namespace papilio::golden {
 namespace {
 
-std::string papilio_render(const fs::path& out_dir, const std::string& frames, const std::string& extra) {
+std::string papilio_render(const fs::path& out_dir, const std::string& frames,
+                           const std::string& extra) {
   return std::string(PAPILIO_BINARY_DIR) + "/papilio render --frames " + frames +
-         " --size 128x72 --msaa 4 --quiet " + extra + " --output " + (out_dir / "f_####.png").string();
+         " --size 128x72 --msaa 4 --quiet " + extra + " --output " +
+         (out_dir / "f_####.png").string();
 }
 
 int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }

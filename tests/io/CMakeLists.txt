@@ -1,4 +1,4 @@
-file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(io_tests)
-  papilio_add_test(papilio_io_tests SOURCES ${io_tests} LIBS papilio_io)
-endif()
+# One test folder per part of src/io/, each linking only its part.
+foreach(part file image scene frames model export)
+  add_subdirectory(${part})
+endforeach()

@@ -1,4 +1,1 @@
-file(GLOB physics_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(physics_tests)
-  papilio_add_test(papilio_physics_tests SOURCES ${physics_tests} LIBS papilio_physics)
-endif()
+papilio_add_test_folder(papilio_physics LIBS papilio_physics)

@@ -1,5 +1,5 @@
 // Reproduction of the paper's results (MODEL.md §7) with the default scene.
-// Each tolerance is the one MODEL.md §7 and issue 2 state.
+// Each test states its tolerance against MODEL.md §7's numbers.
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// The trim search on other parameters (issue 2): another mass or frequency gives
+// The trim search on other parameters: another mass or frequency gives
 // another angle, or a clear message that none in range gives level flight.
 #include "physics/trim.h"
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
 #include "test_scenes.h"
@@ -45,7 +45,7 @@ void expect_draws_real_pixels(GlBackend backend) {
   frame.items.push_back({0, glm::mat4(1.0f)});
 
   Renderer renderer(*context, model, {64, 64, 4});
-  const scene::Image image = renderer.render(frame);
+  const papilio::Image image = renderer.render(frame);
   ASSERT_EQ(image.width, 64);
   ASSERT_EQ(image.rgba.size(), 64u * 64u * 4u);
   const std::uint8_t* centre = pixel(image, 32, 32);

@@ -18,7 +18,7 @@ namespace {
 constexpr int kWidth = 320;
 constexpr int kHeight = 180;
 
-scene::Image render_full_look(GlBackend backend) {
+papilio::Image render_full_look(GlBackend backend) {
   const auto context = create_gl_context(backend);
   const scene::Model model = testing::butterfly_like_model();
   Renderer renderer(*context, model, {kWidth, kHeight, 4});
@@ -37,8 +37,8 @@ TEST(DeterminismGLTest, RepeatedRendersGiveEqualBytes) {
   const scene::Model model = testing::butterfly_like_model();
   const scene::FrameDrawList frame = testing::butterfly_like_frame(kWidth, kHeight);
   Renderer renderer(*context, model, {kWidth, kHeight, 4});
-  const scene::Image first = renderer.render(frame);
-  scene::Image reused;
+  const papilio::Image first = renderer.render(frame);
+  papilio::Image reused;
   renderer.render(frame, reused);
   renderer.render(frame, reused);  // into storage that already holds a frame
   EXPECT_EQ(first.rgba, reused.rgba);
@@ -75,8 +75,8 @@ TEST(DeterminismGLTest, AnotherProcessGivesEqualBytes) {
 }
 
 TEST(BackendParityGLTest, OsmesaAndEglGiveTheSameImage) {
-  const scene::Image osmesa = render_full_look(GlBackend::osmesa);
-  const scene::Image egl = render_full_look(GlBackend::egl);
+  const papilio::Image osmesa = render_full_look(GlBackend::osmesa);
+  const papilio::Image egl = render_full_look(GlBackend::egl);
   ASSERT_EQ(osmesa.rgba.size(), egl.rgba.size());
   int max_diff = 0;
   std::size_t differing_pixels = 0;

@@ -12,7 +12,9 @@ namespace {
 
 using Coverage = papilio::testing::AlphaCoverage;
 
-Coverage measure_coverage(const scene::Image& image) { return papilio::testing::alpha_coverage(image); }
+Coverage measure_coverage(const papilio::Image& image) {
+  return papilio::testing::alpha_coverage(image);
+}
 
 scene::FrameDrawList transparent_flat_frame(const scene::CameraView& camera) {
   scene::FrameDrawList frame;

@@ -10,9 +10,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/image.h"
 #include "render/gl_context.h"
 #include "scene/draw_list.h"
-#include "scene/image.h"
 #include "scene/model.h"
 
 namespace papilio::render::testing {
@@ -24,7 +24,7 @@ inline int srgb_byte(float linear) {
   return static_cast<int>(std::lround(s * 255.0f));
 }
 
-inline const std::uint8_t* pixel(const scene::Image& image, int x, int y) {
+inline const std::uint8_t* pixel(const papilio::Image& image, int x, int y) {
   return &image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4u];
 }
 
@@ -81,7 +81,7 @@ inline scene::CameraView top_down_camera(float height_m, glm::mat4 projection) {
 // alpha-cut wings (a disc cut out of a striped texture).
 inline scene::Model butterfly_like_model() {
   scene::Model model;
-  scene::Texture tex;
+  papilio::Image tex;
   tex.width = tex.height = 64;
   tex.rgba.resize(64 * 64 * 4);
   for (int y = 0; y < 64; ++y) {

@@ -23,7 +23,7 @@ TEST(TransparentGLTest, EmptyIsAlphaZeroObjectIsOpaqueEdgesKeepTheirColour) {
   // Rotated so its edges cross pixels at all coverages.
   frame.items.push_back({0, glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 1, 0))});
   Renderer renderer(*context, model, {96, 96, 4});
-  const scene::Image image = renderer.render(frame);
+  const papilio::Image image = renderer.render(frame);
 
   const std::uint8_t* corner = pixel(image, 1, 1);
   EXPECT_EQ(corner[0], 0);
@@ -61,7 +61,7 @@ TEST(TransparentGLTest, WithoutMsaaAlphaIsBinary) {
   frame.items.push_back({0, glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 1, 0))});
   Renderer renderer(*context, model, {64, 64, 0});
   EXPECT_EQ(renderer.samples(), 0);
-  const scene::Image image = renderer.render(frame);
+  const papilio::Image image = renderer.render(frame);
   int opaque = 0;
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
     ASSERT_TRUE(image.rgba[i] == 0 || image.rgba[i] == 255) << int(image.rgba[i]);

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "physics/input_error.h"
+#include "base/input_error.h"
 #include "render/renderer.h"
 #include "test_scenes.h"
 

@@ -1,4 +1,1 @@
-file(GLOB scene_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(scene_tests)
-  papilio_add_test(papilio_scene_tests SOURCES ${scene_tests} LIBS papilio_scene)
-endif()
+papilio_add_test_folder(papilio_scene LIBS papilio_scene)

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "scene/image.h"
+#include "base/image.h"
 
 namespace papilio::testing {
 
@@ -14,7 +14,7 @@ struct AlphaCoverage {
   double y_px = 0.0;     // centroid, from the top edge
 };
 
-inline AlphaCoverage alpha_coverage(const scene::Image& image) {
+inline AlphaCoverage alpha_coverage(const papilio::Image& image) {
   AlphaCoverage c;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {

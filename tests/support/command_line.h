@@ -23,16 +23,17 @@ struct CommandResult {
 // Runs a shell command; stderr is captured apart unless merge_stderr.
 inline CommandResult run_command(const std::string& command, bool merge_stderr = false) {
   static int calls = 0;
-  const std::filesystem::path err_file =
-      std::filesystem::temp_directory_path() /
-      ("papilio_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt");
+  const std::filesystem::path err_file = std::filesystem::temp_directory_path() /
+                                         ("papilio_test_stderr_" + std::to_string(::getpid()) +
+                                          "_" + std::to_string(++calls) + ".txt");
   const std::string shell = command + (merge_stderr ? " 2>&1" : " 2>" + err_file.string());
   CommandResult r;
   FILE* pipe = ::popen(shell.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer;
   std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    r.out.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (!merge_stderr) {

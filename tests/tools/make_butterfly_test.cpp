@@ -11,7 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/model_import.h"
+#include "io/model/model_import.h"
 #include "tools/butterfly_model.h"
 
 namespace papilio::tools {
@@ -27,7 +27,8 @@ std::filesystem::path scratch_dir() {
 }
 
 int run(const std::string& arguments) {
-  const int status = std::system((std::string(MAKE_BUTTERFLY_EXE) + " " + arguments + " 2>/dev/null").c_str());
+  const int status =
+      std::system((std::string(MAKE_BUTTERFLY_EXE) + " " + arguments + " 2>/dev/null").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -41,7 +42,8 @@ float wing_span_m(const scene::Model& model, const std::string& wing) {
   for (const scene::ModelNode& node : model.nodes) {
     if (node.name != wing) continue;
     for (const int m : node.meshes) {
-      for (const scene::Vertex& v : model.meshes[m].vertices) span = std::max(span, std::abs(v.position.x));
+      for (const scene::Vertex& v : model.meshes[m].vertices)
+        span = std::max(span, std::abs(v.position.x));
     }
   }
   return span;
@@ -92,8 +94,8 @@ TEST(ButterflyModel, SpanAndPivotsInMemory) {
   const glm::vec4 tip_left(0.055f, 0.0f, 0.0f, 1.0f);
   const float theta = 0.5f;
   const glm::mat4 rz_left = glm::mat4(glm::vec4(std::cos(theta), std::sin(theta), 0, 0),
-                                      glm::vec4(-std::sin(theta), std::cos(theta), 0, 0), glm::vec4(0, 0, 1, 0),
-                                      glm::vec4(0, 0, 0, 1));
+                                      glm::vec4(-std::sin(theta), std::cos(theta), 0, 0),
+                                      glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
   EXPECT_GT((rz_left * tip_left).y, 0.0f);
   const glm::mat4 rz_right = glm::transpose(rz_left);  // rotation by -theta
   EXPECT_GT((rz_right * glm::vec4(-0.055f, 0.0f, 0.0f, 1.0f)).y, 0.0f);

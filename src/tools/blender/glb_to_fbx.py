@@ -1,5 +1,5 @@
 # Converts papilio's animated .glb to FBX with Blender's own FBX exporter and
-# checks the result by importing it again (issue 4). Run by
+# checks the result by importing it again. Run by
 # `papilio export --format fbx`:
 #
 #   blender -b --factory-startup --python-exit-code 1 --python glb_to_fbx.py -- \

@@ -1,0 +1,106 @@
+#include "io/export/gltf_writer.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+
+#include "base/input_error.h"
+#include "io/export/gltf_document.h"
+#include "io/export/gltf_scene_builder.h"
+#include "io/file/atomic_file.h"
+#include "io/file/file_names.h"
+#include "io/file/staging.h"
+
+namespace papilio::io {
+namespace {
+
+// Resolves relative names against a folder. Lets the exporter see a bare file
+// name, so the .gltf's buffer URI is "name.bin" (not a path into the staging folder).
+class FolderIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit FolderIOSystem(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  bool Exists(const char* file) const override {
+    return DefaultIOSystem::Exists(resolve(file).c_str());
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return DefaultIOSystem::Open(resolve(file).c_str(), mode);
+  }
+
+ private:
+  std::string resolve(const char* file) const {
+    const std::filesystem::path p(file);
+    return (p.is_absolute() ? p : folder_ / p).string();
+  }
+  std::filesystem::path folder_;
+};
+
+// assimp names the glTF buffer after the file and throws ("Two objects with
+// the same ID exist!") when that name equals another object's (an output
+// called flight.gltf and the animation "flight"). So it writes under a fixed
+// internal name; the buffer URI and the .bin are renamed afterwards.
+constexpr const char* kInternalStem = "papilio_export_file";
+
+}  // namespace
+
+GltfFormat gltf_format_for_path(const std::filesystem::path& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".glb") return GltfFormat::glb;
+  if (ext == ".gltf") return GltfFormat::gltf;
+  throw InputError("output file " + path.string() + " has extension '" + path.extension().string() +
+                   "'; glTF output must end in .glb or .gltf");
+}
+
+void write_gltf(const scene::Model& model, const std::filesystem::path& path, GltfFormat format) {
+  const detail::AiScenePtr scene = detail::build_ai_scene(model);
+  detail::export_ai_scene(*scene, path, format);
+}
+
+namespace detail {
+
+void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, GltfFormat format,
+                     const std::function<void(nlohmann::ordered_json&)>& edit) {
+  const std::filesystem::path folder = folder_of(path);
+  const std::string internal_bin = std::string(kInternalStem) + ".bin";
+  const std::string internal_name =
+      std::string(kInternalStem) + (format == GltfFormat::glb ? ".glb" : ".gltf");
+  const std::string bin_name = path.stem().string() + ".bin";
+  const StagingFolder staging(path);
+
+  // Stage 1: assimp writes the file (and, for .gltf, its .bin) into the staging folder.
+  Assimp::Exporter exporter;
+  exporter.SetIOHandler(new FolderIOSystem(staging.path()));  // the exporter owns it
+  const char* format_id = format == GltfFormat::glb ? "glb2" : "gltf2";
+  if (exporter.Export(&scene, format_id, internal_name.c_str()) != AI_SUCCESS) {
+    throw std::runtime_error("assimp could not export " + path.string() + ": " +
+                             exporter.GetErrorString());
+  }
+
+  // Stage 2: one pass over the JSON for everything assimp gets wrong or leaves out.
+  GltfDocument document = read_gltf_document(staging.path() / internal_name, format);
+  restore_node_transforms(document.json, scene);
+  if (edit) edit(document.json);
+  if (document.json.contains("buffers")) {
+    for (auto& buffer : document.json["buffers"])
+      if (buffer.value("uri", std::string()) == internal_bin) buffer["uri"] = bin_name;
+  }
+
+  // Stage 3: side files into place first, the main file last and atomically.
+  std::vector<std::filesystem::path> side_files;
+  for (const auto& entry : std::filesystem::directory_iterator(staging.path())) {
+    if (entry.path().filename() != internal_name) side_files.push_back(entry.path());
+  }
+  std::sort(side_files.begin(), side_files.end());
+  for (const auto& side : side_files) {
+    const std::string side_name = side.filename().string();
+    std::filesystem::rename(side, folder / (side_name == internal_bin ? bin_name : side_name));
+  }
+  write_file_atomically(path, gltf_document_bytes(document));
+}
+
+}  // namespace detail
+}  // namespace papilio::io

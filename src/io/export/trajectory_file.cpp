@@ -1,0 +1,88 @@
+#include "io/export/trajectory_file.h"
+
+#include <array>
+#include <charconv>
+#include <span>
+
+#include <nlohmann/json.hpp>
+
+#include "base/input_error.h"
+#include "io/file/atomic_file.h"
+#include "io/file/file_names.h"
+
+namespace papilio::io {
+namespace {
+
+constexpr std::array<const char*, 10> kColumns = {"t", "y", "z", "vy", "vz",
+                                                  "theta", "omega", "phi", "fy", "fz"};
+
+std::array<double, 10> row_of(const physics::TrajectorySample& s) {
+  return {s.t_s,
+          s.state.y_m,
+          s.state.z_m,
+          s.state.vy_m_s,
+          s.state.vz_m_s,
+          s.forces.stroke.theta_rad,
+          s.forces.stroke.omega_rad_s,
+          s.forces.stroke.phi_rad,
+          s.forces.fy_n,
+          s.forces.fz_n};
+}
+
+// Shortest text that reads back to the same double.
+void append_number(std::string& out, double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, r.ptr);
+}
+
+}  // namespace
+
+TrajectoryFormat trajectory_format_for(const std::filesystem::path& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".csv") return TrajectoryFormat::csv;
+  if (ext == ".json") return TrajectoryFormat::json;
+  throw InputError("trajectory file '" + path.string() + "': the extension must be .csv or .json");
+}
+
+std::string trajectory_csv(const std::vector<physics::TrajectorySample>& samples) {
+  std::string out;
+  out.reserve(samples.size() * 160 + 64);
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    if (c) out += ',';
+    out += kColumns[c];
+  }
+  out += '\n';
+  for (const auto& s : samples) {
+    const auto row = row_of(s);
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c) out += ',';
+      append_number(out, row[c]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string trajectory_json(const std::vector<physics::TrajectorySample>& samples) {
+  // Column arrays keep the file compact and load straight into numpy/pandas.
+  nlohmann::ordered_json j;
+  j["units"] = {{"t", "s"},     {"y", "m"},     {"z", "m"},     {"vy", "m/s"}, {"vz", "m/s"},
+                {"theta", "rad"}, {"omega", "rad/s"}, {"phi", "rad"}, {"fy", "N"},   {"fz", "N"}};
+  for (const char* c : kColumns) j["columns"][c] = nlohmann::json::array();
+  for (const auto& s : samples) {
+    const auto row = row_of(s);
+    for (std::size_t c = 0; c < row.size(); ++c) j["columns"][kColumns[c]].push_back(row[c]);
+  }
+  return j.dump() + "\n";
+}
+
+void write_trajectory(const std::filesystem::path& path,
+                      const std::vector<physics::TrajectorySample>& samples) {
+  const std::string text = trajectory_format_for(path) == TrajectoryFormat::csv
+                               ? trajectory_csv(samples)
+                               : trajectory_json(samples);
+  write_file_atomically(path, text);
+}
+
+}  // namespace papilio::io

@@ -1,0 +1,12 @@
+#include "io/model/library_versions.h"
+
+#include <assimp/version.h>
+
+namespace papilio::io {
+
+std::string assimp_version() {
+  return std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) + "." +
+         std::to_string(aiGetVersionPatch());
+}
+
+}  // namespace papilio::io

@@ -1,0 +1,200 @@
+#include "io/scene/scene_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "base/input_error.h"
+#include "io/scene/scene_keys.h"
+
+namespace papilio::io {
+namespace {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+const SceneKey* find_key(std::string_view name) {
+  for (const SceneKey& k : scene_key_table())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::string describe(const toml::node& n) {
+  std::ostringstream s;
+  if (n.is_string())
+    s << '"' << *n.value<std::string>() << '"';
+  else if (n.is_table())
+    s << "a table";
+  else if (n.is_array())
+    s << "an array";
+  else
+    n.visit([&s](const auto& v) { s << v; });
+  return s.str();
+}
+
+std::string where(std::string_view source, const toml::node& n) {
+  std::ostringstream s;
+  s << source;
+  const auto& b = n.source().begin;
+  if (b.line > 0) s << ':' << b.line << ':' << b.column;
+  return s.str();
+}
+
+void apply_value(const std::string& key, const toml::node& value, std::string_view source,
+                 SceneConfig& config) {
+  const SceneKey* k = find_key(key);
+  if (!k)
+    throw InputError(where(source, value) + ": unknown key '" + key + "' (did you mean '" +
+                     nearest_key(key) + "'?)");
+  if (!k->apply(value, config))
+    throw InputError(where(source, value) + ": key '" + key + "' must be " + k->allowed +
+                     ", got " + describe(value));
+}
+
+void apply_table(const toml::table& root, std::string_view source, SceneConfig& config) {
+  for (const auto& [section, node] : root) {
+    const std::string section_name(section.str());
+    const toml::table* t = node.as_table();
+    if (!t)
+      throw InputError(where(source, node) + ": '" + section_name +
+                       "' must be a section ([" + section_name + "]) of keys (did you mean '" +
+                       nearest_key(section_name) + "'?)");
+    for (const auto& [key, value] : *t)
+      apply_value(section_name + "." + std::string(key.str()), value, source, config);
+  }
+}
+
+toml::table parse_toml(std::string_view text, std::string_view source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << source << ':' << e.source().begin.line << ':' << e.source().begin.column
+      << ": malformed TOML: " << e.description();
+    throw InputError(s.str());
+  }
+}
+
+// An override's value is read as TOML; anything that is not a TOML value is a bare string.
+toml::table override_as_table(const SceneOverride& o) {
+  toml::table t;
+  if (o.is_string) {
+    t.insert("v", o.value);
+    return t;
+  }
+  try {
+    toml::table parsed = toml::parse("v = " + o.value);
+    if (const toml::node* v = parsed.get("v")) {
+      t.insert("v", *v);
+      return t;
+    }
+  } catch (const toml::parse_error&) {
+  }
+  if (o.value.empty()) throw InputError(o.origin + ": the value is empty");
+  t.insert("v", o.value);
+  return t;
+}
+
+SceneOverride parse_set_assignment(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set '" + assignment +
+                     "': expected section.key=value, e.g. stroke.phi_up_deg=15");
+  return {assignment.substr(0, eq), assignment.substr(eq + 1), false, "--set " + assignment};
+}
+
+void apply_override(const SceneOverride& o, SceneConfig& config) {
+  const toml::table t = override_as_table(o);
+  apply_value(o.key, *t.get("v"), o.origin, config);
+}
+
+void validate_whole(const SceneConfig& c, std::string_view source) {
+  const auto& s = c.flight.simulation;
+  const double steps = s.duration_s / s.time_step_s;
+  const double whole = std::round(steps);
+  // MODEL.md §6 integrates a whole number of steps; 1e-9 s is the allowed slack.
+  if (whole < 1 || std::abs(whole * s.time_step_s - s.duration_s) > 1e-9) {
+    std::ostringstream m;
+    m.precision(12);
+    m << source << ": simulation.time_step_s = " << s.time_step_s
+      << " must divide simulation.duration_s = " << s.duration_s
+      << " into a whole number of steps (within 1e-9 s); it gives " << steps << " steps";
+    throw InputError(m.str());
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> scene_keys() {
+  std::vector<std::string> names;
+  for (const SceneKey& k : scene_key_table()) names.push_back(k.name);
+  return names;
+}
+
+std::string nearest_key(std::string_view key) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const SceneKey& k : scene_key_table()) {
+    // Compare with the whole key, and with its section when only a section was given.
+    const std::string section = k.name.substr(0, k.name.find('.'));
+    const std::size_t d = std::min(edit_distance(key, k.name), edit_distance(key, section));
+    if (d < best_distance) best_distance = d, best = k.name;
+  }
+  return best;
+}
+
+namespace {
+
+constexpr std::string_view kDefaultSource = "<embedded default scene>";
+
+SceneConfig build_scene(std::optional<std::string_view> text, std::string_view source,
+                        const std::vector<std::string>& set_assignments,
+                        const std::vector<SceneOverride>& flag_overrides) {
+  SceneConfig config;
+  apply_table(parse_toml(default_scene_toml(), kDefaultSource), kDefaultSource, config);
+  if (text) apply_table(parse_toml(*text, source), source, config);
+  for (const std::string& assignment : set_assignments)
+    apply_override(parse_set_assignment(assignment), config);
+  for (const SceneOverride& o : flag_overrides) apply_override(o, config);
+  validate_whole(config, set_assignments.empty() && flag_overrides.empty()
+                             ? std::string(source)
+                             : std::string(source) + " with command-line overrides");
+  return config;
+}
+
+}  // namespace
+
+SceneConfig parse_scene(std::string_view text, std::string_view source) {
+  return build_scene(text, source, {}, {});
+}
+
+SceneConfig load_scene(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& set_assignments,
+                       const std::vector<SceneOverride>& flag_overrides) {
+  if (!file) return build_scene(std::nullopt, kDefaultSource, set_assignments, flag_overrides);
+  std::ifstream in(*file, std::ios::binary);
+  if (!in || std::filesystem::is_directory(*file))
+    throw InputError("scene file '" + file->string() + "' cannot be read (missing or not a file)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  SceneConfig config = build_scene(text.str(), file->string(), set_assignments, flag_overrides);
+  config.source_dir = std::filesystem::absolute(*file).parent_path().string();
+  return config;
+}
+
+}  // namespace papilio::io

@@ -1,0 +1,202 @@
+#include "io/scene/scene_keys.h"
+
+#include <cmath>
+
+#include "physics/wing_shape.h"
+
+namespace papilio::io {
+namespace {
+
+using physics::deg_to_rad;
+
+std::optional<double> number_of(const toml::node& n) {
+  if (auto v = n.value_exact<double>()) return *v;
+  if (auto v = n.value_exact<int64_t>()) return static_cast<double>(*v);
+  return std::nullopt;
+}
+
+// A finite number key with an allowed range; stored as given (key names carry the units).
+SceneKey number_key(std::string name, std::string allowed, std::function<bool(double)> ok,
+                    std::function<void(SceneConfig&, double)> set) {
+  return {std::move(name), std::move(allowed), [ok, set](const toml::node& n, SceneConfig& c) {
+            const auto v = number_of(n);
+            if (!v || !std::isfinite(*v) || !ok(*v)) return false;
+            set(c, *v);
+            return true;
+          }};
+}
+
+bool positive(double v) { return v > 0; }
+bool any_finite(double) { return true; }
+
+SceneKey int_key(std::string name, int lo, int hi, std::function<void(SceneConfig&, int)> set) {
+  std::string allowed = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return {std::move(name), std::move(allowed), [lo, hi, set](const toml::node& n, SceneConfig& c) {
+            const auto v = n.value_exact<int64_t>();
+            if (!v || *v < lo || *v > hi) return false;
+            set(c, static_cast<int>(*v));
+            return true;
+          }};
+}
+
+SceneKey bool_key(std::string name, std::function<void(SceneConfig&, bool)> set) {
+  return {std::move(name), "true or false", [set](const toml::node& n, SceneConfig& c) {
+            const auto v = n.value_exact<bool>();
+            if (!v) return false;
+            set(c, *v);
+            return true;
+          }};
+}
+
+SceneKey string_key(std::string name, std::string allowed,
+                    std::function<bool(SceneConfig&, const std::string&)> set) {
+  return {std::move(name), std::move(allowed), [set](const toml::node& n, SceneConfig& c) {
+            const auto v = n.value_exact<std::string>();
+            return v && set(c, *v);
+          }};
+}
+
+SceneKey vec3_key(std::string name, std::function<void(SceneConfig&, glm::dvec3)> set) {
+  return {std::move(name), "an array of 3 finite numbers [x, y, z]",
+          [set](const toml::node& n, SceneConfig& c) {
+            const toml::array* a = n.as_array();
+            if (!a || a->size() != 3) return false;
+            glm::dvec3 v;
+            for (int i = 0; i < 3; ++i) {
+              const auto x = number_of(*a->get(static_cast<std::size_t>(i)));
+              if (!x || !std::isfinite(*x)) return false;
+              v[i] = *x;
+            }
+            set(c, v);
+            return true;
+          }};
+}
+
+void add_presentation_keys(std::vector<SceneKey>& k) {
+  const std::string pos = "a finite number > 0";
+  // [render]
+  k.push_back(
+      int_key("render.width_px", 1, 16384, [](SceneConfig& c, int v) { c.render.width_px = v; }));
+  k.push_back(
+      int_key("render.height_px", 1, 16384, [](SceneConfig& c, int v) { c.render.height_px = v; }));
+  k.push_back(
+      number_key("render.fps", pos, positive, [](SceneConfig& c, double v) { c.render.fps = v; }));
+  k.push_back(int_key("render.msaa", 0, 32, [](SceneConfig& c, int v) { c.render.msaa = v; }));
+  k.push_back(number_key("render.time_scale", pos, positive,
+                         [](SceneConfig& c, double v) { c.render.time_scale = v; }));
+  k.push_back(
+      bool_key("render.transparent", [](SceneConfig& c, bool v) { c.render.transparent = v; }));
+  k.push_back(int_key("render.motion_blur_samples", 0, 64,
+                      [](SceneConfig& c, int v) { c.render.motion_blur_samples = v; }));
+  k.push_back(number_key("render.shutter_fraction", "a number in (0, 1]",
+                         [](double v) { return v > 0 && v <= 1; },
+                         [](SceneConfig& c, double v) { c.render.shutter_fraction = v; }));
+  k.push_back(number_key("render.pitch_smoothing_s", "a number >= 0 (0: sharp, as the physics)",
+                         [](double v) { return v >= 0; },
+                         [](SceneConfig& c, double v) { c.render.pitch_smoothing_s = v; }));
+  k.push_back(string_key("render.output",
+                         "an output path pattern, e.g. \"renders/x/frame_####.png\"",
+                         [](SceneConfig& c, const std::string& v) {
+                           c.render.output = v;
+                           return !v.empty();
+                         }));
+  // [camera]
+  k.push_back(string_key("camera.mode", "one of \"follow\", \"side\", \"fixed\"",
+                         [](SceneConfig& c, const std::string& v) {
+                           const auto m = scene::parse_camera_mode(v);
+                           if (m) c.frame.camera.mode = *m;
+                           return m.has_value();
+                         }));
+  k.push_back(number_key("camera.vertical_fov_deg", "a number in (0, 179]",
+                         [](double v) { return v > 0 && v <= 179; },
+                         [](SceneConfig& c, double v) { c.frame.camera.vertical_fov_deg = v; }));
+  k.push_back(vec3_key("camera.follow_offset_m",
+                       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.follow_offset_m = v; }));
+  k.push_back(number_key("camera.follow_lag_s", "a number >= 0", [](double v) { return v >= 0; },
+                         [](SceneConfig& c, double v) { c.frame.camera.follow_lag_s = v; }));
+  k.push_back(number_key("camera.side_distance_m", pos, positive,
+                         [](SceneConfig& c, double v) { c.frame.camera.side_distance_m = v; }));
+  k.push_back(vec3_key("camera.fixed_position_m",
+                       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.fixed_position_m = v; }));
+  k.push_back(bool_key("camera.trail", [](SceneConfig& c, bool v) { c.trail = v; }));
+  k.push_back(number_key("camera.trail_length_s", pos, positive,
+                         [](SceneConfig& c, double v) { c.frame.trail_length_s = v; }));
+  // [environment]
+  k.push_back(number_key("environment.ground_height_m", "a finite number", any_finite,
+                         [](SceneConfig& c, double v) {
+                           c.frame.environment.ground_height_m = static_cast<float>(v);
+                         }));
+  k.push_back(number_key("environment.ground_tile_m", pos, positive, [](SceneConfig& c, double v) {
+    c.frame.environment.ground_tile_m = static_cast<float>(v);
+  }));
+  k.push_back(vec3_key("environment.sun_direction", [](SceneConfig& c, glm::dvec3 v) {
+    c.frame.sun.direction_to_sun = glm::vec3(v);
+  }));
+  k.push_back(number_key(
+      "environment.sun_intensity", "a number >= 0", [](double v) { return v >= 0; },
+      [](SceneConfig& c, double v) { c.frame.sun.intensity = static_cast<float>(v); }));
+  // [model]
+  auto model_name = [&k](std::string key, std::string ModelConfig::*field) {
+    k.push_back(string_key(std::move(key), "a non-empty string",
+                           [field](SceneConfig& c, const std::string& v) {
+                             c.model.*field = v;
+                             return !v.empty();
+                           }));
+  };
+  model_name("model.file", &ModelConfig::file);
+  model_name("model.body_node", &ModelConfig::body_node);
+  model_name("model.left_wing_node", &ModelConfig::left_wing_node);
+  model_name("model.right_wing_node", &ModelConfig::right_wing_node);
+}
+
+}  // namespace
+
+const std::vector<SceneKey>& scene_key_table() {
+  static const std::vector<SceneKey> table = [] {
+    const std::string pos = "a finite number > 0";
+    std::vector<SceneKey> k;
+    k.push_back(number_key("air.density_kg_m3", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.air.density_kg_m3 = v; }));
+    k.push_back(number_key("air.drag_coefficient", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.air.drag_coefficient = v; }));
+    k.push_back(number_key("air.gravity_m_s2",
+                           "a finite number (0 gives the paper's printed eq. 11)", any_finite,
+                           [](SceneConfig& c, double v) { c.flight.air.gravity_m_s2 = v; }));
+    k.push_back(number_key("butterfly.mass_kg", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.butterfly.mass_kg = v; }));
+    k.push_back(number_key("butterfly.wing_length_m", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.butterfly.wing_length_m = v; }));
+    k.push_back(number_key("butterfly.wing_width_m", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.butterfly.wing_width_m = v; }));
+    k.push_back({"butterfly.wing_shape", "one of \"narrowing\", \"widening\", \"rectangle\"",
+                 [](const toml::node& n, SceneConfig& c) {
+                   const auto s = n.value_exact<std::string>();
+                   const auto shape = s ? physics::parse_wing_shape(*s) : std::nullopt;
+                   if (!shape) return false;
+                   c.flight.butterfly.wing_shape = *shape;
+                   return true;
+                 }});
+    k.push_back(number_key("butterfly.body_area_m2", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.butterfly.body_area_m2 = v; }));
+    k.push_back(number_key("stroke.frequency_hz", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.stroke.frequency_hz = v; }));
+    k.push_back(number_key(
+        "stroke.amplitude_deg", "a number in (0, 90]", [](double v) { return v > 0 && v <= 90; },
+        [](SceneConfig& c, double v) { c.flight.stroke.amplitude_rad = deg_to_rad(v); }));
+    k.push_back(number_key(
+        "stroke.phi_up_deg", "a number in [-90, 90]", [](double v) { return std::abs(v) <= 90; },
+        [](SceneConfig& c, double v) { c.flight.stroke.phi_up_rad = deg_to_rad(v); }));
+    k.push_back(number_key(
+        "stroke.phi_down_deg", "a number in [-90, 90]", [](double v) { return std::abs(v) <= 90; },
+        [](SceneConfig& c, double v) { c.flight.stroke.phi_down_rad = deg_to_rad(v); }));
+    k.push_back(number_key("simulation.duration_s", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.simulation.duration_s = v; }));
+    k.push_back(number_key("simulation.time_step_s", pos, positive,
+                           [](SceneConfig& c, double v) { c.flight.simulation.time_step_s = v; }));
+    add_presentation_keys(k);
+    return k;
+  }();
+  return table;
+}
+
+}  // namespace papilio::io
