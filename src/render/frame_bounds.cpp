@@ -82,13 +82,12 @@ class ScreenBox {
   bool any_ = false, whole_ = false;
 };
 
-std::array<glm::vec4, 8> box_corners(const GpuMesh& mesh) {
+std::array<glm::vec4, 8> box_corners(const PlacedBox& box) {
   std::array<glm::vec4, 8> c;
   for (int i = 0; i < 8; ++i) {
-    c[static_cast<std::size_t>(i)] = glm::vec4(i & 1 ? mesh.bounds_max_m.x : mesh.bounds_min_m.x,
-                                               i & 2 ? mesh.bounds_max_m.y : mesh.bounds_min_m.y,
-                                               i & 4 ? mesh.bounds_max_m.z : mesh.bounds_min_m.z,
-                                               1.0f);
+    c[static_cast<std::size_t>(i)] = glm::vec4(i & 1 ? box.max_m.x : box.min_m.x,
+                                               i & 2 ? box.max_m.y : box.min_m.y,
+                                               i & 4 ? box.max_m.z : box.min_m.z, 1.0f);
   }
   return c;
 }
@@ -98,38 +97,19 @@ PixelBox grow_clamped(const PixelBox& b, int margin, int size) {
           std::min(size, b.y1 + margin)};
 }
 
-}  // namespace
-
-FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                         const GpuModel& model, int width_px, int height_px,
-                         int shadow_map_size_px) {
-  FrameBounds b;
-
-  // Model layer on screen.
+// The meshes' and the trail's screen box.
+PixelBox layer_box(std::span<const PlacedBox> meshes, const scene::FrameDrawList& frame,
+                   const FrameConstants& constants, int width_px, int height_px) {
   ScreenBox layer(width_px, height_px);
-  // Caster footprint in shadow-map texels (float, then rounded outwards).
-  glm::vec2 uv_lo{INFINITY}, uv_hi{-INFINITY};
-  bool casters_finite = true;
-  for (const scene::DrawItem& item : frame.items) {
-    const GpuMesh& mesh = model.mesh(item.mesh);
-    if (mesh.index_count == 0) continue;
-    const glm::mat4 to_clip = constants.world_to_clip * item.model_to_world;
-    const glm::mat4 to_uv = constants.world_to_shadow_uv * item.model_to_world;
-    const std::array<glm::vec4, 8> corners = box_corners(mesh);
+  for (const PlacedBox& box : meshes) {
+    const glm::mat4 to_clip = constants.world_to_clip * box.model_to_world;
+    const std::array<glm::vec4, 8> corners = box_corners(box);
     std::array<glm::vec4, 8> clip;
     for (std::size_t i = 0; i < 8; ++i) clip[i] = to_clip * corners[i];
     // The box's 12 edges: corners differing in one bit.
     for (std::size_t i = 0; i < 8; ++i) {
       for (std::size_t bit = 1; bit < 8; bit <<= 1) {
         if ((i & bit) == 0) layer.add_segment(clip[i], clip[i | bit]);
-      }
-    }
-    for (const glm::vec4& corner : corners) {
-      if (constants.shadows) {
-        const glm::vec4 uv = to_uv * corner;
-        if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) casters_finite = false;
-        uv_lo = glm::min(uv_lo, glm::vec2(uv));
-        uv_hi = glm::max(uv_hi, glm::vec2(uv));
       }
     }
   }
@@ -143,23 +123,74 @@ FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants
     }
     layer.grow(frame.trail.width_px);  // the quad's half width is width_px / 2
   }
-  b.layer = layer.box();
+  return layer.box();
+}
 
-  if (!constants.shadows) return b;
-  const int n = shadow_map_size_px;
-  PixelBox footprint;
-  if (!casters_finite) {
-    footprint = {0, 0, n, n};
-  } else {
-    const float nf = static_cast<float>(n);
-    // Clamp in float first: a caster far outside the map must not overflow int.
-    const auto texel = [nf](float t) {
-      return static_cast<int>(std::clamp(t, -16.0f, nf + 16.0f));
-    };
-    footprint = {texel(std::floor(uv_lo.x * nf)), texel(std::floor(uv_lo.y * nf)),
-                 texel(std::ceil(uv_hi.x * nf)), texel(std::ceil(uv_hi.y * nf))};
+// The shadow-map texels the meshes' boxes cover, seen from the sun.
+PixelBox caster_footprint(std::span<const PlacedBox> meshes, const FrameConstants& constants,
+                          int map_size_px) {
+  glm::vec2 uv_lo{INFINITY}, uv_hi{-INFINITY};
+  for (const PlacedBox& box : meshes) {
+    const glm::mat4 to_uv = constants.world_to_shadow_uv * box.model_to_world;
+    for (const glm::vec4& corner : box_corners(box)) {
+      const glm::vec4 uv = to_uv * corner;
+      if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return {0, 0, map_size_px, map_size_px};
+      uv_lo = glm::min(uv_lo, glm::vec2(uv));
+      uv_hi = glm::max(uv_hi, glm::vec2(uv));
+    }
   }
-  const PixelBox region = grow_clamped(footprint, kShadowRegionMarginTexels, n);
+  const float nf = static_cast<float>(map_size_px);
+  // Clamp in float first: a caster far outside the map must not overflow int.
+  const auto texel = [nf](float t) { return static_cast<int>(std::clamp(t, -16.0f, nf + 16.0f)); };
+  return {texel(std::floor(uv_lo.x * nf)), texel(std::floor(uv_lo.y * nf)),
+          texel(std::ceil(uv_hi.x * nf)), texel(std::ceil(uv_hi.y * nf))};
+}
+
+// The screen box of the ground (y = ground height) that maps into `region_uv`.
+// On that plane the world -> shadow uv map is affine in (x, z):
+//   u = du_dx x + du_dz z + u0,  v = dv_dx x + dv_dz z + v0,
+// so each uv corner gives (x, z) by inverting that 2x2 matrix.
+PixelBox ground_screen_box(const glm::vec4& region_uv, float ground_height_m,
+                           const FrameConstants& constants, int width_px, int height_px) {
+  const glm::mat4& w = constants.world_to_shadow_uv;  // w[column][row]
+  const float g = ground_height_m;
+  const double du_dx = w[0][0], du_dz = w[2][0], dv_dx = w[0][1], dv_dz = w[2][1];
+  const double det = du_dx * dv_dz - du_dz * dv_dx;
+  ScreenBox ground(width_px, height_px);
+  if (!(std::fabs(det) > 1e-9) || !std::isfinite(det)) {
+    ground.set_whole();
+    return ground.box();
+  }
+  const double u0 = static_cast<double>(w[1][0]) * g + w[3][0];
+  const double v0 = static_cast<double>(w[1][1]) * g + w[3][1];
+  std::array<glm::vec4, 4> clip;
+  for (std::size_t i = 0; i < 4; ++i) {
+    // Corners in order around the quad: (u0,v0) (u1,v0) (u1,v1) (u0,v1).
+    const bool hi_u = i == 1 || i == 2;
+    const bool hi_v = i >= 2;
+    const double u = (hi_u ? region_uv.z : region_uv.x) - u0;
+    const double v = (hi_v ? region_uv.w : region_uv.y) - v0;
+    const double x = (dv_dz * u - du_dz * v) / det;
+    const double z = (du_dx * v - dv_dx * u) / det;
+    clip[i] = constants.world_to_clip * glm::vec4(static_cast<float>(x), g, static_cast<float>(z), 1.0f);
+  }
+  for (std::size_t i = 0; i < 4; ++i) ground.add_segment(clip[i], clip[(i + 1) % 4]);
+  return ground.box();
+}
+
+}  // namespace
+
+FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDrawList& frame,
+                         const FrameConstants& constants, int width_px, int height_px,
+                         int shadow_map_size_px) {
+  FrameBounds b;
+  // Stage 1: the model layer on screen.
+  b.layer = layer_box(meshes, frame, constants, width_px, height_px);
+  if (!constants.shadows) return b;
+
+  // Stage 2: the shadow map's part the casters touch, grown by what PCF reads.
+  const int n = shadow_map_size_px;
+  const PixelBox region = grow_clamped(caster_footprint(meshes, constants, n), kShadowRegionMarginTexels, n);
   if (region.empty()) return b;  // every caster is outside the map: no shadow on the ground
   b.shadow = true;
   b.shadow_clear = grow_clamped(region, kShadowClearMarginTexels, n);
@@ -168,33 +199,9 @@ FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants
       glm::vec4(static_cast<float>(region.x0) * inv_n, static_cast<float>(region.y0) * inv_n,
                 static_cast<float>(region.x1) * inv_n, static_cast<float>(region.y1) * inv_n);
 
-  // The region's corners on the ground plane: solve the affine world -> uv
-  // map restricted to y = ground height for (x, z).
-  const glm::mat4& w = constants.world_to_shadow_uv;  // w[column][row]
-  const float g = frame.environment.ground_height_m;
-  const double a = w[0][0], bx = w[2][0], c = w[0][1], d = w[2][1];
-  const double det = a * d - bx * c;
-  ScreenBox ground(width_px, height_px);
-  if (!(std::fabs(det) > 1e-9) || !std::isfinite(det)) {
-    ground.set_whole();
-  } else {
-    const double ou = static_cast<double>(w[1][0]) * g + w[3][0];
-    const double ov = static_cast<double>(w[1][1]) * g + w[3][1];
-    std::array<glm::vec4, 4> clip;
-    for (std::size_t i = 0; i < 4; ++i) {
-      // Corners in order around the quad: (u0,v0) (u1,v0) (u1,v1) (u0,v1).
-      const bool hi_u = i == 1 || i == 2;
-      const bool hi_v = i >= 2;
-      const double u = (hi_u ? b.shadow_region_uv.z : b.shadow_region_uv.x) - ou;
-      const double v = (hi_v ? b.shadow_region_uv.w : b.shadow_region_uv.y) - ov;
-      const double x = (d * u - bx * v) / det;
-      const double z = (a * v - c * u) / det;
-      clip[i] = constants.world_to_clip *
-                glm::vec4(static_cast<float>(x), g, static_cast<float>(z), 1.0f);
-    }
-    for (std::size_t i = 0; i < 4; ++i) ground.add_segment(clip[i], clip[(i + 1) % 4]);
-  }
-  b.shadow_screen = ground.box();
+  // Stage 3: where that ground region lies on screen.
+  b.shadow_screen = ground_screen_box(b.shadow_region_uv, frame.environment.ground_height_m, constants,
+                                      width_px, height_px);
   return b;
 }
 

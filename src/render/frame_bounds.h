@@ -15,10 +15,12 @@
 // their draw list. Where a box cannot be bounded (a point behind the camera,
 // a sun in the ground plane, non-finite input) it is the whole target.
 
+#include <span>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "render/frame_constants.h"
-#include "render/gpu_model.h"
 #include "scene/draw_list.h"
 
 namespace papilio::render::detail {
@@ -39,8 +41,17 @@ struct FrameBounds {
   PixelBox shadow_screen;       // screen pixels of that ground region
 };
 
-FrameBounds frame_bounds(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                         const GpuModel& model, int width_px, int height_px,
+// A mesh's own bounding box (metres, in its node's frame) where this frame places it.
+struct PlacedBox {
+  glm::vec3 min_m{0.0f};
+  glm::vec3 max_m{0.0f};
+  glm::mat4 model_to_world{1.0f};
+};
+
+// `meshes` are the frame's drawn (non-empty) meshes; the trail and the ground
+// height come from `frame`.
+FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDrawList& frame,
+                         const FrameConstants& constants, int width_px, int height_px,
                          int shadow_map_size_px);
 
 }  // namespace papilio::render::detail

@@ -69,8 +69,14 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
       detail::prepare_frame(frame, r.gpu_model.mesh_count(), kShadowMapSizePx);
   // Boxes outside which a pass changes nothing (frame_bounds.h): llvmpipe
   // pays per pixel touched, and the butterfly covers a few % of the frame.
+  std::vector<detail::PlacedBox> drawn;
+  drawn.reserve(frame.items.size());
+  for (const scene::DrawItem& item : frame.items) {
+    const detail::GpuMesh& mesh = r.gpu_model.mesh(item.mesh);
+    if (mesh.index_count > 0) drawn.push_back({mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world});
+  }
   const detail::FrameBounds bounds =
-      detail::frame_bounds(frame, constants, r.gpu_model, width, height, kShadowMapSizePx);
+      detail::frame_bounds(drawn, frame, constants, width, height, kShadowMapSizePx);
   const bool transparent = frame.environment.transparent;
 
   glDisable(GL_BLEND);
