@@ -42,9 +42,97 @@ double rendered_pitch_rad(const physics::FlightModel& m, double t, double smooth
   return sum / samples;
 }
 
+namespace {
+
+// A time to sample and the pose it fills, keyed by the RK4 step it falls in.
+struct Target {
+  double t_s;
+  Pose* pose;
+};
+using TargetsByStep = std::multimap<std::int64_t, Target>;
+
+// The body's (y, z) at every step and their running trapezoid integral, so
+// the mean over any window is O(1).
+struct StepPositions {
+  std::vector<glm::dvec2> position;
+  std::vector<glm::dvec2> prefix;
+};
+
+// Every frame time, and each frame's shutter sub-times when blur is on.
+TargetsByStep schedule_samples(const physics::FlightModel& m, const BakeOptions& o, Track& track) {
+  const double h = m.params.simulation.time_step_s;
+  const double duration = m.params.simulation.duration_s;
+  const int blur = o.motion_blur_samples > 1 ? o.motion_blur_samples : 0;
+  TargetsByStep targets;
+  auto want = [&](double t, Pose* pose) {
+    t = std::clamp(t, 0.0, duration);
+    const auto step = std::min(static_cast<std::int64_t>(std::floor(t / h + 1e-9)),
+                               physics::step_count(m.params.simulation));
+    targets.insert({step, {t, pose}});
+  };
+  const double frame_interval_s = 1.0 / (o.fps * o.time_scale);
+  for (std::size_t i = 0; i < track.poses.size(); ++i) {
+    const double t =
+        frame_time_s(o.fps, o.time_scale, o.first_frame + static_cast<std::int64_t>(i));
+    want(t, &track.poses[i]);
+    for (int j = 0; j < blur; ++j) {
+      const double offset = ((j + 0.5) / blur - 0.5) * o.shutter_fraction * frame_interval_s;
+      want(t + offset, &track.shutter_samples[i][static_cast<std::size_t>(j)]);
+    }
+  }
+  return targets;
+}
+
+// One run of the physics fills every target, the trail's path and the step positions.
+StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o,
+                             const TargetsByStep& targets, Track& track) {
+  const double h = m.params.simulation.time_step_s;
+  const std::int64_t steps = physics::step_count(m.params.simulation);
+  StepPositions s;
+  s.prefix.resize(static_cast<std::size_t>(steps) + 1);
+  s.position.resize(static_cast<std::size_t>(steps) + 1);
+  const auto path_stride = std::max<std::int64_t>(1, std::llround(track.path_interval_s / h));
+  track.path_interval_s = static_cast<double>(path_stride) * h;
+  auto sample = [&](std::int64_t i, double t_step, const State& x) {
+    const auto k = static_cast<std::size_t>(i);
+    s.position[k] = {x.y_m, x.z_m};
+    s.prefix[k] = k == 0 ? glm::dvec2(0.0)
+                         : s.prefix[k - 1] + 0.5 * h * (s.position[k - 1] + s.position[k]);
+    if (i % path_stride == 0) track.path_m.push_back({0.0, x.y_m, x.z_m});
+    for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
+      const double dt = it->second.t_s - t_step;
+      const State at = std::abs(dt) < 1e-12 ? x : physics::step(m, t_step, dt, x);
+      *it->second.pose = pose_at(m, it->second.t_s, at, o.pitch_smoothing_s);
+    }
+  };
+  physics::run_flight(m, sample);
+  return s;
+}
+
+// The mean position and velocity over the stroke period before the pose (cameras use them).
+void add_beat_mean(const physics::FlightModel& m, const StepPositions& s, Pose& p) {
+  const double h = m.params.simulation.time_step_s;
+  const std::int64_t steps = physics::step_count(m.params.simulation);
+  const double period_s = 1.0 / m.params.stroke.frequency_hz;
+  const std::int64_t i1 = std::min(steps, static_cast<std::int64_t>(std::floor(p.t_s / h + 1e-9)));
+  const std::int64_t i0 = std::max<std::int64_t>(0, i1 - std::llround(period_s / h));
+  const auto a = static_cast<std::size_t>(i0), b = static_cast<std::size_t>(i1);
+  if (i1 == i0) {
+    p.beat_mean_position_m = p.body_position_m;
+    return;
+  }
+  const double span = static_cast<double>(i1 - i0) * h;
+  const glm::dvec2 mean = (s.prefix[b] - s.prefix[a]) / span;
+  const glm::dvec2 velocity = (s.position[b] - s.position[a]) / span;
+  p.beat_mean_position_m = {0.0, mean.x, mean.y};
+  p.beat_mean_velocity_m_s = {0.0, velocity.x, velocity.y};
+}
+
+}  // namespace
+
 Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
-  // Preconditions: the scene's keys (render.fps, render.time_scale) are checked where they are
-  // read.
+  // Stage 1: check the range. fps and time_scale are preconditions: the
+  // scene's keys (render.fps, render.time_scale) are checked where they are read.
   if (!(o.fps > 0) || !std::isfinite(o.fps))
     throw std::invalid_argument("bake_track: fps must be finite and > 0, got " +
                                 std::to_string(o.fps));
@@ -57,6 +145,7 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
     throw InputError("frame range " + std::to_string(o.first_frame) + "-" + std::to_string(last) +
                      " is outside the clip's frames 0-" + std::to_string(total - 1));
 
+  // Stage 2: room for every pose, and when each is to be sampled.
   Track track;
   track.fps = o.fps;
   track.time_scale = o.time_scale;
@@ -65,70 +154,15 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
   track.poses.resize(n);
   const int blur = o.motion_blur_samples > 1 ? o.motion_blur_samples : 0;
   if (blur) track.shutter_samples.assign(n, std::vector<Pose>(static_cast<std::size_t>(blur)));
+  const TargetsByStep targets = schedule_samples(m, o, track);
 
-  // Every time to sample, keyed by the step it falls in; filled in one run.
-  struct Target {
-    double t_s;
-    Pose* pose;
-  };
-  const double h = m.params.simulation.time_step_s;
-  const double duration = m.params.simulation.duration_s;
-  std::multimap<std::int64_t, Target> targets;
-  auto want = [&](double t, Pose* pose) {
-    t = std::clamp(t, 0.0, duration);
-    const auto step = std::min(static_cast<std::int64_t>(std::floor(t / h + 1e-9)),
-                               physics::step_count(m.params.simulation));
-    targets.insert({step, {t, pose}});
-  };
-  const double frame_interval_s = 1.0 / (o.fps * o.time_scale);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t =
-        frame_time_s(o.fps, o.time_scale, o.first_frame + static_cast<std::int64_t>(i));
-    want(t, &track.poses[i]);
-    for (int j = 0; j < blur; ++j) {
-      const double offset = ((j + 0.5) / blur - 0.5) * o.shutter_fraction * frame_interval_s;
-      want(t + offset, &track.shutter_samples[i][static_cast<std::size_t>(j)]);
-    }
-  }
-  // Prefix sums of (y, z) per step give window means in O(1) (trapezoid rule).
-  const std::int64_t steps = physics::step_count(m.params.simulation);
-  std::vector<glm::dvec2> prefix(static_cast<std::size_t>(steps) + 1);
-  std::vector<glm::dvec2> position(static_cast<std::size_t>(steps) + 1);
-  const auto path_stride = std::max<std::int64_t>(1, std::llround(track.path_interval_s / h));
-  track.path_interval_s = static_cast<double>(path_stride) * h;
-  auto sample = [&](std::int64_t i, double t_step, const State& x) {
-    const auto k = static_cast<std::size_t>(i);
-    position[k] = {x.y_m, x.z_m};
-    prefix[k] =
-        k == 0 ? glm::dvec2(0.0) : prefix[k - 1] + 0.5 * h * (position[k - 1] + position[k]);
-    if (i % path_stride == 0) track.path_m.push_back({0.0, x.y_m, x.z_m});
-    for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
-      const double dt = it->second.t_s - t_step;
-      const State at = std::abs(dt) < 1e-12 ? x : physics::step(m, t_step, dt, x);
-      *it->second.pose = pose_at(m, it->second.t_s, at, o.pitch_smoothing_s);
-    }
-  };
-  physics::run_flight(m, sample);
+  // Stage 3: one physics run fills them.
+  const StepPositions positions = run_and_sample(m, o, targets, track);
 
-  const double period_s = 1.0 / m.params.stroke.frequency_hz;
-  auto add_beat_mean = [&](Pose& p) {
-    const std::int64_t i1 =
-        std::min(steps, static_cast<std::int64_t>(std::floor(p.t_s / h + 1e-9)));
-    const std::int64_t i0 = std::max<std::int64_t>(0, i1 - std::llround(period_s / h));
-    const auto a = static_cast<std::size_t>(i0), b = static_cast<std::size_t>(i1);
-    if (i1 == i0) {
-      p.beat_mean_position_m = p.body_position_m;
-      return;
-    }
-    const double span = static_cast<double>(i1 - i0) * h;
-    const glm::dvec2 mean = (prefix[b] - prefix[a]) / span;
-    const glm::dvec2 velocity = (position[b] - position[a]) / span;
-    p.beat_mean_position_m = {0.0, mean.x, mean.y};
-    p.beat_mean_velocity_m_s = {0.0, velocity.x, velocity.y};
-  };
-  for (Pose& p : track.poses) add_beat_mean(p);
+  // Stage 4: the stroke-period means the cameras follow.
+  for (Pose& p : track.poses) add_beat_mean(m, positions, p);
   for (auto& frame : track.shutter_samples)
-    for (Pose& p : frame) add_beat_mean(p);
+    for (Pose& p : frame) add_beat_mean(m, positions, p);
   return track;
 }
 
