@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/input_error.h"
+#include "support/input_error_of.h"
 
 namespace papilio::cli {
 namespace {
@@ -13,12 +14,7 @@ namespace {
 using Frames = std::vector<std::int64_t>;
 
 std::string error_for(const std::string& text) {
-  try {
-    parse_frame_range(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
+  return papilio::testing::input_error_of([&] { parse_frame_range(text); });
 }
 
 TEST(FrameRange, ParsesInclusiveRanges) {
@@ -89,12 +85,7 @@ namespace {
 using Frames = std::vector<std::int64_t>;
 
 std::string list_error_for(const std::string& text) {
-  try {
-    parse_frame_list(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
+  return papilio::testing::input_error_of([&] { parse_frame_list(text); });
 }
 
 TEST(FrameList, SelectsEveryListedItemAscendingAndOnce) {

@@ -5,21 +5,14 @@
 #include <string>
 
 #include "base/input_error.h"
+#include "support/input_error_of.h"
 
 namespace papilio::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-template <typename F>
-std::string input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
-}
+using papilio::testing::input_error_of;
 
 TEST(FramePattern, RunOfHashesBecomesZeroPaddedFrame) {
   const FramePattern p("renders/x/frame_####.png");
