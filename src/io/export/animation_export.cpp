@@ -240,7 +240,7 @@ void add_animation_to_scene(aiScene& scene, const AnimationExportInput& in,
 }  // namespace
 
 void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::path& path,
-                         GltfFormat format) {
+                         GltfFormat format, OutputFolder output_folder) {
   if (in.model == nullptr || in.track == nullptr || in.track->poses.empty())
     throw std::invalid_argument("write_animated_gltf: a model and a non-empty track are required");
   const std::vector<NodeKeys> channels = collect_keys(in);
@@ -248,7 +248,8 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
   add_camera_to_scene(*scene, in);
   add_animation_to_scene(*scene, in, channels);
   // Stage 3: export, with the camera moved to the scene's top level in the same pass.
-  detail::export_ai_scene(*scene, path, format, [&in](Json& doc) { add_camera(doc, in); });
+  detail::export_ai_scene(
+      *scene, path, format, [&in](Json& doc) { add_camera(doc, in); }, output_folder);
 }
 
 }  // namespace papilio::io

@@ -73,9 +73,9 @@ struct Trs {
 Trs decompose(const glm::dmat4& m);
 
 // Writes the model, the animation and the camera as glTF 2.0 through assimp,
-// atomically (staged beside `path`, renamed into place, .bin before .gltf).
+// atomically (staged beside `path`, .bin before .gltf; see export_ai_scene).
 // InputError when the folder is missing or not writable.
 void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::path& path,
-                         GltfFormat format);
+                         GltfFormat format, OutputFolder output_folder = OutputFolder::shared);
 
 }  // namespace papilio::io

@@ -100,7 +100,7 @@ FbxReport write_fbx(const AnimationExportInput& in, const std::filesystem::path&
   // target; the FBX is renamed out of it only once the re-import checked it.
   const StagingFolder work(path);
   const std::filesystem::path glb = work.path() / "flight.glb";
-  write_animated_gltf(in, glb, GltfFormat::glb);
+  write_animated_gltf(in, glb, GltfFormat::glb, OutputFolder::private_staging);
   const std::filesystem::path report_file = work.path() / "report.json";
   const std::filesystem::path log = work.path() / "blender.log";
   const std::filesystem::path staged = work.path() / "flight.fbx";

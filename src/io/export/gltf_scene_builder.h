@@ -27,12 +27,14 @@ using AiScenePtr = std::unique_ptr<aiScene, AiSceneDeleter>;
 AiScenePtr build_ai_scene(const scene::Model& model);
 
 // Exports through Assimp::Exporter ("glb2" / "gltf2") into one staging folder
-// beside `path`, restores the node transforms assimp rounds away, lets
-// `edit` change the JSON (may be empty), and writes the file once: side
-// files (.bin, named after `path`) move into place first, then the main
-// file is written atomically, so a reader never sees a .gltf whose buffer
-// is missing. Nothing is left behind on failure.
+// beside `path` (or, for OutputFolder::private_staging, straight into path's
+// folder), restores the node transforms assimp rounds away, lets `edit`
+// change the JSON (may be empty), and writes the file once: side files
+// (.bin, named after `path`) move into place first, then the main file is
+// written atomically, so a reader never sees a .gltf whose buffer is
+// missing. Nothing is left behind on failure.
 void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, GltfFormat format,
-                     const std::function<void(nlohmann::ordered_json&)>& edit = {});
+                     const std::function<void(nlohmann::ordered_json&)>& edit = {},
+                     OutputFolder output_folder = OutputFolder::shared);
 
 }  // namespace papilio::io::detail

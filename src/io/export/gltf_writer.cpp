@@ -1,6 +1,6 @@
 #include "io/export/gltf_writer.h"
 
-#include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,17 +63,20 @@ void write_gltf(const scene::Model& model, const std::filesystem::path& path, Gl
 namespace detail {
 
 void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, GltfFormat format,
-                     const std::function<void(nlohmann::ordered_json&)>& edit) {
+                     const std::function<void(nlohmann::ordered_json&)>& edit,
+                     OutputFolder output_folder) {
   const std::filesystem::path folder = folder_of(path);
   const std::string internal_bin = std::string(kInternalStem) + ".bin";
   const std::string internal_name =
       std::string(kInternalStem) + (format == GltfFormat::glb ? ".glb" : ".gltf");
   const std::string bin_name = path.stem().string() + ".bin";
-  const StagingFolder staging(path);
+  std::optional<StagingFolder> staging;
+  if (output_folder == OutputFolder::shared) staging.emplace(path);
+  const std::filesystem::path work = staging ? staging->path() : folder;
 
-  // Stage 1: assimp writes the file (and, for .gltf, its .bin) into the staging folder.
+  // Stage 1: assimp writes the file (and, for .gltf, its .bin) into the work folder.
   Assimp::Exporter exporter;
-  exporter.SetIOHandler(new FolderIOSystem(staging.path()));  // the exporter owns it
+  exporter.SetIOHandler(new FolderIOSystem(work));  // the exporter owns it
   const char* format_id = format == GltfFormat::glb ? "glb2" : "gltf2";
   if (exporter.Export(&scene, format_id, internal_name.c_str()) != AI_SUCCESS) {
     throw std::runtime_error("assimp could not export " + path.string() + ": " +
@@ -81,7 +84,8 @@ void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, Gl
   }
 
   // Stage 2: one pass over the JSON for everything assimp gets wrong or leaves out.
-  GltfDocument document = read_gltf_document(staging.path() / internal_name, format);
+  GltfDocument document = read_gltf_document(work / internal_name, format);
+  std::filesystem::remove(work / internal_name);
   restore_node_transforms(document.json, scene);
   if (edit) edit(document.json);
   if (document.json.contains("buffers")) {
@@ -89,16 +93,10 @@ void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, Gl
       if (buffer.value("uri", std::string()) == internal_bin) buffer["uri"] = bin_name;
   }
 
-  // Stage 3: side files into place first, the main file last and atomically.
-  std::vector<std::filesystem::path> side_files;
-  for (const auto& entry : std::filesystem::directory_iterator(staging.path())) {
-    if (entry.path().filename() != internal_name) side_files.push_back(entry.path());
-  }
-  std::sort(side_files.begin(), side_files.end());
-  for (const auto& side : side_files) {
-    const std::string side_name = side.filename().string();
-    std::filesystem::rename(side, folder / (side_name == internal_bin ? bin_name : side_name));
-  }
+  // Stage 3: the .bin into place first, the main file last and atomically.
+  // (assimp embeds textures, so the .bin is the only side file it writes.)
+  if (std::filesystem::exists(work / internal_bin))
+    std::filesystem::rename(work / internal_bin, folder / bin_name);
   write_file_atomically(path, gltf_document_bytes(document));
 }
 

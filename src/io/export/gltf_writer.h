@@ -9,6 +9,11 @@
 
 namespace papilio::io {
 
+// Where an export's folder stands: shared with readers (stage beside the
+// target, rename into place), or already private (a staging folder of the
+// caller's: write straight into it, no second staging folder inside).
+enum class OutputFolder { shared, private_staging };
+
 enum class GltfFormat {
   glb,   // one binary file, textures embedded
   gltf,  // JSON + a .bin buffer beside it (named after the .gltf); textures embedded in the buffer
