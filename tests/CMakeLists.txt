@@ -13,19 +13,22 @@ function(papilio_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-# papilio_add_test_folder(PREFIX LIBS ...): every *_test.cpp of the calling
-# folder in PREFIX_tests, every *_gltest.cpp (a live GL context, Magnum's
-# *GLTest convention) in PREFIX_gltests with the gl label, so a new test file
-# always builds and `ctest -L gl` selects the GL ones.
+# papilio_add_test_folder(PREFIX [SOURCES helpers...] LIBS ...): every
+# *_test.cpp of the calling folder in PREFIX_tests, every *_gltest.cpp (a live
+# GL context, Magnum's *GLTest convention) in PREFIX_gltests with the gl label,
+# so a new test file always builds and `ctest -L gl` selects the GL ones.
+# SOURCES (test helpers, not tests) go into both.
 function(papilio_add_test_folder prefix)
-  cmake_parse_arguments(T "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   file(GLOB cpu_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   file(GLOB gl_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_gltest.cpp)
   if(cpu_tests)
-    papilio_add_test(${prefix}_tests SOURCES ${cpu_tests} LIBS ${T_LIBS} LABELS ${T_LABELS})
+    papilio_add_test(${prefix}_tests SOURCES ${cpu_tests} ${T_SOURCES} LIBS ${T_LIBS}
+                     LABELS ${T_LABELS})
   endif()
   if(gl_tests)
-    papilio_add_test(${prefix}_gltests SOURCES ${gl_tests} LIBS ${T_LIBS} LABELS gl ${T_LABELS})
+    papilio_add_test(${prefix}_gltests SOURCES ${gl_tests} ${T_SOURCES} LIBS ${T_LIBS}
+                     LABELS gl ${T_LABELS})
   endif()
 endfunction()
 

@@ -1,4 +1,4 @@
-papilio_add_test(papilio_tools_tests SOURCES make_butterfly_test.cpp LIBS papilio_butterfly_asset papilio_io_model papilio_io_export)
+papilio_add_test_folder(papilio_tools LIBS papilio_butterfly_asset papilio_io_model papilio_io_export)
 # The tests run the real generator executable.
 add_dependencies(papilio_tools_tests make_butterfly)
 target_compile_definitions(papilio_tools_tests PRIVATE MAKE_BUTTERFLY_EXE="$<TARGET_FILE:make_butterfly>")

@@ -88,7 +88,7 @@ FbxReport write_fbx(const AnimationExportInput& in, const std::filesystem::path&
   const std::optional<std::filesystem::path> blender = find_program_on_path("blender");
   if (!blender)
     throw InputError(
-        "--format fbx needs Blender (its FBX exporter writes the file), and `blender` is not on "
+        "FBX export needs Blender (its FBX exporter writes the file), and `blender` is not on "
         "PATH; "
         "install Debian's package: apt-get install blender (or export --format glb and convert it "
         "yourself)");
