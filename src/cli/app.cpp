@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/environment_error.h"
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "physics/simulation.h"
@@ -54,6 +55,9 @@ int run_cli(int argc, char** argv) {
     // The parameters, not the program, drove the run out of range.
     std::cerr << "papilio: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const EnvironmentError& e) {
+    std::cerr << "papilio: error: " << e.what() << "\n";
+    return kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "papilio: internal error: " << e.what() << "\n";
     return kExitInternal;

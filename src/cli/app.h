@@ -3,11 +3,13 @@
 
 namespace papilio::cli {
 
-// Exit codes: 0 success, 2 bad input, 1 internal failure, 130 interrupted.
+// Exit codes (DESIGN.md): 0 success, 2 bad input, 1 a failure of the
+// environment or a bug, 128 + the signal when stopped by SIGINT or SIGTERM.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitInterrupted = 130;
+inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT
+inline constexpr int kExitTerminated = 143;   // 128 + SIGTERM
 
 int run_cli(int argc, char** argv);
 

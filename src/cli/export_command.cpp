@@ -21,7 +21,8 @@ namespace {
 
 struct ExportCommandOptions {
   SceneOptions scene;
-  std::string format, out, frames;
+  std::string format, out;
+  std::optional<std::string> frames;  // given: checked, even when empty
 };
 
 enum class ExportFormat { glb, gltf, fbx, chan };
@@ -58,11 +59,13 @@ std::filesystem::path conversion_script() {
 int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   const std::filesystem::path out = o.out;
   const ExportFormat format = parse_format(o.format, out);
+  std::error_code error;
+  if (std::filesystem::is_directory(out, error))
+    throw InputError("--out " + out.string() + " is an existing folder; give a file name in it");
   const io::SceneConfig sc = load_scene(o.scene);
   const io::RenderConfig& rc = sc.render;
   const physics::FlightModel flight = physics::make_flight_model(sc.flight);
-  const std::optional<std::string> frames_text =
-      o.frames.empty() ? std::nullopt : std::optional<std::string>(o.frames);
+  const std::optional<std::string> frames_text = o.frames;
   const FrameRange range = clip_frame_range(sc, flight, frames_text);
   const BoundModel bound = load_bound_model(sc);
   // Every input is checked; only now may the output's folders appear.

@@ -15,13 +15,18 @@ namespace papilio::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+std::atomic<int> g_signal{0};
+extern "C" void on_interrupt(int signal_number) {
+  g_signal.store(signal_number);
+  g_interrupted.store(true);
+}
 
 struct RenderCommandOptions {
   SceneOptions scene;
   std::string frames, size, gl = "osmesa";
   std::string sidecar;  // "", "frame" or "clip"
   bool sidecar_given = false;
+  bool frames_given = false;
   unsigned threads = 0;
 };
 
@@ -47,7 +52,7 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   if (!o.size.empty()) add_size_overrides(o.size, o.scene);
   RenderJobOptions job;
   job.scene = load_scene(o.scene);
-  if (!o.frames.empty()) job.frames = o.frames;
+  if (o.frames_given) job.frames = o.frames;  // "" is an error, not the whole clip
   job.gl_backend = o.gl;
   job.quiet = common.quiet;
   job.encode_threads = o.threads;
@@ -58,7 +63,7 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   const RenderJobResult r = run_render_job(job);
   if (r.interrupted) {
     std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
-    return kExitInterrupted;
+    return g_signal.load() == SIGTERM ? kExitTerminated : kExitInterrupted;
   }
   return kExitOk;
 }
@@ -90,12 +95,14 @@ void register_render(CLI::App& app, CommandAction& action) {
   add_key_flag(*c, s, "--transparent", "render.transparent",
                "No sky or ground; straight alpha for compositing");
   c->add_option("--gl", o->gl, "GL backend: osmesa (default) or egl");
-  c->add_option("--threads", o->threads, "PNG encode threads (default: one per core)");
+  c->add_option("--threads", o->threads, "PNG encode threads, 1 to 256 (default: one per core)")
+      ->check(CLI::Range(0u, 256u));
   c->add_option("--sidecar", o->sidecar,
                 "Camera, pose and physics JSON: frame (one per PNG, default) or clip (one file)")
       ->expected(0, 1);
   c->callback([o, c, &action] {
     o->sidecar_given = c->count("--sidecar") > 0;
+    o->frames_given = c->count("--frames") > 0;
     action = [o](const CommonOptions& common) { return run_render(*o, common); };
   });
 }

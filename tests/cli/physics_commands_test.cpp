@@ -1,5 +1,9 @@
 // The physics commands from the outside: output formats, exit codes, messages.
+#include <sys/stat.h>
+
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -141,6 +145,57 @@ TEST(SceneFileErrors, MalformedFileExitsTwoWithLineAndColumn) {
   const CommandResult r = run_papilio("simulate --scene " + scene.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(scene.string() + ":2:"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace papilio::testing
+
+namespace papilio::testing {
+namespace {
+
+// Hostile scene input: each is exit 2 with a message, never a crash or a hang.
+TEST(HostileSceneInput, DeepHeadersLongLinesFifosAndHugeCountsAreExitTwo) {
+  const auto dir = fresh_folder("hostile", "scene");
+  const auto deep = dir / "deep.toml";
+  std::ofstream(deep) << "[" << [] { std::string s; for (int i = 0; i < 35000; ++i) s += "a."; return s; }() << "b]\n";
+  const auto empty_section = dir / "rendr.toml";
+  std::ofstream(empty_section) << "[rendr]\n";
+  const auto fifo = dir / "scene.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"simulate --summary --scene " + deep.string(), "scene lines are at most 4096"},
+      {"simulate --summary --scene " + empty_section.string(), "unknown section [rendr]"},
+      {"simulate --summary --scene " + fifo.string(), "not a regular file"},
+      {"simulate --summary --scene /dev/zero", "not a regular file"},
+      {"simulate --summary --set 'render.fps=24\n[x]\ny=1'", "line break"},
+      {"simulate --summary --set simulation.duration_s=1e19 --set simulation.time_step_s=1", "at most 1e+09"},
+      {"simulate --summary --set simulation.duration_s=1e-300 --set simulation.time_step_s=1e-310",
+       "at most 1e+09"},
+      {"simulate --summary --set render.fps=1e308", "a clip has at most 1e+06"},
+      {"simulate --summary --set render.time_scale=1e300", "a clip has at most 1e+06"},
+      {"simulate --summary --set butterfly.mass_kg=" + std::string(120000, '9'), "bytes)"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CommandResult r = run_papilio(args);
+    EXPECT_EQ(r.exit_code, 2) << args.substr(0, 200) << "\n" << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find(message), std::string::npos) << args.substr(0, 200) << "\n" << r.err.substr(0, 300);
+    EXPECT_LT(r.err.size(), 1000u) << "the message echoes the whole input";
+  }
+}
+
+TEST(EnvironmentFailure, AFileTooLargeForTheDiskIsExitOneNamedNotAnInternalError) {
+  const auto dir = fresh_folder("hostile", "fsize");
+  // ulimit -f 1: writes past 1 KB fail with EFBIG, as a full disk fails with ENOSPC.
+  const CommandResult r = run_command("bash -c 'trap \"\" XFSZ; ulimit -f 1; exec " + std::string(PAPILIO_BINARY_DIR) +
+                                      "/papilio simulate --set simulation.duration_s=1 --out " +
+                                      (dir / "t.csv").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("papilio: error: writing"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.csv"));
+  std::size_t left = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++left;
+  EXPECT_EQ(left, 0u) << "a temporary file was left behind";
 }
 
 }  // namespace

@@ -248,6 +248,7 @@ TEST(ExportBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
       {"export --format glb --frames 30-10 --out " + out, "empty"},
       {"export --format glb --frames 0-10:2 --out " + out, "no list, no step"},
       {"export --format glb --frames 0,5 --out " + out, "no list, no step"},
+      {"export --format glb --frames '' --out " + out, "it is empty"},
       {"export --format glb --frames 0-100000 --out " + out, "outside the clip"},
       {"export --format glb --fps 0 --out " + out, "--fps"},
       {"export --format glb --fps -24 --out " + out, "--fps"},
@@ -298,6 +299,19 @@ TEST(ExportFbx, WithoutBlenderExitsTwoNamingTheDebianPackage) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("apt-get install blender"), std::string::npos) << r.err;
   EXPECT_TRUE(folder_listing(dir).empty());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ExportBadInput, AnOutputThatIsAnExistingFolderIsExitTwoAndLeavesNothing) {
+  const auto dir = fresh_folder("out_is_folder");
+  for (const char* name : {"x.glb", "x.gltf", "x.chan"}) {
+    std::filesystem::create_directory(dir / name);
+    const CommandResult r = run_papilio("export --out " + (dir / name).string() + kOneSecondArgs);
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find("is an existing folder"), std::string::npos) << r.err;
+    std::filesystem::remove(dir / name);
+    EXPECT_TRUE(folder_listing(dir).empty()) << name;  // no x.bin beside it
+  }
   std::filesystem::remove_all(dir);
 }
 

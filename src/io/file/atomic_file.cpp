@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/environment_error.h"
 #include "base/input_error.h"
 #include "io/file/file_names.h"
 #include "io/file/staging.h"
@@ -37,7 +38,7 @@ std::string error_text(int error) { return std::strerror(error); }
     case ENAMETOOLONG:
       throw InputError("output path in " + where + " is too long (" + error_text(error) + ")");
     default:
-      throw std::runtime_error("cannot create temporary file " + in_quotes(temporary) + ": " +
+      throw EnvironmentError("cannot create temporary file " + in_quotes(temporary) + ": " +
                                error_text(error));
   }
 }
@@ -71,10 +72,10 @@ class TemporaryFile {
 
 [[noreturn]] void throw_write_error(int error, const std::filesystem::path& temporary) {
   if (error == ENOSPC || error == EDQUOT) {
-    throw std::runtime_error("writing " + in_quotes(temporary) + ": " + error_text(error) +
+    throw EnvironmentError("writing " + in_quotes(temporary) + ": " + error_text(error) +
                              " (disk full or over quota)");
   }
-  throw std::runtime_error("writing " + in_quotes(temporary) + ": " + error_text(error));
+  throw EnvironmentError("writing " + in_quotes(temporary) + ": " + error_text(error));
 }
 
 }  // namespace
@@ -119,7 +120,7 @@ void write_file_atomically(const std::filesystem::path& target,
         throw InputError("output file " + in_quotes(target) + " cannot be replaced (" +
                          error_text(error) + ")");
       default:
-        throw std::runtime_error("renaming " + in_quotes(temporary.path()) + " to " +
+        throw EnvironmentError("renaming " + in_quotes(temporary.path()) + " to " +
                                  in_quotes(target) + ": " + error_text(error));
     }
   }

@@ -14,7 +14,7 @@ namespace papilio::io {
 
 // Throws papilio::InputError when the folder is missing, is not a folder, is
 // not writable, or the target names a folder (the user's output path is
-// wrong); std::runtime_error for other failures (disk full, I/O error). On
+// wrong); EnvironmentError for other failures (disk full, I/O error). On
 // any failure the temporary file is removed and an existing target is left
 // untouched.
 void write_file_atomically(const std::filesystem::path& target,

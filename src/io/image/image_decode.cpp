@@ -50,6 +50,15 @@ Image decode_image(std::span<const std::uint8_t> encoded, const std::string& wha
 }
 
 Image read_image_file(const std::filesystem::path& path) {
+  // Only a regular file of bounded size: a FIFO would block, /dev/zero never ends.
+  constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{256} << 20;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError("image file " + path.string() + " is missing or not a regular file");
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, error);
+  if (error || file_bytes > kMaxImageFileBytes)
+    throw InputError("image file " + path.string() + " is " + std::to_string(file_bytes) +
+                     " bytes; an image file is at most " + std::to_string(kMaxImageFileBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError("image file " + path.string() + " cannot be opened (missing or unreadable)");

@@ -34,6 +34,13 @@ const SceneKey* find_key(std::string_view name) {
   return nullptr;
 }
 
+// Long user text is cut in messages: a 100 KB value need not come back twice.
+std::string shortened(std::string text) {
+  constexpr std::size_t kMaxShown = 80;
+  if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "... (" + std::to_string(text.size()) + " bytes)";
+  return text;
+}
+
 std::string describe(const toml::node& n) {
   std::ostringstream s;
   if (n.is_string())
@@ -44,7 +51,7 @@ std::string describe(const toml::node& n) {
     s << "an array";
   else
     n.visit([&s](const auto& v) { s << v; });
-  return s.str();
+  return shortened(s.str());
 }
 
 std::string where(std::string_view source, const toml::node& n) {
@@ -59,7 +66,7 @@ void apply_value(const std::string& key, const toml::node& value, std::string_vi
                  SceneConfig& config) {
   const SceneKey* k = find_key(key);
   if (!k)
-    throw InputError(where(source, value) + ": unknown key '" + key + "' (did you mean '" +
+    throw InputError(where(source, value) + ": unknown key '" + shortened(key) + "' (did you mean '" +
                      nearest_key(key) + "'?)");
   if (!k->apply(value, config))
     throw InputError(where(source, value) + ": key '" + key + "' must be " + k->allowed +
@@ -74,12 +81,36 @@ void apply_table(const toml::table& root, std::string_view source, SceneConfig& 
       throw InputError(where(source, node) + ": '" + section_name +
                        "' must be a section ([" + section_name + "]) of keys (did you mean '" +
                        nearest_key(section_name) + "'?)");
+    // An empty section applies nothing, so a misspelt one would pass unseen.
+    if (t->empty() && nearest_key(section_name).rfind(section_name + ".", 0) != 0)
+      throw InputError(where(source, node) + ": unknown section [" + shortened(section_name) +
+                       "] (did you mean '" + nearest_key(section_name) + "'?)");
     for (const auto& [key, value] : *t)
       apply_value(section_name + "." + std::string(key.str()), value, source, config);
   }
 }
 
+// toml++ recurses once per dotted-key part: a 70 KB header ([a.a.a...])
+// overflows the stack. A bound on the line length bounds that depth (2,000
+// parts parse fine); scene lines are short.
+constexpr std::size_t kMaxSceneLineBytes = 4096;
+
+void check_line_lengths(std::string_view text, std::string_view source) {
+  std::size_t line = 1, start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    if (end - start > kMaxSceneLineBytes) {
+      throw InputError(std::string(source) + ":" + std::to_string(line) + ": the line is " +
+                       std::to_string(end - start) + " bytes long; scene lines are at most " +
+                       std::to_string(kMaxSceneLineBytes));
+    }
+    start = end + 1;
+    ++line;
+  }
+}
+
 toml::table parse_toml(std::string_view text, std::string_view source) {
+  check_line_lengths(text, source);
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
@@ -97,15 +128,18 @@ toml::table override_as_table(const SceneOverride& o) {
     t.insert("v", o.value);
     return t;
   }
+  if (o.value.find_first_of("\r\n") != std::string::npos)
+    throw InputError(shortened(o.origin) + ": the value holds a line break; give one TOML value on one line");
   try {
     toml::table parsed = toml::parse("v = " + o.value);
-    if (const toml::node* v = parsed.get("v")) {
+    const toml::node* v = parsed.get("v");
+    if (v && parsed.size() == 1) {
       t.insert("v", *v);
       return t;
     }
   } catch (const toml::parse_error&) {
   }
-  if (o.value.empty()) throw InputError(o.origin + ": the value is empty");
+  if (o.value.empty()) throw InputError(shortened(o.origin) + ": the value is empty");
   t.insert("v", o.value);
   return t;
 }
@@ -120,12 +154,26 @@ SceneOverride parse_set_assignment(const std::string& assignment) {
 
 void apply_override(const SceneOverride& o, SceneConfig& config) {
   const toml::table t = override_as_table(o);
-  apply_value(o.key, *t.get("v"), o.origin, config);
+  apply_value(o.key, *t.get("v"), shortened(o.origin), config);
 }
 
 void validate_whole(const SceneConfig& c, std::string_view source) {
   const auto& s = c.flight.simulation;
   const double steps = s.duration_s / s.time_step_s;
+  // Counts are bounded in double, before any conversion to an integer.
+  if (!(steps <= kMaxSimulationSteps)) {
+    std::ostringstream m;
+    m << source << ": simulation.duration_s / simulation.time_step_s = " << steps
+      << " steps; at most " << kMaxSimulationSteps << " are allowed (about a minute of computing)";
+    throw InputError(m.str());
+  }
+  const double frames = s.duration_s * c.render.fps * c.render.time_scale;
+  if (!(frames <= kMaxClipFrames)) {
+    std::ostringstream m;
+    m << source << ": simulation.duration_s x render.fps x render.time_scale = " << frames
+      << " frames; a clip has at most " << kMaxClipFrames;
+    throw InputError(m.str());
+  }
   const double whole = std::round(steps);
   // MODEL.md §6 integrates a whole number of steps; 1e-9 s is the allowed slack.
   if (whole < 1 || std::abs(whole * s.time_step_s - s.duration_s) > 1e-9) {
@@ -187,9 +235,16 @@ SceneConfig load_scene(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& set_assignments,
                        const std::vector<SceneOverride>& flag_overrides) {
   if (!file) return build_scene(std::nullopt, kDefaultSource, set_assignments, flag_overrides);
+  // Only a regular file of bounded size: a FIFO would block, /dev/zero never ends.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(*file, error))
+    throw InputError("scene file '" + file->string() + "' cannot be read (missing or not a regular file)");
+  const std::uintmax_t bytes = std::filesystem::file_size(*file, error);
+  if (error || bytes > kMaxSceneFileBytes)
+    throw InputError("scene file '" + file->string() + "' is " + std::to_string(bytes) +
+                     " bytes; a scene file is at most " + std::to_string(kMaxSceneFileBytes));
   std::ifstream in(*file, std::ios::binary);
-  if (!in || std::filesystem::is_directory(*file))
-    throw InputError("scene file '" + file->string() + "' cannot be read (missing or not a file)");
+  if (!in) throw InputError("scene file '" + file->string() + "' cannot be opened");
   std::ostringstream text;
   text << in.rdbuf();
   SceneConfig config = build_scene(text.str(), file->string(), set_assignments, flag_overrides);

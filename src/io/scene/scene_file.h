@@ -2,6 +2,7 @@
 // Reading scene files (TOML): the embedded default, a user's file, then
 // `--set section.key=value` overrides, each validated with the key's name.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -11,6 +12,14 @@
 #include "io/scene/scene_config.h"
 
 namespace papilio::io {
+
+// Bounds on what a scene may ask for, checked when it is loaded. Steps: the
+// default run is 240,000 steps (20 ms); 1e9 is about 80 s. Frames: 1e6 is
+// 4.6 hours at 60 fps.
+inline constexpr double kMaxSimulationSteps = 1e9;
+inline constexpr double kMaxClipFrames = 1e6;
+// A scene file is short text; anything larger is not one.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 1 << 20;
 
 // The embedded default scene: MODEL.md's table, as TOML text.
 std::string_view default_scene_toml();
