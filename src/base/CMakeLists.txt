@@ -4,6 +4,7 @@ add_library(papilio_base INTERFACE)
 target_sources(papilio_base INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/input_error.h
   ${CMAKE_CURRENT_SOURCE_DIR}/environment_error.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/stop_request.h
   ${CMAKE_CURRENT_SOURCE_DIR}/image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/srgb.h)
 target_link_libraries(papilio_base INTERFACE papilio_options)

@@ -1,11 +1,14 @@
 #include "cli/app.h"
 
+#include <signal.h>
+
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "base/environment_error.h"
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "cli/commands.h"
 #include "physics/simulation.h"
 
@@ -21,7 +24,21 @@ void add_common_options(CLI::App& app, CommonOptions& common) {
   }
 }
 
+extern "C" void on_stop_signal(int signal_number) { request_stop(signal_number); }
+
+// SIGINT and SIGTERM only ask to stop: the work polls and unwinds (base/stop_request.h).
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: a blocking read or wait returns EINTR and is seen
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
 }  // namespace
+
+int exit_code_for_stop() { return stop_signal() == SIGTERM ? kExitTerminated : kExitInterrupted; }
 
 int run_cli(int argc, char** argv) {
   CLI::App app{"papilio: physically simulated butterfly flight, rendered headlessly"};
@@ -46,8 +63,13 @@ int run_cli(int argc, char** argv) {
     std::cout << app.help();
     return kExitOk;
   }
+  install_stop_handlers();
   try {
     return action(common);
+  } catch (const Interrupted&) {
+    std::cerr << "papilio: interrupted by " << (stop_signal() == SIGTERM ? "SIGTERM" : "SIGINT")
+              << "; temporary files removed\n";
+    return exit_code_for_stop();
   } catch (const InputError& e) {
     std::cerr << "papilio: error: " << e.what() << "\n";
     return kExitBadInput;

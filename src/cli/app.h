@@ -11,6 +11,9 @@ inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT
 inline constexpr int kExitTerminated = 143;   // 128 + SIGTERM
 
+// 128 + the signal that asked to stop (kExitInterrupted or kExitTerminated).
+int exit_code_for_stop();
+
 int run_cli(int argc, char** argv);
 
 }  // namespace papilio::cli

@@ -1,8 +1,11 @@
 #include "cli/clip_setup.h"
 
+#include <sstream>
+
 #include "base/input_error.h"
 #include "io/model/model_binding.h"
 #include "io/model/model_import.h"
+#include "io/scene/scene_file.h"
 
 namespace papilio::cli {
 
@@ -22,17 +25,34 @@ BoundModel load_bound_model(const io::SceneConfig& scene) {
   return b;
 }
 
+namespace {
+
+// The clip's frame count, bounded in double before it becomes an integer.
+std::int64_t clip_frame_count(const io::SceneConfig& scene, const physics::FlightModel& flight) {
+  const double frames =
+      scene.flight.simulation.duration_s * scene.render.fps * scene.render.time_scale;
+  if (!(frames <= io::kMaxClipFrames)) {
+    std::ostringstream m;
+    m << "simulation.duration_s x render.fps x render.time_scale = " << frames
+      << " frames; a clip has at most " << io::kMaxClipFrames << " (lower --fps or --time-scale)";
+    throw InputError(m.str());
+  }
+  return anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
+}
+
+}  // namespace
+
 std::vector<std::int64_t> clip_frames(const io::SceneConfig& scene,
                                       const physics::FlightModel& flight,
                                       const std::optional<std::string>& frames) {
-  const std::int64_t count = anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
+  const std::int64_t count = clip_frame_count(scene, flight);
   if (!frames) return whole_clip(0, count).frames();
   return frames_in_clip(parse_frame_list(*frames), 0, count);
 }
 
 FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
                             const std::optional<std::string>& frames) {
-  const std::int64_t count = anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
+  const std::int64_t count = clip_frame_count(scene, flight);
   if (frames &&
       (frames->find(',') != std::string::npos || frames->find(':') != std::string::npos)) {
     throw InputError("--frames " + *frames +

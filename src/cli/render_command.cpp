@@ -1,6 +1,4 @@
 // papilio render: the flight as a PNG sequence.
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <regex>
@@ -13,13 +11,6 @@
 
 namespace papilio::cli {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};
-extern "C" void on_interrupt(int signal_number) {
-  g_signal.store(signal_number);
-  g_interrupted.store(true);
-}
 
 struct RenderCommandOptions {
   SceneOptions scene;
@@ -56,14 +47,11 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   job.gl_backend = o.gl;
   job.quiet = common.quiet;
   job.encode_threads = o.threads;
-  job.interrupted = &g_interrupted;
   job.sidecar = sidecar_mode(o);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   const RenderJobResult r = run_render_job(job);
   if (r.interrupted) {
     std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
-    return g_signal.load() == SIGTERM ? kExitTerminated : kExitInterrupted;
+    return exit_code_for_stop();
   }
   return kExitOk;
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "anim/bake.h"
+#include "base/stop_request.h"
 #include "cli/clip_setup.h"
 #include "cli/progress.h"
 #include "io/file/output_folder.h"
@@ -65,9 +66,11 @@ Image render_frame(render::Renderer& renderer, const BoundModel& bound, const an
   if (track.shutter_samples.empty()) return renderer.render(draw);
   const anim::Pose& pose = track.poses[index];
   std::vector<Image> sub_frames;
-  for (const anim::Pose& sub : track.shutter_samples[index])
+  for (const anim::Pose& sub : track.shutter_samples[index]) {
+    throw_if_stop_requested();  // up to 64 sub-frames: a frame can take seconds
     sub_frames.push_back(
         renderer.render(scene::build_frame(bound.model, bound.binding, track, sub, pose, frame)));
+  }
   return scene::average_images(sub_frames);
 }
 
@@ -101,7 +104,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   std::vector<io::FrameSidecar> clip_sidecars;
   std::int64_t done = 0;
   for (const std::int64_t f : job.frames) {
-    if (o.interrupted && o.interrupted->load()) {
+    if (stop_requested()) {
       writer.cancel();
       result.interrupted = true;
       break;
@@ -110,24 +113,30 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     const anim::Pose& pose = track.poses[i];
     const scene::FrameDrawList draw =
         scene::build_frame(job.bound.model, job.bound.binding, track, pose, pose, frame);
+    std::string sidecar_text;
+    std::filesystem::path sidecar_path;
     if (o.sidecar != SidecarMode::none) {
       io::FrameSidecar side = make_sidecar(f, job.pattern.path_for(f), rc, draw, job.bound, pose);
       if (o.sidecar == SidecarMode::per_frame) {
         nlohmann::ordered_json j = io::sidecar_json(side);
         j["fps"] = rc.fps;
         j["time_scale"] = rc.time_scale;
-        io::write_json_atomically(io::sidecar_path_for(job.pattern.path_for(f)), j);
+        sidecar_text = j.dump(1) + "\n";
+        sidecar_path = io::sidecar_path_for(job.pattern.path_for(f));
       } else {
         clip_sidecars.push_back(std::move(side));
       }
     }
-    writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame));
+    writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame), std::move(sidecar_text),
+                  std::move(sidecar_path));
     progress.update(static_cast<std::size_t>(++done));
   }
 
-  // Stage 4: wait for the encoders; the clip sidecar and the summary only for a whole run.
+  // Stage 4: wait for the encoders (after a stop, for the frames already being
+  // written, so the count below is what is on disk); the clip sidecar and the
+  // summary only for a whole run.
+  writer.finish();
   if (!result.interrupted) {
-    writer.finish();
     if (o.sidecar == SidecarMode::clip)
       io::write_json_atomically(io::clip_sidecar_path_for(job.pattern),
                                 io::clip_sidecar_json(clip_sidecars, rc.fps, rc.time_scale));

@@ -22,14 +22,13 @@ struct RenderJobOptions {
   bool quiet = false;
   unsigned encode_threads = 0;           // 0: one per core
   SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
-  const std::atomic<bool>* interrupted = nullptr;  // set by a signal handler
 };
 
 struct RenderJobResult {
   std::int64_t frames_written = 0;
   std::uint64_t bytes_written = 0;
   double seconds = 0;
-  bool interrupted = false;
+  bool interrupted = false;               // stop_requested() ended it early (frames on disk are whole)
   std::string gl_renderer;
   std::string gl_version;
 };

@@ -12,6 +12,9 @@
 namespace papilio::cli {
 namespace {
 
+// 5 million rows: about 800 MB of CSV.
+constexpr double kMaxTrajectorySamples = 5e6;
+
 struct SimulateOptions {
   SceneOptions scene;
   std::string out;
@@ -25,6 +28,14 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   physics::FlightSummary s;
   if (!o.out.empty()) {
     io::trajectory_format_for(o.out);  // reject a bad extension before the run
+    // Every recorded sample is held in memory and written: bound them before the run.
+    const double samples = static_cast<double>(physics::step_count(config.flight.simulation)) /
+                           static_cast<double>(o.stride);
+    if (samples > kMaxTrajectorySamples) {
+      throw InputError("--out would hold " + std::to_string(static_cast<std::int64_t>(samples)) +
+                       " samples; at most " + std::to_string(static_cast<std::int64_t>(kMaxTrajectorySamples)) +
+                       ": write every Nth step with --stride N");
+    }
     physics::RecordedFlight run = physics::record_and_summarize_flight(model, o.stride);
     io::prepare_output_folder(io::folder_of(o.out));
     io::write_trajectory(o.out, run.samples);
@@ -57,7 +68,7 @@ void register_simulate(CLI::App& app, CommandAction& action) {
   c->add_option("--out", o->out, "Write the trajectory to a .csv or .json file");
   c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
   c->add_option("--stride", o->stride, "Write every Nth RK4 step to --out (default 1: all)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
   c->callback([o, &action] {
     action = [o](const CommonOptions& common) { return run_simulate(*o, common); };
   });

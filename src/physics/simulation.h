@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/stop_request.h"
 #include "physics/flight.h"
 
 namespace papilio::physics {
@@ -32,6 +33,7 @@ State run_flight(const FlightModel& m, Observer&& observer) {
   // of one step is the start of the next, so its stroke is computed once.
   StrokeKinematics at_start = kinematics_at(m, 0.0);
   for (std::int64_t i = 0; i < n; ++i) {
+    if ((i & 0xFFF) == 0) throw_if_stop_requested();  // every 4096 steps: ~0.3 ms
     const double t = static_cast<double>(i) * h;
     const StrokeKinematics at_end = kinematics_at(m, static_cast<double>(i + 1) * h);
     x = step_with(m, at_start, kinematics_at(m, t + 0.5 * h), at_end, h, x);

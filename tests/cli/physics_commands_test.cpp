@@ -171,8 +171,6 @@ TEST(HostileSceneInput, DeepHeadersLongLinesFifosAndHugeCountsAreExitTwo) {
       {"simulate --summary --set simulation.duration_s=1e19 --set simulation.time_step_s=1", "at most 1e+09"},
       {"simulate --summary --set simulation.duration_s=1e-300 --set simulation.time_step_s=1e-310",
        "at most 1e+09"},
-      {"simulate --summary --set render.fps=1e308", "a clip has at most 1e+06"},
-      {"simulate --summary --set render.time_scale=1e300", "a clip has at most 1e+06"},
       {"simulate --summary --set butterfly.mass_kg=" + std::string(120000, '9'), "bytes)"},
   };
   for (const auto& [args, message] : cases) {

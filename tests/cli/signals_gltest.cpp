@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -74,6 +77,103 @@ TEST(SignalsGLTest, SigtermStopsTheRenderWithExit143) {
   EXPECT_EQ(s.exit_code, 143);
   EXPECT_LT(s.seconds_to_exit, 10.0);
   expect_only_whole_frames(dir);
+}
+
+// Starts `args` (run in `dir`), waits `delay`, sends `signal_number`.
+Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
+                       std::chrono::milliseconds delay) {
+  const std::string binary = std::string(PAPILIO_BINARY_DIR) + "/papilio";
+  std::vector<char*> argv{const_cast<char*>(binary.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    ::execv(binary.c_str(), argv.data());
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  const auto sent = std::chrono::steady_clock::now();
+  ::kill(pid, signal_number);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  Stopped s;
+  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  s.seconds_to_exit = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  return s;
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) names.push_back(e.path().filename().string());
+  return names;
+}
+
+TEST(SignalsGLTest, HugeMotionBlurStopsWithinAFrame) {
+  const fs::path dir = fresh_folder("signals", "blur");
+  // 64 sub-frames at 1280x720: a frame takes seconds, so the stop is seen inside it.
+  const Stopped s = run_and_signal(dir, {"render", "--quiet", "--motion-blur", "64", "--output", "f_####.png"},
+                                   SIGTERM, std::chrono::milliseconds(1500));
+  EXPECT_EQ(s.exit_code, 143);
+  EXPECT_LT(s.seconds_to_exit, 2.0) << "one sub-frame is a few tens of ms";
+  for (const std::string& name : names_in(dir)) EXPECT_NE(name.front(), '.') << "left behind: " << name;
+}
+
+TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
+  const fs::path dir = fresh_folder("signals", "simulate");
+  // 20,000 s of flight: 2.4e8 steps, about 20 s of computing.
+  const Stopped s = run_and_signal(
+      dir, {"simulate", "--set", "simulation.duration_s=20000", "--stride", "100", "--out", "long.csv"}, SIGINT,
+      std::chrono::milliseconds(500));
+  EXPECT_EQ(s.exit_code, 130);
+  EXPECT_LT(s.seconds_to_exit, 2.0);
+  EXPECT_TRUE(names_in(dir).empty()) << names_in(dir).front();
+}
+
+TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
+  const fs::path dir = fresh_folder("signals", "export");
+  const Stopped s = run_and_signal(dir, {"export", "--format", "glb", "--fps", "49000", "--out", "big.glb"},
+                                   SIGTERM, std::chrono::milliseconds(500));
+  EXPECT_EQ(s.exit_code, 143);
+  EXPECT_LT(s.seconds_to_exit, 10.0);
+  EXPECT_TRUE(names_in(dir).empty()) << names_in(dir).front();
+}
+
+TEST(SignalsGLTest, AStoppedRenderLeavesNoSidecarWithoutItsFrameAndCountsWhatIsOnDisk) {
+  const fs::path dir = fresh_folder("signals", "sidecar");
+  const fs::path log = fresh_folder("signals", "sidecar_log") / "stderr.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string binary = std::string(PAPILIO_BINARY_DIR) + "/papilio";
+    const std::string output = (dir / "f_####.png").string();
+    std::FILE* err = std::freopen(log.c_str(), "w", stderr);
+    (void)err;
+    ::execl(binary.c_str(), binary.c_str(), "render", "--quiet", "--size", "160x90", "--sidecar",
+            "--output", output.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(dir / "f_0010.png") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const fs::path p = e.path();
+    if (p.extension() == ".png") ++pngs;
+    if (p.extension() == ".json") {
+      fs::path png = p;
+      png.replace_extension(".png");
+      EXPECT_TRUE(fs::exists(png)) << p.filename() << " has no frame";
+    }
+  }
+  std::ifstream in(log);
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("interrupted after " + std::to_string(pngs) + " frames"), std::string::npos)
+      << err << " (" << pngs << " PNGs on disk)";
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "io/export/gltf_scene_builder.h"
 #include "scene/pose_transforms.h"
 
@@ -165,7 +166,8 @@ std::vector<NodeKeys> collect_keys(const AnimationExportInput& in) {
   NodeKeys left{name_of(in.binding.left_wing), {}, {}};
   NodeKeys right{name_of(in.binding.right_wing), {}, {}};
   NodeKeys camera{kCameraNodeName, {}, {}};
-  for (const anim::Pose& pose : in.track->poses) {
+  for (std::size_t n = 0; const anim::Pose& pose : in.track->poses) {
+    if ((n++ & 0xFFF) == 0) throw_if_stop_requested();
     const Trs b = decompose(body_local_transform(model, in.binding, pose));
     body.translations.push_back(b.translation);
     body.rotations.push_back(b.rotation);
@@ -247,6 +249,7 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
   detail::AiScenePtr scene = detail::build_ai_scene(*in.model);
   add_camera_to_scene(*scene, in);
   add_animation_to_scene(*scene, in, channels);
+  throw_if_stop_requested();
   // Stage 3: export, with the camera moved to the scene's top level in the same pass.
   detail::export_ai_scene(
       *scene, path, format, [&in](Json& doc) { add_camera(doc, in); }, output_folder);

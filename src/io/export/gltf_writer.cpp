@@ -10,6 +10,7 @@
 #include <assimp/scene.h>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "io/export/gltf_document.h"
 #include "io/export/gltf_scene_builder.h"
 #include "io/file/atomic_file.h"
@@ -82,6 +83,8 @@ void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, Gl
     throw std::runtime_error("assimp could not export " + path.string() + ": " +
                              exporter.GetErrorString());
   }
+
+  throw_if_stop_requested();  // assimp cannot be stopped midway; its files go with the staging folder
 
   // Stage 2: one pass over the JSON for everything assimp gets wrong or leaves out.
   GltfDocument document = read_gltf_document(work / internal_name, format);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
 
@@ -53,7 +54,8 @@ std::string trajectory_csv(const std::vector<physics::TrajectorySample>& samples
     out += kColumns[c];
   }
   out += '\n';
-  for (const auto& s : samples) {
+  for (std::size_t n = 0; const auto& s : samples) {
+    if ((n++ & 0xFFFF) == 0) throw_if_stop_requested();
     const auto row = row_of(s);
     for (std::size_t c = 0; c < row.size(); ++c) {
       if (c) out += ',';
@@ -70,7 +72,8 @@ std::string trajectory_json(const std::vector<physics::TrajectorySample>& sample
   j["units"] = {{"t", "s"},     {"y", "m"},     {"z", "m"},     {"vy", "m/s"}, {"vz", "m/s"},
                 {"theta", "rad"}, {"omega", "rad/s"}, {"phi", "rad"}, {"fy", "N"},   {"fz", "N"}};
   for (const char* c : kColumns) j["columns"][c] = nlohmann::json::array();
-  for (const auto& s : samples) {
+  for (std::size_t n = 0; const auto& s : samples) {
+    if ((n++ & 0xFFFF) == 0) throw_if_stop_requested();
     const auto row = row_of(s);
     for (std::size_t c = 0; c < row.size(); ++c) j["columns"][kColumns[c]].push_back(row[c]);
   }

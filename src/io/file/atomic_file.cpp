@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 
 #include "base/environment_error.h"
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "io/file/file_names.h"
 #include "io/file/staging.h"
 
@@ -93,8 +95,13 @@ void write_file_atomically(const std::filesystem::path& target,
   temporary.set_fd(fd);
 
   std::size_t done = 0;
+  // In chunks, so a stop request ends a write of hundreds of MB within a
+  // second; the temporary file goes with the exception. A file of one chunk
+  // (a frame, a sidecar) is always finished: whole frames are worth keeping.
+  constexpr std::size_t kChunkBytes = std::size_t{8} << 20;
   while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (done > 0) throw_if_stop_requested();
+    const ssize_t n = ::write(fd, bytes.data() + done, std::min(kChunkBytes, bytes.size() - done));
     if (n < 0) {
       if (errno == EINTR) continue;
       throw_write_error(errno, temporary.path());

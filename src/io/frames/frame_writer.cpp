@@ -47,7 +47,8 @@ FrameWriter::~FrameWriter() {
   }
 }
 
-void FrameWriter::submit(std::int64_t frame_number, Image&& image) {
+void FrameWriter::submit(std::int64_t frame_number, Image&& image, std::string sidecar_text,
+                         std::filesystem::path sidecar_path) {
   std::unique_lock lock(mutex_);
   if (finished_) throw std::logic_error("FrameWriter::submit after finish()");
   not_full_.wait(lock, [&] { return queue_.size() < capacity_ || error_ || cancelled_; });
@@ -56,7 +57,7 @@ void FrameWriter::submit(std::int64_t frame_number, Image&& image) {
     frames_dropped_.fetch_add(1);
     return;
   }
-  queue_.push_back(Job{frame_number, std::move(image)});
+  queue_.push_back(Job{frame_number, std::move(image), std::move(sidecar_text), std::move(sidecar_path)});
   max_queued_ = std::max(max_queued_, queue_.size());
   lock.unlock();
   not_empty_.notify_one();
@@ -130,6 +131,7 @@ void FrameWriter::run_worker() {
 void FrameWriter::write_job(Job& job) {
   const std::vector<std::uint8_t> png = encode_png(std::move(job.image), with_alpha_);
   write_file_(pattern_.path_for(job.frame_number), png);
+  if (!job.sidecar_text.empty()) write_file_atomically(job.sidecar_path, job.sidecar_text);
   bytes_written_.fetch_add(png.size());
   frames_written_.fetch_add(1);
 }

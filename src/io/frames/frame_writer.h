@@ -17,6 +17,7 @@
 #include <functional>
 #include <mutex>
 #include <span>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -48,8 +49,11 @@ class FrameWriter {
 
   // Queues the frame; blocks while the queue is full. Rethrows the first
   // worker error. After cancel() the frame is dropped (counted, not written).
-  // std::logic_error after finish().
-  void submit(std::int64_t frame_number, Image&& image);
+  // std::logic_error after finish(). A non-empty `sidecar_text` is written
+  // (atomically) to `sidecar_path` only once the frame's PNG is on disk, so
+  // a stopped render never leaves a sidecar without its frame.
+  void submit(std::int64_t frame_number, Image&& image, std::string sidecar_text = {},
+              std::filesystem::path sidecar_path = {});
 
   // Waits until every queued frame is written, stops the workers and
   // rethrows the first worker error (InputError from a bad output folder,
@@ -74,6 +78,8 @@ class FrameWriter {
   struct Job {
     std::int64_t frame_number = 0;
     Image image;
+    std::string sidecar_text;
+    std::filesystem::path sidecar_path;
   };
 
   void run_worker();

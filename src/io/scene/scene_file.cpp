@@ -167,13 +167,7 @@ void validate_whole(const SceneConfig& c, std::string_view source) {
       << " steps; at most " << kMaxSimulationSteps << " are allowed (about a minute of computing)";
     throw InputError(m.str());
   }
-  const double frames = s.duration_s * c.render.fps * c.render.time_scale;
-  if (!(frames <= kMaxClipFrames)) {
-    std::ostringstream m;
-    m << source << ": simulation.duration_s x render.fps x render.time_scale = " << frames
-      << " frames; a clip has at most " << kMaxClipFrames;
-    throw InputError(m.str());
-  }
+
   const double whole = std::round(steps);
   // MODEL.md §6 integrates a whole number of steps; 1e-9 s is the allowed slack.
   if (whole < 1 || std::abs(whole * s.time_step_s - s.duration_s) > 1e-9) {
