@@ -1,4 +1,6 @@
 // papilio analyze shapes|forces|max-speed: the paper's §3-4 analyses.
+#include <charconv>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -21,7 +23,7 @@ namespace {
 struct AnalyzeOptions {
   SceneOptions scene;
   bool json = false;
-  std::vector<double> vz_m_s{0.0, 2.0, 4.0};
+  std::string vz_m_s = "0,2,4";  // --vz, checked item by item
   double phi_step_deg = 1.0;
   std::string out;
 };
@@ -75,12 +77,37 @@ int analyze_shapes(const AnalyzeOptions& o) {
   return 0;
 }
 
+// --vz: up to 1000 finite speeds within +-100 m/s; an empty item is an error, not skipped.
+std::vector<double> parse_speeds(const std::string& text) {
+  constexpr std::size_t kMaxSpeeds = 1000;
+  std::vector<double> speeds;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    double v = 0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() ||
+        !std::isfinite(v) || std::abs(v) > 100) {
+      throw InputError("--vz '" + item.substr(0, 40) +
+                       "': each speed must be a number within +-100 m/s " +
+                       "(the list is comma-separated, e.g. 0,2,4)");
+    }
+    speeds.push_back(v);
+    if (speeds.size() > kMaxSpeeds) throw InputError("--vz lists more than 1000 speeds");
+    if (comma == std::string::npos) return speeds;
+    start = comma + 1;
+  }
+}
+
 int analyze_forces(const AnalyzeOptions& o) {
   if (!(o.phi_step_deg > 0 && o.phi_step_deg <= 90))
     throw InputError("--phi-step-deg must be in (0, 90], got " + std::to_string(o.phi_step_deg));
   const io::SceneConfig c = load_scene(o.scene);
-  const auto points = physics::force_curves(physics::make_flight_model(c.flight), o.vz_m_s,
-                                            physics::deg_to_rad(o.phi_step_deg));
+  const auto points =
+      physics::force_curves(physics::make_flight_model(c.flight), parse_speeds(o.vz_m_s),
+                            physics::deg_to_rad(o.phi_step_deg));
   std::ostringstream text;
   text << std::setprecision(17);
   if (o.json) {
@@ -150,7 +177,7 @@ void register_analyze(CLI::App& app, CommandAction& action) {
       analyze_shapes);
   CLI::App* forces = add("forces", "Fig. 3: F_y, F_z against phi for several v_z (CSV or JSON)",
                          analyze_forces);
-  forces->add_option("--vz", o->vz_m_s, "Forward speeds in m/s (default 0 2 4)")->delimiter(',');
+  forces->add_option("--vz", o->vz_m_s, "Forward speeds in m/s, comma-separated (default 0,2,4)");
   forces->add_option("--phi-step-deg", o->phi_step_deg, "Step in phi (default 1)");
   forces->add_option("--out", o->out, "Write to a file instead of stdout");
   add("max-speed", "Largest forward speed (section 4): 1 cm/s sweep and closed form",

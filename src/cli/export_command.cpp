@@ -15,6 +15,7 @@
 #include "io/export/fbx_export.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "scene/camera_rig.h"
 
 namespace papilio::cli {
 namespace {
@@ -68,15 +69,16 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   const std::optional<std::string> frames_text = o.frames;
   const FrameRange range = clip_frame_range(sc, flight, frames_text);
   const BoundModel bound = load_bound_model(sc);
-  // Every input is checked; only now may the output's folders appear.
-  io::prepare_output_folder(io::folder_of(out));
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);
   bake.motion_blur_samples = 0;
   const anim::Track track = anim::bake_track(flight, bake);
-
   // The camera exactly as `papilio render` sets it up.
   const scene::FrameSettings frame = frame_settings(sc);
+  scene::check_camera_views(frame.camera, track, frame.stroke_period_s);
+  // Every input is checked; only now may the output's folders appear.
+  io::prepare_output_folder(io::folder_of(out));
+
   io::AnimationExportInput in;
   in.model = &bound.model;
   in.binding = bound.binding;

@@ -13,6 +13,7 @@
 #include "io/frames/frame_writer.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
+#include "scene/camera_rig.h"
 #include "scene/frame_builder.h"
 #include "scene/image_average.h"
 #include "scene/pose_transforms.h"
@@ -26,6 +27,7 @@ struct CheckedJob {
   std::vector<std::int64_t> frames;
   io::FramePattern pattern;
   BoundModel bound;
+  anim::Track track;  // the poses of the frames' span (the camera is checked on each)
 };
 
 CheckedJob check_job(const RenderJobOptions& o) {
@@ -35,7 +37,12 @@ CheckedJob check_job(const RenderJobOptions& o) {
   io::FramePattern pattern(sc.render.output);
   pattern.check_frame_count(frames.size());
   BoundModel bound = load_bound_model(sc);
-  return {std::move(flight), std::move(frames), std::move(pattern), std::move(bound)};
+  anim::Track track =
+      anim::bake_track(flight, bake_options(sc.render, frames.front(), frames.back()));
+  const scene::FrameSettings settings = frame_settings(sc);
+  scene::check_camera_views(settings.camera, track, settings.stroke_period_s);
+  return {std::move(flight), std::move(frames), std::move(pattern), std::move(bound),
+          std::move(track)};
 }
 
 io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& image,
@@ -80,16 +87,16 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const io::RenderConfig& rc = o.scene.render;
 
-  // Stage 1: check every input, then make the output folder (nothing is written before).
+  // Stage 1: check every input, and the GL limits (size, samples, memory)
+  // by building the renderer; only then make the output folder.
   const CheckedJob job = check_job(o);
-  io::prepare_output_folder(job.pattern.folder());
-
-  // Stage 2: bake the poses of the frames' span, set up GL and the encode pool.
-  const anim::Track track =
-      anim::bake_track(job.flight, bake_options(rc, job.frames.front(), job.frames.back()));
+  const anim::Track& track = job.track;
   const scene::FrameSettings frame = frame_settings(o.scene);
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
   render::Renderer renderer(*context, job.bound.model, {rc.width_px, rc.height_px, rc.msaa});
+  io::prepare_output_folder(job.pattern.folder());
+
+  // Stage 2: the encode pool.
   io::FrameWriterOptions writer_options;
   writer_options.with_alpha = rc.transparent;
   writer_options.encode_threads = o.encode_threads;
@@ -127,8 +134,8 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
         clip_sidecars.push_back(std::move(side));
       }
     }
-    writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame), std::move(sidecar_text),
-                  std::move(sidecar_path));
+    writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame),
+                  std::move(sidecar_text), std::move(sidecar_path));
     progress.update(static_cast<std::size_t>(++done));
   }
 

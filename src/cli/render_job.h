@@ -28,7 +28,7 @@ struct RenderJobResult {
   std::int64_t frames_written = 0;
   std::uint64_t bytes_written = 0;
   double seconds = 0;
-  bool interrupted = false;               // stop_requested() ended it early (frames on disk are whole)
+  bool interrupted = false;  // stop_requested() ended it early (frames on disk are whole)
   std::string gl_renderer;
   std::string gl_version;
 };

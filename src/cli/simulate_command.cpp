@@ -33,7 +33,8 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
                            static_cast<double>(o.stride);
     if (samples > kMaxTrajectorySamples) {
       throw InputError("--out would hold " + std::to_string(static_cast<std::int64_t>(samples)) +
-                       " samples; at most " + std::to_string(static_cast<std::int64_t>(kMaxTrajectorySamples)) +
+                       " samples; at most " +
+                       std::to_string(static_cast<std::int64_t>(kMaxTrajectorySamples)) +
                        ": write every Nth step with --stride N");
     }
     physics::RecordedFlight run = physics::record_and_summarize_flight(model, o.stride);

@@ -172,7 +172,8 @@ PixelBox ground_screen_box(const glm::vec4& region_uv, float ground_height_m,
     const double v = (hi_v ? region_uv.w : region_uv.y) - v0;
     const double x = (dv_dz * u - du_dz * v) / det;
     const double z = (du_dx * v - dv_dx * u) / det;
-    clip[i] = constants.world_to_clip * glm::vec4(static_cast<float>(x), g, static_cast<float>(z), 1.0f);
+    clip[i] =
+        constants.world_to_clip * glm::vec4(static_cast<float>(x), g, static_cast<float>(z), 1.0f);
   }
   for (std::size_t i = 0; i < 4; ++i) ground.add_segment(clip[i], clip[(i + 1) % 4]);
   return ground.box();
@@ -190,7 +191,8 @@ FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDr
 
   // Stage 2: the shadow map's part the casters touch, grown by what PCF reads.
   const int n = shadow_map_size_px;
-  const PixelBox region = grow_clamped(caster_footprint(meshes, constants, n), kShadowRegionMarginTexels, n);
+  const PixelBox region =
+      grow_clamped(caster_footprint(meshes, constants, n), kShadowRegionMarginTexels, n);
   if (region.empty()) return b;  // every caster is outside the map: no shadow on the ground
   b.shadow = true;
   b.shadow_clear = grow_clamped(region, kShadowClearMarginTexels, n);
@@ -200,8 +202,8 @@ FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDr
                 static_cast<float>(region.x1) * inv_n, static_cast<float>(region.y1) * inv_n);
 
   // Stage 3: where that ground region lies on screen.
-  b.shadow_screen = ground_screen_box(b.shadow_region_uv, frame.environment.ground_height_m, constants,
-                                      width_px, height_px);
+  b.shadow_screen = ground_screen_box(b.shadow_region_uv, frame.environment.ground_height_m,
+                                      constants, width_px, height_px);
   return b;
 }
 

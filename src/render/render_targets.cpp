@@ -33,6 +33,18 @@ void validate(int width_px, int height_px, int msaa) {
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
                      "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
   }
+  // Per pixel and sample: the colour and depth renderbuffers and the layer's
+  // colour (4 bytes each); llvmpipe keeps them all in memory. In double: a
+  // 16384x16384 request must not overflow before it is refused.
+  const double samples = std::max(1, msaa);
+  const double bytes = static_cast<double>(width_px) * height_px * samples * 12.0;
+  constexpr double kMaxGlBufferBytes = 4.0 * (1 << 30);
+  if (bytes > kMaxGlBufferBytes) {
+    throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
+                     " at msaa " + std::to_string(msaa) + " needs about " +
+                     std::to_string(static_cast<int>(bytes / (1 << 20))) +
+                     " MB of GL buffers; at most 4096 MB: lower the size or the msaa");
+  }
 }
 
 GlObject make_renderbuffer(GLsizei samples, GLenum format, GLsizei w, GLsizei h) {

@@ -73,7 +73,8 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
   drawn.reserve(frame.items.size());
   for (const scene::DrawItem& item : frame.items) {
     const detail::GpuMesh& mesh = r.gpu_model.mesh(item.mesh);
-    if (mesh.index_count > 0) drawn.push_back({mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world});
+    if (mesh.index_count > 0)
+      drawn.push_back({mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world});
   }
   const detail::FrameBounds bounds =
       detail::frame_bounds(drawn, frame, constants, width, height, kShadowMapSizePx);

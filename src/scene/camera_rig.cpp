@@ -1,6 +1,11 @@
 #include "scene/camera_rig.h"
 
+#include <cmath>
+#include <string>
+
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "base/input_error.h"
 
 namespace papilio::scene {
 
@@ -25,8 +30,14 @@ glm::dvec3 tracked_point_m(const anim::Pose& pose, double lag_s, double period_s
   return pose.beat_mean_position_m + pose.beat_mean_velocity_m_s * (0.5 * period_s - lag_s);
 }
 
-CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double period_s,
-                       double aspect) {
+namespace {
+
+struct Aim {
+  glm::dvec3 eye{0.0};
+  glm::dvec3 look_at{0.0};
+};
+
+Aim aim(const CameraSettings& s, const anim::Pose& pose, double period_s) {
   glm::dvec3 eye{0.0}, look_at{0.0};
   switch (s.mode) {
     case CameraMode::follow:
@@ -42,6 +53,36 @@ CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double p
       look_at = pose.body_position_m;
       break;
   }
+  return {eye, look_at};
+}
+
+}  // namespace
+
+void check_camera_views(const CameraSettings& s, const anim::Track& track, double period_s) {
+  for (std::size_t i = 0; i < track.poses.size(); ++i) {
+    const Aim a = aim(s, track.poses[i], period_s);
+    const glm::dvec3 d = a.look_at - a.eye;
+    // glm::lookAt with +Y up needs a horizontal part in the view direction.
+    const bool aimable =
+        std::isfinite(glm::length(d)) && std::hypot(d.x, d.z) > 1e-6 * (1.0 + glm::length(d));
+    if (aimable) continue;
+    const std::int64_t frame = track.first_frame + static_cast<std::int64_t>(i);
+    const char* key = s.mode == CameraMode::fixed    ? "camera.fixed_position_m"
+                      : s.mode == CameraMode::follow ? "camera.follow_offset_m"
+                                                     : "camera.side_distance_m";
+    throw InputError(
+        "at frame " + std::to_string(frame) + " (t = " + std::to_string(track.poses[i].t_s) +
+        " s) the " + std::string(camera_mode_name(s.mode)) +
+        " camera is on the butterfly or straight above or below it, so it cannot be aimed; "
+        "move it (" +
+        key + ")");
+  }
+}
+
+CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double period_s,
+                       double aspect) {
+  const Aim a = aim(s, pose, period_s);
+  const glm::dvec3 eye = a.eye, look_at = a.look_at;
   CameraView v;
   v.position_m = glm::vec3(eye);
   v.vertical_fov_rad = static_cast<float>(glm::radians(s.vertical_fov_deg));

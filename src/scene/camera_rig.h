@@ -39,6 +39,11 @@ struct CameraSettings {
 // moved along the mean velocity so it trails the body by the lag.
 glm::dvec3 tracked_point_m(const anim::Pose& pose, double lag_s, double stroke_period_s);
 
+// Throws InputError naming the first frame whose camera cannot be aimed: it
+// sits on its target, or straight above or below it (a fixed camera the
+// butterfly passes under), and the key to change. Run before any output.
+void check_camera_views(const CameraSettings& settings, const anim::Track& track, double period_s);
+
 CameraView camera_view(const CameraSettings& settings, const anim::Pose& pose,
                        double stroke_period_s, double aspect_ratio);
 

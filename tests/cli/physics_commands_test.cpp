@@ -137,7 +137,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --scene /nonexistent.toml", "/nonexistent.toml"},
         BadInput{"simulate --set butterfly.mass_kg=1e-300 --summary", "non-finite at step"},
         BadInput{"simulate --out x.txt", "must be .csv or .json"},
-        BadInput{"simulate --no-such-option", "no-such-option"}));
+        BadInput{"simulate --no-such-option", "no-such-option"},
+        BadInput{"analyze forces --vz nan", "--vz 'nan'"},
+        BadInput{"analyze forces --vz inf", "--vz 'inf'"},
+        BadInput{"analyze forces --vz 0,,2", "--vz ''"},
+        BadInput{"simulate --stride 0 --out x.csv", "--stride"},
+        BadInput{"simulate --set simulation.duration_s=1000 --out x.csv", "with --stride N"}));
 
 TEST(SceneFileErrors, MalformedFileExitsTwoWithLineAndColumn) {
   const fs::path scene = scratch("bad.toml");
@@ -157,7 +162,11 @@ namespace {
 TEST(HostileSceneInput, DeepHeadersLongLinesFifosAndHugeCountsAreExitTwo) {
   const auto dir = fresh_folder("hostile", "scene");
   const auto deep = dir / "deep.toml";
-  std::ofstream(deep) << "[" << [] { std::string s; for (int i = 0; i < 35000; ++i) s += "a."; return s; }() << "b]\n";
+  std::ofstream(deep) << "[" << [] {
+    std::string s;
+    for (int i = 0; i < 35000; ++i) s += "a.";
+    return s;
+  }() << "b]\n";
   const auto empty_section = dir / "rendr.toml";
   std::ofstream(empty_section) << "[rendr]\n";
   const auto fifo = dir / "scene.fifo";
@@ -168,7 +177,8 @@ TEST(HostileSceneInput, DeepHeadersLongLinesFifosAndHugeCountsAreExitTwo) {
       {"simulate --summary --scene " + fifo.string(), "not a regular file"},
       {"simulate --summary --scene /dev/zero", "not a regular file"},
       {"simulate --summary --set 'render.fps=24\n[x]\ny=1'", "line break"},
-      {"simulate --summary --set simulation.duration_s=1e19 --set simulation.time_step_s=1", "at most 1e+09"},
+      {"simulate --summary --set simulation.duration_s=1e19 --set simulation.time_step_s=1",
+       "at most 1e+09"},
       {"simulate --summary --set simulation.duration_s=1e-300 --set simulation.time_step_s=1e-310",
        "at most 1e+09"},
       {"simulate --summary --set butterfly.mass_kg=" + std::string(120000, '9'), "bytes)"},
@@ -176,7 +186,8 @@ TEST(HostileSceneInput, DeepHeadersLongLinesFifosAndHugeCountsAreExitTwo) {
   for (const auto& [args, message] : cases) {
     const CommandResult r = run_papilio(args);
     EXPECT_EQ(r.exit_code, 2) << args.substr(0, 200) << "\n" << r.err.substr(0, 300);
-    EXPECT_NE(r.err.find(message), std::string::npos) << args.substr(0, 200) << "\n" << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find(message), std::string::npos) << args.substr(0, 200) << "\n"
+                                                      << r.err.substr(0, 300);
     EXPECT_LT(r.err.size(), 1000u) << "the message echoes the whole input";
   }
 }
@@ -184,9 +195,9 @@ TEST(HostileSceneInput, DeepHeadersLongLinesFifosAndHugeCountsAreExitTwo) {
 TEST(EnvironmentFailure, AFileTooLargeForTheDiskIsExitOneNamedNotAnInternalError) {
   const auto dir = fresh_folder("hostile", "fsize");
   // ulimit -f 1: writes past 1 KB fail with EFBIG, as a full disk fails with ENOSPC.
-  const CommandResult r = run_command("bash -c 'trap \"\" XFSZ; ulimit -f 1; exec " + std::string(PAPILIO_BINARY_DIR) +
-                                      "/papilio simulate --set simulation.duration_s=1 --out " +
-                                      (dir / "t.csv").string() + "'");
+  const CommandResult r = run_command(
+      "bash -c 'trap \"\" XFSZ; ulimit -f 1; exec " + std::string(PAPILIO_BINARY_DIR) +
+      "/papilio simulate --set simulation.duration_s=1 --out " + (dir / "t.csv").string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("papilio: error: writing"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;

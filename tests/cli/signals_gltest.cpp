@@ -7,9 +7,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,7 +46,8 @@ Stopped render_and_signal(const fs::path& dir, int signal_number) {
   ::waitpid(pid, &status, 0);
   Stopped s;
   s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  s.seconds_to_exit = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  s.seconds_to_exit =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   return s;
 }
 
@@ -99,32 +100,37 @@ Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args
   ::waitpid(pid, &status, 0);
   Stopped s;
   s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  s.seconds_to_exit = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  s.seconds_to_exit =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   return s;
 }
 
 std::vector<std::string> names_in(const fs::path& dir) {
   std::vector<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    names.push_back(e.path().filename().string());
   return names;
 }
 
 TEST(SignalsGLTest, HugeMotionBlurStopsWithinAFrame) {
   const fs::path dir = fresh_folder("signals", "blur");
   // 64 sub-frames at 1280x720: a frame takes seconds, so the stop is seen inside it.
-  const Stopped s = run_and_signal(dir, {"render", "--quiet", "--motion-blur", "64", "--output", "f_####.png"},
-                                   SIGTERM, std::chrono::milliseconds(1500));
+  const Stopped s =
+      run_and_signal(dir, {"render", "--quiet", "--motion-blur", "64", "--output", "f_####.png"},
+                     SIGTERM, std::chrono::milliseconds(1500));
   EXPECT_EQ(s.exit_code, 143);
   EXPECT_LT(s.seconds_to_exit, 2.0) << "one sub-frame is a few tens of ms";
-  for (const std::string& name : names_in(dir)) EXPECT_NE(name.front(), '.') << "left behind: " << name;
+  for (const std::string& name : names_in(dir))
+    EXPECT_NE(name.front(), '.') << "left behind: " << name;
 }
 
 TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
   const fs::path dir = fresh_folder("signals", "simulate");
   // 20,000 s of flight: 2.4e8 steps, about 20 s of computing.
   const Stopped s = run_and_signal(
-      dir, {"simulate", "--set", "simulation.duration_s=20000", "--stride", "100", "--out", "long.csv"}, SIGINT,
-      std::chrono::milliseconds(500));
+      dir,
+      {"simulate", "--set", "simulation.duration_s=20000", "--stride", "100", "--out", "long.csv"},
+      SIGINT, std::chrono::milliseconds(500));
   EXPECT_EQ(s.exit_code, 130);
   EXPECT_LT(s.seconds_to_exit, 2.0);
   EXPECT_TRUE(names_in(dir).empty()) << names_in(dir).front();
@@ -132,7 +138,9 @@ TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
 
 TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
   const fs::path dir = fresh_folder("signals", "export");
-  const Stopped s = run_and_signal(dir, {"export", "--format", "glb", "--fps", "49000", "--out", "big.glb"},
+  const Stopped s = run_and_signal(dir,
+                                   {"export", "--format", "glb", "--fps", "10000", "--set",
+                                    "render.time_scale=5", "--out", "big.glb"},
                                    SIGTERM, std::chrono::milliseconds(500));
   EXPECT_EQ(s.exit_code, 143);
   EXPECT_LT(s.seconds_to_exit, 10.0);

@@ -9,10 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include <assimp/Importer.hpp>
 #include <assimp/camera.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
 #include "export/export_test_support.h"
@@ -249,6 +249,12 @@ TEST(ExportBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
       {"export --format glb --frames 0-10:2 --out " + out, "no list, no step"},
       {"export --format glb --frames 0,5 --out " + out, "no list, no step"},
       {"export --format glb --frames '' --out " + out, "it is empty"},
+      {"export --format chan --set camera.mode=fixed --set camera.fixed_position_m=[0,5,0] --out " +
+           (dir / "x.chan").string(),
+       "cannot be aimed"},
+      {"export --format glb --fps 1e-300 --set render.time_scale=1e300 --out " + out,
+       "render.time_scale"},
+      {"export --format glb --fps 1e-300 --out " + out, "--fps 1e-300: key 'render.fps'"},
       {"export --format glb --frames 0-100000 --out " + out, "outside the clip"},
       {"export --format glb --fps 0 --out " + out, "--fps"},
       {"export --format glb --fps -24 --out " + out, "--fps"},

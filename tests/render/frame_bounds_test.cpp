@@ -48,27 +48,33 @@ void expect_box(const PixelBox& b, int x0, int y0, int x1, int y1) {
 
 TEST(FrameBounds, LayerIsTheProjectedBoxPlusTheMargin) {
   const std::vector<PlacedBox> boxes{unit_box()};
-  const FrameBounds b = frame_bounds(boxes, frame_on_ground(0), constants(false), kWidth, kHeight, kMap);
-  expect_box(b.layer, 25 - 2, 25 - 2, 75 + 2, 75 + 2);  // x, y in [-0.5, 0.5] -> pixels 25..75, 2 px margin
+  const FrameBounds b =
+      frame_bounds(boxes, frame_on_ground(0), constants(false), kWidth, kHeight, kMap);
+  expect_box(b.layer, 25 - 2, 25 - 2, 75 + 2,
+             75 + 2);  // x, y in [-0.5, 0.5] -> pixels 25..75, 2 px margin
   EXPECT_FALSE(b.shadow);
 }
 
 TEST(FrameBounds, NothingDrawnIsAnEmptyLayerAndNoShadow) {
-  const FrameBounds b = frame_bounds({}, frame_on_ground(0), constants(true), kWidth, kHeight, kMap);
+  const FrameBounds b =
+      frame_bounds({}, frame_on_ground(0), constants(true), kWidth, kHeight, kMap);
   EXPECT_TRUE(b.layer.empty());
   EXPECT_FALSE(b.shadow);
 }
 
 TEST(FrameBounds, ABoxBehindTheCameraCoversNothing) {
-  const std::vector<PlacedBox> boxes{unit_box(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -5)))};
-  EXPECT_TRUE(frame_bounds(boxes, frame_on_ground(0), constants(false), kWidth, kHeight, kMap).layer.empty());
+  const std::vector<PlacedBox> boxes{
+      unit_box(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -5)))};
+  EXPECT_TRUE(frame_bounds(boxes, frame_on_ground(0), constants(false), kWidth, kHeight, kMap)
+                  .layer.empty());
 }
 
 TEST(FrameBounds, NonFiniteInputIsTheWholeTarget) {
   glm::mat4 broken(1.0f);
   broken[3][0] = std::numeric_limits<float>::quiet_NaN();
   const std::vector<PlacedBox> boxes{unit_box(broken)};
-  const FrameBounds b = frame_bounds(boxes, frame_on_ground(0), constants(true), kWidth, kHeight, kMap);
+  const FrameBounds b =
+      frame_bounds(boxes, frame_on_ground(0), constants(true), kWidth, kHeight, kMap);
   expect_box(b.layer, 0, 0, kWidth, kHeight);
   ASSERT_TRUE(b.shadow);
   expect_box(b.shadow_clear, 0, 0, kMap, kMap);
@@ -76,7 +82,8 @@ TEST(FrameBounds, NonFiniteInputIsTheWholeTarget) {
 
 TEST(FrameBounds, ShadowRegionIsTheFootprintGrownForPcf) {
   const std::vector<PlacedBox> boxes{unit_box()};
-  const FrameBounds b = frame_bounds(boxes, frame_on_ground(0), constants(true), kWidth, kHeight, kMap);
+  const FrameBounds b =
+      frame_bounds(boxes, frame_on_ground(0), constants(true), kWidth, kHeight, kMap);
   ASSERT_TRUE(b.shadow);
   // x, z in [-0.5, 0.5] -> texels 450..550; region +3 texels, clear +3 more.
   expect_box(b.shadow_clear, 444, 444, 556, 556);
@@ -87,8 +94,10 @@ TEST(FrameBounds, ShadowRegionIsTheFootprintGrownForPcf) {
 }
 
 TEST(FrameBounds, ACasterOutsideTheMapCastsNoShadow) {
-  const std::vector<PlacedBox> boxes{unit_box(glm::translate(glm::mat4(1.0f), glm::vec3(1000, 0, 0)))};
-  EXPECT_FALSE(frame_bounds(boxes, frame_on_ground(0), constants(true), kWidth, kHeight, kMap).shadow);
+  const std::vector<PlacedBox> boxes{
+      unit_box(glm::translate(glm::mat4(1.0f), glm::vec3(1000, 0, 0)))};
+  EXPECT_FALSE(
+      frame_bounds(boxes, frame_on_ground(0), constants(true), kWidth, kHeight, kMap).shadow);
 }
 
 TEST(FrameBounds, TheTrailWidensTheLayer) {

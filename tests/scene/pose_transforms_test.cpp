@@ -51,7 +51,8 @@ TEST(PoseTransforms, OneNodesRestTransformEqualsTheWholeHierarchysToTheBit) {
   m.nodes[1].local_transform = glm::translate(glm::mat4(1.0f), {0.1f, 0.2f, 0.3f});
   const std::vector<glm::mat4> all = rest_world_transforms(m);
   for (int node = 0; node < 4; ++node) {
-    EXPECT_EQ(glm::mat4(rest_world_transform(m, node)), all[static_cast<std::size_t>(node)]) << node;
+    EXPECT_EQ(glm::mat4(rest_world_transform(m, node)), all[static_cast<std::size_t>(node)])
+        << node;
   }
   EXPECT_EQ(rest_world_transform(m, -1), glm::dmat4(1.0));
 }

@@ -20,6 +20,8 @@ inline Model toy_model() {
 }
 inline const ModelBinding kBinding{1, 2, 3};
 
-inline glm::vec3 apply(const glm::mat4& m, glm::vec3 p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+inline glm::vec3 apply(const glm::mat4& m, glm::vec3 p) {
+  return glm::vec3(m * glm::vec4(p, 1.0f));
+}
 
 }  // namespace papilio::scene::testing

@@ -84,7 +84,8 @@ void export_ai_scene(const aiScene& scene, const std::filesystem::path& path, Gl
                              exporter.GetErrorString());
   }
 
-  throw_if_stop_requested();  // assimp cannot be stopped midway; its files go with the staging folder
+  throw_if_stop_requested();  // assimp cannot be stopped midway; its files go with the staging
+                              // folder
 
   // Stage 2: one pass over the JSON for everything assimp gets wrong or leaves out.
   GltfDocument document = read_gltf_document(work / internal_name, format);

@@ -12,9 +12,12 @@
 namespace papilio::io {
 
 std::string temporary_name_prefix(const std::filesystem::path& target) {
+  // The name is cut to 200 bytes so the suffix ".tmp-<pid>-<n>" stays within
+  // NAME_MAX (255): a legal 250-byte output name must not fail for its temporary.
+  constexpr std::size_t kMaxNameBytes = 200;
   // Built with append: GCC 12 at -O3 flags "." + name with a false -Wrestrict.
   std::string prefix(1, '.');
-  prefix.append(target.filename().string());
+  prefix.append(target.filename().string().substr(0, kMaxNameBytes));
   prefix.append(".tmp-");
   return prefix;
 }

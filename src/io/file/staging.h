@@ -9,8 +9,8 @@
 
 namespace papilio::io {
 
-// ".<name>.tmp-": entries starting with it in the target's folder are
-// in-flight (or were left by a killed process).
+// ".<name>.tmp-" (the name cut to 200 bytes): entries starting with it in
+// the target's folder are in-flight (or were left by a killed process).
 std::string temporary_name_prefix(const std::filesystem::path& target);
 
 // A fresh temporary path beside `target` (nothing is created).

@@ -57,7 +57,8 @@ void FrameWriter::submit(std::int64_t frame_number, Image&& image, std::string s
     frames_dropped_.fetch_add(1);
     return;
   }
-  queue_.push_back(Job{frame_number, std::move(image), std::move(sidecar_text), std::move(sidecar_path)});
+  queue_.push_back(
+      Job{frame_number, std::move(image), std::move(sidecar_text), std::move(sidecar_path)});
   max_queued_ = std::max(max_queued_, queue_.size());
   lock.unlock();
   not_empty_.notify_one();

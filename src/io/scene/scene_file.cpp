@@ -37,7 +37,8 @@ const SceneKey* find_key(std::string_view name) {
 // Long user text is cut in messages: a 100 KB value need not come back twice.
 std::string shortened(std::string text) {
   constexpr std::size_t kMaxShown = 80;
-  if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "... (" + std::to_string(text.size()) + " bytes)";
+  if (text.size() > kMaxShown)
+    text = text.substr(0, kMaxShown) + "... (" + std::to_string(text.size()) + " bytes)";
   return text;
 }
 
@@ -66,8 +67,8 @@ void apply_value(const std::string& key, const toml::node& value, std::string_vi
                  SceneConfig& config) {
   const SceneKey* k = find_key(key);
   if (!k)
-    throw InputError(where(source, value) + ": unknown key '" + shortened(key) + "' (did you mean '" +
-                     nearest_key(key) + "'?)");
+    throw InputError(where(source, value) + ": unknown key '" + shortened(key) +
+                     "' (did you mean '" + nearest_key(key) + "'?)");
   if (!k->apply(value, config))
     throw InputError(where(source, value) + ": key '" + key + "' must be " + k->allowed +
                      ", got " + describe(value));
@@ -129,7 +130,8 @@ toml::table override_as_table(const SceneOverride& o) {
     return t;
   }
   if (o.value.find_first_of("\r\n") != std::string::npos)
-    throw InputError(shortened(o.origin) + ": the value holds a line break; give one TOML value on one line");
+    throw InputError(shortened(o.origin) +
+                     ": the value holds a line break; give one TOML value on one line");
   try {
     toml::table parsed = toml::parse("v = " + o.value);
     const toml::node* v = parsed.get("v");
@@ -232,7 +234,8 @@ SceneConfig load_scene(const std::optional<std::filesystem::path>& file,
   // Only a regular file of bounded size: a FIFO would block, /dev/zero never ends.
   std::error_code error;
   if (!std::filesystem::is_regular_file(*file, error))
-    throw InputError("scene file '" + file->string() + "' cannot be read (missing or not a regular file)");
+    throw InputError("scene file '" + file->string() +
+                     "' cannot be read (missing or not a regular file)");
   const std::uintmax_t bytes = std::filesystem::file_size(*file, error);
   if (error || bytes > kMaxSceneFileBytes)
     throw InputError("scene file '" + file->string() + "' is " + std::to_string(bytes) +

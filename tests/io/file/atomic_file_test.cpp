@@ -1,9 +1,11 @@
 #include "io/file/atomic_file.h"
 
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
+#include <csignal>
 
 #include <fstream>
 #include <iterator>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 
 namespace papilio::io {
 namespace {
@@ -60,6 +63,23 @@ TEST_F(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
   write_file_atomically(dir_ / "frame_0001.png", bytes_of("hello"));
   EXPECT_EQ(read(dir_ / "frame_0001.png"), "hello");
   EXPECT_EQ(names(), std::vector<std::string>{"frame_0001.png"});
+}
+
+TEST_F(AtomicFile, ALegal250ByteFileNameIsWritten) {
+  const std::string name = std::string(246, 'f') + ".png";
+  write_file_atomically(dir_ / name, bytes_of("long"));
+  EXPECT_EQ(read(dir_ / name), "long");
+  EXPECT_EQ(names(), std::vector<std::string>{name});
+}
+
+TEST_F(AtomicFile, AStopRequestEndsALargeWriteAndLeavesNoTemporary) {
+  request_stop(SIGINT);
+  const std::vector<std::uint8_t> big(std::size_t{20} << 20, 7);  // 3 chunks of 8 MB
+  EXPECT_THROW(write_file_atomically(dir_ / "big.bin", big), Interrupted);
+  // A one-chunk file (a frame) is finished even then: whole frames are kept.
+  EXPECT_NO_THROW(write_file_atomically(dir_ / "small.png", bytes_of("frame")));
+  request_stop(0);
+  EXPECT_EQ(names(), std::vector<std::string>{"small.png"});
 }
 
 TEST_F(AtomicFile, ReplacesAnExistingFileAndWritesEmptyFiles) {

@@ -58,3 +58,16 @@ TEST(FileNames, FolderOfABareNameIsTheWorkingFolder) {
 
 }  // namespace
 }  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+TEST(Staging, ALegalLongFileNameStillHasALegalTemporaryName) {
+  const std::string name(250, 'n');  // NAME_MAX is 255
+  const std::filesystem::path p = temporary_path_for("out/" + name);
+  EXPECT_LE(p.filename().string().size(), 255u) << p;
+  EXPECT_EQ(p.filename().string().rfind(temporary_name_prefix("out/" + name), 0), 0u);
+}
+
+}  // namespace
+}  // namespace papilio::io

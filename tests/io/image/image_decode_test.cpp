@@ -52,7 +52,8 @@ TEST_F(ImageDecode, AFolderAFifoOrAMissingFileIsAnInputErrorNamingIt) {
     EXPECT_NE(message.find(name), std::string::npos) << message;
     EXPECT_NE(message.find("not a regular file"), std::string::npos) << message;
   }
-  EXPECT_NE(input_error_of([] { read_image_file("/dev/zero"); }).find("not a regular file"), std::string::npos);
+  EXPECT_NE(input_error_of([] { read_image_file("/dev/zero"); }).find("not a regular file"),
+            std::string::npos);
 }
 
 }  // namespace
