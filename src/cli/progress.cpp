@@ -119,7 +119,7 @@ void ProgressReporter::update(std::int64_t done) {
   }
 }
 
-void ProgressReporter::finish() {
+void ProgressReporter::finish(std::int64_t skipped) {
   if (quiet_) return;
   const TimePoint now = clock_();
   std::lock_guard lock(mutex_);
@@ -131,10 +131,13 @@ void ProgressReporter::finish() {
     drawn_ = false;
   }
   const double elapsed_s = Seconds(now - start_).count();
-  std::string summary = label_ + ": " + std::to_string(done_);
+  const std::int64_t worked = done_ - skipped;
+  std::string summary = label_ + ": " + std::to_string(worked);
   if (done_ < total_) summary += " of " + std::to_string(total_);
   summary += " frames in " + elapsed_text(elapsed_s);
-  if (elapsed_s > 0) summary += " (" + fixed(static_cast<double>(done_) / elapsed_s, 1) + " fps)";
+  if (elapsed_s > 0 && worked > 0)
+    summary += " (" + fixed(static_cast<double>(worked) / elapsed_s, 1) + " fps)";
+  if (skipped > 0) summary += ", " + std::to_string(skipped) + " skipped (on disk or claimed by another process)";
   out_ << summary << '\n';
   out_.flush();
 }

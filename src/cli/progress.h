@@ -33,8 +33,10 @@ class ProgressReporter {
   ProgressReporter& operator=(const ProgressReporter&) = delete;
 
   void update(std::int64_t done);
-  // The summary: count, elapsed time and mean rate. Only the first call prints.
-  void finish();
+  // The summary: count, elapsed time and mean rate. `skipped` of the done
+  // items were not worked on (frames on disk already); the rate leaves them
+  // out. Only the first call prints.
+  void finish(std::int64_t skipped = 0);
 
   static constexpr std::chrono::milliseconds kTerminalRedrawInterval{100};
   static constexpr std::chrono::seconds kLogLineInterval{5};

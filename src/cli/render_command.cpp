@@ -19,6 +19,7 @@ struct RenderCommandOptions {
   bool sidecar_given = false;
   bool frames_given = false;
   unsigned threads = 0;
+  bool no_overwrite = false, placeholders = false;
 };
 
 // --size WxH sets render.width_px and render.height_px; their keys check the numbers.
@@ -48,6 +49,8 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   job.quiet = common.quiet;
   job.encode_threads = o.threads;
   job.sidecar = sidecar_mode(o);
+  job.no_overwrite = o.no_overwrite;
+  job.placeholders = o.placeholders;
   const RenderJobResult r = run_render_job(job);
   if (r.interrupted) {
     std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
@@ -85,6 +88,10 @@ void register_render(CLI::App& app, CommandAction& action) {
   c->add_option("--gl", o->gl, "GL backend: osmesa (default) or egl");
   c->add_option("--threads", o->threads, "PNG encode threads, 1 to 256 (default: one per core)")
       ->check(CLI::Range(0u, 256u));
+  c->add_flag("--no-overwrite", o->no_overwrite,
+              "Skip frames whose file exists (finished, or claimed by another process)");
+  c->add_flag("--placeholders", o->placeholders,
+              "Claim each frame with an empty file while rendering it, so processes can share a folder");
   c->add_option("--sidecar", o->sidecar,
                 "Camera, pose and physics JSON: frame (one per PNG, default) or clip (one file)")
       ->expected(0, 1);

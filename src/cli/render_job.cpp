@@ -8,6 +8,7 @@
 #include "cli/clip_setup.h"
 #include "cli/progress.h"
 #include "io/file/output_folder.h"
+#include "io/frames/frame_claims.h"
 #include "io/frames/frame_pattern.h"
 #include "io/frames/frame_sidecar.h"
 #include "io/frames/frame_writer.h"
@@ -96,7 +97,9 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   render::Renderer renderer(*context, job.bound.model, {rc.width_px, rc.height_px, rc.msaa});
   io::prepare_output_folder(job.pattern.folder());
 
-  // Stage 2: the encode pool.
+  // Stage 2: frame claims (declared first, so they outlive the encode pool
+  // whose writes replace them), and the encode pool.
+  io::FrameClaims claims(o.no_overwrite, o.placeholders);
   io::FrameWriterOptions writer_options;
   writer_options.with_alpha = rc.transparent;
   writer_options.encode_threads = o.encode_threads;
@@ -115,6 +118,10 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       writer.cancel();
       result.interrupted = true;
       break;
+    }
+    if (!claims.take(job.pattern.path_for(f))) {
+      progress.update(static_cast<std::size_t>(++done));
+      continue;
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
     const anim::Pose& pose = track.poses[i];
@@ -147,10 +154,11 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     if (o.sidecar == SidecarMode::clip)
       io::write_json_atomically(io::clip_sidecar_path_for(job.pattern),
                                 io::clip_sidecar_json(clip_sidecars, rc.fps, rc.time_scale));
-    progress.finish();
+    progress.finish(static_cast<std::int64_t>(claims.skipped()));
   }
   result.frames_written = writer.frames_written();
   result.bytes_written = writer.bytes_written();
+  result.frames_skipped = static_cast<std::int64_t>(claims.skipped());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

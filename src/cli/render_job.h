@@ -21,12 +21,15 @@ struct RenderJobOptions {
   std::string gl_backend = "osmesa";
   bool quiet = false;
   unsigned encode_threads = 0;           // 0: one per core
+  bool no_overwrite = false;             // skip frames whose file exists (io/frames/frame_claims.h)
+  bool placeholders = false;             // claim each frame with an empty file while rendering it
   SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
 };
 
 struct RenderJobResult {
   std::int64_t frames_written = 0;
   std::uint64_t bytes_written = 0;
+  std::int64_t frames_skipped = 0;       // on disk already, or claimed by another process
   double seconds = 0;
   bool interrupted = false;  // stop_requested() ended it early (frames on disk are whole)
   std::string gl_renderer;
