@@ -25,8 +25,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # export: FBX through Blender (its glTF importer needs numpy), the glTF validator on node
   blender python3-numpy nodejs
-  # farm tests: GNU parallel runs render chunks at once
-  parallel
+  # farm tests: GNU parallel runs render chunks at once; a single-node Slurm cluster
+  parallel slurm-wlm munge
 )
 # npm ships inside some nodejs builds (NodeSource); Debian's own is a separate
 # package that conflicts with those, so it is added only where it fits.

@@ -32,7 +32,7 @@ function(papilio_add_test_folder prefix)
   endif()
 endfunction()
 
-foreach(layer physics anim scene io render cli tools golden export bench)
+foreach(layer physics anim scene io render cli tools golden export farm bench)
   add_subdirectory(${layer})
 endforeach()
 
