@@ -27,6 +27,8 @@ packages=(
   blender python3-numpy nodejs
   # farm tests: GNU parallel runs render chunks at once; a single-node Slurm cluster
   parallel slurm-wlm munge
+  # fuzzing: clang's libFuzzer (its runtime is in libclang-rt)
+  clang libclang-rt-14-dev
 )
 # npm ships inside some nodejs builds (NodeSource); Debian's own is a separate
 # package that conflicts with those, so it is added only where it fits.
@@ -83,4 +85,48 @@ else
     fi
   fi
   ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
+
+  # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its
+  # own build folder. The only suppression is Mesa's own context leak.
+  asan_dir="${build_dir}-asan"
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPILIO_SANITIZE=ON \
+    -DPAPILIO_WERROR=ON -DPAPILIO_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$asan_dir" -j"$(nproc)"
+  ln -sfn "$(realpath "$build_dir/npm")" "$asan_dir/npm"  # the validator, installed once
+  echo "papilio setup: the test suite under ASan + UBSan ($asan_dir)" >&2
+  LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$asan_dir" --output-on-failure -j"$(nproc)"
+
+  # Fuzzing: each libFuzzer target (clang, with ASan + UBSan) from the
+  # committed corpus, about 10 s each. A fixed seed and run count make the
+  # run repeatable (CI cannot fail by chance); PAPILIO_FUZZ_SECONDS=N explores
+  # for N s per target with fresh randomness instead. A finding fails the run
+  # and is kept in $fuzz_dir/findings, to be added to tests/fuzz/corpus with
+  # its fix (the replay tests then keep it fixed).
+  fuzz_dir="${build_dir}-fuzz"
+  fuzz_plan=("scene_file 25000" "set_override 10000" "frame_list 500000" "frame_pattern 800000"
+             "model_import 5000")
+  CC=clang CXX=clang++ cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPILIO_FUZZ=ON \
+    -DPAPILIO_SANITIZE=ON -DPAPILIO_BUILD_BENCHMARKS=OFF >/dev/null
+  fuzz_targets=()
+  for entry in "${fuzz_plan[@]}"; do fuzz_targets+=("papilio_fuzz_${entry%% *}"); done
+  cmake --build "$fuzz_dir" -j"$(nproc)" --target "${fuzz_targets[@]}"
+  rm -rf "$fuzz_dir/corpus" "$fuzz_dir/findings"
+  mkdir -p "$fuzz_dir/findings"
+  for entry in "${fuzz_plan[@]}"; do
+    target=${entry%% *} runs=${entry##* }
+    budget=(-seed=1 -runs="$runs")
+    [[ -n "${PAPILIO_FUZZ_SECONDS:-}" ]] && budget=(-max_total_time="$PAPILIO_FUZZ_SECONDS")
+    mkdir -p "$fuzz_dir/corpus/$target"
+    if ! "$fuzz_dir/tests/fuzz/papilio_fuzz_$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
+        -print_final_stats=1 -artifact_prefix="$fuzz_dir/findings/$target-" \
+        "$fuzz_dir/corpus/$target" "tests/fuzz/corpus/$target" 2>"$fuzz_dir/$target.log"; then
+      tail -n 40 "$fuzz_dir/$target.log" >&2
+      echo "papilio setup: fuzzing $target found a failure; its input is in $fuzz_dir/findings" >&2
+      exit 1
+    fi
+    echo "papilio setup: fuzzed $target: $(grep -E '^stat::number_of_executed_units' "$fuzz_dir/$target.log" | grep -oE '[0-9]+$') inputs, nothing found" >&2
+  done
+  echo "fuzz: ${#fuzz_plan[@]} passed, 0 failed"
 fi

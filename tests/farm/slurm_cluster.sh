@@ -1,6 +1,8 @@
 # Sourced by the Slurm farm test: a single-node Slurm cluster (slurmctld,
 # slurmd and its own munged) in a private folder, on ports of its own, so it
 # touches nothing of the machine's. slurm_start DIR; slurm_stop DIR.
+# Daemons are addressed as 127.0.0.1: a fresh machine (or a chroot) need not
+# resolve its own host name.
 
 slurm_start() {
   local dir=$1 host port
@@ -12,7 +14,7 @@ slurm_start() {
   chmod 600 "$dir/munge.key"
   cat >"$dir/slurm.conf" <<CONF
 ClusterName=papilio_test
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -35,7 +37,7 @@ MpiDefault=none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 ReturnToService=2
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=60 State=UP
 CONF
   export SLURM_CONF=$dir/slurm.conf
@@ -48,7 +50,8 @@ CONF
     if sinfo -h -o '%t' 2>/dev/null | grep -q idle; then return 0; fi
     sleep 0.1
   done
-  echo "slurm_start: the node did not come up; logs in $dir/log" >&2
+  echo "slurm_start: the node did not come up; the end of its logs:" >&2
+  tail -n 15 "$dir"/log/*.log >&2
   return 1
 }
 

@@ -8,6 +8,8 @@
 
 #include <assimp/scene.h>
 
+#include "base/environment_error.h"
+
 namespace papilio::io::detail {
 namespace {
 
@@ -59,6 +61,20 @@ void write_trs(Json& node, const aiMatrix4x4& transform) {
 
 }  // namespace
 
+namespace {
+
+// assimp reports no write errors: a full disk shows up as a file cut short.
+Json parse_or_explain(const std::filesystem::path& file, auto begin, auto end) {
+  try {
+    return Json::parse(begin, end);
+  } catch (const Json::parse_error& e) {
+    throw EnvironmentError("assimp's " + file.filename().string() + " cannot be read back (" +
+                           e.what() + "); was the disk full?");
+  }
+}
+
+}  // namespace
+
 GltfDocument read_gltf_document(const std::filesystem::path& file, GltfFormat format) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot reopen exported file " + file.string());
@@ -67,18 +83,20 @@ GltfDocument read_gltf_document(const std::filesystem::path& file, GltfFormat fo
   GltfDocument document;
   document.format = format;
   if (format == GltfFormat::gltf) {
-    document.json = Json::parse(bytes.begin(), bytes.end());
+    document.json = parse_or_explain(file, bytes.begin(), bytes.end());
     return document;
   }
   const std::size_t json_start = kGlbHeaderBytes + kChunkHeaderBytes;
   if (bytes.size() < json_start || std::memcmp(bytes.data(), "glTF", 4) != 0 ||
       std::memcmp(&bytes[16], "JSON", 4) != 0) {
-    throw std::runtime_error("exported file " + file.string() + " is not a GLB with a JSON chunk");
+    throw EnvironmentError("exported file " + file.string() +
+                           " is not a GLB with a JSON chunk (cut short?)");
   }
   const std::size_t json_end = json_start + read_u32(bytes, kGlbHeaderBytes);
-  if (json_end > bytes.size()) throw std::runtime_error("truncated GLB " + file.string());
-  document.json =
-      Json::parse(bytes.begin() + json_start, bytes.begin() + static_cast<long>(json_end));
+  if (json_end > bytes.size())
+    throw EnvironmentError("exported GLB " + file.string() + " is cut short; was the disk full?");
+  document.json = parse_or_explain(file, bytes.begin() + json_start,
+                                   bytes.begin() + static_cast<long>(json_end));
   document.after_json.assign(bytes.begin() + static_cast<long>(json_end), bytes.end());
   return document;
 }

@@ -1,15 +1,18 @@
 #include "io/model/model_import.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <span>
 #include <string>
 
 #include <assimp/GltfMaterial.h>
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "base/input_error.h"
 #include "io/image/image_decode.h"
@@ -172,6 +175,30 @@ class Converter {
   std::map<std::string, int> texture_index_;
 };
 
+// A model file is large but bounded; a larger one is not a butterfly.
+constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
+
+// assimp 5.2 allocates what a GLB header claims before reading it: a 600-byte
+// file claiming a 2 GB JSON chunk ran out of memory (found by the fuzzer).
+// Check the header's lengths against the file first (glTF 2.0 §4.4).
+void check_glb_header(const std::filesystem::path& path, std::uintmax_t file_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[20] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  if (in.gcount() < 12 || std::memcmp(header, "glTF", 4) != 0) return;  // not a GLB
+  auto u32 = [&header](std::size_t at) {
+    return std::uint32_t(header[at]) | std::uint32_t(header[at + 1]) << 8 |
+           std::uint32_t(header[at + 2]) << 16 | std::uint32_t(header[at + 3]) << 24;
+  };
+  const std::uintmax_t total = u32(8);
+  const std::uintmax_t json = in.gcount() >= 20 ? u32(12) : 0;
+  if (total > file_bytes || json + 20 > file_bytes) {
+    throw InputError("model file " + path.string() + " is not a valid GLB: its header claims " +
+                     std::to_string(std::max(total, json + 20)) + " bytes, the file has " +
+                     std::to_string(file_bytes));
+  }
+}
+
 }  // namespace
 
 scene::Model load_model(const std::filesystem::path& path) {
@@ -179,6 +206,12 @@ scene::Model load_model(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, error)) {
     throw InputError("model file " + path.string() + " does not exist or is not a regular file");
   }
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, error);
+  if (error || file_bytes > kMaxModelFileBytes) {
+    throw InputError("model file " + path.string() + " is " + std::to_string(file_bytes) +
+                     " bytes; a model file is at most " + std::to_string(kMaxModelFileBytes));
+  }
+  check_glb_header(path, file_bytes);
   Assimp::Importer importer;
   // Points and lines have no place in a shaded mesh: drop them during SortByPType.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

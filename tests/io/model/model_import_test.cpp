@@ -128,5 +128,20 @@ TEST(ModelImport, UnreadableFileIsAnInputErrorNamingThePath) {
   }
 }
 
+TEST(ModelImport, AGlbWhoseHeaderClaimsMoreThanTheFileIsRefusedBeforeAssimp) {
+  // The fuzzer's finding: 600 bytes claiming a 2 GB JSON chunk made assimp allocate it.
+  const std::filesystem::path finding =
+      std::filesystem::path(PAPILIO_SOURCE_DIR) /
+      "tests/fuzz/corpus/model_import/regression_oom_glb_chunk_length.glb";
+  try {
+    load_model(finding);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a valid GLB: its header claims"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace papilio::io
