@@ -32,4 +32,27 @@ frames=$(ls "$dir/farm" | wc -l)
 if [[ $frames -ne 121 ]]; then echo "FAIL: $frames frames, expected 121"; exit 1; fi
 if ! diff -r "$dir/reference" "$dir/farm" >/dev/null; then echo "FAIL: the array job's frames differ from one process's"; exit 1; fi
 echo "slurm array job: 4 tasks, 121 frames, byte-identical to one process"
-echo "1 passed, 0 failed"
+
+# scancel sends SIGTERM: the running tasks stop between sub-frames and leave
+# only whole frames, no temporary file and no placeholder.
+job=$(sbatch --parsable --array=0-1 -c 1 --output="$dir/cancel_%a.log" \
+  --export=ALL,PAPILIO="$papilio",OUTPUT="$dir/cancel/f_####.png",CHUNK=600,LAST_FRAME=1200,PAPILIO_ARGS="--motion-blur 64 --placeholders" \
+  "$here/../../docs/farm/render_array.sbatch") || exit 1
+for _ in $(seq 1 300); do  # until both tasks run (30 s at most)
+  [[ $(squeue -h -j "$job" -t R | wc -l) -eq 2 ]] && break
+  sleep 0.1
+done
+sleep 1
+scancel "$job"
+for _ in $(seq 1 100); do  # gone within 10 s (SIGKILL would follow only after KillWait, 30 s)
+  [[ -z "$(squeue -h -j "$job")" ]] && break
+  sleep 0.1
+done
+if [[ -n "$(squeue -h -j "$job")" ]]; then echo "FAIL: the cancelled job did not stop"; exit 1; fi
+left=$(find "$dir/cancel" -name '.*' -o -name '*.png' -size 0 2>/dev/null)
+if [[ -n "$left" ]]; then echo "FAIL: a cancelled task left: $left"; exit 1; fi
+if [[ $(grep -l "interrupted by SIGTERM" "$dir"/cancel_*.log | wc -l) -ne 2 ]]; then
+  echo "FAIL: the tasks did not report the stop"; cat "$dir"/cancel_*.log; exit 1
+fi
+echo "scancel: both tasks stopped on SIGTERM, nothing left behind"
+echo "2 passed, 0 failed"
