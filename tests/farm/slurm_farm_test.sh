@@ -38,11 +38,10 @@ echo "slurm array job: 4 tasks, 121 frames, byte-identical to one process"
 job=$(sbatch --parsable --array=0-1 -c 1 --output="$dir/cancel_%a.log" \
   --export=ALL,PAPILIO="$papilio",OUTPUT="$dir/cancel/f_####.png",CHUNK=600,LAST_FRAME=1200,PAPILIO_ARGS="--motion-blur 64 --placeholders" \
   "$here/../../docs/farm/render_array.sbatch") || exit 1
-for _ in $(seq 1 300); do  # until both tasks run (30 s at most)
-  [[ $(squeue -h -j "$job" -t R | wc -l) -eq 2 ]] && break
+for _ in $(seq 1 600); do  # until both tasks render: each has claimed its first frame (60 s at most)
+  [[ -e "$dir/cancel/f_0000.png" && -e "$dir/cancel/f_0600.png" ]] && break
   sleep 0.1
 done
-sleep 1
 scancel "$job"
 for _ in $(seq 1 100); do  # gone within 10 s (SIGKILL would follow only after KillWait, 30 s)
   [[ -z "$(squeue -h -j "$job")" ]] && break
