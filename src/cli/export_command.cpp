@@ -68,6 +68,15 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   const physics::FlightModel flight = physics::make_flight_model(sc.flight);
   const std::optional<std::string> frames_text = o.frames;
   const FrameRange range = clip_frame_range(sc, flight, frames_text);
+  // assimp's export cannot be stopped midway: at 200,000 keys it takes about
+  // half a second, so Ctrl-C still ends an export within a second.
+  constexpr std::size_t kMaxExportKeys = 200000;
+  if (range.count() > kMaxExportKeys) {
+    throw InputError("an export holds at most " + std::to_string(kMaxExportKeys) +
+                     " keys per node; frames " + std::to_string(range.first) + "-" +
+                     std::to_string(range.last) + " are " + std::to_string(range.count()) +
+                     ": export a part with --frames, or lower --fps");
+  }
   const BoundModel bound = load_bound_model(sc);
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);

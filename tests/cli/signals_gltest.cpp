@@ -138,13 +138,18 @@ TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
 
 TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
   const fs::path dir = fresh_folder("signals", "export");
-  const Stopped s = run_and_signal(dir,
-                                   {"export", "--format", "glb", "--fps", "10000", "--set",
-                                    "render.time_scale=5", "--out", "big.glb"},
-                                   SIGTERM, std::chrono::milliseconds(500));
-  EXPECT_EQ(s.exit_code, 143);
-  EXPECT_LT(s.seconds_to_exit, 10.0);
-  EXPECT_TRUE(names_in(dir).empty()) << names_in(dir).front();
+  // The largest export allowed, 200,000 keys (about a second and a half in all), stopped at
+  // several points, including inside assimp's export, which cannot be stopped midway.
+  for (const int delay_ms : {100, 500, 800}) {
+    const Stopped s =
+        run_and_signal(dir, {"export", "--format", "glb", "--fps", "9999", "--out", "big.glb"},
+                       SIGTERM, std::chrono::milliseconds(delay_ms));
+    EXPECT_EQ(s.exit_code, 143) << delay_ms << " ms";
+    // Liveness, not a benchmark: about half a second inside assimp at worst (measured 0.55 s).
+    EXPECT_LT(s.seconds_to_exit, 2.0) << delay_ms << " ms";
+    const auto left = names_in(dir);
+    EXPECT_TRUE(left.empty()) << delay_ms << " ms: " << left.front();
+  }
 }
 
 TEST(SignalsGLTest, AStoppedRenderLeavesNoSidecarWithoutItsFrameAndCountsWhatIsOnDisk) {

@@ -255,6 +255,8 @@ TEST(ExportBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
       {"export --format glb --fps 1e-300 --set render.time_scale=1e300 --out " + out,
        "render.time_scale"},
       {"export --format glb --fps 1e-300 --out " + out, "--fps 1e-300: key 'render.fps'"},
+      {"export --format glb --fps 10000 --set render.time_scale=25 --out " + out,
+       "at most 200000 keys"},
       {"export --format glb --frames 0-100000 --out " + out, "outside the clip"},
       {"export --format glb --fps 0 --out " + out, "--fps"},
       {"export --format glb --fps -24 --out " + out, "--fps"},
