@@ -130,6 +130,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadRender{"--size 64by36 --output {}/f_#.png", "--size '64by36': expected WIDTHxHEIGHT"},
         BadRender{"--frames 0,,3 --output {}/f_#.png", "empty item"},
         BadRender{"--frames '' --output {}/f_#.png", "it is empty"},
+        BadRender{"--frames 0 --motion-blur 65 --output {}/f_#.png", "must be an integer in [0, 64]"},
+        BadRender{"--frames 0 --motion-blur -1 --output {}/f_#.png", "must be an integer in [0, 64]"},
+        BadRender{"--frames 0 --motion-blur 1000000 --output {}/f_#.png", "must be an integer in [0, 64]"},
         BadRender{
             "--frames 0-3 --camera fixed --set camera.fixed_position_m=[0,5,0] --output {}/f_#.png",
             "cannot be aimed; move it (camera.fixed_position_m)"},
