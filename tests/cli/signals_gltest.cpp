@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <thread>
@@ -27,19 +28,23 @@ struct Stopped {
   double seconds_to_exit = 0;
 };
 
-// Starts a long render, waits for its first frame, sends `signal_number`.
-Stopped render_and_signal(const fs::path& dir, int signal_number) {
+// Starts papilio with `args` in `dir`, waits until `ready` (polled; 60 s at
+// most), sends `signal_number` and times the exit.
+Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
+                       const std::function<bool()>& ready) {
   const std::string binary = std::string(PAPILIO_BINARY_DIR) + "/papilio";
-  const std::string output = (dir / "f_####.png").string();
+  std::vector<char*> argv{const_cast<char*>(binary.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::execl(binary.c_str(), binary.c_str(), "render", "--quiet", "--size", "160x90", "--output",
-            output.c_str(), static_cast<char*>(nullptr));
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    ::execv(binary.c_str(), argv.data());
     ::_exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(dir / "f_0000.png") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  while (!ready() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const auto sent = std::chrono::steady_clock::now();
   ::kill(pid, signal_number);
   int status = 0;
@@ -49,6 +54,19 @@ Stopped render_and_signal(const fs::path& dir, int signal_number) {
   s.seconds_to_exit =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   return s;
+}
+
+// Ready after `delay`.
+Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
+                       std::chrono::milliseconds delay) {
+  const auto at = std::chrono::steady_clock::now() + delay;
+  return run_and_signal(dir, args, signal_number, [at] { return std::chrono::steady_clock::now() >= at; });
+}
+
+// A long render, signalled once its first frame is on disk.
+Stopped render_and_signal(const fs::path& dir, int signal_number) {
+  return run_and_signal(dir, {"render", "--quiet", "--size", "160x90", "--output", "f_####.png"}, signal_number,
+                        [&dir] { return fs::exists(dir / "f_0000.png"); });
 }
 
 void expect_only_whole_frames(const fs::path& dir) {
@@ -78,31 +96,6 @@ TEST(SignalsGLTest, SigtermStopsTheRenderWithExit143) {
   EXPECT_EQ(s.exit_code, 143);
   EXPECT_LT(s.seconds_to_exit, 10.0);
   expect_only_whole_frames(dir);
-}
-
-// Starts `args` (run in `dir`), waits `delay`, sends `signal_number`.
-Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
-                       std::chrono::milliseconds delay) {
-  const std::string binary = std::string(PAPILIO_BINARY_DIR) + "/papilio";
-  std::vector<char*> argv{const_cast<char*>(binary.c_str())};
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    ::execv(binary.c_str(), argv.data());
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(delay);
-  const auto sent = std::chrono::steady_clock::now();
-  ::kill(pid, signal_number);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  Stopped s;
-  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  s.seconds_to_exit =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  return s;
 }
 
 std::vector<std::string> names_in(const fs::path& dir) {
