@@ -51,6 +51,12 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   job.sidecar = sidecar_mode(o);
   job.no_overwrite = o.no_overwrite;
   job.placeholders = o.placeholders;
+  // One clip file from a process that renders only some frames would hold only those.
+  if (job.sidecar == SidecarMode::clip && (job.no_overwrite || job.placeholders)) {
+    throw InputError(
+        "--sidecar clip writes one file for the whole run, so it cannot be shared with "
+        "--no-overwrite or --placeholders; use --sidecar frame (one JSON beside each PNG)");
+  }
   const RenderJobResult r = run_render_job(job);
   if (r.interrupted) {
     std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
@@ -90,8 +96,9 @@ void register_render(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(0u, 256u));
   c->add_flag("--no-overwrite", o->no_overwrite,
               "Skip frames whose file exists (finished, or claimed by another process)");
-  c->add_flag("--placeholders", o->placeholders,
-              "Claim each frame with an empty file while rendering it, so processes can share a folder");
+  c->add_flag(
+      "--placeholders", o->placeholders,
+      "Claim each frame with an empty file while rendering it, so processes can share a folder");
   c->add_option("--sidecar", o->sidecar,
                 "Camera, pose and physics JSON: frame (one per PNG, default) or clip (one file)")
       ->expected(0, 1);
