@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -15,6 +16,7 @@
 #include <assimp/Importer.hpp>
 
 #include "base/input_error.h"
+#include "io/file/file_names.h"
 #include "io/image/image_decode.h"
 
 namespace papilio::io {
@@ -181,11 +183,29 @@ constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
 // assimp 5.2 allocates what a GLB header claims before reading it: a 600-byte
 // file claiming a 2 GB JSON chunk ran out of memory (found by the fuzzer).
 // Check the header's lengths against the file first (glTF 2.0 §4.4).
+// A file whose content is not what its extension says is refused too: assimp
+// would then try every importer on it, and one of them reads past a buffer
+// on a 66-byte non-GLB named .glb (found by the fuzzer).
 void check_glb_header(const std::filesystem::path& path, std::uintmax_t file_bytes) {
   std::ifstream in(path, std::ios::binary);
   unsigned char header[20] = {};
   in.read(reinterpret_cast<char*>(header), sizeof header);
-  if (in.gcount() < 12 || std::memcmp(header, "glTF", 4) != 0) return;  // not a GLB
+  const std::string extension = lowercase_ascii(path.extension().string());
+  const bool is_glb = in.gcount() >= 12 && std::memcmp(header, "glTF", 4) == 0;
+  if (extension == ".glb" && !is_glb) {
+    throw InputError(
+        "model file " + path.string() +
+        " is not a GLB (binary glTF starts with \"glTF\"); check the file or its extension");
+  }
+  if (extension == ".gltf") {
+    std::size_t first = 0;
+    while (first < static_cast<std::size_t>(in.gcount()) && std::isspace(header[first])) ++first;
+    if (first == static_cast<std::size_t>(in.gcount()) || header[first] != '{') {
+      throw InputError("model file " + path.string() +
+                       " is not a glTF (a JSON object); check the file or its extension");
+    }
+  }
+  if (!is_glb) return;
   auto u32 = [&header](std::size_t at) {
     return std::uint32_t(header[at]) | std::uint32_t(header[at + 1]) << 8 |
            std::uint32_t(header[at + 2]) << 16 | std::uint32_t(header[at + 3]) << 24;

@@ -117,7 +117,7 @@ TEST(ModelImport, MissingFileIsAnInputErrorNamingThePath) {
 }
 
 TEST(ModelImport, UnreadableFileIsAnInputErrorNamingThePath) {
-  const auto path = test::scratch_dir("import") / "x.glb";
+  const auto path = test::scratch_dir("import") / "x.fbx";
   std::ofstream(path) << "this is not a model\n";
   try {
     load_model(path);
@@ -140,6 +140,28 @@ TEST(ModelImport, AGlbWhoseHeaderClaimsMoreThanTheFileIsRefusedBeforeAssimp) {
     EXPECT_NE(std::string(e.what()).find("is not a valid GLB: its header claims"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(ModelImport, AFileThatIsNotWhatItsExtensionSaysIsRefusedBeforeAssimpGuesses) {
+  // The fuzzer's finding: 66 bytes named .glb that are no GLB; assimp then tried every importer
+  // and one read past its buffer.
+  const std::filesystem::path finding =
+      std::filesystem::path(PAPILIO_SOURCE_DIR) /
+      "tests/fuzz/corpus/model_import/regression_overflow_not_a_glb.glb";
+  try {
+    load_model(finding);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a GLB"), std::string::npos) << e.what();
+  }
+  const auto not_json = test::scratch_dir("import") / "x.gltf";
+  std::ofstream(not_json) << "glTF but not JSON";
+  try {
+    load_model(not_json);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a glTF"), std::string::npos) << e.what();
   }
 }
 
