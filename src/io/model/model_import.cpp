@@ -186,7 +186,7 @@ constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
 // A file whose content is not what its extension says is refused too: assimp
 // would then try every importer on it, and one of them reads past a buffer
 // on a 66-byte non-GLB named .glb (found by the fuzzer).
-void check_glb_header(const std::filesystem::path& path, std::uintmax_t file_bytes) {
+void check_model_header(const std::filesystem::path& path, std::uintmax_t file_bytes) {
   std::ifstream in(path, std::ios::binary);
   unsigned char header[20] = {};
   in.read(reinterpret_cast<char*>(header), sizeof header);
@@ -231,7 +231,7 @@ scene::Model load_model(const std::filesystem::path& path) {
     throw InputError("model file " + path.string() + " is " + std::to_string(file_bytes) +
                      " bytes; a model file is at most " + std::to_string(kMaxModelFileBytes));
   }
-  check_glb_header(path, file_bytes);
+  check_model_header(path, file_bytes);
   Assimp::Importer importer;
   // Points and lines have no place in a shaded mesh: drop them during SortByPType.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -8,10 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "base/input_error.h"
+#include "support/input_error_of.h"
 #include "support/model_test_util.h"
 
 namespace papilio::io {
 namespace {
+
+using papilio::testing::input_error_of;
 
 int node_index(const scene::Model& model, const std::string& name) {
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {
@@ -128,41 +131,27 @@ TEST(ModelImport, UnreadableFileIsAnInputErrorNamingThePath) {
   }
 }
 
+std::filesystem::path fuzz_finding(const std::string& name) {
+  return std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests/fuzz/corpus/model_import" / name;
+}
+
 TEST(ModelImport, AGlbWhoseHeaderClaimsMoreThanTheFileIsRefusedBeforeAssimp) {
   // The fuzzer's finding: 600 bytes claiming a 2 GB JSON chunk made assimp allocate it.
-  const std::filesystem::path finding =
-      std::filesystem::path(PAPILIO_SOURCE_DIR) /
-      "tests/fuzz/corpus/model_import/regression_oom_glb_chunk_length.glb";
-  try {
-    load_model(finding);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("is not a valid GLB: its header claims"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string message =
+      input_error_of([] { load_model(fuzz_finding("regression_oom_glb_chunk_length.glb")); });
+  EXPECT_NE(message.find("is not a valid GLB: its header claims"), std::string::npos) << message;
 }
 
 TEST(ModelImport, AFileThatIsNotWhatItsExtensionSaysIsRefusedBeforeAssimpGuesses) {
   // The fuzzer's finding: 66 bytes named .glb that are no GLB; assimp then tried every importer
   // and one read past its buffer.
-  const std::filesystem::path finding =
-      std::filesystem::path(PAPILIO_SOURCE_DIR) /
-      "tests/fuzz/corpus/model_import/regression_overflow_not_a_glb.glb";
-  try {
-    load_model(finding);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("is not a GLB"), std::string::npos) << e.what();
-  }
+  const std::string not_glb =
+      input_error_of([] { load_model(fuzz_finding("regression_overflow_not_a_glb.glb")); });
+  EXPECT_NE(not_glb.find("is not a GLB"), std::string::npos) << not_glb;
   const auto not_json = test::scratch_dir("import") / "x.gltf";
   std::ofstream(not_json) << "glTF but not JSON";
-  try {
-    load_model(not_json);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("is not a glTF"), std::string::npos) << e.what();
-  }
+  const std::string not_gltf = input_error_of([&] { load_model(not_json); });
+  EXPECT_NE(not_gltf.find("is not a glTF"), std::string::npos) << not_gltf;
 }
 
 }  // namespace
