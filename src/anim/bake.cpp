@@ -31,13 +31,13 @@ std::int64_t frame_count(const physics::FlightModel& m, double fps, double time_
 }
 
 double rendered_pitch_rad(const physics::FlightModel& m, double t, double smoothing_s) {
-  if (smoothing_s <= 0) return physics::stroke_at(m.params.stroke, t).phi_rad;
+  if (smoothing_s <= 0) return physics::kinematics_at(m, t).stroke.phi_rad;
   // Box filter: the mean of the two-valued φ over [t - w/2, t + w/2] (midpoint rule).
   constexpr int samples = 64;
   double sum = 0;
   for (int i = 0; i < samples; ++i) {
     const double ti = t + smoothing_s * ((i + 0.5) / samples - 0.5);
-    sum += physics::stroke_at(m.params.stroke, ti).phi_rad;
+    sum += physics::kinematics_at(m, ti).stroke.phi_rad;
   }
   return sum / samples;
 }

@@ -7,6 +7,7 @@
 #include "anim/bake.h"
 #include "base/input_error.h"
 #include "cli/clip_setup.h"
+#include "cli/flight_setup.h"
 #include "cli/commands.h"
 #include "cli/frame_range.h"
 #include "cli/scene_options.h"
@@ -22,6 +23,7 @@ namespace {
 
 struct ExportCommandOptions {
   SceneOptions scene;
+  std::string controls;
   std::string format, out;
   std::optional<std::string> frames;  // given: checked, even when empty
 };
@@ -65,7 +67,7 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
     throw InputError("--out " + out.string() + " is an existing folder; give a file name in it");
   const io::SceneConfig sc = load_scene(o.scene);
   const io::RenderConfig& rc = sc.render;
-  const physics::FlightModel flight = physics::make_flight_model(sc.flight);
+  const physics::FlightModel flight = flight_for(sc, o.controls);
   const std::optional<std::string> frames_text = o.frames;
   const FrameRange range = clip_frame_range(sc, flight, frames_text);
   // assimp's export cannot be stopped midway: at 200,000 keys it takes about
@@ -127,6 +129,7 @@ void register_export(CLI::App& app, CommandAction& action) {
   CLI::App* c = app.add_subcommand(
       "export", "Export the flight as animation for DCC tools (glTF, FBX, Nuke .chan)");
   add_scene_options(*c, o->scene);
+  add_controls_option(*c, o->controls);
   c->add_option("--format", o->format,
                 "glb, gltf, fbx or chan (default: from the --out extension)");
   c->add_option("--out", o->out,

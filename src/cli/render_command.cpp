@@ -6,6 +6,7 @@
 #include "base/input_error.h"
 #include "cli/app.h"
 #include "cli/commands.h"
+#include "cli/flight_setup.h"
 #include "cli/render_job.h"
 #include "cli/scene_options.h"
 
@@ -14,6 +15,7 @@ namespace {
 
 struct RenderCommandOptions {
   SceneOptions scene;
+  std::string controls;
   std::string frames, size, gl = "osmesa";
   std::string sidecar;  // "", "frame" or "clip"
   bool sidecar_given = false;
@@ -44,6 +46,7 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   if (!o.size.empty()) add_size_overrides(o.size, o.scene);
   RenderJobOptions job;
   job.scene = load_scene(o.scene);
+  job.controls_file = o.controls;
   if (o.frames_given) job.frames = o.frames;  // "" is an error, not the whole clip
   job.gl_backend = o.gl;
   job.quiet = common.quiet;
@@ -72,6 +75,7 @@ void register_render(CLI::App& app, CommandAction& action) {
   CLI::App* c = app.add_subcommand("render", "Render the flight to a PNG sequence (headless GL)");
   SceneOptions& s = o->scene;
   add_scene_options(*c, s);
+  add_controls_option(*c, o->controls);
   add_key_option(
       *c, s, "--output", "render.output",
       "Output pattern; a run of # is the frame number (default renders/default/frame_####.png); "

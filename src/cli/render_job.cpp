@@ -6,6 +6,7 @@
 #include "anim/bake.h"
 #include "base/stop_request.h"
 #include "cli/clip_setup.h"
+#include "cli/flight_setup.h"
 #include "cli/progress.h"
 #include "io/file/output_folder.h"
 #include "io/frames/frame_claims.h"
@@ -33,7 +34,7 @@ struct CheckedJob {
 
 CheckedJob check_job(const RenderJobOptions& o) {
   const io::SceneConfig& sc = o.scene;
-  physics::FlightModel flight = physics::make_flight_model(sc.flight);
+  physics::FlightModel flight = flight_for(sc, o.controls_file);
   std::vector<std::int64_t> frames = clip_frames(sc, flight, o.frames);
   io::FramePattern pattern(sc.render.output);
   pattern.check_frame_count(frames.size());

@@ -17,6 +17,7 @@ enum class SidecarMode { none, per_frame, clip };
 
 struct RenderJobOptions {
   io::SceneConfig scene;                 // [render] etc. already holds overrides
+  std::string controls_file;             // a control schedule to replay; empty: the scene's flight
   std::optional<std::string> frames;  // a --frames list ("0,30,300-310:2"); empty: the whole clip
   std::string gl_backend = "osmesa";
   bool quiet = false;

@@ -3,6 +3,7 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
+#include "cli/flight_setup.h"
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
 #include "io/export/trajectory_file.h"
@@ -17,6 +18,7 @@ constexpr double kMaxTrajectorySamples = 5e6;
 
 struct SimulateOptions {
   SceneOptions scene;
+  std::string controls;
   std::string out;
   bool summary = false;
   std::int64_t stride = 1;
@@ -24,12 +26,12 @@ struct SimulateOptions {
 
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
-  const physics::FlightModel model = physics::make_flight_model(config.flight);
+  const physics::FlightModel model = flight_for(config, o.controls);
   physics::FlightSummary s;
   if (!o.out.empty()) {
     io::trajectory_format_for(o.out);  // reject a bad extension before the run
     // Every recorded sample is held in memory and written: bound them before the run.
-    const double samples = static_cast<double>(physics::step_count(config.flight.simulation)) /
+    const double samples = static_cast<double>(physics::step_count(model.params.simulation)) /
                            static_cast<double>(o.stride);
     if (samples > kMaxTrajectorySamples) {
       throw InputError("--out would hold " + std::to_string(static_cast<std::int64_t>(samples)) +
@@ -66,6 +68,7 @@ void register_simulate(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* c = app.add_subcommand("simulate", "Run the flight model (MODEL.md) and report it");
   add_scene_options(*c, o->scene);
+  add_controls_option(*c, o->controls);
   c->add_option("--out", o->out, "Write the trajectory to a .csv or .json file");
   c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
   c->add_option("--stride", o->stride, "Write every Nth RK4 step to --out (default 1: all)")

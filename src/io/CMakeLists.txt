@@ -3,6 +3,6 @@
 # only model/ and export/ see assimp, only scene/ sees toml++.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-foreach(part file image scene frames model export)
+foreach(part file image scene frames model export controls)
   add_subdirectory(${part})
 endforeach()

@@ -20,6 +20,9 @@ struct ButterflyParams {
   double wing_width_m = 0.05;
   WingShape wing_shape = WingShape::widening;
   double body_area_m2 = 1.0e-4;
+  // v_s of the heading equation (docs/flight-model-3d.md): below this forward speed a
+  // bank turns the heading ever more slowly, so a hover has no singular turn rate.
+  double heading_speed_scale_m_s = 0.2;
 };
 
 struct StrokeParams {
@@ -28,6 +31,10 @@ struct StrokeParams {
   double phi_up_rad = 12.77 * std::numbers::pi / 180.0;
   double phi_down_rad = 0.0;
 };
+
+// The most RK4 steps one flight may take: the default run is 240,000 steps
+// (20 ms); 1e9 is about 80 s. Scenes and control schedules are checked against it.
+inline constexpr double kMaxSimulationSteps = 1e9;
 
 struct SimulationParams {
   double duration_s = 20.0;

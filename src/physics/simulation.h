@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "base/stop_request.h"
 #include "physics/flight.h"
+#include "physics/planar_flight.h"
 
 namespace papilio::physics {
 
@@ -22,13 +24,17 @@ class NonFiniteStateError : public std::runtime_error {
 // Number of steps of h in the duration; the caller validates divisibility.
 std::int64_t step_count(const SimulationParams& s);
 
-// Calls observer(step_index, t_s, state) for the initial state and after each step.
-template <typename Observer>
-State run_flight(const FlightModel& m, Observer&& observer) {
+// The loop of run_flight in the state type Integrated (State, or PlanarState
+// for a planar flight); the observer always sees a State.
+template <typename Integrated, typename Observer>
+State run_flight_as(const FlightModel& m, Observer&& observer) {
   const std::int64_t n = step_count(m.params.simulation);
   const double h = m.params.simulation.time_step_s;
-  State x{};
-  observer(std::int64_t{0}, 0.0, x);
+  Integrated x{};
+  auto as_state = [](const Integrated& s) {
+    if constexpr (std::is_same_v<Integrated, State>) return s; else return to_state(s);
+  };
+  observer(std::int64_t{0}, 0.0, as_state(x));
   // t from the index, not by accumulation, so step k is at exactly k h; the end
   // of one step is the start of the next, so its stroke is computed once.
   StrokeKinematics at_start = kinematics_at(m, 0.0);
@@ -38,12 +44,19 @@ State run_flight(const FlightModel& m, Observer&& observer) {
     const StrokeKinematics at_end = kinematics_at(m, static_cast<double>(i + 1) * h);
     x = step_with(m, at_start, kinematics_at(m, t + 0.5 * h), at_end, h, x);
     at_start = at_end;
-    if (!std::isfinite(x.y_m) || !std::isfinite(x.z_m) || !std::isfinite(x.vy_m_s) ||
-        !std::isfinite(x.vz_m_s))
-      throw NonFiniteStateError(i + 1, static_cast<double>(i + 1) * h);
-    observer(i + 1, static_cast<double>(i + 1) * h, x);
+    const State full = as_state(x);
+    if (!is_finite(full)) throw NonFiniteStateError(i + 1, static_cast<double>(i + 1) * h);
+    observer(i + 1, static_cast<double>(i + 1) * h, full);
   }
-  return x;
+  return as_state(x);
+}
+
+// Calls observer(step_index, t_s, state) for the initial state (rest at the
+// origin) and after each step.
+template <typename Observer>
+State run_flight(const FlightModel& m, Observer&& observer) {
+  if (is_planar(m, State{})) return run_flight_as<PlanarState>(m, observer);
+  return run_flight_as<State>(m, observer);
 }
 
 struct TrajectorySample {

@@ -12,7 +12,8 @@ namespace papilio::physics {
 struct StrokeSample {
   double theta_rad = 0;
   double omega_rad_s = 0;
-  double phi_rad = 0;
+  double phi_rad = 0;   // the tilt in force at this instant (the paper's φ_up / φ_down)
+  double bank_rad = 0;  // the bank β in force (MODEL.md §8)
 };
 
 inline StrokeSample stroke_at(const StrokeParams& s, double t_s) {

@@ -38,7 +38,7 @@ TEST(SimulateCommand, WritesCsvWithTheDocumentedColumns) {
   std::getline(in, first);
   int rows = 1;
   while (std::getline(in, line)) ++rows;
-  EXPECT_EQ(header, "t,y,z,vy,vz,theta,omega,phi,fy,fz");
+  EXPECT_EQ(header, "t,y,z,vy,vz,theta,omega,phi,fy,fz,x,vx,heading,bank,fx");
   EXPECT_EQ(first.substr(0, 8), "0,0,0,0,");
   EXPECT_EQ(rows, 240000 / 120 + 1);
 }
@@ -143,6 +143,49 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"analyze forces --vz 0,,2", "--vz ''"},
         BadInput{"simulate --stride 0 --out x.csv", "--stride"},
         BadInput{"simulate --set simulation.duration_s=1000 --out x.csv", "with --stride N"}));
+
+// The schedule format, written by hand for the paper's flight (20 s: 401 rows).
+std::string papers_schedule_csv() {
+  std::ostringstream s;
+  s << "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n";
+  for (int k = 0; k <= 400; ++k) {
+    s << (k == 0 ? 0.0 : (2 * k - 1) / 40.0) << ',' << (k == 400 ? 20.0 : (2 * k + 1) / 40.0)
+      << ',' << (k % 2 == 0 ? "up,12.77" : "down,0") << ",0\n";
+  }
+  return s.str();
+}
+
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SimulateCommand, ReplayingThePapersScheduleEqualsSimulateBitForBit) {
+  const fs::path controls = scratch("paper_controls.csv");
+  std::ofstream(controls) << papers_schedule_csv();
+  const fs::path plain = scratch("plain.csv"), replayed = fs::path(plain).replace_filename("r.csv");
+  ASSERT_EQ(run_papilio("simulate --quiet --out " + plain.string()).exit_code, 0);
+  const CommandResult r =
+      run_papilio("simulate --quiet --controls " + controls.string() + " --out " + replayed.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = file_text(plain), b = file_text(replayed);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a == b) << "the replayed trajectory differs from simulate's";
+}
+
+TEST(SimulateCommand, ABadScheduleIsExitTwoNamingTheFileAndLine) {
+  const fs::path controls = scratch("bad_controls.csv");
+  std::ofstream(controls) << "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n0,0.025,up,12.77,0\n"
+                             "0.025,0.075,up,0,0\n";
+  const CommandResult r = run_papilio("simulate --summary --controls " + controls.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(controls.string() + ":3: stroke of half-stroke 1 must be 'down'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
 
 TEST(SceneFileErrors, MalformedFileExitsTwoWithLineAndColumn) {
   const fs::path scene = scratch("bad.toml");

@@ -14,10 +14,12 @@
 namespace papilio::io {
 namespace {
 
-constexpr std::array<const char*, 10> kColumns = {"t", "y", "z", "vy", "vz",
-                                                  "theta", "omega", "phi", "fy", "fz"};
+// The planar columns of DESIGN.md first, then the 3D extension's (MODEL.md §8).
+constexpr std::array<const char*, 15> kColumns = {
+    "t", "y", "z", "vy", "vz", "theta", "omega", "phi", "fy", "fz",
+    "x", "vx", "heading", "bank", "fx"};
 
-std::array<double, 10> row_of(const physics::TrajectorySample& s) {
+std::array<double, 15> row_of(const physics::TrajectorySample& s) {
   return {s.t_s,
           s.state.y_m,
           s.state.z_m,
@@ -27,7 +29,12 @@ std::array<double, 10> row_of(const physics::TrajectorySample& s) {
           s.forces.stroke.omega_rad_s,
           s.forces.stroke.phi_rad,
           s.forces.fy_n,
-          s.forces.fz_n};
+          s.forces.fz_n,
+          s.state.x_m,
+          s.state.vx_m_s,
+          s.state.heading_rad,
+          s.forces.stroke.bank_rad,
+          s.forces.fx_n};
 }
 
 // Shortest text that reads back to the same double.
@@ -70,7 +77,8 @@ std::string trajectory_json(const std::vector<physics::TrajectorySample>& sample
   // Column arrays keep the file compact and load straight into numpy/pandas.
   nlohmann::ordered_json j;
   j["units"] = {{"t", "s"},     {"y", "m"},     {"z", "m"},     {"vy", "m/s"}, {"vz", "m/s"},
-                {"theta", "rad"}, {"omega", "rad/s"}, {"phi", "rad"}, {"fy", "N"},   {"fz", "N"}};
+                {"theta", "rad"}, {"omega", "rad/s"}, {"phi", "rad"}, {"fy", "N"},   {"fz", "N"},
+                {"x", "m"}, {"vx", "m/s"}, {"heading", "rad"}, {"bank", "rad"}, {"fx", "N"}};
   for (const char* c : kColumns) j["columns"][c] = nlohmann::json::array();
   for (std::size_t n = 0; const auto& s : samples) {
     if ((n++ & 0xFFFF) == 0) throw_if_stop_requested();

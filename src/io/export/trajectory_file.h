@@ -1,7 +1,8 @@
 #pragma once
 // Trajectory files of `papilio simulate --out` (DESIGN.md): CSV or JSON by extension.
-// Columns: t,y,z,vy,vz,theta,omega,phi,fy,fz (SI; fy, fz are eq. 11's wing
-// forces F_y cos θ, F_z cos θ before body drag and gravity).
+// Columns: t,y,z,vy,vz,theta,omega,phi,fy,fz,x,vx,heading,bank,fx (SI; fx, fy, fz
+// are eq. 11's wing force in world axes, F_y cos θ and F_z cos θ in a planar flight,
+// before body drag and gravity; heading ψ and bank β of MODEL.md §8).
 
 #include <filesystem>
 #include <string>

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "base/input_error.h"
+#include "io/file/text_file.h"
 #include "io/scene/scene_keys.h"
 
 namespace papilio::io {
@@ -231,20 +232,8 @@ SceneConfig load_scene(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& set_assignments,
                        const std::vector<SceneOverride>& flag_overrides) {
   if (!file) return build_scene(std::nullopt, kDefaultSource, set_assignments, flag_overrides);
-  // Only a regular file of bounded size: a FIFO would block, /dev/zero never ends.
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(*file, error))
-    throw InputError("scene file '" + file->string() +
-                     "' cannot be read (missing or not a regular file)");
-  const std::uintmax_t bytes = std::filesystem::file_size(*file, error);
-  if (error || bytes > kMaxSceneFileBytes)
-    throw InputError("scene file '" + file->string() + "' is " + std::to_string(bytes) +
-                     " bytes; a scene file is at most " + std::to_string(kMaxSceneFileBytes));
-  std::ifstream in(*file, std::ios::binary);
-  if (!in) throw InputError("scene file '" + file->string() + "' cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  SceneConfig config = build_scene(text.str(), file->string(), set_assignments, flag_overrides);
+  const std::string text = read_text_file(*file, kMaxSceneFileBytes, "scene file");
+  SceneConfig config = build_scene(text, file->string(), set_assignments, flag_overrides);
   config.source_dir = std::filesystem::absolute(*file).parent_path().string();
   return config;
 }

@@ -16,7 +16,7 @@ namespace papilio::io {
 // Bounds on what a scene may ask for. Steps, checked when it is loaded: the
 // default run is 240,000 steps (20 ms); 1e9 is about 80 s. Frames, checked
 // by what makes frames (render, export): 1e6 is 4.6 hours at 60 fps.
-inline constexpr double kMaxSimulationSteps = 1e9;
+inline constexpr double kMaxSimulationSteps = physics::kMaxSimulationSteps;
 inline constexpr double kMaxClipFrames = 1e6;
 // A scene file is short text; anything larger is not one.
 inline constexpr std::uintmax_t kMaxSceneFileBytes = 1 << 20;

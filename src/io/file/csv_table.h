@@ -1,0 +1,34 @@
+#pragma once
+// A small CSV reader for numeric tables a user writes or a DCC tool exports
+// (control schedules, guide curves): a header row, then rows of plain fields.
+// No quoting: none of these files has text with commas. Lines end in \n or \r\n;
+// blank lines are skipped.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace papilio::io {
+
+struct CsvRow {
+  std::size_t line = 0;  // 1-based line number in the file, for messages
+  std::vector<std::string_view> fields;
+};
+
+struct CsvTable {
+  std::vector<std::string_view> header;
+  std::vector<CsvRow> rows;  // every row has the header's number of fields
+};
+
+// Views into `text`, which must outlive the table. InputError (naming `source`,
+// the line, and what is wrong) for a missing header, a row of the wrong width,
+// or more than max_rows rows. Fields are trimmed of spaces and tabs.
+CsvTable parse_csv(std::string_view text, std::string_view source, std::size_t max_rows);
+
+// The field as a finite double, read in full ("1e3", "-0.5"); InputError naming
+// source:line, the column and the text otherwise.
+double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
+                  std::string_view source);
+
+}  // namespace papilio::io
