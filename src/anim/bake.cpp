@@ -17,8 +17,10 @@ Pose pose_at(const physics::FlightModel& m, double t, const State& x, double smo
   p.t_s = t;
   p.state = x;
   p.forces = physics::forces_at(m, t, x);
-  p.body_position_m = {0.0, x.y_m, x.z_m};
+  p.body_position_m = {x.x_m, x.y_m, x.z_m};
   p.body_pitch_rad = rendered_pitch_rad(m, t, smoothing_s);
+  p.body_heading_rad = x.heading_rad;
+  p.body_bank_rad = p.forces.stroke.bank_rad;
   p.wing_theta_rad = p.forces.stroke.theta_rad;
   return p;
 }
@@ -51,11 +53,11 @@ struct Target {
 };
 using TargetsByStep = std::multimap<std::int64_t, Target>;
 
-// The body's (y, z) at every step and their running trapezoid integral, so
+// The body's position at every step and its running trapezoid integral, so
 // the mean over any window is O(1).
 struct StepPositions {
-  std::vector<glm::dvec2> position;
-  std::vector<glm::dvec2> prefix;
+  std::vector<glm::dvec3> position;
+  std::vector<glm::dvec3> prefix;
 };
 
 // Every frame time, and each frame's shutter sub-times when blur is on.
@@ -95,10 +97,10 @@ StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o
   track.path_interval_s = static_cast<double>(path_stride) * h;
   auto sample = [&](std::int64_t i, double t_step, const State& x) {
     const auto k = static_cast<std::size_t>(i);
-    s.position[k] = {x.y_m, x.z_m};
-    s.prefix[k] = k == 0 ? glm::dvec2(0.0)
+    s.position[k] = {x.x_m, x.y_m, x.z_m};
+    s.prefix[k] = k == 0 ? glm::dvec3(0.0)
                          : s.prefix[k - 1] + 0.5 * h * (s.position[k - 1] + s.position[k]);
-    if (i % path_stride == 0) track.path_m.push_back({0.0, x.y_m, x.z_m});
+    if (i % path_stride == 0) track.path_m.push_back({x.x_m, x.y_m, x.z_m});
     for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
       const double dt = it->second.t_s - t_step;
       const State at = std::abs(dt) < 1e-12 ? x : physics::step(m, t_step, dt, x);
@@ -122,10 +124,8 @@ void add_beat_mean(const physics::FlightModel& m, const StepPositions& s, Pose& 
     return;
   }
   const double span = static_cast<double>(i1 - i0) * h;
-  const glm::dvec2 mean = (s.prefix[b] - s.prefix[a]) / span;
-  const glm::dvec2 velocity = (s.position[b] - s.position[a]) / span;
-  p.beat_mean_position_m = {0.0, mean.x, mean.y};
-  p.beat_mean_velocity_m_s = {0.0, velocity.x, velocity.y};
+  p.beat_mean_position_m = (s.prefix[b] - s.prefix[a]) / span;
+  p.beat_mean_velocity_m_s = (s.position[b] - s.position[a]) / span;
 }
 
 }  // namespace

@@ -13,8 +13,10 @@ namespace papilio::anim {
 
 struct Pose {
   double t_s = 0;                    // physics time shown
-  glm::dvec3 body_position_m{0.0};   // (0, y, z) in world axes (MODEL.md frame)
+  glm::dvec3 body_position_m{0.0};   // (x, y, z) in world axes (MODEL.md frame)
   double body_pitch_rad = 0;         // φ, nose-up positive (rotation about +x by -φ)
+  double body_heading_rad = 0;       // ψ about +y (0: flying along +z)
+  double body_bank_rad = 0;          // β about the heading, left wing down positive
   double wing_theta_rad = 0;         // θ; left wing +θ, right wing -θ about the body's long axis
   physics::State state;              // full physics state at t_s
   physics::ForceSample forces;       // eq. 11's wing forces at t_s

@@ -51,6 +51,7 @@ int run_cli(int argc, char** argv) {
   register_render(app, action);
   register_info(app, action);
   register_export(app, action);
+  register_plan(app, action);
   CommonOptions common;
   add_common_options(app, common);
   try {

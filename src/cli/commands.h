@@ -21,5 +21,6 @@ void register_trim(CLI::App& app, CommandAction& action);
 void register_render(CLI::App& app, CommandAction& action);
 void register_info(CLI::App& app, CommandAction& action);
 void register_export(CLI::App& app, CommandAction& action);
+void register_plan(CLI::App& app, CommandAction& action);
 
 }  // namespace papilio::cli

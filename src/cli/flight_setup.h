@@ -8,6 +8,7 @@
 
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
+#include "plan/planner.h"
 
 namespace papilio::cli {
 
@@ -17,7 +18,16 @@ inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls
                             "\"Control schedules\")");
 }
 
-// controls_file empty: the scene's own flight. Otherwise the schedule, checked
+struct PlannedFlight {
+  plan::Plan plan;
+  double planning_s = 0;  // wall-clock time of the search
+};
+
+// Plans the scene's [path] (InputError when it has none, or asks too much).
+PlannedFlight plan_scene_flight(const io::SceneConfig& scene);
+
+// controls_file given: that schedule. Otherwise a scene with a [path] is planned
+// first, and a scene without one is the paper's flight. Otherwise the schedule, checked
 // against the scene's stroke and time step (InputError naming the file).
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file);
 

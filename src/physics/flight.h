@@ -2,7 +2,8 @@
 // Equations of motion (MODEL.md §6, paper eq. 11 with the gravity term), in the
 // 3D extension of MODEL.md §8 (docs/flight-model-3d.md):
 //   m ÿ = F_up cos β cos θ + F_by - m g
-//   m a_f = F_f cos θ + F_bf,   m a_l = F_up sin β cos θ + F_bl,   ψ' = a_l v_f / (v_f² + v_s²)
+//   m a_f = F_f cos θ + F_bf,   m a_l = F_up sin β cos θ + F_bl,
+//   ψ' = (a_l + v_l / τ) v_f / (v_f² + v_s²)
 // with (F_f, F_up) eqs. 8-9 in the heading frame (forward f, left l, up y).
 // With β = 0 from a start in the y-z plane (ψ = 0, x = v_x = 0) every operation on
 // (y, z, v_y, v_z) is the planar one of §6, so the paper's flight is reproduced bit for bit.
@@ -146,9 +147,12 @@ inline State derivative(const FlightModel& m, const StrokeKinematics& k, const S
   const double f_left = f.lateral_n + body_l;
   const double a_left = f_left * m.inverse_mass_per_kg;
   // A coordinated turn: the heading follows the velocity's direction, which the
-  // lateral acceleration turns at a_l / v_f; v_s keeps it finite in a hover.
+  // lateral acceleration turns at a_l / v_f, and weathervanes into it, taking out
+  // a sideslip v_l / v_f within τ; v_s keeps both finite in a hover.
   const double v_s = m.params.butterfly.heading_speed_scale_m_s;
-  const double heading_rate = f_left * v_forward / (mass * (v_forward * v_forward + v_s * v_s));
+  const double tau = m.params.butterfly.heading_alignment_time_s;
+  const double heading_rate = (f_left / mass + v_left / tau) * v_forward /
+                              (v_forward * v_forward + v_s * v_s);
   return {x.vy_m_s,
           x.vz_m_s,
           (f.fy_n + body_y) / mass - m.params.air.gravity_m_s2,

@@ -23,6 +23,9 @@ struct ButterflyParams {
   // v_s of the heading equation (docs/flight-model-3d.md): below this forward speed a
   // bank turns the heading ever more slowly, so a hover has no singular turn rate.
   double heading_speed_scale_m_s = 0.2;
+  // τ of the heading equation: the body turns into its air velocity (a weathervane,
+  // the hindwings' tails behind the centre) within about a half-stroke.
+  double heading_alignment_time_s = 0.05;
 };
 
 struct StrokeParams {

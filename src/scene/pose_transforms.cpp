@@ -52,8 +52,15 @@ glm::dmat4 body_motion(const Model& model, const ModelBinding& binding, const an
   // Only the body's own chain: the whole hierarchy is not needed to place one node.
   const glm::dvec3 body_origin(rest_world_transform(model, binding.body)[3]);
   // Nose (+z) up (+y) is a rotation by -φ about +x (MODEL.md frame).
-  return glm::translate(glm::dmat4(1.0), pose.body_position_m) *
-         glm::rotate(glm::dmat4(1.0), -pose.body_pitch_rad, glm::dvec3(1, 0, 0)) *
+  const glm::dmat4 pitch = glm::rotate(glm::dmat4(1.0), -pose.body_pitch_rad, glm::dvec3(1, 0, 0));
+  glm::dmat4 turn(1.0);
+  // The 3D flight (docs/flight-model-3d.md): heading ψ about +y takes +z to (sin ψ, 0, cos ψ);
+  // bank β > 0 rolls about the heading, left wing (+x) down. A planar flight skips both,
+  // so its frames stay the same bytes.
+  if (pose.body_heading_rad != 0.0 || pose.body_bank_rad != 0.0)
+    turn = glm::rotate(glm::dmat4(1.0), pose.body_heading_rad, glm::dvec3(0, 1, 0)) *
+           glm::rotate(glm::dmat4(1.0), -pose.body_bank_rad, glm::dvec3(0, 0, 1));
+  return glm::translate(glm::dmat4(1.0), pose.body_position_m) * turn * pitch *
          glm::translate(glm::dmat4(1.0), -body_origin);
 }
 

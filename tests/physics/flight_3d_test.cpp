@@ -50,13 +50,11 @@ TEST(Flight3d, ReducesToThePlanarFlightBitForBit) {
 
 TEST(Flight3d, ThePapersScheduleReplaysTheFlightBitForBit) {
   const FlightParams p = paper_defaults();
-  const ControlSchedule schedule =
-      constant_schedule(p.stroke, 12.77, 0.0, p.simulation.duration_s);
+  const ControlSchedule schedule = constant_schedule(p.stroke, 12.77, 0.0, p.simulation.duration_s);
   EXPECT_EQ(schedule.half_strokes.size(), 401u);  // 20 s ends mid-upstroke 400
   const FlightModel scheduled = make_flight_model(p, schedule);
   EXPECT_TRUE(is_planar(scheduled, State{}));
-  expect_same_planar_bits(run_as<PlanarState>(make_flight_model(p)),
-                          run_as<State>(scheduled));
+  expect_same_planar_bits(run_as<PlanarState>(make_flight_model(p)), run_as<State>(scheduled));
 }
 
 TEST(Flight3d, HalfStrokesFollowTheStrokesOwnSignAtReversals) {
@@ -93,11 +91,10 @@ TEST(Flight3d, ABankTurnsTheFlightToTheLeftAndTheHeadingFollowsTheVelocity) {
   // Coordinated: the heading is the horizontal velocity's direction (no sideslip),
   // up to the wing-beat's sway (a few degrees).
   const double velocity_heading = std::atan2(end.vx_m_s, end.vz_m_s);
-  EXPECT_NEAR(std::remainder(end.heading_rad - velocity_heading, 2 * std::numbers::pi), 0.0,
-              0.1);
+  EXPECT_NEAR(std::remainder(end.heading_rad - velocity_heading, 2 * std::numbers::pi), 0.0, 0.1);
   // Mirror symmetry: a right bank turns the other way by the same amount.
-  const State mirrored = run_flight(banked_cruise(-20.0, 12.77),
-                                    [](std::int64_t, double, const State&) {});
+  const State mirrored =
+      run_flight(banked_cruise(-20.0, 12.77), [](std::int64_t, double, const State&) {});
   EXPECT_NEAR(mirrored.x_m, -end.x_m, 1e-9);
   EXPECT_NEAR(mirrored.heading_rad, -end.heading_rad, 1e-12);
   EXPECT_NEAR(mirrored.y_m, end.y_m, 1e-9);

@@ -13,8 +13,8 @@
 namespace papilio::io {
 namespace {
 
-constexpr std::array<std::string_view, 5> kColumns = {"t_start_s", "t_end_s", "stroke",
-                                                      "phi_deg", "bank_deg"};
+constexpr std::array<std::string_view, 5> kColumns = {"t_start_s", "t_end_s", "stroke", "phi_deg",
+                                                      "bank_deg"};
 // Written times are exact to the last digit; a hand-written 0.025 is within this.
 constexpr double kTimeToleranceS = 1e-6;
 
@@ -27,7 +27,8 @@ void check_header(const CsvTable& table, std::string_view source) {
     if (c >= table.header.size() || table.header[c] != kColumns[c])
       throw InputError(std::string(source) +
                        ": the header must begin t_start_s,t_end_s,stroke,phi_deg,bank_deg "
-                       "(column " + std::to_string(c + 1) + " is '" +
+                       "(column " +
+                       std::to_string(c + 1) + " is '" +
                        (c < table.header.size() ? std::string(table.header[c]) : "") + "')");
   }
 }
@@ -79,18 +80,18 @@ physics::ControlSchedule parse_control_schedule(std::string_view text, std::stri
     const double reversal = physics::half_stroke_end_s(stroke, k);
     if (!last) check_time(t_end, reversal, "t_end_s", k, where);
     if (last && !(t_end > t_start && t_end <= reversal + kTimeToleranceS))
-      throw InputError(where + "t_end_s of the last row must lie after its t_start_s and at or "
-                       "before the reversal at " + std::to_string(reversal) + " s, got " +
-                       std::to_string(t_end));
+      throw InputError(where +
+                       "t_end_s of the last row must lie after its t_start_s and at or "
+                       "before the reversal at " +
+                       std::to_string(reversal) + " s, got " + std::to_string(t_end));
     const std::string_view want_stroke = k % 2 == 0 ? "up" : "down";
     if (row.fields[2] != want_stroke)
       throw InputError(where + "stroke of half-stroke " + std::to_string(k) + " must be '" +
                        std::string(want_stroke) + "' (half-strokes alternate from 'up' at t = 0)");
     const double phi = csv_number(row, 3, table, source);
     const double bank = csv_number(row, 4, table, source);
-    schedule.half_strokes.push_back(
-        {bounded(phi, physics::kMaxAbsPhiDeg, "phi_deg", where),
-         bounded(bank, physics::kMaxAbsBankDeg, "bank_deg", where)});
+    schedule.half_strokes.push_back({bounded(phi, physics::kMaxAbsPhiDeg, "phi_deg", where),
+                                     bounded(bank, physics::kMaxAbsBankDeg, "bank_deg", where)});
     if (last) schedule.end_s = t_end;
   }
   // The flight runs a whole number of steps, as simulation.duration_s must.

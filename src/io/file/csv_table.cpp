@@ -52,9 +52,9 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::size_t m
       continue;
     }
     if (table.rows.size() >= max_rows)
-      throw InputError(std::string(source) + ":" + std::to_string(line_number) +
-                       ": more than " + std::to_string(max_rows) + " rows; at most " +
-                       std::to_string(max_rows) + " are allowed");
+      throw InputError(std::string(source) + ":" + std::to_string(line_number) + ": more than " +
+                       std::to_string(max_rows) + " rows; at most " + std::to_string(max_rows) +
+                       " are allowed");
     CsvRow row{line_number, split_fields(line)};
     if (row.fields.size() != table.header.size())
       throw InputError(std::string(source) + ":" + std::to_string(line_number) + ": " +

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "physics/params.h"
+#include "plan/path.h"
 #include "scene/frame_builder.h"
 
 namespace papilio::io {
@@ -37,6 +38,7 @@ struct SceneConfig {
   ModelConfig model;
   scene::FrameSettings frame;     // [camera] and [environment]
   std::optional<bool> trail;      // unset: drawn for the side camera only
+  std::optional<plan::PathSpec> path;  // [path]: a flight to plan (README "Direct the flight")
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

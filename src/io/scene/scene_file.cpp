@@ -10,6 +10,7 @@
 #include "base/input_error.h"
 #include "io/file/text_file.h"
 #include "io/scene/scene_keys.h"
+#include "io/scene/scene_path.h"
 
 namespace papilio::io {
 namespace {
@@ -79,6 +80,10 @@ void apply_table(const toml::table& root, std::string_view source, SceneConfig& 
   for (const auto& [section, node] : root) {
     const std::string section_name(section.str());
     const toml::table* t = node.as_table();
+    if (t && section_name == "path") {
+      apply_path_section(*t, source, config);
+      continue;
+    }
     if (!t)
       throw InputError(where(source, node) + ": '" + section_name +
                        "' must be a section ([" + section_name + "]) of keys (did you mean '" +

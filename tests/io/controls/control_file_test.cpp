@@ -50,7 +50,8 @@ TEST(ControlFile, BadSchedulesNameTheLineAndWhatIsAllowed) {
       {"t,y\n0,1\n", "the header must begin t_start_s,t_end_s,stroke,phi_deg,bank_deg"},
       {header, "no rows"},
       {header + "0,0.025,up,12.77\n", "c.csv:2: 4 fields; the header has 5"},
-      {header + "0,0.03,up,12.77,0\n0.03,0.075,down,0,0\n", "t_end_s of half-stroke 0 must be 0.025"},
+      {header + "0,0.03,up,12.77,0\n0.03,0.075,down,0,0\n",
+       "t_end_s of half-stroke 0 must be 0.025"},
       {header + "0,0.025,down,12.77,0\n", "stroke of half-stroke 0 must be 'up'"},
       {header + "0,0.025,up,nan,0\n", "c.csv:2: column 'phi_deg' must be a finite number"},
       {header + "0,0.025,up,12.77x,0\n", "got '12.77x'"},
@@ -67,8 +68,8 @@ TEST(ControlFile, BadSchedulesNameTheLineAndWhatIsAllowed) {
 }
 
 TEST(ControlFile, TheFileIsBoundedAndMustBeRegular) {
-  const std::string message = testing::input_error_of(
-      [] { read_control_schedule("/dev/zero", kStroke, kSimulation); });
+  const std::string message =
+      testing::input_error_of([] { read_control_schedule("/dev/zero", kStroke, kSimulation); });
   EXPECT_NE(message.find("control schedule '/dev/zero' cannot be read"), std::string::npos)
       << message;
 }

@@ -1,0 +1,101 @@
+// papilio plan: choose the controls that fly the scene's [path] (MODEL.md §8).
+#include <chrono>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "base/input_error.h"
+#include "cli/commands.h"
+#include "cli/flight_setup.h"
+#include "cli/scene_options.h"
+#include "io/controls/control_file.h"
+#include "io/export/trajectory_file.h"
+#include "io/file/file_names.h"
+#include "io/file/output_folder.h"
+#include "plan/plan_report.h"
+
+namespace papilio::cli {
+namespace {
+
+struct PlanCommandOptions {
+  SceneOptions scene;
+  std::string out;
+  std::string trajectory;  // optional: the replayed flight, as simulate --out writes it
+  bool json = false;
+};
+
+nlohmann::ordered_json report_json(const plan::PathSpec& path, const PlannedFlight& p,
+                                   const plan::PlanReport& r) {
+  nlohmann::ordered_json j;
+  j["waypoints"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.waypoints.size(); ++k) {
+    const plan::Waypoint& w = path.waypoints[k];
+    nlohmann::ordered_json wj;
+    wj["index"] = k + 1;
+    wj["position_m"] = {w.position_m.x, w.position_m.y, w.position_m.z};
+    wj["reached_s"] = r.waypoints[k].reached_s;
+    wj["miss_m"] = r.waypoints[k].miss_m;
+    if (r.waypoints[k].hover_max_deviation_m >= 0)
+      wj["hover_max_deviation_m"] = r.waypoints[k].hover_max_deviation_m;
+    j["waypoints"].push_back(wj);
+  }
+  j["rms_deviation_m"] = r.rms_deviation_m;
+  j["max_deviation_m"] = r.max_deviation_m;
+  j["max_bank_deg"] = r.max_bank_deg;
+  j["planning_s"] = p.planning_s;
+  j["half_strokes"] = p.plan.schedule.half_strokes.size();
+  j["half_strokes_simulated"] = p.plan.half_strokes_simulated;
+  j["duration_s"] = p.plan.schedule.end_s;
+  return j;
+}
+
+int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
+  const io::SceneConfig config = load_scene(o.scene);
+  if (!config.path)
+    throw InputError(
+        "plan: the scene has no [path]; add [[path.waypoint]] tables "
+        "(README \"Direct the flight\")");
+  if (!o.trajectory.empty()) io::trajectory_format_for(o.trajectory);
+  const PlannedFlight planned = plan_scene_flight(config);
+  const physics::FlightModel replay =
+      physics::make_flight_model(config.flight, planned.plan.schedule);
+  const plan::PlanReport report = plan::evaluate_plan(replay, *config.path, planned.plan.reference);
+  io::prepare_output_folder(io::folder_of(o.out));
+  io::write_control_schedule(o.out, planned.plan.schedule, config.flight.stroke);
+  if (!o.trajectory.empty()) {
+    io::prepare_output_folder(io::folder_of(o.trajectory));
+    io::write_trajectory(o.trajectory, physics::record_flight(replay));
+  }
+  const nlohmann::ordered_json j = report_json(*config.path, planned, report);
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else if (!common.quiet) {
+    std::cout << "planned " << planned.plan.schedule.end_s << " s of flight ("
+              << planned.plan.schedule.half_strokes.size() << " half-strokes) in "
+              << planned.planning_s << " s; wrote " << o.out << "\n";
+    for (const auto& w : j["waypoints"])
+      std::cout << "waypoint " << w["index"] << ": reached at " << w["reached_s"]
+                << " s, missed by " << w["miss_m"].get<double>() * 100 << " cm\n";
+    std::cout << "path deviation: rms " << report.rms_deviation_m * 100 << " cm, largest "
+              << report.max_deviation_m * 100 << " cm; largest bank " << report.max_bank_deg
+              << " deg\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_plan(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<PlanCommandOptions>();
+  CLI::App* c = app.add_subcommand(
+      "plan", "Choose the controls (φ, bank per half-stroke) that fly the scene's [path]");
+  add_scene_options(*c, o->scene);
+  c->add_option("--out", o->out, "Write the control schedule here (CSV)")->required();
+  c->add_option("--trajectory", o->trajectory,
+                "Also write the planned flight's trajectory (.csv or .json, as simulate --out)");
+  c->add_flag("--json", o->json, "Print the report as JSON to stdout");
+  c->callback(
+      [o, &action] { action = [o](const CommonOptions& common) { return run_plan(*o, common); }; });
+}
+
+}  // namespace papilio::cli

@@ -1,0 +1,22 @@
+#pragma once
+// The scene's [path] (README "Direct the flight"): waypoints the planner flies.
+//   [path]
+//   cruise_speed_m_s = 2.0            # optional
+//   [[path.waypoint]]
+//   position_m = [0.0, 1.0, 4.0]      # x, y, z
+//   time_s = 2.0                      # optional
+//   hover_s = 1.5                     # optional
+//   speed_m_s = 2.0                   # optional
+
+#include <string_view>
+
+#include <toml++/toml.h>
+
+#include "io/scene/scene_config.h"
+
+namespace papilio::io {
+
+// InputError naming source:line:column, the key and what is allowed.
+void apply_path_section(const toml::table& section, std::string_view source, SceneConfig& config);
+
+}  // namespace papilio::io

@@ -1,0 +1,30 @@
+#pragma once
+// A path to fly (the scene's [path], README "Direct the flight"): waypoints with
+// optional timing, speed and hover. Plain data; the planner reads it.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace papilio::plan {
+
+struct Waypoint {
+  glm::dvec3 position_m{0.0};       // x (left), y (up), z (forward), MODEL.md's axes
+  std::optional<double> time_s;     // when to be there
+  std::optional<double> speed_m_s;  // speed through the point
+  double hover_s = 0;               // hold here this long (the last one: a landing spot)
+};
+
+struct PathSpec {
+  std::vector<Waypoint> waypoints;
+  double cruise_speed_m_s = 2.0;  // between waypoints that set no speed or time
+  std::string source = "[path]";  // where the path came from, for messages
+};
+
+// Bounds checked where a path is read: a 20 s flight has tens of waypoints.
+inline constexpr std::size_t kMaxWaypoints = 10'000;
+inline constexpr double kMaxPathDurationS = 3600;
+
+}  // namespace papilio::plan

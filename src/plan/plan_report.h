@@ -1,0 +1,37 @@
+#pragma once
+// How well a planned flight flies its path, measured on the replay of its
+// schedule (so the figures are the flight a render shows, not the planner's guess).
+
+#include <vector>
+
+#include "physics/simulation.h"
+#include "plan/path.h"
+#include "plan/reference_path.h"
+
+namespace papilio::plan {
+
+struct WaypointResult {
+  double reached_s = 0;  // closest approach of the body centre (or time_s when given)
+  double miss_m = 0;     // distance there
+  // Over a hover: the largest distance of the beat-averaged body centre from the
+  // point, for every beat window inside the hover (negative: no hover).
+  double hover_max_deviation_m = -1;
+};
+
+struct PlanReport {
+  std::vector<WaypointResult> waypoints;
+  // Beat-averaged body centre against the path's curve, every 10 ms of the flight.
+  double rms_deviation_m = 0;
+  double max_deviation_m = 0;
+  double max_bank_deg = 0;
+};
+
+PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
+                         const ReferencePath& reference);
+
+// The body centre averaged over one stroke period centred on each recorded sample
+// (samples at a constant interval); near the ends the window is cut to fit.
+std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::TrajectorySample>& s,
+                                                double period_s);
+
+}  // namespace papilio::plan

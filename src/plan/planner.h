@@ -1,0 +1,43 @@
+#pragma once
+// The flight planner (MODEL.md §8, README "Direct the flight"): chooses one
+// (φ_up, φ_down, β) per wing beat so that the model's own motion follows the
+// reference path. It only chooses controls: the flight is what §1-6 and the 3D
+// extension integrate for them, and replaying the schedule gives the same numbers.
+//
+// How: receding horizon over two beats. At each beat boundary, from the exact
+// state, Levenberg-Marquardt on finite differences fits the next two beats'
+// controls so that each beat's mean position and mean velocity match the
+// reference at the beat's middle (a beat does not depend on where it starts,
+// PLANNING-NOTES.md, so the search is small), with a weak pull toward the
+// previous beat's controls for a smooth schedule. Candidates are integrated with
+// a coarser RK4 step (40 per half-stroke); only the first beat is kept and is
+// then integrated at the scene's own step, so the next search starts from the
+// state the replay will have.
+
+#include <cstdint>
+
+#include "physics/controls.h"
+#include "physics/flight.h"
+#include "plan/path.h"
+#include "plan/reference_path.h"
+
+namespace papilio::plan {
+
+struct PlanOptions {
+  int coarse_steps_per_half_stroke = 40;
+  int max_iterations = 8;
+};
+
+struct Plan {
+  physics::ControlSchedule schedule;
+  ReferencePath reference;
+  FlightLimits limits;
+  std::int64_t half_strokes_simulated = 0;  // by the search, coarse and fine
+};
+
+// InputError when the path asks for more than the model can fly (naming the
+// waypoint and the limit).
+Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
+                 const PlanOptions& options = {});
+
+}  // namespace papilio::plan

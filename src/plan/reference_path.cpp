@@ -1,0 +1,293 @@
+#include "plan/reference_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "base/input_error.h"
+
+namespace papilio::plan {
+namespace {
+
+// The reference uses this share of each limit, so the tracker has force to spare
+// for correcting its errors.
+constexpr double kLimitMargin = 0.6;
+constexpr int kSamplesPerLeg = 100;
+// The planner sets controls once per beat (0.1 s at 10 Hz); a reference whose speed
+// changes by more than about 0.2 m/s per beat outruns it. The model itself could
+// brake far harder (tens of m/s² at hover tilt).
+constexpr double kMaxTrackedAccelM_S2 = 2.0;
+
+std::string waypoint_name(const PathSpec& path, std::size_t k) {
+  const glm::dvec3& p = path.waypoints[k].position_m;
+  std::ostringstream s;
+  s << path.source << " waypoint " << k + 1 << " (position_m = [" << p.x << ", " << p.y << ", "
+    << p.z << "])";
+  return s.str();
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+// Centripetal Catmull-Rom (Barry-Goldman): no cusps or self-loops between points.
+glm::dvec3 catmull_rom(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+                       const glm::dvec3& p3, double u) {
+  auto knot = [](double t, const glm::dvec3& a, const glm::dvec3& b) {
+    return t + std::max(std::sqrt(glm::length(b - a)), 1e-6);
+  };
+  const double t0 = 0, t1 = knot(t0, p0, p1), t2 = knot(t1, p1, p2), t3 = knot(t2, p2, p3);
+  const double t = t1 + (t2 - t1) * u;
+  const glm::dvec3 a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1;
+  const glm::dvec3 a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2;
+  const glm::dvec3 a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3;
+  const glm::dvec3 b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2;
+  const glm::dvec3 b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3;
+  return (t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2;
+}
+
+struct Curve {
+  std::vector<glm::dvec3> point;
+  std::vector<double> s;              // arc length
+  std::vector<double> curvature;      // 1/m
+  std::vector<double> slope;          // dy/ds
+  std::vector<std::size_t> waypoint;  // index into point of each waypoint
+};
+
+Curve sample_curve(const std::vector<glm::dvec3>& pts) {
+  Curve c;
+  const std::size_t n = pts.size();
+  c.point.push_back(pts[0]);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const glm::dvec3 p0 = i > 0 ? pts[i - 1] : 2.0 * pts[0] - pts[1];
+    const glm::dvec3 p3 = i + 2 < n ? pts[i + 2] : 2.0 * pts[n - 1] - pts[n - 2];
+    for (int j = 1; j <= kSamplesPerLeg; ++j)
+      c.point.push_back(catmull_rom(p0, pts[i], pts[i + 1], p3, double(j) / kSamplesPerLeg));
+    c.waypoint.push_back(c.point.size() - 1);
+  }
+  c.s.assign(c.point.size(), 0.0);
+  for (std::size_t j = 1; j < c.point.size(); ++j)
+    c.s[j] = c.s[j - 1] + glm::length(c.point[j] - c.point[j - 1]);
+  c.curvature.assign(c.point.size(), 0.0);
+  c.slope.assign(c.point.size(), 0.0);
+  for (std::size_t j = 1; j + 1 < c.point.size(); ++j) {
+    const glm::dvec3 a = c.point[j] - c.point[j - 1], b = c.point[j + 1] - c.point[j];
+    const double la = glm::length(a), lb = glm::length(b);
+    const double cosine = std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0);
+    c.curvature[j] = std::acos(cosine) / (0.5 * (la + lb));
+    c.slope[j] = (c.point[j + 1].y - c.point[j - 1].y) / (la + lb);
+  }
+  if (c.point.size() > 1) {
+    c.slope.front() = c.slope[1];
+    c.slope.back() = c.slope[c.point.size() - 2];
+  }
+  return c;
+}
+
+// Time at each curve point for given leg cruise speeds: limits, then the
+// acceleration passes (v² grows by at most 2 a Δs), then hovers held.
+struct Timing {
+  std::vector<double> t;  // when the reference is at point j (before its hover)
+  std::vector<double> v;
+};
+
+Timing time_curve(const PathSpec& path, const Curve& c, const std::vector<double>& leg_speed,
+                  const FlightLimits& limits) {
+  const std::size_t n = c.point.size();
+  std::vector<double> v(n, 0.0);
+  std::size_t leg = 0;
+  for (std::size_t j = 1; j < n; ++j) {
+    while (leg + 1 < c.waypoint.size() && j > c.waypoint[leg]) ++leg;
+    double cap = leg_speed[leg];
+    const double lateral = kLimitMargin * limits.at(cap).max_lateral_accel_m_s2;
+    if (c.curvature[j] > 1e-9) cap = std::min(cap, std::sqrt(lateral / c.curvature[j]));
+    const double climb = kLimitMargin * limits.hover.max_climb_m_s;
+    if (std::abs(c.slope[j]) > 1e-9) cap = std::min(cap, climb / std::abs(c.slope[j]));
+    v[j] = cap;
+  }
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    const Waypoint& w = path.waypoints[k];
+    const std::size_t j = c.waypoint[k];
+    if (w.hover_s > 0) v[j] = 0;
+    if (w.speed_m_s) v[j] = std::min(v[j], *w.speed_m_s);
+  }
+  v[0] = 0;  // the flight starts at rest
+  const double accel =
+      std::min(kLimitMargin * limits.hover.max_forward_accel_m_s2, kMaxTrackedAccelM_S2);
+  for (std::size_t j = 1; j < n; ++j)
+    v[j] = std::min(v[j], std::sqrt(v[j - 1] * v[j - 1] + 2 * accel * (c.s[j] - c.s[j - 1])));
+  for (std::size_t j = n - 1; j-- > 0;)
+    v[j] = std::min(v[j], std::sqrt(v[j + 1] * v[j + 1] + 2 * accel * (c.s[j + 1] - c.s[j])));
+  Timing timing{std::vector<double>(n, 0.0), v};
+  std::size_t next_waypoint = 0;
+  for (std::size_t j = 1; j < n; ++j) {
+    const double ds = c.s[j] - c.s[j - 1];
+    timing.t[j] = timing.t[j - 1] + 2 * ds / std::max(v[j - 1] + v[j], 1e-6);
+    // A hover waypoint's hold comes before the next point's time.
+    while (next_waypoint < c.waypoint.size() && c.waypoint[next_waypoint] < j) {
+      timing.t[j] += path.waypoints[next_waypoint].hover_s;
+      ++next_waypoint;
+    }
+  }
+  return timing;
+}
+
+void check_speeds(const PathSpec& path, const Curve& c, const FlightLimits& limits,
+                  double gravity) {
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    const Waypoint& w = path.waypoints[k];
+    if (!w.speed_m_s) continue;
+    const double v = *w.speed_m_s;
+    if (v > limits.max_speed_m_s)
+      throw InputError(waypoint_name(path, k) + ": speed_m_s = " + number(v) +
+                       " is above the model's largest forward speed, " +
+                       number(limits.max_speed_m_s) +
+                       " m/s (MODEL.md §5: wing thrust at the best tilt equals body drag)");
+    const double kappa = c.curvature[c.waypoint[k]];
+    const double lateral = limits.at(v).max_lateral_accel_m_s2;
+    if (kappa > 1e-9 && v * v * kappa > lateral) {
+      const double radius = 1 / kappa, min_radius = v * v / lateral;
+      throw InputError(waypoint_name(path, k) + ": the path turns with radius " + number(radius) +
+                       " m there; at speed_m_s = " + number(v) +
+                       " the tightest level turn the model flies is " + number(min_radius) +
+                       " m (largest bank " +
+                       number(limits.at(v).max_bank_rad * 180 / 3.141592653589793) +
+                       "°, tan β = v² / (g R), g = " + number(gravity) + ")");
+    }
+  }
+}
+
+// Scales the cruise speed of the legs since the last timed waypoint so that waypoint k is
+// reached at its time_s.
+void meet_time(const PathSpec& path, const Curve& c, std::size_t first_leg, std::size_t k,
+               std::vector<double>& leg_speed, const FlightLimits& limits) {
+  const double target = *path.waypoints[k].time_s;
+  const glm::dvec3 from = first_leg == 0 ? c.point.front() : c.point[c.waypoint[first_leg - 1]];
+  const double start_t = first_leg == 0
+                             ? 0.0
+                             : time_curve(path, c, leg_speed, limits).t[c.waypoint[first_leg - 1]] +
+                                   path.waypoints[first_leg - 1].hover_s;
+  const double rise = path.waypoints[k].position_m.y - from.y;
+  const double available = target - start_t;
+  if (available <= 0)
+    throw InputError(waypoint_name(path, k) + ": time_s = " + number(target) +
+                     " is not after the time the waypoint before is left (" + number(start_t) +
+                     " s)");
+  if (rise / available > limits.hover.max_climb_m_s)
+    throw InputError(waypoint_name(path, k) + ": climbing " + number(rise) + " m in " +
+                     number(available) + " s needs " + number(rise / available) +
+                     " m/s, above the model's largest climb rate, " +
+                     number(limits.hover.max_climb_m_s) + " m/s (best lift against body drag)");
+  auto arrival = [&](double scale) {
+    std::vector<double> trial = leg_speed;
+    for (std::size_t leg = first_leg; leg <= k; ++leg) trial[leg] = scale;
+    return time_curve(path, c, trial, limits).t[c.waypoint[k]];
+  };
+  const double fastest = 0.95 * limits.max_speed_m_s;
+  if (arrival(fastest) > target + 1e-3)
+    throw InputError(waypoint_name(path, k) + ": time_s = " + number(target) +
+                     " is too soon: flying at the model's largest forward speed (" +
+                     number(limits.max_speed_m_s) + " m/s, MODEL.md §5) within its turn and " +
+                     "climb limits reaches it at " + number(arrival(fastest)) + " s");
+  double lo = 0.05, hi = fastest;
+  if (arrival(lo) < target)
+    throw InputError(waypoint_name(path, k) + ": time_s = " + number(target) +
+                     " is too late for the distance; add a hover_s to wait on the way");
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (arrival(mid) > target ? lo : hi) = mid;
+  }
+  for (std::size_t leg = first_leg; leg <= k; ++leg) leg_speed[leg] = hi;
+}
+
+}  // namespace
+
+glm::dvec3 ReferencePath::position_at(double t) const {
+  const double x = std::clamp(t / dt_s, 0.0, static_cast<double>(position_m.size() - 1));
+  const auto i = std::min(static_cast<std::size_t>(x), position_m.size() - 2);
+  const double f = x - static_cast<double>(i);
+  return position_m[i] + (position_m[i + 1] - position_m[i]) * f;
+}
+
+glm::dvec3 ReferencePath::velocity_at(double t) const {
+  const double x = std::clamp(t / dt_s, 0.0, static_cast<double>(velocity_m_s.size() - 1));
+  const auto i = std::min(static_cast<std::size_t>(x), velocity_m_s.size() - 2);
+  const double f = x - static_cast<double>(i);
+  return velocity_m_s[i] + (velocity_m_s[i + 1] - velocity_m_s[i]) * f;
+}
+
+ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
+                              const FlightLimits& limits, double gravity) {
+  if (path.waypoints.empty()) throw InputError(path.source + ": a path needs a waypoint");
+  std::vector<glm::dvec3> pts{start};
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    if (glm::length(path.waypoints[k].position_m - pts.back()) < 0.01)
+      throw InputError(waypoint_name(path, k) +
+                       ": it is within 1 cm of the point before it (use hover_s to stay)");
+    pts.push_back(path.waypoints[k].position_m);
+  }
+  const Curve c = sample_curve(pts);
+  check_speeds(path, c, limits, gravity);
+  std::vector<double> leg_speed(path.waypoints.size(),
+                                std::min(path.cruise_speed_m_s, 0.9 * limits.max_speed_m_s));
+  std::size_t first_untimed_leg = 0;
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    if (!path.waypoints[k].time_s) continue;
+    meet_time(path, c, first_untimed_leg, k, leg_speed, limits);
+    first_untimed_leg = k + 1;
+  }
+  const Timing timing = time_curve(path, c, leg_speed, limits);
+
+  ReferencePath r;
+  r.curve_m = c.point;
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    r.arrival_s.push_back(timing.t[c.waypoint[k]]);
+    r.departure_s.push_back(r.arrival_s.back() + path.waypoints[k].hover_s);
+  }
+  r.end_s = r.departure_s.back();
+  if (r.end_s > kMaxPathDurationS)
+    throw InputError(path.source + ": the path takes " + number(r.end_s) + " s; at most " +
+                     number(kMaxPathDurationS) + " s are planned");
+  // Sample by time: the point whose time brackets t (a hover holds its point).
+  const auto samples = static_cast<std::size_t>(std::ceil(r.end_s / r.dt_s)) + 2;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < samples; ++i) {
+    const double t = static_cast<double>(i) * r.dt_s;
+    while (j + 1 < c.point.size() && timing.t[j + 1] <= t) ++j;
+    if (j + 1 >= c.point.size()) {
+      r.position_m.push_back(c.point.back());
+      continue;
+    }
+    // Within [t_j, t_j+1) the point moves only after t_j's hover (if any) ends.
+    const double moving = timing.t[j + 1] - timing.t[j];
+    double hold = 0;
+    for (std::size_t k = 0; k < c.waypoint.size(); ++k)
+      if (c.waypoint[k] == j) hold = path.waypoints[k].hover_s;
+    const double f = std::clamp((t - timing.t[j] - hold) / std::max(moving - hold, 1e-9), 0.0, 1.0);
+    r.position_m.push_back(c.point[j] + (c.point[j + 1] - c.point[j]) * f);
+  }
+  // A last waypoint that is not a hover is flown through: past it the reference
+  // goes on along the curve's last direction at its last speed.
+  if (path.waypoints.back().hover_s == 0 && c.point.size() > 1) {
+    const glm::dvec3 last = c.point.back();
+    const glm::dvec3 direction = glm::normalize(last - c.point[c.point.size() - 2]);
+    const double speed = timing.v.back();
+    const double last_t = static_cast<double>(r.position_m.size() - 1) * r.dt_s;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(1.0 / r.dt_s); ++i) {
+      const double t = static_cast<double>(r.position_m.size()) * r.dt_s;
+      r.position_m.push_back(last + direction * speed * (t - r.end_s));
+    }
+    r.position_m[r.position_m.size() - static_cast<std::size_t>(1.0 / r.dt_s) - 1] =
+        last + direction * speed * (last_t - r.end_s);
+  }
+  r.velocity_m_s.assign(r.position_m.size(), glm::dvec3(0.0));
+  for (std::size_t i = 1; i + 1 < r.position_m.size(); ++i)
+    r.velocity_m_s[i] = (r.position_m[i + 1] - r.position_m[i - 1]) / (2 * r.dt_s);
+  if (r.velocity_m_s.size() > 1) r.velocity_m_s.back() = r.velocity_m_s[r.velocity_m_s.size() - 2];
+  return r;
+}
+
+}  // namespace papilio::plan

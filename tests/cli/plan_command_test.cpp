@@ -1,0 +1,99 @@
+// papilio plan from the outside: the schedule it writes replays to its own
+// trajectory exactly, its JSON report, and its exit-2 cases.
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/command_line.h"
+
+namespace papilio::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string text_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+constexpr const char* kHoverScene = R"([[path.waypoint]]
+position_m = [0.0, -0.5, 3.0]
+hover_s = 2.0
+
+[[path.waypoint]]
+position_m = [0.0, -0.5, 6.0]
+hover_s = 1.0
+)";
+
+TEST(PlanCommand, SimulateReplaysThePlannedScheduleToThePlansOwnTrajectory) {
+  const fs::path dir = fresh_folder("cli", "plan_replay");
+  std::ofstream(dir / "scene.toml") << kHoverScene;
+  const CommandResult plan =
+      run_papilio("plan --scene " + (dir / "scene.toml").string() + " --out " +
+                  (dir / "out/controls.csv").string() + " --trajectory " +
+                  (dir / "planned.csv").string() + " --json");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const CommandResult replay =
+      run_papilio("simulate --quiet --controls " + (dir / "out/controls.csv").string() + " --out " +
+                  (dir / "replayed.csv").string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const std::string planned = text_of(dir / "planned.csv");
+  EXPECT_GT(planned.size(), 1000u);
+  EXPECT_TRUE(planned == text_of(dir / "replayed.csv")) << "replay differs from the plan";
+
+  const auto j = nlohmann::json::parse(plan.out);
+  ASSERT_EQ(j["waypoints"].size(), 2u);
+  for (const auto& w : j["waypoints"]) {
+    EXPECT_LT(w["miss_m"].get<double>(), 0.05);
+    EXPECT_LT(w["hover_max_deviation_m"].get<double>(), 0.01);
+    EXPECT_GT(w["reached_s"].get<double>(), 0.0);
+  }
+  for (const char* key : {"rms_deviation_m", "max_deviation_m", "max_bank_deg", "planning_s",
+                          "half_strokes", "half_strokes_simulated", "duration_s"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const std::string header = text_of(dir / "out/controls.csv").substr(0, 42);
+  EXPECT_EQ(header, "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n");
+}
+
+TEST(PlanCommand, BadPathsAreExitTwoWithNothingWritten) {
+  const fs::path dir = fresh_folder("cli", "plan_bad");
+  struct Case {
+    std::string scene, says;
+  } cases[] = {
+      {"[render]\nfps = 30\n", "the scene has no [path]"},
+      {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 4.0]\nspeed_m_s = 6.0\n",
+       "speed_m_s = 6 is above the model's largest forward speed"},
+      {"[[path.waypoint]]\nposition_m = [0.0, 4.0]\n", "must be an array of 3 numbers"},
+      {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 4.0]\nhover = 2\n",
+       "unknown key 'path.waypoint[1].hover'"},
+      {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 4.0]\ntime_s = -1\n",
+       "'path.waypoint[1].time_s' must be a number in (0, 3600]"},
+      {"[path]\ncruise_speed_m_s = 2.0\n", "[path] needs at least one [[path.waypoint]]"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(dir / "scene.toml") << c.scene;
+    const CommandResult r = run_papilio("plan --scene " + (dir / "scene.toml").string() +
+                                        " --out " + (dir / "c.csv").string());
+    EXPECT_EQ(r.exit_code, 2) << c.scene;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  }
+}
+
+TEST(PlanCommand, ExportOfASceneWithAPathPlansItFirst) {
+  const fs::path dir = fresh_folder("cli", "plan_export");
+  std::ofstream(dir / "scene.toml") << kHoverScene;
+  const CommandResult r =
+      run_papilio("export --quiet --scene " + (dir / "scene.toml").string() +
+                  " --format gltf --fps 10 --out " + (dir / "flight.gltf").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "flight.gltf"));
+}
+
+}  // namespace
+}  // namespace papilio::testing

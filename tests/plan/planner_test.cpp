@@ -1,0 +1,161 @@
+// The planner flies the planar paths and a 3D turn; every figure is
+// measured on the replay of the schedule it wrote (the flight a render shows).
+#include "plan/planner.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "physics/simulation.h"
+#include "plan/plan_report.h"
+#include "support/input_error_of.h"
+
+namespace papilio::plan {
+namespace {
+
+struct Flown {
+  Plan plan;
+  PlanReport report;
+  std::vector<physics::TrajectorySample> samples;  // every 1 ms
+};
+
+Flown fly(const PathSpec& path) {
+  Flown f;
+  f.plan = plan_flight(physics::paper_defaults(), path);
+  const physics::FlightModel replay =
+      physics::make_flight_model(physics::paper_defaults(), f.plan.schedule);
+  f.report = evaluate_plan(replay, path, f.plan.reference);
+  f.samples = physics::record_flight(replay, 12);
+  return f;
+}
+
+Waypoint at(double x, double y, double z, double hover_s = 0) {
+  Waypoint w;
+  w.position_m = {x, y, z};
+  w.hover_s = hover_s;
+  return w;
+}
+
+// The tolerance for passing a waypoint: 5 cm at closest approach.
+constexpr double kPassM = 0.05;
+// Over a hover, the beat-averaged body centre: 1 cm.
+constexpr double kHoverM = 0.01;
+
+TEST(Planner, ClimbsOneMetreOverSixThenFliesLevel) {
+  PathSpec path;
+  path.waypoints = {at(0, 1, 6), at(0, 1, 12)};
+  const Flown f = fly(path);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_LT(f.report.waypoints[k].miss_m, kPassM) << k;
+  EXPECT_EQ(f.report.max_bank_deg, 0.0);  // a planar path is flown without bank
+  for (const auto& s : f.samples) ASSERT_EQ(s.state.x_m, 0.0);
+  EXPECT_LT(f.report.rms_deviation_m, 0.05);
+}
+
+TEST(Planner, DescendsToAPointAndHoversThereForTwoSeconds) {
+  PathSpec path;
+  path.waypoints = {at(0, -0.5, 3, 2.0), at(0, -0.5, 6, 1.0)};
+  const Flown f = fly(path);
+  EXPECT_LT(f.report.waypoints[0].miss_m, kPassM);
+  EXPECT_GE(f.report.waypoints[0].hover_max_deviation_m, 0.0);
+  EXPECT_LT(f.report.waypoints[0].hover_max_deviation_m, kHoverM);
+  // The hover is the model's own: the body still swings within each beat (cm).
+  const double from = f.plan.reference.arrival_s[0] + 0.5, to = f.plan.reference.departure_s[0];
+  double z_min = 1e9, z_max = -1e9;
+  for (const auto& s : f.samples)
+    if (s.t_s >= from && s.t_s <= to) {
+      z_min = std::min(z_min, s.state.z_m);
+      z_max = std::max(z_max, s.state.z_m);
+    }
+  EXPECT_GT(z_max - z_min, 0.02);
+  EXPECT_LT(z_max - z_min, 0.12);
+}
+
+TEST(Planner, LandsAtRestOnTheLastWaypoint) {
+  PathSpec path;
+  path.waypoints = {at(0, 0.3, 4), at(0, 0.2, 7, 1.5)};
+  const Flown f = fly(path);
+  EXPECT_LT(f.report.waypoints[1].miss_m, kPassM);
+  EXPECT_LT(f.report.waypoints[1].hover_max_deviation_m, kHoverM);
+  // At the end: the last beat's mean velocity is (nearly) zero, at the spot.
+  const auto& s = f.samples;
+  const std::size_t beat = 100;  // samples per stroke period (1 ms each)
+  const auto& a = s[s.size() - 1 - beat].state;
+  const auto& b = s.back().state;
+  const double mean_speed = std::hypot(b.y_m - a.y_m, b.z_m - a.z_m) / 0.1;
+  EXPECT_LT(mean_speed, 0.03);
+}
+
+TEST(Planner, ReachesATimedWaypointAtItsTime) {
+  PathSpec path;
+  Waypoint w = at(0, 0.5, 4);
+  w.time_s = 3.0;
+  path.waypoints = {w, at(0, 0.5, 8)};
+  const Flown f = fly(path);
+  EXPECT_DOUBLE_EQ(f.report.waypoints[0].reached_s, 3.0);
+  EXPECT_LT(f.report.waypoints[0].miss_m, kPassM);
+}
+
+TEST(Planner, TurnsNinetyDegreesOnAThreeMetreRadius) {
+  // Straight, a quarter circle of radius 3 m to the left (centre at x = 3, z = 4), straight.
+  PathSpec path;
+  path.waypoints.push_back(at(0, 0, 4));
+  for (int deg = 30; deg <= 60; deg += 30) {
+    const double a = deg * 3.141592653589793 / 180;
+    path.waypoints.push_back(at(3 - 3 * std::cos(a), 0, 4 + 3 * std::sin(a)));
+  }
+  path.waypoints.push_back(at(3, 0, 7));
+  path.waypoints.push_back(at(7, 0, 7));
+  const Flown f = fly(path);
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k)
+    EXPECT_LT(f.report.waypoints[k].miss_m, kPassM) << k;
+  EXPECT_LT(f.report.rms_deviation_m, 0.10);
+  const auto& end = f.samples.back().state;
+  EXPECT_NEAR(end.heading_rad, 3.141592653589793 / 2, 0.1);  // now flying along +x
+}
+
+TEST(Planner, RefusesWhatTheModelCannotFlyNamingTheWaypointAndLimit) {
+  const auto message = [](std::vector<Waypoint> w) {
+    PathSpec path;
+    path.waypoints = std::move(w);
+    return testing::input_error_of([&] { plan_flight(physics::paper_defaults(), path); });
+  };
+  Waypoint fast = at(0, 0, 4);
+  fast.speed_m_s = 6.0;
+  EXPECT_NE(message({fast}).find("waypoint 1 (position_m = [0, 0, 4]): speed_m_s = 6 is above "
+                                 "the model's largest forward speed, 4.38 m/s"),
+            std::string::npos)
+      << message({fast});
+  Waypoint soon = at(0, 0, 40);
+  soon.time_s = 2.0;
+  EXPECT_NE(message({soon}).find("waypoint 1 (position_m = [0, 0, 40]): time_s = 2 is too soon"),
+            std::string::npos);
+  Waypoint steep = at(0, 30, 1);
+  steep.time_s = 2.0;
+  EXPECT_NE(message({steep}).find("above the model's largest climb rate"), std::string::npos);
+  Waypoint sharp = at(0.3, 0, 4.3);
+  sharp.speed_m_s = 4.0;
+  EXPECT_NE(message({at(0, 0, 4), sharp, at(0.6, 0, 4)})
+                .find("waypoint 2 (position_m = [0.3, 0, 4.3]): the path turns with radius"),
+            std::string::npos);
+}
+
+TEST(FlightLimits, ComeFromTheModel) {
+  const physics::FlightModel m = physics::make_flight_model(physics::paper_defaults());
+  const FlightLimits l = flight_limits(m);
+  EXPECT_NEAR(l.max_speed_m_s, 4.38, 0.01);  // MODEL.md §7
+  // Hover: lift beyond the weight, so the model can climb; a heavier butterfly climbs slower.
+  EXPECT_GT(l.hover.max_climb_m_s, 1.0);
+  physics::FlightParams heavy = physics::paper_defaults();
+  heavy.butterfly.mass_kg *= 3;
+  EXPECT_LT(flight_limits(physics::make_flight_model(heavy)).hover.max_climb_m_s,
+            l.hover.max_climb_m_s);
+  // The hover pair 90° ± δ of PLANNING-NOTES.md carries the weight at δ near 9.6°.
+  const double weight = m.params.butterfly.mass_kg * m.params.air.gravity_m_s2;
+  const MeanWingForce f =
+      mean_wing_force(m, 0, physics::deg_to_rad(99.6), physics::deg_to_rad(80.4));
+  EXPECT_NEAR(f.up_n / weight, 1.0, 0.1);
+  EXPECT_NEAR(f.forward_n / weight, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace papilio::plan
