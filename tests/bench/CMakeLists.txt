@@ -4,7 +4,7 @@ if(NOT PAPILIO_BUILD_BENCHMARKS)
 endif()
 find_package(benchmark REQUIRED)
 add_executable(papilio_physics_bench physics_bench.cpp)
-target_link_libraries(papilio_physics_bench PRIVATE papilio_physics benchmark::benchmark papilio_options)
+target_link_libraries(papilio_physics_bench PRIVATE papilio_physics papilio_plan benchmark::benchmark papilio_options)
 
 # End-to-end render throughput and peak memory (plain program, not Google
 # Benchmark): build/tests/bench/papilio_render_bench [--reps N] [--no-long]

@@ -4,6 +4,7 @@
 
 #include "physics/simulation.h"
 #include "physics/trim.h"
+#include "plan/planner.h"
 
 namespace {
 
@@ -27,6 +28,27 @@ void BM_Trim(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(trim_phi_up(paper_defaults()));
 }
 BENCHMARK(BM_Trim)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Issue 9's target: a 20 s flight through 10 waypoints planned in under 2 s.
+// A zigzag climb and descent in 3D, flown at 2 m/s, with a hover on the way and at the end.
+void BM_Plan20sThroughTenWaypoints(benchmark::State& state) {
+  papilio::plan::PathSpec path;
+  for (int k = 1; k <= 10; ++k) {
+    papilio::plan::Waypoint w;
+    w.position_m = {k % 2 == 0 ? 0.6 : -0.6, 0.3 * (k % 3), 3.5 * k};
+    if (k == 5) w.hover_s = 1.0;
+    if (k == 10) w.hover_s = 2.0;
+    path.waypoints.push_back(w);
+  }
+  double seconds_flown = 0;
+  for (auto _ : state) {
+    const auto plan = papilio::plan::plan_flight(paper_defaults(), path);
+    seconds_flown = plan.schedule.end_s;
+    benchmark::DoNotOptimize(plan.schedule.half_strokes.data());
+  }
+  state.counters["flight_s"] = seconds_flown;
+}
+BENCHMARK(BM_Plan20sThroughTenWaypoints)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
