@@ -57,22 +57,14 @@ std::string describe(const toml::node& n) {
   return shortened(s.str());
 }
 
-std::string where(std::string_view source, const toml::node& n) {
-  std::ostringstream s;
-  s << source;
-  const auto& b = n.source().begin;
-  if (b.line > 0) s << ':' << b.line << ':' << b.column;
-  return s.str();
-}
-
 void apply_value(const std::string& key, const toml::node& value, std::string_view source,
                  SceneConfig& config) {
   const SceneKey* k = find_key(key);
   if (!k)
-    throw InputError(where(source, value) + ": unknown key '" + shortened(key) +
+    throw InputError(toml_location(source, value) + ": unknown key '" + shortened(key) +
                      "' (did you mean '" + nearest_key(key) + "'?)");
   if (!k->apply(value, config))
-    throw InputError(where(source, value) + ": key '" + key + "' must be " + k->allowed +
+    throw InputError(toml_location(source, value) + ": key '" + key + "' must be " + k->allowed +
                      ", got " + describe(value));
 }
 
@@ -85,12 +77,12 @@ void apply_table(const toml::table& root, std::string_view source, SceneConfig& 
       continue;
     }
     if (!t)
-      throw InputError(where(source, node) + ": '" + section_name +
+      throw InputError(toml_location(source, node) + ": '" + section_name +
                        "' must be a section ([" + section_name + "]) of keys (did you mean '" +
                        nearest_key(section_name) + "'?)");
     // An empty section applies nothing, so a misspelt one would pass unseen.
     if (t->empty() && nearest_key(section_name).rfind(section_name + ".", 0) != 0)
-      throw InputError(where(source, node) + ": unknown section [" + shortened(section_name) +
+      throw InputError(toml_location(source, node) + ": unknown section [" + shortened(section_name) +
                        "] (did you mean '" + nearest_key(section_name) + "'?)");
     for (const auto& [key, value] : *t)
       apply_value(section_name + "." + std::string(key.str()), value, source, config);

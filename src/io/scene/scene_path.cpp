@@ -11,21 +11,13 @@ namespace {
 // A butterfly's shot is metres to tens of metres; 10 km bounds any sane scene.
 constexpr double kMaxCoordinateM = 1e4;
 
-std::string at(std::string_view source, const toml::node& n) {
-  std::ostringstream s;
-  s << source;
-  const auto& b = n.source().begin;
-  if (b.line > 0) s << ':' << b.line << ':' << b.column;
-  return s.str();
-}
-
 double number(const toml::node& n, std::string_view key, double lo, double hi,
               std::string_view source, bool lo_open) {
   const std::optional<double> v = n.value<double>();
   if (!v || !std::isfinite(*v) || (lo_open ? *v <= lo : *v < lo) || *v > hi) {
     std::ostringstream s;
-    s << at(source, n) << ": key '" << key << "' must be a number in " << (lo_open ? "(" : "[")
-      << lo << ", " << hi << "]";
+    s << toml_location(source, n) << ": key '" << key << "' must be a number in "
+      << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
     throw InputError(s.str());
   }
   return *v;
@@ -41,7 +33,7 @@ plan::Waypoint read_waypoint(const toml::table& t, std::size_t index, std::strin
     if (k == "position_m") {
       const toml::array* a = value.as_array();
       if (!a || a->size() != 3)
-        throw InputError(at(source, value) + ": key '" + full +
+        throw InputError(toml_location(source, value) + ": key '" + full +
                          "' must be an array of 3 numbers [x, y, z] in metres");
       for (std::size_t c = 0; c < 3; ++c)
         w.position_m[static_cast<int>(c)] =
@@ -54,16 +46,24 @@ plan::Waypoint read_waypoint(const toml::table& t, std::size_t index, std::strin
     } else if (k == "hover_s") {
       w.hover_s = number(value, full, 0, plan::kMaxPathDurationS, source, false);
     } else {
-      throw InputError(at(source, value) + ": unknown key '" + full +
+      throw InputError(toml_location(source, value) + ": unknown key '" + full +
                        "' (a waypoint has position_m, time_s, speed_m_s and hover_s)");
     }
   }
   if (!have_position)
-    throw InputError(at(source, t) + ": " + name + " needs position_m = [x, y, z]");
+    throw InputError(toml_location(source, t) + ": " + name + " needs position_m = [x, y, z]");
   return w;
 }
 
 }  // namespace
+
+std::string toml_location(std::string_view source, const toml::node& n) {
+  std::ostringstream s;
+  s << source;
+  const auto& b = n.source().begin;
+  if (b.line > 0) s << ':' << b.line << ':' << b.column;
+  return s.str();
+}
 
 void apply_path_section(const toml::table& section, std::string_view source, SceneConfig& config) {
   plan::PathSpec path = config.path.value_or(plan::PathSpec{});
@@ -75,16 +75,16 @@ void apply_path_section(const toml::table& section, std::string_view source, Sce
     } else if (k == "waypoint") {
       const toml::array* a = value.as_array();
       if (!a || !a->is_array_of_tables())
-        throw InputError(at(source, value) +
+        throw InputError(toml_location(source, value) +
                          ": 'path.waypoint' must be tables, written [[path.waypoint]]");
       if (a->size() > plan::kMaxWaypoints)
-        throw InputError(at(source, value) + ": " + std::to_string(a->size()) +
+        throw InputError(toml_location(source, value) + ": " + std::to_string(a->size()) +
                          " waypoints; at most " + std::to_string(plan::kMaxWaypoints));
       path.waypoints.clear();
       for (std::size_t i = 0; i < a->size(); ++i)
         path.waypoints.push_back(read_waypoint(*a->get(i)->as_table(), i, source));
     } else {
-      throw InputError(at(source, value) + ": unknown key 'path." + k +
+      throw InputError(toml_location(source, value) + ": unknown key 'path." + k +
                        "' ([path] has cruise_speed_m_s and [[path.waypoint]])");
     }
   }

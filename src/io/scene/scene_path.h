@@ -8,6 +8,7 @@
 //   hover_s = 1.5                     # optional
 //   speed_m_s = 2.0                   # optional
 
+#include <string>
 #include <string_view>
 
 #include <toml++/toml.h>
@@ -15,6 +16,9 @@
 #include "io/scene/scene_config.h"
 
 namespace papilio::io {
+
+// "source:line:column" of a TOML node, for messages (just source when it has no position).
+std::string toml_location(std::string_view source, const toml::node& n);
 
 // InputError naming source:line:column, the key and what is allowed.
 void apply_path_section(const toml::table& section, std::string_view source, SceneConfig& config);
