@@ -39,6 +39,7 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const PlannedFlig
       wj["hover_max_deviation_m"] = r.waypoints[k].hover_max_deviation_m;
     j["waypoints"].push_back(wj);
   }
+  j["mean_deviation_m"] = r.mean_deviation_m;
   j["rms_deviation_m"] = r.rms_deviation_m;
   j["max_deviation_m"] = r.max_deviation_m;
   j["max_bank_deg"] = r.max_bank_deg;
@@ -76,7 +77,8 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
     for (const auto& w : j["waypoints"])
       std::cout << "waypoint " << w["index"] << ": reached at " << w["reached_s"]
                 << " s, missed by " << w["miss_m"].get<double>() * 100 << " cm\n";
-    std::cout << "path deviation: rms " << report.rms_deviation_m * 100 << " cm, largest "
+    std::cout << "path deviation: mean " << report.mean_deviation_m * 100 << " cm, rms "
+              << report.rms_deviation_m * 100 << " cm, largest "
               << report.max_deviation_m * 100 << " cm; largest bank " << report.max_bank_deg
               << " deg\n";
   }

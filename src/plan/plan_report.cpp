@@ -77,17 +77,19 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
     }
     report.waypoints.push_back(r);
   }
-  double sum = 0;
+  double sum = 0, sum_squares = 0;
   int count = 0;
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(0.01 / interval)));
   for (std::size_t i = 0; i < s.size(); i += every) {
     if (s[i].t_s > reference.end_s) break;
     const double d = distance_to_polyline(mean[i], reference.curve_m);
-    sum += d * d;
+    sum += d;
+    sum_squares += d * d;
     ++count;
     report.max_deviation_m = std::max(report.max_deviation_m, d);
   }
-  report.rms_deviation_m = count ? std::sqrt(sum / count) : 0;
+  report.mean_deviation_m = count ? sum / count : 0;
+  report.rms_deviation_m = count ? std::sqrt(sum_squares / count) : 0;
   for (const physics::ControlTrig& c : replay.controls)
     report.max_bank_deg = std::max(report.max_bank_deg, std::abs(physics::rad_to_deg(c.bank_rad)));
   return report;

@@ -21,6 +21,7 @@ struct WaypointResult {
 struct PlanReport {
   std::vector<WaypointResult> waypoints;
   // Beat-averaged body centre against the path's curve, every 10 ms of the flight.
+  double mean_deviation_m = 0;
   double rms_deviation_m = 0;
   double max_deviation_m = 0;
   double max_bank_deg = 0;

@@ -13,14 +13,21 @@ using physics::FlightModel;
 using physics::State;
 using Controls = std::array<double, 6>;  // beat j: φ_up, φ_down, β; beat j+1: the same, degrees
 
-constexpr double kPositionScaleM = 0.01;      // 1 cm of beat-mean position error ...
-constexpr double kVelocityScaleM_S = 0.1;     // ... weighs as 10 cm/s of beat-mean velocity ...
-constexpr double kPhiChangeScaleDeg = 30.0;   // ... and as a 30° change of φ between beats
-constexpr double kBankChangeScaleDeg = 30.0;  // ... or a 30° change of bank
-constexpr double kBankPullDeg = 90.0;
-constexpr double kCorrectionS = 0.25;      // time scale for removing a tracking error
-constexpr double kHeadingScaleRad = 0.05;  // 3° of heading weighs as 1 cm
-constexpr double kHeadingSpeedM_S = 0.3;
+constexpr double kPositionScaleM = 0.01;   // 1 cm of beat-mean position error ...
+constexpr double kVelocityScaleM_S = 0.1;  // ... weighs as 10 cm/s of beat-mean velocity ...
+// ... and as a change of φ between beats of 10° in forward flight, 30° at hover.
+// In forward flight a looser pull (30°) let the search settle into a two-beat
+// cycle of φ (47°/34°, then 31°/-47°) instead of the trim (13.5°/7° at 2 m/s);
+// a hover is held by larger beat-to-beat corrections (10° there: 3.8 cm of
+// drift instead of 4 mm).
+constexpr double kPhiChangeScaleCruiseDeg = 10.0, kPhiChangeScaleHoverDeg = 30.0;
+constexpr double kCorrectionS = 0.25;  // time scale for removing a tracking error
+// The bank's pull onto the path (bank_for_beat): ω = 3 rad/s, ζ = 0.7. The bank is
+// set once per beat from the last beat's mean, and above about 4 rad/s that delay
+// makes the turn ring (measured on a 90° turn and a figure of eight).
+constexpr double kLateralNaturalRad_S = 3.0;
+constexpr double kLateralDamping = 0.7;
+constexpr double kHeadingSpeedM_S = 0.3;  // below it, the track's axes follow the body
 constexpr double kPi = 3.141592653589793;
 constexpr double kPhiMinDeg = -60, kPhiMaxDeg = 150, kBankMaxDeg = 60;
 
@@ -61,6 +68,7 @@ class Planner {
     trial_ = physics::make_flight_model(params, physics::ControlSchedule{{}, 0.0});
     trial_.controls.clear();
     stroke_ = params.stroke;
+    gravity_m_s2_ = params.air.gravity_m_s2;
     h_ = params.simulation.time_step_s;
   }
 
@@ -73,11 +81,14 @@ class Planner {
     physics::ControlSchedule schedule;
     for (std::int64_t j = 0; j < beats; ++j) {
       throw_if_stop_requested();
+      u[2] = bank_for_beat(j);
+      u[5] = u[2];
       u = search(j, u, previous);
       previous = {u[0], u[1], u[2]};
-      schedule.half_strokes.push_back({u[0], u[2]});
+      schedule.half_strokes.push_back({u[0], committed_bank_deg_});
       schedule.half_strokes.push_back({u[1], u[2]});
       commit(j, u);
+      committed_bank_deg_ = u[2];
       // Warm start: the next search begins from the second beat's solution.
       u = {u[3], u[4], u[5], u[3], u[4], u[5]};
     }
@@ -88,16 +99,23 @@ class Planner {
   }
 
  private:
+  // φ per half-stroke as the beats split them (up 2j, down 2j + 1); a bank is
+  // held from a downstroke through the next upstroke (2j + 1, 2j + 2): held from
+  // an upstroke, that upstroke's downward wing force would first push the body
+  // and its heading the other way (docs/flight-model-3d.md, "Planning a turn").
   void set_rows(std::int64_t j, const Controls& u) {
     const auto need = static_cast<std::size_t>(2 * j + 4);
     if (trial_.controls.size() < need) trial_.controls.resize(need);
-    for (int b = 0; b < 2; ++b) {
-      const double bank = physics::deg_to_rad(u[3 * b + 2]);
-      trial_.controls[static_cast<std::size_t>(2 * (j + b))] =
-          physics::control_trig(physics::deg_to_rad(u[3 * b]), bank);
-      trial_.controls[static_cast<std::size_t>(2 * (j + b) + 1)] =
-          physics::control_trig(physics::deg_to_rad(u[3 * b + 1]), bank);
-    }
+    const double bank_before = physics::deg_to_rad(committed_bank_deg_);
+    const double bank_j = physics::deg_to_rad(u[2]), bank_next = physics::deg_to_rad(u[5]);
+    auto row = [&](std::int64_t k, double phi_deg, double bank_rad) {
+      trial_.controls[static_cast<std::size_t>(k)] =
+          physics::control_trig(physics::deg_to_rad(phi_deg), bank_rad);
+    };
+    row(2 * j, u[0], bank_before);
+    row(2 * j + 1, u[1], bank_j);
+    row(2 * j + 2, u[3], bank_j);
+    row(2 * j + 3, u[4], bank_next);
   }
 
   // Beats j and j+1 from the committed state, at the coarse step.
@@ -137,40 +155,82 @@ class Planner {
     return means;
   }
 
+  // The horizontal axes the residuals and the bank law use: along the
+  // reference's direction where it moves, else along the body's heading.
+  struct TrackAxes {
+    glm::dvec3 along{0, 0, 1}, left{1, 0, 0};
+  };
+  TrackAxes axes_at(double t_s) const {
+    const glm::dvec3 v = reference_.velocity_at(t_s);
+    const double speed = std::hypot(v.x, v.z);
+    const double psi = speed > kHeadingSpeedM_S ? std::atan2(v.x, v.z) : state_.heading_rad;
+    return {{std::sin(psi), 0, std::cos(psi)}, {std::cos(psi), 0, -std::sin(psi)}};
+  }
+
+  // Where beat j (the committed beat's error carried forward and decaying over
+  // kCorrectionS) should be at its middle, and how fast.
+  struct BeatTarget {
+    glm::dvec3 position_m, velocity_m_s;
+  };
+  BeatTarget target_at(double mid_s) const {
+    const double decay = std::exp(-(mid_s - last_mid_s) / kCorrectionS);
+    return {reference_.position_at(mid_s) + last_error_m * decay,
+            reference_.velocity_at(mid_s) + last_velocity_error_m_s * decay -
+                last_error_m * decay / kCorrectionS};
+  }
+
+  // The residuals of φ's search: each beat's mean position and velocity, vertical
+  // and along the track, against its target. The lateral part is the bank's
+  // (bank_for_beat), so φ does not fight it.
   std::vector<double> residuals(std::int64_t j, const Controls& u,
                                 const std::array<double, 3>& previous) {
     const auto means = predict(j, u);
     std::vector<double> r;
-    r.reserve(22);
+    r.reserve(12);
     for (const BeatMeans& m : means) {
       // Aim to remove the present error over kCorrectionS, not in one beat: a
       // gentler schedule, and no chasing of the wing-beat's own sway.
-      const double decay = std::exp(-(m.mid_s - last_mid_s) / kCorrectionS);
-      const glm::dvec3 target = reference_.position_at(m.mid_s) + last_error_m * decay;
-      const glm::dvec3 target_v = reference_.velocity_at(m.mid_s) +
-                                  last_velocity_error_m_s * decay -
-                                  last_error_m * decay / kCorrectionS;
-      const glm::dvec3 dp = (m.position - target) / kPositionScaleM;
-      const glm::dvec3 dv = (m.velocity - target_v) / kVelocityScaleM_S;
-      for (int c = 0; c < 3; ++c) r.push_back(dp[c]);
-      for (int c = 0; c < 3; ++c) r.push_back(dv[c]);
-      // The heading along the reference's direction: a heading error now is a
-      // sideways drift beyond the horizon. Weighted out where the reference is slow.
-      const glm::dvec3 v = reference_.velocity_at(m.end_s);
-      const double speed2 = v.x * v.x + v.z * v.z;
-      const double weight = speed2 / (speed2 + kHeadingSpeedM_S * kHeadingSpeedM_S);
-      const double error = std::remainder(m.end_heading_rad - std::atan2(v.x, v.z), 2 * kPi);
-      r.push_back(planar_ ? 0.0 : weight * error / kHeadingScaleRad);
+      const BeatTarget target = target_at(m.mid_s);
+      const glm::dvec3 dp = (m.position - target.position_m) / kPositionScaleM;
+      const glm::dvec3 dv = (m.velocity - target.velocity_m_s) / kVelocityScaleM_S;
+      const glm::dvec3 along = axes_at(m.mid_s).along;
+      r.push_back(dp.y);
+      r.push_back(glm::dot(dp, along));
+      r.push_back(dv.y);
+      r.push_back(glm::dot(dv, along));
     }
-    for (int c = 0; c < 3; ++c) {
-      const double scale = c == 2 ? kBankChangeScaleDeg : kPhiChangeScaleDeg;
+    const glm::dvec3 v = reference_.velocity_at(means[0].mid_s);
+    const double hover = kHeadingSpeedM_S * kHeadingSpeedM_S /
+                         (glm::dot(v, v) + kHeadingSpeedM_S * kHeadingSpeedM_S);
+    const double scale =
+        kPhiChangeScaleCruiseDeg + (kPhiChangeScaleHoverDeg - kPhiChangeScaleCruiseDeg) * hover;
+    for (int c = 0; c < 2; ++c) {
       r.push_back((u[c] - previous[c]) / scale);
       r.push_back((u[c + 3] - u[c]) / scale);
     }
-    // A weak pull of the bank toward level: a bank no error asks for is not kept.
-    r.push_back(u[2] / kBankPullDeg);
-    r.push_back(u[5] / kBankPullDeg);
     return r;
+  }
+
+  // The bank of beat j: a coordinated turn, tan β = a_l / g (docs/flight-model-3d.md),
+  // for the reference's own lateral acceleration plus a critically damped pull
+  // onto the reference, from the last committed beat's lateral error.
+  double bank_for_beat(std::int64_t j) const {
+    if (planar_) return 0.0;
+    const double mid = beat_end_s(stroke_, j);  // the middle of the bank's hold
+    const double period = 1.0 / stroke_.frequency_hz;
+    const glm::dvec3 accel =
+        (reference_.velocity_at(mid + 0.5 * period) - reference_.velocity_at(mid - 0.5 * period)) /
+        period;
+    const glm::dvec3 left = axes_at(mid).left;
+    // The committed error, carried to this beat's middle at its rate.
+    const double ahead = mid - last_mid_s;
+    const double error = glm::dot(last_error_m + last_velocity_error_m_s * ahead, left);
+    const double rate = glm::dot(last_velocity_error_m_s, left);
+    const double wn = kLateralNaturalRad_S;
+    const double lateral =
+        glm::dot(accel, left) - wn * wn * error - 2 * kLateralDamping * wn * rate;
+    const double bank = physics::rad_to_deg(std::atan2(lateral, gravity_m_s2_));
+    return std::clamp(bank, -kBankMaxDeg, kBankMaxDeg);
   }
 
   static double cost(const std::vector<double>& r) {
@@ -199,7 +259,7 @@ class Planner {
       std::array<std::vector<double>, 6> jac;
       for (int c = 0; c < 6; ++c) {
         jac[c].assign(r.size(), 0.0);
-        if (planar_ && c % 3 == 2) continue;  // the bank stays 0
+        if (c % 3 == 2) continue;  // the bank is bank_for_beat's
         Controls v = u;
         v[c] += kStepDeg;
         const std::vector<double> rv = residuals(j, v, previous);
@@ -329,6 +389,8 @@ class Planner {
   FlightModel trial_;
   physics::StrokeParams stroke_;
   double h_ = 0;
+  double gravity_m_s2_ = 0;
+  double committed_bank_deg_ = 0;  // held by the upstroke of the beat being searched
   State state_{};
   std::int64_t step_index_ = 0;
   std::int64_t simulated_half_strokes_ = 0;

@@ -5,14 +5,16 @@
 // extension integrate for them, and replaying the schedule gives the same numbers.
 //
 // How: receding horizon over two beats. At each beat boundary, from the exact
-// state, Levenberg-Marquardt on finite differences fits the next two beats'
-// controls so that each beat's mean position and mean velocity match the
-// reference at the beat's middle (a beat does not depend on where it starts,
-// PLANNING-NOTES.md, so the search is small), with a weak pull toward the
-// previous beat's controls for a smooth schedule. Candidates are integrated with
-// a coarser RK4 step (40 per half-stroke); only the first beat is kept and is
-// then integrated at the scene's own step, so the next search starts from the
-// state the replay will have.
+// state, Levenberg-Marquardt on finite differences fits the next two beats' φ
+// so that each beat's mean position and mean velocity, vertical and along the
+// track, match the reference at the beat's middle (a beat does not depend on
+// where it starts, PLANNING-NOTES.md, so the search is small), with a pull
+// toward the previous beat's φ for a smooth schedule. The bank is a coordinated
+// turn for the path's lateral acceleration plus a damped pull onto the path,
+// held from each downstroke through the next upstroke (docs/flight-model-3d.md,
+// "Planning a turn"). Candidates are integrated with a coarser RK4 step (40 per
+// half-stroke); only the first beat is kept and is then integrated at the
+// scene's own step, so the next search starts from the state the replay will have.
 
 #include <cstdint>
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "plan/smooth_curve.h"
 
 namespace papilio::plan {
 namespace {
@@ -17,6 +18,10 @@ constexpr int kSamplesPerLeg = 100;
 // changes by more than about 0.2 m/s per beat outruns it. The model itself could
 // brake far harder (tens of m/s² at hover tilt).
 constexpr double kMaxTrackedAccelM_S2 = 2.0;
+// Likewise for turns: the planner banks by the coordinated-turn relation, and
+// past about 30° of bank the lift it loses asks for a very different tilt from one
+// beat to the next. The model could bank to 70° and more at cruise speed.
+constexpr double kMaxTrackedBankRad = 30.0 * 3.141592653589793 / 180.0;
 
 std::string waypoint_name(const PathSpec& path, std::size_t k) {
   const glm::dvec3& p = path.waypoints[k].position_m;
@@ -33,22 +38,6 @@ std::string number(double v) {
   return s.str();
 }
 
-// Centripetal Catmull-Rom (Barry-Goldman): no cusps or self-loops between points.
-glm::dvec3 catmull_rom(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
-                       const glm::dvec3& p3, double u) {
-  auto knot = [](double t, const glm::dvec3& a, const glm::dvec3& b) {
-    return t + std::max(std::sqrt(glm::length(b - a)), 1e-6);
-  };
-  const double t0 = 0, t1 = knot(t0, p0, p1), t2 = knot(t1, p1, p2), t3 = knot(t2, p2, p3);
-  const double t = t1 + (t2 - t1) * u;
-  const glm::dvec3 a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1;
-  const glm::dvec3 a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2;
-  const glm::dvec3 a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3;
-  const glm::dvec3 b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2;
-  const glm::dvec3 b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3;
-  return (t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2;
-}
-
 struct Curve {
   std::vector<glm::dvec3> point;
   std::vector<double> s;              // arc length
@@ -59,15 +48,9 @@ struct Curve {
 
 Curve sample_curve(const std::vector<glm::dvec3>& pts) {
   Curve c;
-  const std::size_t n = pts.size();
-  c.point.push_back(pts[0]);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const glm::dvec3 p0 = i > 0 ? pts[i - 1] : 2.0 * pts[0] - pts[1];
-    const glm::dvec3 p3 = i + 2 < n ? pts[i + 2] : 2.0 * pts[n - 1] - pts[n - 2];
-    for (int j = 1; j <= kSamplesPerLeg; ++j)
-      c.point.push_back(catmull_rom(p0, pts[i], pts[i + 1], p3, double(j) / kSamplesPerLeg));
-    c.waypoint.push_back(c.point.size() - 1);
-  }
+  c.point = sample_smooth_curve(pts, kSamplesPerLeg);
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    c.waypoint.push_back(i * static_cast<std::size_t>(kSamplesPerLeg));
   c.s.assign(c.point.size(), 0.0);
   for (std::size_t j = 1; j < c.point.size(); ++j)
     c.s[j] = c.s[j - 1] + glm::length(c.point[j] - c.point[j - 1]);
@@ -102,7 +85,8 @@ Timing time_curve(const PathSpec& path, const Curve& c, const std::vector<double
   for (std::size_t j = 1; j < n; ++j) {
     while (leg + 1 < c.waypoint.size() && j > c.waypoint[leg]) ++leg;
     double cap = leg_speed[leg];
-    const double lateral = kLimitMargin * limits.at(cap).max_lateral_accel_m_s2;
+    const double lateral = std::min(kLimitMargin * limits.at(cap).max_lateral_accel_m_s2,
+                                    limits.gravity_m_s2 * std::tan(kMaxTrackedBankRad));
     if (c.curvature[j] > 1e-9) cap = std::min(cap, std::sqrt(lateral / c.curvature[j]));
     const double climb = kLimitMargin * limits.hover.max_climb_m_s;
     if (std::abs(c.slope[j]) > 1e-9) cap = std::min(cap, climb / std::abs(c.slope[j]));

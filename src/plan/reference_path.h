@@ -1,6 +1,6 @@
 #pragma once
-// The motion the planner tracks: a smooth curve through the waypoints (centripetal
-// Catmull-Rom), flown at a speed profile that keeps to the model's limits
+// The motion the planner tracks: a smooth curve through the waypoints
+// (plan/smooth_curve.h), flown at a speed profile that keeps to the model's limits
 // (plan/flight_limits.h), with the hovers held. Infeasible requests are InputError
 // naming the waypoint and the limit.
 

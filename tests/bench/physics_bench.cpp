@@ -1,9 +1,12 @@
 // Times the default 20 s run (240,000 RK4 steps); target: under 100 ns per step.
 // Run: build/tests/bench/papilio_physics_bench --benchmark_repetitions=5
+#include <algorithm>
+
 #include <benchmark/benchmark.h>
 
 #include "physics/simulation.h"
 #include "physics/trim.h"
+#include "plan/plan_report.h"
 #include "plan/planner.h"
 
 namespace {
@@ -40,13 +43,19 @@ void BM_Plan20sThroughTenWaypoints(benchmark::State& state) {
     if (k == 10) w.hover_s = 2.0;
     path.waypoints.push_back(w);
   }
-  double seconds_flown = 0;
+  papilio::plan::Plan plan;
   for (auto _ : state) {
-    const auto plan = papilio::plan::plan_flight(paper_defaults(), path);
-    seconds_flown = plan.schedule.end_s;
+    plan = papilio::plan::plan_flight(paper_defaults(), path);
     benchmark::DoNotOptimize(plan.schedule.half_strokes.data());
   }
-  state.counters["flight_s"] = seconds_flown;
+  // How well it flies, so a faster planner cannot hide a worse flight.
+  const auto replay = papilio::physics::make_flight_model(paper_defaults(), plan.schedule);
+  const auto report = papilio::plan::evaluate_plan(replay, path, plan.reference);
+  double worst_miss = 0;
+  for (const auto& w : report.waypoints) worst_miss = std::max(worst_miss, w.miss_m);
+  state.counters["flight_s"] = plan.schedule.end_s;
+  state.counters["mean_dev_cm"] = 100 * report.mean_deviation_m;
+  state.counters["worst_miss_cm"] = 100 * worst_miss;
 }
 BENCHMARK(BM_Plan20sThroughTenWaypoints)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -53,7 +53,7 @@ TEST(PlanCommand, SimulateReplaysThePlannedScheduleToThePlansOwnTrajectory) {
     EXPECT_LT(w["hover_max_deviation_m"].get<double>(), 0.01);
     EXPECT_GT(w["reached_s"].get<double>(), 0.0);
   }
-  for (const char* key : {"rms_deviation_m", "max_deviation_m", "max_bank_deg", "planning_s",
+  for (const char* key : {"mean_deviation_m", "rms_deviation_m", "max_deviation_m", "max_bank_deg", "planning_s",
                           "half_strokes", "half_strokes_simulated", "duration_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   const std::string header = text_of(dir / "out/controls.csv").substr(0, 42);

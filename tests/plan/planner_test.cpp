@@ -95,22 +95,81 @@ TEST(Planner, ReachesATimedWaypointAtItsTime) {
   EXPECT_LT(f.report.waypoints[0].miss_m, kPassM);
 }
 
-TEST(Planner, TurnsNinetyDegreesOnAThreeMetreRadius) {
-  // Straight, a quarter circle of radius 3 m to the left (centre at x = 3, z = 4), straight.
+constexpr double kPi = 3.141592653589793;
+
+// Straight, a quarter circle of radius 3 m to the left (centre at x = 3, z = 4)
+// with a waypoint every 15°, straight.
+PathSpec quarter_turn() {
   PathSpec path;
   path.waypoints.push_back(at(0, 0, 4));
-  for (int deg = 30; deg <= 60; deg += 30) {
-    const double a = deg * 3.141592653589793 / 180;
+  for (int deg = 15; deg < 90; deg += 15) {
+    const double a = deg * kPi / 180;
     path.waypoints.push_back(at(3 - 3 * std::cos(a), 0, 4 + 3 * std::sin(a)));
   }
   path.waypoints.push_back(at(3, 0, 7));
   path.waypoints.push_back(at(7, 0, 7));
+  return path;
+}
+
+TEST(Planner, TurnsNinetyDegreesOnAThreeMetreRadius) {
+  const PathSpec path = quarter_turn();
   const Flown f = fly(path);
   for (std::size_t k = 0; k < path.waypoints.size(); ++k)
     EXPECT_LT(f.report.waypoints[k].miss_m, kPassM) << k;
-  EXPECT_LT(f.report.rms_deviation_m, 0.10);
+  EXPECT_LT(f.report.mean_deviation_m, 0.10);  // the bound for 3D paths
+  EXPECT_LT(f.report.max_deviation_m, 0.05);
   const auto& end = f.samples.back().state;
-  EXPECT_NEAR(end.heading_rad, 3.141592653589793 / 2, 0.1);  // now flying along +x
+  EXPECT_NEAR(end.heading_rad, kPi / 2, 0.1);  // now flying along +x
+}
+
+TEST(Planner, BanksAsACoordinatedTurnInASteadyTurn) {
+  // Over the middle of the quarter circle (the 15° to the 75° waypoint): the mean
+  // bank against tan β = v² / (g R), v the beat-averaged speed along the arc.
+  const PathSpec path = quarter_turn();
+  const Flown f = fly(path);
+  const double from = f.plan.reference.arrival_s[1], to = f.plan.reference.arrival_s[5];
+  double bank_sum = 0, span = 0;
+  for (std::size_t k = 0; k < f.plan.schedule.half_strokes.size(); ++k) {
+    const auto& stroke = physics::paper_defaults().stroke;
+    const double a = physics::half_stroke_start_s(stroke, static_cast<std::int64_t>(k));
+    const double b = physics::half_stroke_end_s(stroke, static_cast<std::int64_t>(k));
+    if (a < from || b > to) continue;
+    bank_sum += f.plan.schedule.half_strokes[k].bank_deg * (b - a);
+    span += b - a;
+  }
+  ASSERT_GT(span, 1.0);
+  const double bank_rad = bank_sum / span * kPi / 180;
+  const auto mean = beat_averaged_positions(f.samples, 0.1);
+  double arc = 0;
+  for (std::size_t i = 1; i < f.samples.size(); ++i)
+    if (f.samples[i].t_s > from && f.samples[i].t_s <= to)
+      arc += glm::length(mean[i] - mean[i - 1]);
+  const double v = arc / (to - from);
+  EXPECT_GT(v, 1.5);  // at cruise, not crawling round
+  const double coordinated = v * v / (physics::paper_defaults().air.gravity_m_s2 * 3.0);
+  EXPECT_NEAR(std::tan(bank_rad), coordinated, 0.15 * coordinated)
+      << "mean bank " << bank_rad * 180 / kPi << "° at " << v << " m/s";
+}
+
+TEST(Planner, FliesAFigureOfEightThroughFourWaypoints) {
+  // Lobes 4 m long either side of a crossing at (0, 0, 6): out left, back through
+  // the crossing, round the right lobe and through the crossing to the first point.
+  PathSpec path;
+  path.waypoints = {at(2.83, 0, 8), at(2.83, 0, 4), at(-2.83, 0, 8), at(-2.83, 0, 4),
+                    at(2.83, 0, 8)};
+  const Flown f = fly(path);
+  EXPECT_LT(f.report.mean_deviation_m, 0.10);  // the bound
+  EXPECT_LT(f.report.max_deviation_m, 0.15);
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k)
+    EXPECT_LT(f.report.waypoints[k].miss_m, 2 * kPassM) << k;
+  // It turns both ways, banked into each lobe.
+  double most_left = 0, most_right = 0;
+  for (const auto& h : f.plan.schedule.half_strokes) {
+    most_left = std::max(most_left, h.bank_deg);
+    most_right = std::min(most_right, h.bank_deg);
+  }
+  EXPECT_GT(most_left, 10.0);
+  EXPECT_LT(most_right, -10.0);
 }
 
 TEST(Planner, RefusesWhatTheModelCannotFlyNamingTheWaypointAndLimit) {
