@@ -106,7 +106,7 @@ else
   # its fix (the replay tests then keep it fixed).
   fuzz_dir="${build_dir}-fuzz"
   fuzz_plan=("scene_file 25000" "set_override 10000" "frame_list 500000" "frame_pattern 800000"
-             "model_import 8000")
+             "model_import 8000" "guide_csv 300000" "control_file 300000")
   CC=clang CXX=clang++ cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPILIO_FUZZ=ON \
     -DPAPILIO_SANITIZE=ON -DPAPILIO_BUILD_BENCHMARKS=OFF >/dev/null
   fuzz_targets=()

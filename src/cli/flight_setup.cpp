@@ -1,14 +1,25 @@
 #include "cli/flight_setup.h"
 
 #include <chrono>
+#include <filesystem>
 
 #include "io/controls/control_file.h"
+#include "io/guide/guide_file.h"
 
 namespace papilio::cli {
 
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
+  PlannedFlight p;
+  p.path = scene.path.value();
+  if (!scene.path_guide_file.empty()) {
+    std::filesystem::path file = scene.path_guide_file;
+    if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;
+    p.path.guide = io::read_guide(file, scene.path_guide_node);
+    p.path.source = file.string();
+    if (!scene.path_guide_node.empty()) p.path.source += " node '" + scene.path_guide_node + "'";
+  }
   const auto start = std::chrono::steady_clock::now();
-  PlannedFlight p{plan::plan_flight(scene.flight, scene.path.value()), 0.0};
+  p.plan = plan::plan_flight(scene.flight, p.path);
   p.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return p;
 }

@@ -19,11 +19,13 @@ inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls
 }
 
 struct PlannedFlight {
+  plan::PathSpec path;  // the scene's, with a guide file's keys read in
   plan::Plan plan;
   double planning_s = 0;  // wall-clock time of the search
 };
 
-// Plans the scene's [path] (InputError when it has none, or asks too much).
+// Plans the scene's [path], reading its guide file first if it names one
+// (InputError when it has none, or asks too much, or the guide is bad).
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene);
 
 // controls_file given: that schedule. Otherwise a scene with a [path] is planned

@@ -42,6 +42,8 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const PlannedFlig
   j["mean_deviation_m"] = r.mean_deviation_m;
   j["rms_deviation_m"] = r.rms_deviation_m;
   j["max_deviation_m"] = r.max_deviation_m;
+  j["mean_time_error_m"] = r.mean_time_error_m;
+  j["max_time_error_m"] = r.max_time_error_m;
   j["max_bank_deg"] = r.max_bank_deg;
   j["planning_s"] = p.planning_s;
   j["half_strokes"] = p.plan.schedule.half_strokes.size();
@@ -60,14 +62,14 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   const PlannedFlight planned = plan_scene_flight(config);
   const physics::FlightModel replay =
       physics::make_flight_model(config.flight, planned.plan.schedule);
-  const plan::PlanReport report = plan::evaluate_plan(replay, *config.path, planned.plan.reference);
+  const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
   io::prepare_output_folder(io::folder_of(o.out));
   io::write_control_schedule(o.out, planned.plan.schedule, config.flight.stroke);
   if (!o.trajectory.empty()) {
     io::prepare_output_folder(io::folder_of(o.trajectory));
     io::write_trajectory(o.trajectory, physics::record_flight(replay));
   }
-  const nlohmann::ordered_json j = report_json(*config.path, planned, report);
+  const nlohmann::ordered_json j = report_json(planned.path, planned, report);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else if (!common.quiet) {
@@ -78,9 +80,8 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
       std::cout << "waypoint " << w["index"] << ": reached at " << w["reached_s"]
                 << " s, missed by " << w["miss_m"].get<double>() * 100 << " cm\n";
     std::cout << "path deviation: mean " << report.mean_deviation_m * 100 << " cm, rms "
-              << report.rms_deviation_m * 100 << " cm, largest "
-              << report.max_deviation_m * 100 << " cm; largest bank " << report.max_bank_deg
-              << " deg\n";
+              << report.rms_deviation_m * 100 << " cm, largest " << report.max_deviation_m * 100
+              << " cm; largest bank " << report.max_bank_deg << " deg\n";
   }
   return 0;
 }

@@ -87,6 +87,7 @@ FlightLimits flight_limits(const physics::FlightModel& m) {
   FlightLimits l;
   l.max_speed_m_s = physics::max_forward_speed(m).closed_form_m_s;
   l.gravity_m_s2 = m.params.air.gravity_m_s2;
+  l.stroke_period_s = 1.0 / m.params.stroke.frequency_hz;
   constexpr int kTableRows = 9;
   l.table_step_m_s = l.max_speed_m_s / (kTableRows - 1);
   for (int i = 0; i < kTableRows; ++i) l.table.push_back(limits_at_speed(m, i * l.table_step_m_s));

@@ -31,7 +31,8 @@ SpeedLimits limits_at_speed(const physics::FlightModel& m, double forward_speed_
 struct FlightLimits {
   double max_speed_m_s = 0;  // MODEL.md §5's closed form
   double gravity_m_s2 = 0;
-  SpeedLimits hover;  // at forward speed 0
+  double stroke_period_s = 0;  // 1 / f: what "beat-mean" averages over
+  SpeedLimits hover;           // at forward speed 0
   // Limits at forward speed v, interpolated from a table over [0, max speed].
   SpeedLimits at(double forward_speed_m_s) const;
   std::vector<SpeedLimits> table;

@@ -1,6 +1,7 @@
 #pragma once
 // A path to fly (the scene's [path], README "Direct the flight"): waypoints with
-// optional timing, speed and hover. Plain data; the planner reads it.
+// optional timing, speed and hover, or a guide's timed keys. Plain data; the
+// planner reads it.
 
 #include <optional>
 #include <string>
@@ -17,14 +18,23 @@ struct Waypoint {
   double hover_s = 0;               // hold here this long (the last one: a landing spot)
 };
 
+// A guide: where to be when, as a DCC tool keys it (README "Direct the flight").
+struct GuideKey {
+  double t_s = 0;
+  glm::dvec3 position_m{0.0};
+};
+
+// Either waypoints or a guide.
 struct PathSpec {
   std::vector<Waypoint> waypoints;
+  std::vector<GuideKey> guide;    // times increasing, the first at the flight's start
   double cruise_speed_m_s = 2.0;  // between waypoints that set no speed or time
   std::string source = "[path]";  // where the path came from, for messages
 };
 
 // Bounds checked where a path is read: a 20 s flight has tens of waypoints.
 inline constexpr std::size_t kMaxWaypoints = 10'000;
+inline constexpr std::size_t kMaxGuideKeys = 1'000'000;  // an hour keyed at 240 fps
 inline constexpr double kMaxPathDurationS = 3600;
 
 }  // namespace papilio::plan

@@ -77,7 +77,7 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
     }
     report.waypoints.push_back(r);
   }
-  double sum = 0, sum_squares = 0;
+  double sum = 0, sum_squares = 0, time_sum = 0;
   int count = 0;
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(0.01 / interval)));
   for (std::size_t i = 0; i < s.size(); i += every) {
@@ -87,8 +87,12 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
     sum_squares += d * d;
     ++count;
     report.max_deviation_m = std::max(report.max_deviation_m, d);
+    const double late = glm::length(mean[i] - reference.position_at(s[i].t_s));
+    time_sum += late;
+    report.max_time_error_m = std::max(report.max_time_error_m, late);
   }
   report.mean_deviation_m = count ? sum / count : 0;
+  report.mean_time_error_m = count ? time_sum / count : 0;
   report.rms_deviation_m = count ? std::sqrt(sum_squares / count) : 0;
   for (const physics::ControlTrig& c : replay.controls)
     report.max_bank_deg = std::max(report.max_bank_deg, std::abs(physics::rad_to_deg(c.bank_rad)));

@@ -24,6 +24,10 @@ struct PlanReport {
   double mean_deviation_m = 0;
   double rms_deviation_m = 0;
   double max_deviation_m = 0;
+  // The same centre against where the reference is at that time (a guide's keys
+  // are timed, so are waypoints with time_s): how far behind or ahead it flies.
+  double mean_time_error_m = 0;
+  double max_time_error_m = 0;
   double max_bank_deg = 0;
 };
 

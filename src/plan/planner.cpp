@@ -28,7 +28,6 @@ constexpr double kCorrectionS = 0.25;  // time scale for removing a tracking err
 constexpr double kLateralNaturalRad_S = 3.0;
 constexpr double kLateralDamping = 0.7;
 constexpr double kHeadingSpeedM_S = 0.3;  // below it, the track's axes follow the body
-constexpr double kPi = 3.141592653589793;
 constexpr double kPhiMinDeg = -60, kPhiMaxDeg = 150, kBankMaxDeg = 60;
 
 // Beat j covers half-strokes 2j (up, the partial one for j = 0) and 2j + 1 (down).
@@ -408,6 +407,7 @@ Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
   const double end_s = plan.reference.end_s + 0.3;
   bool planar = true;
   for (const Waypoint& w : path.waypoints) planar = planar && w.position_m.x == 0.0;
+  for (const GuideKey& k : path.guide) planar = planar && k.position_m.x == 0.0;
   Planner planner(params, plan.reference, options, planar);
   plan.schedule = planner.run(end_s, plan.half_strokes_simulated);
   return plan;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "plan/guide_reference.h"
 #include "plan/smooth_curve.h"
 
 namespace papilio::plan {
@@ -205,6 +206,11 @@ glm::dvec3 ReferencePath::velocity_at(double t) const {
 
 ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
                               const FlightLimits& limits, double gravity) {
+  if (!path.guide.empty()) {
+    if (!path.waypoints.empty())
+      throw InputError(path.source + ": a path has waypoints or a guide, not both");
+    return build_guide_reference(path, start, limits);
+  }
   if (path.waypoints.empty()) throw InputError(path.source + ": a path needs a waypoint");
   std::vector<glm::dvec3> pts{start};
   for (std::size_t k = 0; k < path.waypoints.size(); ++k) {

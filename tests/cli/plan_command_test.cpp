@@ -53,8 +53,8 @@ TEST(PlanCommand, SimulateReplaysThePlannedScheduleToThePlansOwnTrajectory) {
     EXPECT_LT(w["hover_max_deviation_m"].get<double>(), 0.01);
     EXPECT_GT(w["reached_s"].get<double>(), 0.0);
   }
-  for (const char* key : {"mean_deviation_m", "rms_deviation_m", "max_deviation_m", "max_bank_deg", "planning_s",
-                          "half_strokes", "half_strokes_simulated", "duration_s"})
+  for (const char* key : {"mean_deviation_m", "rms_deviation_m", "max_deviation_m", "max_bank_deg",
+                          "planning_s", "half_strokes", "half_strokes_simulated", "duration_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   const std::string header = text_of(dir / "out/controls.csv").substr(0, 42);
   EXPECT_EQ(header, "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n");
@@ -74,6 +74,12 @@ TEST(PlanCommand, BadPathsAreExitTwoWithNothingWritten) {
       {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 4.0]\ntime_s = -1\n",
        "'path.waypoint[1].time_s' must be a number in (0, 3600]"},
       {"[path]\ncruise_speed_m_s = 2.0\n", "[path] needs at least one [[path.waypoint]]"},
+      {"[path]\nfile = \"g.csv\"\n[[path.waypoint]]\nposition_m = [0.0, 0.0, 4.0]\n",
+       "a guide file or [[path.waypoint]], not both"},
+      {"[path]\nnode = \"Guide\"\n", "node names a node of a guide file; add file"},
+      {"[path]\nfile = 3\n", "key 'path.file' must be a non-empty string"},
+      {"[path]\nfile = \"missing.csv\"\n", "missing.csv' cannot be read (missing or not a regular file)"},
+      {"[path]\nfile = \"g.csv\"\nnode = \"Guide\"\n", "a CSV guide has no nodes"},
   };
   for (const Case& c : cases) {
     std::ofstream(dir / "scene.toml") << c.scene;
@@ -82,6 +88,47 @@ TEST(PlanCommand, BadPathsAreExitTwoWithNothingWritten) {
     EXPECT_EQ(r.exit_code, 2) << c.scene;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  }
+}
+
+// A flight planned from waypoints (a climb into a left turn of radius 3 m),
+// exported as a DCC tool sees it, is the guide of a second plan: the body node
+// of the GLB, and the same flight as a CSV of t,x,y,z (a trajectory has them).
+TEST(PlanCommand, FollowsAGuideNodeOfItsOwnExportAndACsvGuide) {
+  const fs::path dir = fresh_folder("cli", "plan_guide");
+  std::ofstream(dir / "waypoints.toml") << R"([[path.waypoint]]
+position_m = [0.0, 0.5, 4.0]
+[[path.waypoint]]
+position_m = [0.4019, 0.5, 5.5]
+[[path.waypoint]]
+position_m = [1.5, 0.5, 6.598]
+[[path.waypoint]]
+position_m = [3.0, 0.5, 7.0]
+[[path.waypoint]]
+position_m = [5.0, 0.5, 7.0]
+)";
+  const std::string scene = " --scene " + (dir / "waypoints.toml").string();
+  ASSERT_EQ(
+      run_papilio("export --quiet" + scene + " --fps 30 --out " + (dir / "flight.glb").string())
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      run_papilio("plan --quiet" + scene + " --out " + (dir / "first.csv").string()).exit_code, 0);
+  ASSERT_EQ(run_papilio("simulate --quiet --controls " + (dir / "first.csv").string() +
+                        " --stride 400 --out " + (dir / "guide.csv").string())
+                .exit_code,
+            0);
+  for (const char* guide : {"file = \"flight.glb\"\nnode = \"body\"\n", "file = \"guide.csv\"\n"}) {
+    std::ofstream(dir / "guided.toml") << "[path]\n" << guide;
+    const CommandResult r = run_papilio("plan --scene " + (dir / "guided.toml").string() +
+                                        " --out " + (dir / "second.csv").string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << guide << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_LT(j["mean_deviation_m"].get<double>(), 0.10) << guide;  // the issue's 3D bound
+    // The keys are timed: within a timed waypoint's 5 cm at every time.
+    EXPECT_LT(j["max_time_error_m"].get<double>(), 0.05) << guide;
+    EXPECT_GT(j["max_bank_deg"].get<double>(), 5.0) << guide;  // banked into the turn
+    EXPECT_GT(j["duration_s"].get<double>(), 6.0) << guide;
   }
 }
 

@@ -8,7 +8,9 @@ set(papilio_fuzz_targets
   "set_override\;papilio_io_scene"
   "frame_list\;papilio_base"
   "frame_pattern\;papilio_io_frames"
-  "model_import\;papilio_io_model")
+  "model_import\;papilio_io_model"
+  "guide_csv\;papilio_io_guide"
+  "control_file\;papilio_io_controls")
 foreach(entry ${papilio_fuzz_targets})
   list(GET entry 0 name)
   list(GET entry 1 lib)

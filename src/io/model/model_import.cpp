@@ -1,8 +1,8 @@
 #include "io/model/model_import.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -186,7 +186,8 @@ constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
 // A file whose content is not what its extension says is refused too: assimp
 // would then try every importer on it, and one of them reads past a buffer
 // on a 66-byte non-GLB named .glb (found by the fuzzer).
-void check_model_header(const std::filesystem::path& path, std::uintmax_t file_bytes) {
+void check_model_header(const std::filesystem::path& path, std::uintmax_t file_bytes,
+                        const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   unsigned char header[20] = {};
   in.read(reinterpret_cast<char*>(header), sizeof header);
@@ -194,14 +195,14 @@ void check_model_header(const std::filesystem::path& path, std::uintmax_t file_b
   const bool is_glb = in.gcount() >= 12 && std::memcmp(header, "glTF", 4) == 0;
   if (extension == ".glb" && !is_glb) {
     throw InputError(
-        "model file " + path.string() +
+        what + " " + path.string() +
         " is not a GLB (binary glTF starts with \"glTF\"); check the file or its extension");
   }
   if (extension == ".gltf") {
     std::size_t first = 0;
     while (first < static_cast<std::size_t>(in.gcount()) && std::isspace(header[first])) ++first;
     if (first == static_cast<std::size_t>(in.gcount()) || header[first] != '{') {
-      throw InputError("model file " + path.string() +
+      throw InputError(what + " " + path.string() +
                        " is not a glTF (a JSON object); check the file or its extension");
     }
   }
@@ -213,7 +214,7 @@ void check_model_header(const std::filesystem::path& path, std::uintmax_t file_b
   const std::uintmax_t total = u32(8);
   const std::uintmax_t json = in.gcount() >= 20 ? u32(12) : 0;
   if (total > file_bytes || json + 20 > file_bytes) {
-    throw InputError("model file " + path.string() + " is not a valid GLB: its header claims " +
+    throw InputError(what + " " + path.string() + " is not a valid GLB: its header claims " +
                      std::to_string(std::max(total, json + 20)) + " bytes, the file has " +
                      std::to_string(file_bytes));
   }
@@ -221,17 +222,21 @@ void check_model_header(const std::filesystem::path& path, std::uintmax_t file_b
 
 }  // namespace
 
-scene::Model load_model(const std::filesystem::path& path) {
+void check_model_file(const std::filesystem::path& path, const std::string& what) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
-    throw InputError("model file " + path.string() + " does not exist or is not a regular file");
+    throw InputError(what + " " + path.string() + " does not exist or is not a regular file");
   }
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, error);
   if (error || file_bytes > kMaxModelFileBytes) {
-    throw InputError("model file " + path.string() + " is " + std::to_string(file_bytes) +
+    throw InputError(what + " " + path.string() + " is " + std::to_string(file_bytes) +
                      " bytes; a model file is at most " + std::to_string(kMaxModelFileBytes));
   }
-  check_model_header(path, file_bytes);
+  check_model_header(path, file_bytes, what);
+}
+
+scene::Model load_model(const std::filesystem::path& path) {
+  check_model_file(path, "model file");
   Assimp::Importer importer;
   // Points and lines have no place in a shaded mesh: drop them during SortByPType.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

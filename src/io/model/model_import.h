@@ -4,6 +4,7 @@
 // drive the body and wing nodes.
 
 #include <filesystem>
+#include <string>
 
 #include "scene/model.h"
 
@@ -14,5 +15,11 @@ namespace papilio::io {
 // (top) texel row of Image. Throws InputError naming the path when the
 // file is missing or assimp cannot read it.
 scene::Model load_model(const std::filesystem::path& path);
+
+// What load_model checks before assimp sees the file (it exists, is at most
+// 1 GiB, and a .glb/.gltf is what its extension says, with a GLB's header
+// lengths within the file): InputError "<what> <path> ..." otherwise. For any
+// other file handed to assimp (a guide).
+void check_model_file(const std::filesystem::path& path, const std::string& what);
 
 }  // namespace papilio::io

@@ -39,6 +39,9 @@ struct SceneConfig {
   scene::FrameSettings frame;     // [camera] and [environment]
   std::optional<bool> trail;      // unset: drawn for the side camera only
   std::optional<plan::PathSpec> path;  // [path]: a flight to plan (README "Direct the flight")
+  // [path] file (and node): a guide, read when the path is planned
+  // (io/guide/guide_file.h); relative to source_dir.
+  std::string path_guide_file, path_guide_node;
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

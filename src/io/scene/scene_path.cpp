@@ -10,6 +10,7 @@ namespace {
 
 // A butterfly's shot is metres to tens of metres; 10 km bounds any sane scene.
 constexpr double kMaxCoordinateM = 1e4;
+constexpr std::size_t kMaxNameBytes = 4096;
 
 double number(const toml::node& n, std::string_view key, double lo, double hi,
               std::string_view source, bool lo_open) {
@@ -68,10 +69,21 @@ std::string toml_location(std::string_view source, const toml::node& n) {
 void apply_path_section(const toml::table& section, std::string_view source, SceneConfig& config) {
   plan::PathSpec path = config.path.value_or(plan::PathSpec{});
   path.source = std::string(source) + " [path]";
+  bool has_file = false, has_speed = false;
   for (const auto& [key, value] : section) {
     const std::string k(key.str());
     if (k == "cruise_speed_m_s") {
       path.cruise_speed_m_s = number(value, "path.cruise_speed_m_s", 0, 100, source, true);
+    } else if (k == "file" || k == "node") {
+      const std::optional<std::string> text = value.value<std::string>();
+      if (!text || text->empty() || text->size() > kMaxNameBytes)
+        throw InputError(toml_location(source, value) + ": key 'path." + k +
+                         "' must be a non-empty string of at most " +
+                         std::to_string(kMaxNameBytes) + " bytes" +
+                         (k == "file" ? " (a guide: .csv with columns t,x,y,z, or .glb/.gltf/.fbx)"
+                                      : " (the animated node of a glTF/FBX guide)"));
+      (k == "file" ? config.path_guide_file : config.path_guide_node) = *text;
+      if (k == "file") has_file = true;
     } else if (k == "waypoint") {
       const toml::array* a = value.as_array();
       if (!a || !a->is_array_of_tables())
@@ -85,11 +97,22 @@ void apply_path_section(const toml::table& section, std::string_view source, Sce
         path.waypoints.push_back(read_waypoint(*a->get(i)->as_table(), i, source));
     } else {
       throw InputError(toml_location(source, value) + ": unknown key 'path." + k +
-                       "' ([path] has cruise_speed_m_s and [[path.waypoint]])");
+                       "' ([path] has cruise_speed_m_s and [[path.waypoint]], or file and node)");
     }
+    if (k == "cruise_speed_m_s") has_speed = true;
   }
-  if (path.waypoints.empty())
-    throw InputError(std::string(source) + ": [path] needs at least one [[path.waypoint]]");
+  if (has_file && !path.waypoints.empty())
+    throw InputError(std::string(source) +
+                     ": [path] has a guide file or [[path.waypoint]], not both");
+  if (has_file && has_speed)
+    throw InputError(
+        std::string(source) +
+        ": [path] cruise_speed_m_s is for waypoints; a guide file's keys set the speed");
+  if (!config.path_guide_node.empty() && config.path_guide_file.empty())
+    throw InputError(std::string(source) + ": [path] node names a node of a guide file; add file");
+  if (path.waypoints.empty() && config.path_guide_file.empty())
+    throw InputError(std::string(source) +
+                     ": [path] needs at least one [[path.waypoint]], or file = \"guide.csv\"");
   config.path = std::move(path);
 }
 

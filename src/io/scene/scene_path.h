@@ -7,6 +7,10 @@
 //   time_s = 2.0                      # optional
 //   hover_s = 1.5                     # optional
 //   speed_m_s = 2.0                   # optional
+// or a guide instead of waypoints:
+//   [path]
+//   file = "guide.glb"                # or guide.csv with columns t,x,y,z
+//   node = "Guide"                    # the animated node (glTF/FBX only)
 
 #include <string>
 #include <string_view>

@@ -1,0 +1,216 @@
+#include "io/guide/guide_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "base/input_error.h"
+#include "base/stop_request.h"
+#include "io/file/csv_table.h"
+#include "io/file/text_file.h"
+#include "io/model/model_import.h"
+
+namespace papilio::io {
+namespace {
+
+constexpr std::uintmax_t kMaxGuideCsvBytes = std::uintmax_t{256} << 20;
+constexpr double kMaxCoordinateM = 1e4;  // as a [[path.waypoint]]'s position_m
+
+std::size_t column(const CsvTable& table, std::string_view name, std::string_view source) {
+  for (std::size_t c = 0; c < table.header.size(); ++c)
+    if (table.header[c] == name) return c;
+  std::string found;
+  for (std::string_view h : table.header) {
+    if (!found.empty()) found += ',';
+    found.append(h);
+  }
+  throw InputError(std::string(source) + ": the header has no column '" + std::string(name) +
+                   "' (a guide has columns t,x,y,z; the header is '" + found + "')");
+}
+
+double bounded(double v, double lo, double hi, std::string_view what, const std::string& where) {
+  if (v < lo || v > hi) {
+    std::ostringstream s;
+    s << where << what << " must be in [" << lo << ", " << hi << "], got " << v;
+    throw InputError(s.str());
+  }
+  return v;
+}
+
+std::string guide_location(const std::filesystem::path& file, const std::string& node) {
+  return file.string() + " node '" + node + "'";
+}
+
+// Keyed value at time t of a channel's keys (LINEAR, held outside the keys).
+template <typename Key, typename Mix>
+auto sample(const Key* keys, unsigned count, double t, Mix mix) {
+  if (t <= keys[0].mTime) return keys[0].mValue;
+  for (unsigned i = 1; i < count; ++i)
+    if (t <= keys[i].mTime) {
+      const double span = keys[i].mTime - keys[i - 1].mTime;
+      const double f = span > 0 ? (t - keys[i - 1].mTime) / span : 1.0;
+      return mix(keys[i - 1].mValue, keys[i].mValue, static_cast<float>(f));
+    }
+  return keys[count - 1].mValue;
+}
+
+glm::dmat4 to_glm(const aiMatrix4x4& m) {
+  glm::dmat4 out;
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col)
+      out[col][row] = m[static_cast<unsigned>(row)][static_cast<unsigned>(col)];
+  return out;
+}
+
+// A node's local transform at tick t: its channel's keys where it has them,
+// else its rest transform's part.
+glm::dmat4 local_at(const aiNode& node, const aiNodeAnim* channel, double t) {
+  if (channel == nullptr) return to_glm(node.mTransformation);
+  aiVector3D rest_scale, rest_position;
+  aiQuaternion rest_rotation;
+  node.mTransformation.Decompose(rest_scale, rest_rotation, rest_position);
+  const auto lerp = [](const aiVector3D& a, const aiVector3D& b, float f) {
+    return a + (b - a) * f;
+  };
+  const auto slerp = [](const aiQuaternion& a, const aiQuaternion& b, float f) {
+    aiQuaternion out;
+    aiQuaternion::Interpolate(out, a, b, f);
+    return out;
+  };
+  const aiVector3D p = channel->mNumPositionKeys
+                           ? sample(channel->mPositionKeys, channel->mNumPositionKeys, t, lerp)
+                           : rest_position;
+  const aiQuaternion q = channel->mNumRotationKeys
+                             ? sample(channel->mRotationKeys, channel->mNumRotationKeys, t, slerp)
+                             : rest_rotation;
+  const aiVector3D s = channel->mNumScalingKeys
+                           ? sample(channel->mScalingKeys, channel->mNumScalingKeys, t, lerp)
+                           : rest_scale;
+  const glm::dquat rotation(q.w, q.x, q.y, q.z);
+  glm::dmat4 m = glm::mat4_cast(glm::normalize(rotation));
+  m[0] *= s.x;
+  m[1] *= s.y;
+  m[2] *= s.z;
+  m[3] = glm::dvec4(p.x, p.y, p.z, 1.0);
+  return m;
+}
+
+}  // namespace
+
+std::vector<plan::GuideKey> parse_guide_csv(std::string_view text, std::string_view source) {
+  const CsvTable table = parse_csv(text, source, plan::kMaxGuideKeys);
+  const std::size_t t = column(table, "t", source), x = column(table, "x", source),
+                    y = column(table, "y", source), z = column(table, "z", source);
+  std::vector<plan::GuideKey> keys;
+  keys.reserve(table.rows.size());
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    if ((i & 0xFFFF) == 0) throw_if_stop_requested();
+    const CsvRow& row = table.rows[i];
+    const std::string where = std::string(source) + ":" + std::to_string(row.line) + ": ";
+    plan::GuideKey k;
+    k.t_s = bounded(csv_number(row, t, table, source), 0, plan::kMaxPathDurationS, "t", where);
+    k.position_m.x =
+        bounded(csv_number(row, x, table, source), -kMaxCoordinateM, kMaxCoordinateM, "x", where);
+    k.position_m.y =
+        bounded(csv_number(row, y, table, source), -kMaxCoordinateM, kMaxCoordinateM, "y", where);
+    k.position_m.z =
+        bounded(csv_number(row, z, table, source), -kMaxCoordinateM, kMaxCoordinateM, "z", where);
+    keys.push_back(k);
+  }
+  return keys;
+}
+
+std::vector<plan::GuideKey> read_guide_csv(const std::filesystem::path& file) {
+  return parse_guide_csv(read_text_file(file, kMaxGuideCsvBytes, "guide file"), file.string());
+}
+
+std::vector<plan::GuideKey> read_guide_node(const std::filesystem::path& file,
+                                            const std::string& node_name) {
+  check_model_file(file, "guide file");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
+  if (scene == nullptr || scene->mRootNode == nullptr)
+    throw InputError("guide file " + file.string() + " cannot be read by assimp: " +
+                     importer.GetErrorString() + " (expected .glb, .gltf or .fbx)");
+  const std::string where = guide_location(file, node_name);
+  // The animated nodes, to name them when the asked one is missing or still.
+  std::string animated;
+  const aiNodeAnim* guide = nullptr;
+  const aiAnimation* animation = nullptr;
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a)
+    for (unsigned c = 0; c < scene->mAnimations[a]->mNumChannels; ++c) {
+      const aiNodeAnim* ch = scene->mAnimations[a]->mChannels[c];
+      if (ch->mNumPositionKeys > 1 && animated.size() < 400) {
+        animated += animated.empty() ? "'" : ", '";
+        animated += ch->mNodeName.C_Str();
+        animated += '\'';
+      }
+      if (guide == nullptr && node_name == ch->mNodeName.C_Str() && ch->mNumPositionKeys > 1) {
+        guide = ch;
+        animation = scene->mAnimations[a];
+      }
+    }
+  if (animated.empty()) animated = "none";
+  const aiNode* node = scene->mRootNode->FindNode(node_name.c_str());
+  if (node == nullptr)
+    throw InputError(where +
+                     ": no node of that name (nodes with animated translation: " + animated + ")");
+  if (guide == nullptr)
+    throw InputError(where +
+                     ": the node has no animated translation (at least two keys); nodes "
+                     "with animated translation: " +
+                     animated);
+  if (guide->mNumPositionKeys > plan::kMaxGuideKeys)
+    throw InputError(where + ": " + std::to_string(guide->mNumPositionKeys) +
+                     " translation keys; at most " + std::to_string(plan::kMaxGuideKeys));
+  if (!(animation->mTicksPerSecond > 0) || !std::isfinite(animation->mTicksPerSecond))
+    throw InputError(where + ": its animation has no time base (ticks per second)");
+  // Each ancestor's channel in the same animation, if it has one.
+  auto channel_of = [animation](const aiNode* n) -> const aiNodeAnim* {
+    for (unsigned c = 0; c < animation->mNumChannels; ++c)
+      if (animation->mChannels[c]->mNodeName == n->mName) return animation->mChannels[c];
+    return nullptr;
+  };
+  std::vector<plan::GuideKey> keys;
+  keys.reserve(guide->mNumPositionKeys);
+  for (unsigned i = 0; i < guide->mNumPositionKeys; ++i) {
+    if ((i & 0xFFFF) == 0) throw_if_stop_requested();
+    const double tick = guide->mPositionKeys[i].mTime;
+    glm::dmat4 world = local_at(*node, guide, tick);
+    for (const aiNode* p = node->mParent; p != nullptr; p = p->mParent)
+      world = local_at(*p, channel_of(p), tick) * world;
+    plan::GuideKey k;
+    k.t_s = tick / animation->mTicksPerSecond;
+    k.position_m = glm::dvec3(world[3]);
+    const std::string at = where + " key " + std::to_string(i + 1) + ": ";
+    bounded(k.t_s, 0, plan::kMaxPathDurationS, "t (s)", at);
+    for (int c = 0; c < 3; ++c)
+      bounded(k.position_m[c], -kMaxCoordinateM, kMaxCoordinateM, "the position (m)", at);
+    keys.push_back(k);
+  }
+  return keys;
+}
+
+std::vector<plan::GuideKey> read_guide(const std::filesystem::path& file, const std::string& node) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".csv") {
+    if (!node.empty())
+      throw InputError("guide file " + file.string() +
+                       ": a CSV guide has no nodes; 'node' is for glTF/FBX guides");
+    return read_guide_csv(file);
+  }
+  if (node.empty())
+    throw InputError("guide file " + file.string() +
+                     ": name the animated node to follow, node = \"Guide\" (a CSV guide, "
+                     "columns t,x,y,z, needs none)");
+  return read_guide_node(file, node);
+}
+
+}  // namespace papilio::io
