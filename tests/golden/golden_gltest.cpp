@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -35,12 +36,13 @@ constexpr int kWidth = 256;
 constexpr int kHeight = 144;
 constexpr int kUpstrokeFrame = 120;       // t = 2.0 s: θ = 0, ω = ω_max (mid-upstroke)
 constexpr int kFixedUpstrokeFrame = 612;  // t = 10.2 s: the same phase, near the fixed camera
+constexpr int kTurnBankFrame = 234;       // t = 3.9 s: mid-upstroke, mid-turn, facing the camera
 
 struct GoldenCase {
-  std::string name;                       // golden file is tests/golden/<name>.png
+  std::string name;  // golden file is tests/golden/<name>.png
   int frame = kUpstrokeFrame;
-  std::string what;                       // for GOLDEN_INFO.txt
-  std::vector<std::string> overrides;     // --set style, after the scene file
+  std::string what;                    // for GOLDEN_INFO.txt
+  std::vector<std::string> overrides;  // --set style, after the scene file
 };
 
 // Every golden, so any one test can write the whole GOLDEN_INFO.txt.
@@ -67,6 +69,11 @@ const std::vector<GoldenCase>& golden_cases() {
        "user scene file: [model] a generated .gltf+.bin (wing length 0.07 m, nodes Thorax/LeftWing/"
        "RightWing), --camera follow",
        {}},
+      {"turn_bank",
+       kTurnBankFrame,
+       "user scene file: [path] a 270° left turn of radius 1.2 m at 2 m/s, planned; heading "
+       "about 180° (flying at the camera), bank 18.5°; --camera follow --transparent",
+       {"camera.mode=\"follow\"", "render.transparent=true"}},
   };
   return cases;
 }
@@ -162,8 +169,9 @@ void check_golden(const std::string& name,
                 << "\n  expected: " << golden_path << "\n  actual:   " << kept_actual
                 << "\n  diff (|expected - actual| x16): "
                 << (c.same_size ? kept_diff.string() : std::string("(not written: sizes differ)"))
-                << "\n  goldens made by: " << recorded_renderer() << "\n  this run: GL_RENDERER: "
-                << r.gl_renderer << "; GL_VERSION: " << r.gl_version
+                << "\n  goldens made by: " << recorded_renderer()
+                << "\n  this run: GL_RENDERER: " << r.gl_renderer
+                << "; GL_VERSION: " << r.gl_version
                 << "\n  if the change is intended, regenerate with PAPILIO_UPDATE_GOLDENS=1";
 }
 
@@ -196,11 +204,16 @@ TEST(GoldenGLTest, UserModelThroughSceneFileMidUpstroke) {
   options.texture_size_px = 256;
   scene::Model model = tools::make_butterfly_model(options);
   for (scene::ModelNode& n : model.nodes) {
-    if (n.name == "butterfly") n.name = "Papilio_rig";
-    else if (n.name == "body") n.name = "Thorax";
-    else if (n.name == "thorax") n.name = "thorax_geo";
-    else if (n.name == "wing_left") n.name = "LeftWing";
-    else if (n.name == "wing_right") n.name = "RightWing";
+    if (n.name == "butterfly")
+      n.name = "Papilio_rig";
+    else if (n.name == "body")
+      n.name = "Thorax";
+    else if (n.name == "thorax")
+      n.name = "thorax_geo";
+    else if (n.name == "wing_left")
+      n.name = "LeftWing";
+    else if (n.name == "wing_right")
+      n.name = "RightWing";
   }
   io::write_gltf(model, dir / "user_butterfly.gltf", io::GltfFormat::gltf);
   ASSERT_TRUE(fs::exists(dir / "user_butterfly.bin"));
@@ -217,6 +230,63 @@ TEST(GoldenGLTest, UserModelThroughSceneFileMidUpstroke) {
              "mode = \"follow\"\n";
   }
   check_golden("user_model_upstroke", scene_path);
+}
+
+}  // namespace
+}  // namespace papilio::golden
+
+namespace papilio::golden {
+namespace {
+
+// The tilt of the butterfly's silhouette in a transparent frame: the angle of
+// the principal axis of its alpha coverage against the image rows, in degrees
+// (positive: falling to the right, image y down).
+double silhouette_tilt_deg(const papilio::Image& image) {
+  double w = 0, sx = 0, sy = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double a = image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4 + 3] / 255.0;
+      w += a;
+      sx += a * x;
+      sy += a * y;
+    }
+  const double cx = sx / w, cy = sy / w;
+  double xx = 0, yy = 0, xy = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double a = image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4 + 3] / 255.0;
+      xx += a * (x - cx) * (x - cx);
+      yy += a * (y - cy) * (y - cy);
+      xy += a * (x - cx) * (y - cy);
+    }
+  return 0.5 * std::atan2(2 * xy, xx - yy) * 180 / 3.141592653589793;
+}
+
+// A planned turn (issue 9): the bank the planner flies shows in the frame. The
+// golden guards the look; the silhouette's tilt is the check that the bank is
+// visible: the same camera sees the straight flight's wings level.
+TEST(GoldenGLTest, PlannedTurnShowsItsBank) {
+  const fs::path dir = work_dir("turn_bank_files");
+  const fs::path scene_path = dir / "turn.toml";
+  {
+    std::ofstream scene(scene_path);
+    scene << "# 3 m straight, then 270° to the left on a 1.2 m radius, then out.\n";
+    scene << "[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n";
+    for (int deg = 30; deg <= 270; deg += 30) {
+      const double a = deg * 3.141592653589793 / 180;
+      scene << "[[path.waypoint]]\nposition_m = [" << 1.2 - 1.2 * std::cos(a) << ", 0.0, "
+            << 3 + 1.2 * std::sin(a) << "]\n";
+    }
+    scene << "[[path.waypoint]]\nposition_m = [-1.3, 0.0, 1.8]\n";
+  }
+  check_golden("turn_bank", scene_path);
+  const double banked = silhouette_tilt_deg(read_png(golden_dir() / "turn_bank.png"));
+  const double level = silhouette_tilt_deg(read_png(golden_dir() / "transparent_upstroke.png"));
+  std::cout << "silhouette tilt: turning " << banked << "°, straight " << level << "°\n";
+  EXPECT_LT(std::abs(level), 3.0);
+  // Flying at the camera, a left bank drops the butterfly's left wing, on the
+  // image's right.
+  EXPECT_GT(banked, 10.0);
 }
 
 }  // namespace
