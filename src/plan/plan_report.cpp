@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "plan/body_position.h"
+
 namespace papilio::plan {
 namespace {
-
-glm::dvec3 position_of(const physics::State& x) { return {x.x_m, x.y_m, x.z_m}; }
 
 double distance_to_polyline(const glm::dvec3& p, const std::vector<glm::dvec3>& line) {
   double best = std::numeric_limits<double>::infinity();
@@ -25,7 +25,8 @@ double distance_to_polyline(const glm::dvec3& p, const std::vector<glm::dvec3>& 
 std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::TrajectorySample>& s,
                                                 double period_s) {
   std::vector<glm::dvec3> prefix(s.size() + 1, glm::dvec3(0.0));
-  for (std::size_t i = 0; i < s.size(); ++i) prefix[i + 1] = prefix[i] + position_of(s[i].state);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    prefix[i + 1] = prefix[i] + body_position_m(s[i].state);
   const double interval = s.size() > 1 ? s[1].t_s - s[0].t_s : 1.0;
   const auto half = static_cast<std::size_t>(std::lround(0.5 * period_s / interval));
   std::vector<glm::dvec3> mean(s.size());
@@ -52,14 +53,14 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
       const auto i =
           std::min(s.size() - 1, static_cast<std::size_t>(std::lround(*w.time_s / interval)));
       r.reached_s = s[i].t_s;
-      r.miss_m = glm::length(position_of(s[i].state) - w.position_m);
+      r.miss_m = glm::length(body_position_m(s[i].state) - w.position_m);
     } else {
       // Near the reference's own arrival: a figure of eight passes its centre twice.
       r.miss_m = std::numeric_limits<double>::infinity();
       const double from = reference.arrival_s[k] - 1.5, to = reference.departure_s[k] + 1.5;
       for (const auto& sample : s) {
         if (sample.t_s < from || sample.t_s > to) continue;
-        const double d = glm::length(position_of(sample.state) - w.position_m);
+        const double d = glm::length(body_position_m(sample.state) - w.position_m);
         if (d < r.miss_m) {
           r.miss_m = d;
           r.reached_s = sample.t_s;

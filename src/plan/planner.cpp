@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "base/stop_request.h"
+#include "plan/body_position.h"
 
 namespace papilio::plan {
 namespace {
@@ -43,8 +44,6 @@ struct BeatMeans {
   double mid_s = 0;
   double end_s = 0, end_heading_rad = 0;
 };
-
-glm::dvec3 position_of(const State& x) { return {x.x_m, x.y_m, x.z_m}; }
 
 double hover_delta_deg(const FlightModel& m) {
   // The symmetric pair 90° ± δ cancels the mean forward force; δ carries the weight.
@@ -128,7 +127,7 @@ class Planner {
     }
     std::array<BeatMeans, 2> means;
     for (int b = 0; b < 2; ++b) {
-      const glm::dvec3 start = position_of(x);
+      const glm::dvec3 start = body_position_m(x);
       glm::dvec3 integral(0.0);
       const double t0 = t;
       for (int half = 0; half < 2; ++half) {
@@ -140,15 +139,15 @@ class Planner {
                                                      (e - a) / (0.5 / stroke_.frequency_hz))));
         const double hc = (e - a) / n;
         for (int i = 0; i < n; ++i) {
-          const glm::dvec3 p0 = position_of(x);
+          const glm::dvec3 p0 = body_position_m(x);
           x = physics::step(trial_, a + i * hc, hc, x);
-          integral += 0.5 * hc * (p0 + position_of(x));
+          integral += 0.5 * hc * (p0 + body_position_m(x));
         }
         ++simulated_half_strokes_;
         t = e;
       }
       const double span = t - t0;
-      means[static_cast<std::size_t>(b)] = {integral / span, (position_of(x) - start) / span,
+      means[static_cast<std::size_t>(b)] = {integral / span, (body_position_m(x) - start) / span,
                                             0.5 * (t0 + t), t, x.heading_rad};
     }
     return means;
@@ -355,7 +354,7 @@ class Planner {
   void commit(std::int64_t j, const Controls& u) {
     set_rows(j, u);
     const std::int64_t last_row = 2 * j + 1;
-    const glm::dvec3 start = position_of(state_);
+    const glm::dvec3 start = body_position_m(state_);
     const double t_start = static_cast<double>(step_index_) * h_;
     glm::dvec3 integral(0.0);
     while (true) {
@@ -363,11 +362,11 @@ class Planner {
       const bool up = physics::stroke_at(stroke_, t_end).omega_rad_s > 0.0;
       if (physics::half_stroke_index(stroke_, t_end, up) > last_row) break;
       const double t = static_cast<double>(step_index_) * h_;
-      const glm::dvec3 p0 = position_of(state_);
+      const glm::dvec3 p0 = body_position_m(state_);
       state_ = physics::step_with(trial_, physics::kinematics_at(trial_, t),
                                   physics::kinematics_at(trial_, t + 0.5 * h_),
                                   physics::kinematics_at(trial_, t_end), h_, state_);
-      integral += 0.5 * h_ * (p0 + position_of(state_));
+      integral += 0.5 * h_ * (p0 + body_position_m(state_));
       ++step_index_;
     }
     const double t_stop = static_cast<double>(step_index_) * h_;
@@ -375,7 +374,7 @@ class Planner {
     last_mid_s = 0.5 * (t_start + t_stop);
     last_error_m = integral / span - reference_.position_at(last_mid_s);
     last_velocity_error_m_s =
-        (position_of(state_) - start) / span - reference_.velocity_at(last_mid_s);
+        (body_position_m(state_) - start) / span - reference_.velocity_at(last_mid_s);
     simulated_half_strokes_ += 2;
   }
 

@@ -155,13 +155,6 @@ std::string papers_schedule_csv() {
   return s.str();
 }
 
-std::string file_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(SimulateCommand, ReplayingThePapersScheduleEqualsSimulateBitForBit) {
   const fs::path controls = scratch("paper_controls.csv");
   std::ofstream(controls) << papers_schedule_csv();

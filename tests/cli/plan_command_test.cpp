@@ -14,13 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 constexpr const char* kHoverScene = R"([[path.waypoint]]
 position_m = [0.0, -0.5, 3.0]
 hover_s = 2.0
@@ -42,9 +35,9 @@ TEST(PlanCommand, SimulateReplaysThePlannedScheduleToThePlansOwnTrajectory) {
       run_papilio("simulate --quiet --controls " + (dir / "out/controls.csv").string() + " --out " +
                   (dir / "replayed.csv").string());
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
-  const std::string planned = text_of(dir / "planned.csv");
+  const std::string planned = file_text(dir / "planned.csv");
   EXPECT_GT(planned.size(), 1000u);
-  EXPECT_TRUE(planned == text_of(dir / "replayed.csv")) << "replay differs from the plan";
+  EXPECT_TRUE(planned == file_text(dir / "replayed.csv")) << "replay differs from the plan";
 
   const auto j = nlohmann::json::parse(plan.out);
   ASSERT_EQ(j["waypoints"].size(), 2u);
@@ -56,7 +49,7 @@ TEST(PlanCommand, SimulateReplaysThePlannedScheduleToThePlansOwnTrajectory) {
   for (const char* key : {"mean_deviation_m", "rms_deviation_m", "max_deviation_m", "max_bank_deg",
                           "planning_s", "half_strokes", "half_strokes_simulated", "duration_s"})
     EXPECT_TRUE(j.contains(key)) << key;
-  const std::string header = text_of(dir / "out/controls.csv").substr(0, 42);
+  const std::string header = file_text(dir / "out/controls.csv").substr(0, 42);
   EXPECT_EQ(header, "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n");
 }
 

@@ -10,28 +10,16 @@
 #include "plan/plan_report.h"
 #include "plan/planner.h"
 #include "support/input_error_of.h"
+#include "test_paths.h"
 
 namespace papilio::plan {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-
-Waypoint at(double x, double y, double z) {
-  Waypoint w;
-  w.position_m = {x, y, z};
-  return w;
-}
-
 // A flight keyed at 30 fps, as `papilio export` keys the body: a climb into a
 // left turn of radius 3 m, planned from waypoints.
 std::vector<GuideKey> keys_of_a_planned_turn() {
-  PathSpec path;
-  path.waypoints.push_back(at(0, 0.5, 4));
-  for (int deg = 15; deg < 90; deg += 15) {
-    const double a = deg * kPi / 180;
-    path.waypoints.push_back(at(3 - 3 * std::cos(a), 0.5, 4 + 3 * std::sin(a)));
-  }
-  path.waypoints.push_back(at(5, 0.5, 7));
+  PathSpec path = test_paths::quarter_turn(0.5, 5);
+  path.waypoints.erase(path.waypoints.end() - 2);  // out of the turn on a bend
   const Plan plan = plan_flight(physics::paper_defaults(), path);
   const auto replay = physics::make_flight_model(physics::paper_defaults(), plan.schedule);
   std::vector<GuideKey> keys;

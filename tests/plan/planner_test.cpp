@@ -9,6 +9,7 @@
 #include "physics/simulation.h"
 #include "plan/plan_report.h"
 #include "support/input_error_of.h"
+#include "test_paths.h"
 
 namespace papilio::plan {
 namespace {
@@ -29,12 +30,9 @@ Flown fly(const PathSpec& path) {
   return f;
 }
 
-Waypoint at(double x, double y, double z, double hover_s = 0) {
-  Waypoint w;
-  w.position_m = {x, y, z};
-  w.hover_s = hover_s;
-  return w;
-}
+using test_paths::at;
+using test_paths::kPi;
+using test_paths::quarter_turn;
 
 // The tolerance for passing a waypoint: 5 cm at closest approach.
 constexpr double kPassM = 0.05;
@@ -93,22 +91,6 @@ TEST(Planner, ReachesATimedWaypointAtItsTime) {
   const Flown f = fly(path);
   EXPECT_DOUBLE_EQ(f.report.waypoints[0].reached_s, 3.0);
   EXPECT_LT(f.report.waypoints[0].miss_m, kPassM);
-}
-
-constexpr double kPi = 3.141592653589793;
-
-// Straight, a quarter circle of radius 3 m to the left (centre at x = 3, z = 4)
-// with a waypoint every 15°, straight.
-PathSpec quarter_turn() {
-  PathSpec path;
-  path.waypoints.push_back(at(0, 0, 4));
-  for (int deg = 15; deg < 90; deg += 15) {
-    const double a = deg * kPi / 180;
-    path.waypoints.push_back(at(3 - 3 * std::cos(a), 0, 4 + 3 * std::sin(a)));
-  }
-  path.waypoints.push_back(at(3, 0, 7));
-  path.waypoints.push_back(at(7, 0, 7));
-  return path;
 }
 
 TEST(Planner, TurnsNinetyDegreesOnAThreeMetreRadius) {

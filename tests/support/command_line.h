@@ -51,6 +51,14 @@ inline CommandResult run_papilio(const std::string& args) {
   return run_command(std::string(PAPILIO_BINARY_DIR) + "/papilio " + args);
 }
 
+// A file's bytes as text (empty when it cannot be read).
+inline std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 // An empty folder under the build tree's test_scratch/GROUP/NAME.
 inline std::filesystem::path fresh_folder(const std::string& group, const std::string& name) {
   const std::filesystem::path dir =

@@ -8,6 +8,7 @@
 #include "base/stop_request.h"
 #include "io/file/atomic_file.h"
 #include "io/file/csv_table.h"
+#include "io/file/number_text.h"
 #include "io/file/text_file.h"
 
 namespace papilio::io {
@@ -49,12 +50,6 @@ double bounded(double value, double limit, std::string_view column, std::string_
     throw InputError(std::string(where) + std::string(column) + " must be within ±" +
                      std::to_string(static_cast<int>(limit)) + ", got " + std::to_string(value));
   return value;
-}
-
-void append_number(std::string& out, double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, r.ptr);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "base/stop_request.h"
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
+#include "io/file/number_text.h"
 
 namespace papilio::io {
 namespace {
@@ -35,13 +36,6 @@ std::array<double, 15> row_of(const physics::TrajectorySample& s) {
           s.state.heading_rad,
           s.forces.stroke.bank_rad,
           s.forces.fx_n};
-}
-
-// Shortest text that reads back to the same double.
-void append_number(std::string& out, double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, r.ptr);
 }
 
 }  // namespace
