@@ -62,8 +62,8 @@ TEST(Bake, PoseCarriesPositionPitchAndFlap) {
   EXPECT_EQ(p.body_position_m.y, p.state.y_m);
   EXPECT_EQ(p.body_position_m.z, p.state.z_m);
   EXPECT_NEAR(p.wing_theta_rad, M_PI / 2, 1e-9);
-  EXPECT_EQ(t.poses[1].body_pitch_rad, m.params.stroke.phi_up_rad);   // ω > 0
-  EXPECT_EQ(t.poses[8].body_pitch_rad, m.params.stroke.phi_down_rad); // t = 0.0667 s, ω < 0
+  EXPECT_EQ(t.poses[1].body_pitch_rad, m.params.stroke.phi_up_rad);    // ω > 0
+  EXPECT_EQ(t.poses[8].body_pitch_rad, m.params.stroke.phi_down_rad);  // t = 0.0667 s, ω < 0
 }
 
 TEST(Bake, PitchIsSharpByDefaultAndSmoothedOnlyWhenAsked) {
@@ -75,11 +75,27 @@ TEST(Bake, PitchIsSharpByDefaultAndSmoothedOnlyWhenAsked) {
   EXPECT_EQ(sharp, m.params.stroke.phi_up_rad);
 }
 
+TEST(Bake, PitchFollowsAScheduledFlightsPhiAndSmoothsAcrossItsReversals) {
+  // A schedule's φ per half-stroke (the hover pair 99.6° / 80.4°, MODEL.md §8):
+  // sharp, the pitch is the half-stroke's φ; smoothed over a whole stroke period
+  // it is their mean, the hovering body's 90°.
+  physics::FlightParams p = physics::paper_defaults();
+  const physics::FlightModel m =
+      physics::make_flight_model(p, physics::constant_schedule(p.stroke, 99.6, 80.4, 2.0));
+  EXPECT_NEAR(rendered_pitch_rad(m, 0.30, 0.0), physics::deg_to_rad(99.6), 1e-12);  // upstroke
+  EXPECT_NEAR(rendered_pitch_rad(m, 0.35, 0.0), physics::deg_to_rad(80.4), 1e-12);  // downstroke
+  EXPECT_NEAR(rendered_pitch_rad(m, 0.30, 0.1), physics::deg_to_rad(90.0),
+              physics::deg_to_rad(0.5));
+}
+
 TEST(Bake, MotionBlurSamplesSpanTheShutter) {
   const auto m = short_flight();
   // Frame 12 is t = 0.2 s, the start of an upstroke.
-  const Track t = bake_track(m, {.fps = 60, .first_frame = 12, .last_frame = 14,
-                                 .motion_blur_samples = 4, .shutter_fraction = 0.5});
+  const Track t = bake_track(m, {.fps = 60,
+                                 .first_frame = 12,
+                                 .last_frame = 14,
+                                 .motion_blur_samples = 4,
+                                 .shutter_fraction = 0.5});
   ASSERT_EQ(t.shutter_samples.size(), 3u);
   const auto& s = t.shutter_samples[0];
   ASSERT_EQ(s.size(), 4u);
