@@ -3,21 +3,78 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 
 #include "plan/body_position.h"
 
 namespace papilio::plan {
 namespace {
 
-double distance_to_polyline(const glm::dvec3& p, const std::vector<glm::dvec3>& line) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const glm::dvec3 a = line[i], ab = line[i + 1] - line[i];
-    const double len2 = glm::dot(ab, ab);
-    const double f = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, glm::length(p - (a + ab * f)));
+double distance_to_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double f = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + ab * f));
+}
+
+// The path's polyline in a uniform grid of cells, so the distance from a point
+// to the curve looks at the segments near it: a long path has a million points.
+class CurveIndex {
+ public:
+  explicit CurveIndex(const std::vector<glm::dvec3>& line) : line_(line) {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const glm::ivec3 lo = cell_of(glm::min(line[i], line[i + 1]));
+      const glm::ivec3 hi = cell_of(glm::max(line[i], line[i + 1]));
+      for (int x = lo.x; x <= hi.x; ++x)
+        for (int y = lo.y; y <= hi.y; ++y)
+          for (int z = lo.z; z <= hi.z; ++z) cells_[key({x, y, z})].push_back(i);
+    }
   }
-  return best;
+
+  // Searches shells of cells outward until the best distance found cannot be
+  // beaten by a farther shell; past kMaxShell, every segment.
+  double distance(const glm::dvec3& p) const {
+    if (line_.size() < 2) return line_.empty() ? 0.0 : glm::length(p - line_[0]);
+    const glm::ivec3 c = cell_of(p);
+    double best = std::numeric_limits<double>::infinity();
+    for (int r = 0; r <= kMaxShell; ++r) {
+      for (int x = -r; x <= r; ++x)
+        for (int y = -r; y <= r; ++y)
+          for (int z = -r; z <= r; ++z) {
+            if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;
+            const auto it = cells_.find(key(c + glm::ivec3(x, y, z)));
+            if (it == cells_.end()) continue;
+            for (std::size_t i : it->second)
+              best = std::min(best, distance_to_segment(p, line_[i], line_[i + 1]));
+          }
+      if (best <= r * kCellM) return best;
+    }
+    for (std::size_t i = 0; i + 1 < line_.size(); ++i)
+      best = std::min(best, distance_to_segment(p, line_[i], line_[i + 1]));
+    return best;
+  }
+
+ private:
+  static constexpr double kCellM = 0.25;
+  static constexpr int kMaxShell = 8;
+  static glm::ivec3 cell_of(const glm::dvec3& p) { return glm::ivec3(glm::floor(p / kCellM)); }
+  static std::uint64_t key(const glm::ivec3& c) {
+    // Coordinates are bounded (|x| <= 1e4 m: 40000 cells), so 21 bits each suffice.
+    auto part = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFF; };
+    return part(c.x) << 42 | part(c.y) << 21 | part(c.z);
+  }
+  const std::vector<glm::dvec3>& line_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+// Samples (at a constant interval from t = 0) whose time lies in [from, to].
+std::pair<std::size_t, std::size_t> samples_between(std::size_t count, double interval, double from,
+                                                    double to) {
+  const auto index = [&](double t) {
+    return static_cast<std::size_t>(std::clamp(t / interval, 0.0, static_cast<double>(count)));
+  };
+  return {index(from), std::min(count, index(to) + 2)};
 }
 
 }  // namespace
@@ -58,7 +115,9 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
       // Near the reference's own arrival: a figure of eight passes its centre twice.
       r.miss_m = std::numeric_limits<double>::infinity();
       const double from = reference.arrival_s[k] - 1.5, to = reference.departure_s[k] + 1.5;
-      for (const auto& sample : s) {
+      const auto [first, end] = samples_between(s.size(), interval, from, to);
+      for (std::size_t i = first; i < end; ++i) {
+        const auto& sample = s[i];
         if (sample.t_s < from || sample.t_s > to) continue;
         const double d = glm::length(body_position_m(sample.state) - w.position_m);
         if (d < r.miss_m) {
@@ -71,7 +130,8 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
       r.hover_max_deviation_m = 0;
       const double from = reference.arrival_s[k] + 0.5 * period;
       const double to = reference.departure_s[k] - 0.5 * period;
-      for (std::size_t i = 0; i < s.size(); ++i)
+      const auto [first, end] = samples_between(s.size(), interval, from, to);
+      for (std::size_t i = first; i < end; ++i)
         if (s[i].t_s >= from && s[i].t_s <= to)
           r.hover_max_deviation_m =
               std::max(r.hover_max_deviation_m, glm::length(mean[i] - w.position_m));
@@ -81,9 +141,10 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
   double sum = 0, sum_squares = 0, time_sum = 0;
   int count = 0;
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(0.01 / interval)));
+  const CurveIndex curve(reference.curve_m);
   for (std::size_t i = 0; i < s.size(); i += every) {
     if (s[i].t_s > reference.end_s) break;
-    const double d = distance_to_polyline(mean[i], reference.curve_m);
+    const double d = curve.distance(mean[i]);
     sum += d;
     sum_squares += d * d;
     ++count;

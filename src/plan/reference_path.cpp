@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "plan/guide_reference.h"
 #include "plan/smooth_curve.h"
 
@@ -71,8 +72,58 @@ Curve sample_curve(const std::vector<glm::dvec3>& pts) {
   return c;
 }
 
-// Time at each curve point for given leg cruise speeds: limits, then the
-// acceleration passes (v² grows by at most 2 a Δs), then hovers held.
+// The speed cap of curve point j on its leg (cruise speed, turn and climb
+// limits), before the acceleration passes.
+double speed_cap(const Curve& c, std::size_t j, double leg_speed, const FlightLimits& limits) {
+  double cap = leg_speed;
+  const double lateral = std::min(kLimitMargin * limits.at(cap).max_lateral_accel_m_s2,
+                                  limits.gravity_m_s2 * std::tan(kMaxTrackedBankRad));
+  if (c.curvature[j] > 1e-9) cap = std::min(cap, std::sqrt(lateral / c.curvature[j]));
+  const double climb = kLimitMargin * limits.hover.max_climb_m_s;
+  if (std::abs(c.slope[j]) > 1e-9) cap = std::min(cap, climb / std::abs(c.slope[j]));
+  return cap;
+}
+
+// A waypoint's own cap: zero for a hover, its speed_m_s.
+double waypoint_cap(const Waypoint& w, double cap) {
+  if (w.hover_s > 0) cap = 0;
+  if (w.speed_m_s) cap = std::min(cap, *w.speed_m_s);
+  return cap;
+}
+
+double tracked_accel(const FlightLimits& limits) {
+  return std::min(kLimitMargin * limits.hover.max_forward_accel_m_s2, kMaxTrackedAccelM_S2);
+}
+
+// v² grows by at most 2 a Δs, forward over [from, to] and backward over [from, to].
+void accelerate(std::vector<double>& v, const Curve& c, std::size_t from, std::size_t to,
+                double accel) {
+  for (std::size_t j = from + 1; j <= to; ++j)
+    v[j] = std::min(v[j], std::sqrt(v[j - 1] * v[j - 1] + 2 * accel * (c.s[j] - c.s[j - 1])));
+}
+void brake(std::vector<double>& v, const Curve& c, std::size_t from, std::size_t to, double accel) {
+  for (std::size_t j = to; j-- > from;)
+    v[j] = std::min(v[j], std::sqrt(v[j + 1] * v[j + 1] + 2 * accel * (c.s[j + 1] - c.s[j])));
+}
+
+// Every point's cap for given leg cruise speeds (the flight starts at rest).
+std::vector<double> speed_caps(const PathSpec& path, const Curve& c,
+                               const std::vector<double>& leg_speed, const FlightLimits& limits) {
+  const std::size_t n = c.point.size();
+  std::vector<double> v(n, 0.0);
+  std::size_t leg = 0;
+  for (std::size_t j = 1; j < n; ++j) {
+    while (leg + 1 < c.waypoint.size() && j > c.waypoint[leg]) ++leg;
+    v[j] = speed_cap(c, j, leg_speed[leg], limits);
+  }
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k)
+    v[c.waypoint[k]] = waypoint_cap(path.waypoints[k], v[c.waypoint[k]]);
+  v[0] = 0;
+  return v;
+}
+
+// Time at each curve point for given leg cruise speeds: caps, then the
+// acceleration passes, then hovers held.
 struct Timing {
   std::vector<double> t;  // when the reference is at point j (before its hover)
   std::vector<double> v;
@@ -81,31 +132,9 @@ struct Timing {
 Timing time_curve(const PathSpec& path, const Curve& c, const std::vector<double>& leg_speed,
                   const FlightLimits& limits) {
   const std::size_t n = c.point.size();
-  std::vector<double> v(n, 0.0);
-  std::size_t leg = 0;
-  for (std::size_t j = 1; j < n; ++j) {
-    while (leg + 1 < c.waypoint.size() && j > c.waypoint[leg]) ++leg;
-    double cap = leg_speed[leg];
-    const double lateral = std::min(kLimitMargin * limits.at(cap).max_lateral_accel_m_s2,
-                                    limits.gravity_m_s2 * std::tan(kMaxTrackedBankRad));
-    if (c.curvature[j] > 1e-9) cap = std::min(cap, std::sqrt(lateral / c.curvature[j]));
-    const double climb = kLimitMargin * limits.hover.max_climb_m_s;
-    if (std::abs(c.slope[j]) > 1e-9) cap = std::min(cap, climb / std::abs(c.slope[j]));
-    v[j] = cap;
-  }
-  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
-    const Waypoint& w = path.waypoints[k];
-    const std::size_t j = c.waypoint[k];
-    if (w.hover_s > 0) v[j] = 0;
-    if (w.speed_m_s) v[j] = std::min(v[j], *w.speed_m_s);
-  }
-  v[0] = 0;  // the flight starts at rest
-  const double accel =
-      std::min(kLimitMargin * limits.hover.max_forward_accel_m_s2, kMaxTrackedAccelM_S2);
-  for (std::size_t j = 1; j < n; ++j)
-    v[j] = std::min(v[j], std::sqrt(v[j - 1] * v[j - 1] + 2 * accel * (c.s[j] - c.s[j - 1])));
-  for (std::size_t j = n - 1; j-- > 0;)
-    v[j] = std::min(v[j], std::sqrt(v[j + 1] * v[j + 1] + 2 * accel * (c.s[j + 1] - c.s[j])));
+  std::vector<double> v = speed_caps(path, c, leg_speed, limits);
+  accelerate(v, c, 0, n - 1, tracked_accel(limits));
+  brake(v, c, 0, n - 1, tracked_accel(limits));
   Timing timing{std::vector<double>(n, 0.0), v};
   std::size_t next_waypoint = 0;
   for (std::size_t j = 1; j < n; ++j) {
@@ -145,17 +174,25 @@ void check_speeds(const PathSpec& path, const Curve& c, const FlightLimits& limi
   }
 }
 
+// Where and how fast the reference leaves the last timed waypoint.
+struct Entry {
+  double t_s = 0, v_m_s = 0;  // t_s before that waypoint's hover
+};
+
 // Scales the cruise speed of the legs since the last timed waypoint so that waypoint k is
-// reached at its time_s.
-void meet_time(const PathSpec& path, const Curve& c, std::size_t first_leg, std::size_t k,
-               std::vector<double>& leg_speed, const FlightLimits& limits) {
+// reached at its time_s, and returns how it arrives there. Only those legs' points are
+// timed for each trial: the flight up to them is `before`, and what comes after brakes
+// them by `envelope` (the backward pass of the initial caps, which legs past k still
+// have), so planning n timed waypoints is linear in n.
+Entry meet_time(const PathSpec& path, const Curve& c, std::size_t first_leg, std::size_t k,
+                std::vector<double>& leg_speed, const FlightLimits& limits, const Entry& before,
+                const std::vector<double>& envelope) {
   const double target = *path.waypoints[k].time_s;
-  const glm::dvec3 from = first_leg == 0 ? c.point.front() : c.point[c.waypoint[first_leg - 1]];
-  const double start_t = first_leg == 0
-                             ? 0.0
-                             : time_curve(path, c, leg_speed, limits).t[c.waypoint[first_leg - 1]] +
-                                   path.waypoints[first_leg - 1].hover_s;
-  const double rise = path.waypoints[k].position_m.y - from.y;
+  const std::size_t from = first_leg == 0 ? 0 : c.waypoint[first_leg - 1], to = c.waypoint[k];
+  const glm::dvec3 start = c.point[from];
+  const double start_t =
+      before.t_s + (first_leg == 0 ? 0.0 : path.waypoints[first_leg - 1].hover_s);
+  const double rise = path.waypoints[k].position_m.y - start.y;
   const double available = target - start_t;
   if (available <= 0)
     throw InputError(waypoint_name(path, k) + ": time_s = " + number(target) +
@@ -166,10 +203,27 @@ void meet_time(const PathSpec& path, const Curve& c, std::size_t first_leg, std:
                      number(available) + " s needs " + number(rise / available) +
                      " m/s, above the model's largest climb rate, " +
                      number(limits.hover.max_climb_m_s) + " m/s (best lift against body drag)");
+  const double accel = tracked_accel(limits);
+  std::vector<double> v(c.point.size(), 0.0);
   auto arrival = [&](double scale) {
-    std::vector<double> trial = leg_speed;
-    for (std::size_t leg = first_leg; leg <= k; ++leg) trial[leg] = scale;
-    return time_curve(path, c, trial, limits).t[c.waypoint[k]];
+    throw_if_stop_requested();
+    std::size_t leg = first_leg;
+    v[from] = before.v_m_s;
+    for (std::size_t j = from + 1; j <= to; ++j) {
+      while (j > c.waypoint[leg]) ++leg;
+      v[j] = speed_cap(c, j, scale, limits);
+      if (j == c.waypoint[leg]) v[j] = waypoint_cap(path.waypoints[leg], v[j]);
+    }
+    accelerate(v, c, from, to, accel);
+    if (to + 1 < c.point.size())
+      v[to] = std::min(v[to], std::sqrt(envelope[to + 1] * envelope[to + 1] +
+                                        2 * accel * (c.s[to + 1] - c.s[to])));
+    brake(v, c, from, to, accel);
+    double t = start_t;
+    for (std::size_t j = from + 1; j <= to; ++j)
+      t += 2 * (c.s[j] - c.s[j - 1]) / std::max(v[j - 1] + v[j], 1e-6);
+    for (std::size_t w = first_leg; w < k; ++w) t += path.waypoints[w].hover_s;
+    return t;
   };
   const double fastest = 0.95 * limits.max_speed_m_s;
   if (arrival(fastest) > target + 1e-3)
@@ -186,6 +240,8 @@ void meet_time(const PathSpec& path, const Curve& c, std::size_t first_leg, std:
     (arrival(mid) > target ? lo : hi) = mid;
   }
   for (std::size_t leg = first_leg; leg <= k; ++leg) leg_speed[leg] = hi;
+  const double arrived = arrival(hi);
+  return {arrived, v[to]};
 }
 
 }  // namespace
@@ -224,9 +280,12 @@ ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
   std::vector<double> leg_speed(path.waypoints.size(),
                                 std::min(path.cruise_speed_m_s, 0.9 * limits.max_speed_m_s));
   std::size_t first_untimed_leg = 0;
+  std::vector<double> envelope = speed_caps(path, c, leg_speed, limits);
+  brake(envelope, c, 0, envelope.size() - 1, tracked_accel(limits));
+  Entry so_far;
   for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
     if (!path.waypoints[k].time_s) continue;
-    meet_time(path, c, first_untimed_leg, k, leg_speed, limits);
+    so_far = meet_time(path, c, first_untimed_leg, k, leg_speed, limits, so_far, envelope);
     first_untimed_leg = k + 1;
   }
   const Timing timing = time_curve(path, c, leg_speed, limits);
@@ -243,6 +302,9 @@ ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
                      number(kMaxPathDurationS) + " s are planned");
   // Sample by time: the point whose time brackets t (a hover holds its point).
   const auto samples = static_cast<std::size_t>(std::ceil(r.end_s / r.dt_s)) + 2;
+  std::vector<double> hold_at(c.point.size(), 0.0);  // a hover's hold, by curve point
+  for (std::size_t k = 0; k < c.waypoint.size(); ++k)
+    hold_at[c.waypoint[k]] = path.waypoints[k].hover_s;
   std::size_t j = 0;
   for (std::size_t i = 0; i < samples; ++i) {
     const double t = static_cast<double>(i) * r.dt_s;
@@ -253,9 +315,7 @@ ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
     }
     // Within [t_j, t_j+1) the point moves only after t_j's hover (if any) ends.
     const double moving = timing.t[j + 1] - timing.t[j];
-    double hold = 0;
-    for (std::size_t k = 0; k < c.waypoint.size(); ++k)
-      if (c.waypoint[k] == j) hold = path.waypoints[k].hover_s;
+    const double hold = hold_at[j];
     const double f = std::clamp((t - timing.t[j] - hold) / std::max(moving - hold, 1e-9), 0.0, 1.0);
     r.position_m.push_back(c.point[j] + (c.point[j + 1] - c.point[j]) * f);
   }

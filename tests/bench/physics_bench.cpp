@@ -1,6 +1,7 @@
 // Times the default 20 s run (240,000 RK4 steps); target: under 100 ns per step.
 // Run: build/tests/bench/papilio_physics_bench --benchmark_repetitions=5
 #include <algorithm>
+#include <cmath>
 
 #include <benchmark/benchmark.h>
 
@@ -58,6 +59,32 @@ void BM_Plan20sThroughTenWaypoints(benchmark::State& state) {
   state.counters["worst_miss_cm"] = 100 * worst_miss;
 }
 BENCHMARK(BM_Plan20sThroughTenWaypoints)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Timed waypoints every 0.3 m along a gentle weave at 1 m/s: the reference's
+// timing and the search are linear in their number (a dense timed path is a
+// guide in all but name). Compare the time per waypoint across the sizes.
+void BM_PlanManyTimedWaypoints(benchmark::State& state) {
+  papilio::plan::PathSpec path;
+  for (int k = 10; k < 10 + state.range(0); ++k) {
+    papilio::plan::Waypoint w;
+    const double z = 0.3 * k;
+    w.position_m = {0.5 * std::sin(z / 5), 0.0, z};
+    w.time_s = 3 + (z - 3) / 1.0;
+    path.waypoints.push_back(w);
+  }
+  for (auto _ : state) {
+    const auto plan = papilio::plan::plan_flight(paper_defaults(), path);
+    benchmark::DoNotOptimize(plan.schedule.half_strokes.data());
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_PlanManyTimedWaypoints)
+    ->Arg(100)
+    ->Arg(400)
+    ->Arg(1600)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
 
 }  // namespace
 
