@@ -10,7 +10,8 @@
 namespace papilio::plan {
 namespace {
 
-constexpr double kSettleS = 1.3;  // past the last key: the planner's settling, and margin
+constexpr double kSettleS = 1.3;
+constexpr double kMinKeySpacingS = 1e-6;  // past the last key: the planner's settling, and margin
 
 std::string number(double v) {
   std::ostringstream s;
@@ -38,11 +39,13 @@ void check_keys(const PathSpec& path, const glm::dvec3& start) {
     throw InputError(path.source + ": its keys run from t = " + number(g.front().t_s) + " to " +
                      number(g.back().t_s) + " s; a guide lies within [0, " +
                      number(kMaxPathDurationS) + "] s");
+  // At least 1 µs apart: the spline divides by the spacing.
   for (std::size_t k = 1; k < g.size(); ++k)
-    if (!(g[k].t_s > g[k - 1].t_s))
+    if (!(g[k].t_s >= g[k - 1].t_s + kMinKeySpacingS))
       throw InputError(path.source + ": key " + std::to_string(k + 1) +
                        " (t = " + number(g[k].t_s) + " s) is not after key " + std::to_string(k) +
-                       " (t = " + number(g[k - 1].t_s) + " s); times must increase");
+                       " (t = " + number(g[k - 1].t_s) +
+                       " s); times must increase, by at least 1 µs");
   if (glm::length(g.front().position_m - start) > 0.01)
     throw InputError(path.source + ": the guide starts at " + vector_text(g.front().position_m) +
                      " but the flight starts at " + vector_text(start) +

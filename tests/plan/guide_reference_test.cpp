@@ -69,6 +69,9 @@ TEST(GuideReference, RefusesAGuideTheModelCannotFlyNamingTheTimeAndLimit) {
   EXPECT_NE(message({{0, {0, 0, 0}}, {0.5, {0, 0, 1}}, {0.5, {0, 0, 2}}})
                 .find("key 3 (t = 0.5 s) is not after key 2 (t = 0.5 s)"),
             std::string::npos);
+  EXPECT_NE(message({{0, {0, 0, 0}}, {1e-300, {0, 0, 1e-3}}})
+                .find("times must increase, by at least 1 µs"),
+            std::string::npos);
   EXPECT_NE(message({{0, {1, 0, 0}}, {1, {1, 0, 1}}})
                 .find("the guide starts at [1, 0, 0] but the flight starts at [0, 0, 0]"),
             std::string::npos);
