@@ -149,13 +149,12 @@ int analyze_max_speed(const AnalyzeOptions& o) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "body area A_b = " << c.flight.butterfly.body_area_m2 * 1e4 << " cm^2, omega = "
-            << m.omega_rad_s << " rad/s\n"
+  std::cout << "body area A_b = " << c.flight.butterfly.body_area_m2 * 1e4
+            << " cm^2, omega = " << m.omega_rad_s << " rad/s\n"
             << "largest forward speed, 1 cm/s sweep: " << m.sweep_m_s * 100 << " cm/s (best tilt "
             << m.best_phi_deg << " deg)\n"
-            << "closed form L w (8 S2 / (27 L^2 A_b))^(1/3): " << m.closed_form_m_s * 100
-            << " cm/s" << (m.closed_form_valid ? "" : " (outside its validity: sin phi* > 1)")
-            << "\n"
+            << "closed form L w (8 S2 / (27 L^2 A_b))^(1/3): " << m.closed_form_m_s * 100 << " cm/s"
+            << (m.closed_form_valid ? "" : " (outside its validity: sin phi* > 1)") << "\n"
             << "(the paper reports 380 cm/s, which this model gives at A_b = 1.53 cm^2)\n";
   return 0;
 }
@@ -175,8 +174,8 @@ void register_analyze(CLI::App& app, CommandAction& action) {
   };
   add("shapes", "Force and torque of the three planforms (eqs. 4, 6) and their efficiencies",
       analyze_shapes);
-  CLI::App* forces = add("forces", "Fig. 3: F_y, F_z against phi for several v_z (CSV or JSON)",
-                         analyze_forces);
+  CLI::App* forces =
+      add("forces", "Fig. 3: F_y, F_z against phi for several v_z (CSV or JSON)", analyze_forces);
   forces->add_option("--vz", o->vz_m_s, "Forward speeds in m/s, comma-separated (default 0,2,4)");
   forces->add_option("--phi-step-deg", o->phi_step_deg, "Step in phi (default 1)");
   forces->add_option("--out", o->out, "Write to a file instead of stdout");

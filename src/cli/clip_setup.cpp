@@ -6,6 +6,7 @@
 #include "io/model/model_binding.h"
 #include "io/model/model_import.h"
 #include "io/scene/scene_file.h"
+#include "scene/model_span.h"
 
 namespace papilio::cli {
 
@@ -75,8 +76,9 @@ anim::BakeOptions bake_options(const io::RenderConfig& rc, std::int64_t first, s
   return bake;
 }
 
-scene::FrameSettings frame_settings(const io::SceneConfig& sc) {
+scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel& model) {
   scene::FrameSettings frame = sc.frame;
+  frame.camera.subject_span_m = scene::wingspan_m(model.model, model.binding);
   frame.environment.transparent = sc.render.transparent;
   frame.trail = sc.trail.value_or(frame.camera.mode == scene::CameraMode::side);
   frame.aspect_ratio = static_cast<double>(sc.render.width_px) / sc.render.height_px;

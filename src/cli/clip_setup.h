@@ -43,7 +43,8 @@ FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightM
 anim::BakeOptions bake_options(const io::RenderConfig& render, std::int64_t first,
                                std::int64_t last);
 
-// [camera] and [environment] with what [render] and the stroke imply.
-scene::FrameSettings frame_settings(const io::SceneConfig& scene);
+// [camera] and [environment] with what [render], the stroke and the model
+// imply (the cameras frame the model's own wingspan).
+scene::FrameSettings frame_settings(const io::SceneConfig& scene, const BoundModel& model);
 
 }  // namespace papilio::cli

@@ -7,8 +7,8 @@
 #include "anim/bake.h"
 #include "base/input_error.h"
 #include "cli/clip_setup.h"
-#include "cli/flight_setup.h"
 #include "cli/commands.h"
+#include "cli/flight_setup.h"
 #include "cli/frame_range.h"
 #include "cli/scene_options.h"
 #include "io/export/animation_export.h"
@@ -40,10 +40,14 @@ ExportFormat parse_format(const std::string& format, const std::filesystem::path
     name = ext.substr(1);
   }
   ExportFormat f;
-  if (name == "glb") f = ExportFormat::glb;
-  else if (name == "gltf") f = ExportFormat::gltf;
-  else if (name == "fbx") f = ExportFormat::fbx;
-  else if (name == "chan") f = ExportFormat::chan;
+  if (name == "glb")
+    f = ExportFormat::glb;
+  else if (name == "gltf")
+    f = ExportFormat::gltf;
+  else if (name == "fbx")
+    f = ExportFormat::fbx;
+  else if (name == "chan")
+    f = ExportFormat::chan;
   else
     throw InputError("--format '" + name +
                      "': unknown export format; allowed are glb, gltf, fbx, chan");
@@ -85,8 +89,12 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   bake.motion_blur_samples = 0;
   const anim::Track track = anim::bake_track(flight, bake);
   // The camera exactly as `papilio render` sets it up.
-  const scene::FrameSettings frame = frame_settings(sc);
+  const scene::FrameSettings frame = frame_settings(sc, bound);
   scene::check_camera_views(frame.camera, track, frame.stroke_period_s);
+  if (frame.camera.mode == scene::CameraMode::fixed && frame.camera.hold_screen_fraction > 0)
+    throw InputError(
+        "camera.hold_screen_fraction zooms the render camera frame by frame; a glTF/FBX camera "
+        "keeps one field of view, so export it with camera.hold_screen_fraction = 0");
   // Every input is checked; only now may the output's folders appear.
   io::prepare_output_folder(io::folder_of(out));
 
@@ -100,8 +108,12 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
 
   std::string written = out.string();
   switch (format) {
-    case ExportFormat::glb: io::write_animated_gltf(in, out, io::GltfFormat::glb); break;
-    case ExportFormat::gltf: io::write_animated_gltf(in, out, io::GltfFormat::gltf); break;
+    case ExportFormat::glb:
+      io::write_animated_gltf(in, out, io::GltfFormat::glb);
+      break;
+    case ExportFormat::gltf:
+      io::write_animated_gltf(in, out, io::GltfFormat::gltf);
+      break;
     case ExportFormat::fbx: {
       const io::FbxReport report = io::write_fbx(in, out, conversion_script());
       written += " (Blender re-import: " + std::to_string(report.body_keys) + " of " +

@@ -137,7 +137,8 @@ void ProgressReporter::finish(std::int64_t skipped) {
   summary += " frames in " + elapsed_text(elapsed_s);
   if (elapsed_s > 0 && worked > 0)
     summary += " (" + fixed(static_cast<double>(worked) / elapsed_s, 1) + " fps)";
-  if (skipped > 0) summary += ", " + std::to_string(skipped) + " skipped (on disk or claimed by another process)";
+  if (skipped > 0)
+    summary += ", " + std::to_string(skipped) + " skipped (on disk or claimed by another process)";
   out_ << summary << '\n';
   out_.flush();
 }

@@ -91,7 +91,8 @@ void register_render(CLI::App& app, CommandAction& action) {
   add_key_option(*c, s, "--msaa", "render.msaa", "Samples per pixel (default 4; 0 or 1: off)");
   add_key_option(*c, s, "--motion-blur", "render.motion_blur_samples",
                  "Sub-frame poses averaged per frame (0: off)");
-  add_key_option(*c, s, "--camera", "camera.mode", "follow, side or fixed (default follow)",
+  add_key_option(*c, s, "--camera", "camera.mode",
+                 "follow, side, fixed, static or orbit (default follow)",
                  /*is_string=*/true);
   add_key_flag(*c, s, "--transparent", "render.transparent",
                "No sky or ground; straight alpha for compositing");

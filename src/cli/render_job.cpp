@@ -41,7 +41,7 @@ CheckedJob check_job(const RenderJobOptions& o) {
   BoundModel bound = load_bound_model(sc);
   anim::Track track =
       anim::bake_track(flight, bake_options(sc.render, frames.front(), frames.back()));
-  const scene::FrameSettings settings = frame_settings(sc);
+  const scene::FrameSettings settings = frame_settings(sc, bound);
   scene::check_camera_views(settings.camera, track, settings.stroke_period_s);
   return {std::move(flight), std::move(frames), std::move(pattern), std::move(bound),
           std::move(track)};
@@ -93,7 +93,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // by building the renderer; only then make the output folder.
   const CheckedJob job = check_job(o);
   const anim::Track& track = job.track;
-  const scene::FrameSettings frame = frame_settings(o.scene);
+  const scene::FrameSettings frame = frame_settings(o.scene, job.bound);
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
   render::Renderer renderer(*context, job.bound.model, {rc.width_px, rc.height_px, rc.msaa});
   io::prepare_output_folder(job.pattern.folder());

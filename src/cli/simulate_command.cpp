@@ -52,8 +52,7 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
     std::cout << summary_json(s).dump(2) << "\n";
   } else if (o.out.empty()) {
     std::cout << "simulated " << s.final_t_s << " s in " << s.steps << " RK4 steps\n"
-              << "mean forward speed (second half): " << s.mean_forward_speed_m_s * 100
-              << " cm/s\n"
+              << "mean forward speed (second half): " << s.mean_forward_speed_m_s * 100 << " cm/s\n"
               << "mean climb rate (second half):    " << s.mean_climb_rate_m_s * 100 << " cm/s\n"
               << "lowest point: y = " << s.min_y_m << " m at t = " << s.min_y_time_s << " s\n"
               << "final position: y = " << s.final_state.y_m << " m, z = " << s.final_state.z_m

@@ -25,22 +25,22 @@ struct SunLight {
 };
 
 struct Environment {
-  bool transparent = false;                  // no sky, no ground, straight alpha out
+  bool transparent = false;  // no sky, no ground, straight alpha out
   glm::vec3 sky_zenith_linear{0.18f, 0.36f, 0.75f};
   glm::vec3 sky_horizon_linear{0.70f, 0.80f, 0.92f};
   glm::vec3 ground_linear_a{0.22f, 0.38f, 0.12f};  // ground checker colours
   glm::vec3 ground_linear_b{0.30f, 0.46f, 0.16f};
-  float ground_height_m = -4.0f;             // y of the ground plane
-  float ground_tile_m = 1.0f;                // checker size, shows motion
+  float ground_height_m = -4.0f;  // y of the ground plane
+  float ground_tile_m = 1.0f;     // checker size, shows motion
 };
 
 struct DrawItem {
-  int mesh = 0;                      // index into Model::meshes
+  int mesh = 0;  // index into Model::meshes
   glm::mat4 model_to_world{1.0f};
 };
 
 struct Trail {
-  std::vector<glm::vec3> points_m;   // polyline in world space; empty = none
+  std::vector<glm::vec3> points_m;  // polyline in world space; empty = none
   glm::vec4 color_linear{1.0f, 0.35f, 0.1f, 1.0f};
   float width_px = 2.0f;
 };
@@ -51,7 +51,7 @@ struct FrameDrawList {
   Environment environment;
   std::vector<DrawItem> items;
   Trail trail;
-  glm::vec3 shadow_focus_m{0.0f};    // centre of the shadow map's coverage
+  glm::vec3 shadow_focus_m{0.0f};  // centre of the shadow map's coverage
   float shadow_radius_m = 3.0f;
 };
 

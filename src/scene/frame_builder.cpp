@@ -7,9 +7,9 @@
 
 namespace papilio::scene {
 
-FrameDrawList build_frame(const Model& model, const ModelBinding& binding,
-                          const anim::Track& track, const anim::Pose& pose,
-                          const anim::Pose& camera_pose, const FrameSettings& s) {
+FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const anim::Track& track,
+                          const anim::Pose& pose, const anim::Pose& camera_pose,
+                          const FrameSettings& s) {
   FrameDrawList f;
   f.camera = camera_view(s.camera, camera_pose, s.stroke_period_s, s.aspect_ratio);
   f.environment = s.environment;
@@ -17,8 +17,8 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding,
   const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
     for (int mesh : model.nodes[n].meshes) f.items.push_back({mesh, world[n]});
-  f.shadow_focus_m = glm::vec3(pose.body_position_m.x, s.environment.ground_height_m,
-                               pose.body_position_m.z);
+  f.shadow_focus_m =
+      glm::vec3(pose.body_position_m.x, s.environment.ground_height_m, pose.body_position_m.z);
   if (s.trail && !track.path_m.empty()) {
     // The path up to this instant, then the body itself, so the trail meets it.
     const double dt = track.path_interval_s;

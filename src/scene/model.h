@@ -23,7 +23,7 @@ struct Material {
   glm::vec4 base_color{1.0f};  // linear RGB, alpha; multiplies the texture
   int texture = -1;            // index into Model::textures, -1 for none
   bool double_sided = false;
-  float alpha_cutoff = 0.0f;   // fragments with alpha below this are discarded; 0 = opaque
+  float alpha_cutoff = 0.0f;  // fragments with alpha below this are discarded; 0 = opaque
 };
 
 struct Mesh {
@@ -35,9 +35,9 @@ struct Mesh {
 
 struct ModelNode {
   std::string name;
-  int parent = -1;                 // index into Model::nodes, -1 for a root
+  int parent = -1;                  // index into Model::nodes, -1 for a root
   glm::mat4 local_transform{1.0f};  // rest pose relative to the parent
-  std::vector<int> meshes;         // indices into Model::meshes
+  std::vector<int> meshes;          // indices into Model::meshes
 };
 
 struct Model {

@@ -191,6 +191,15 @@ TEST(ExportGltf, OtherCameraModesLineUpToo) {
                                       kOneSecondArgs + " --set camera.mode=side");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   check_gltf_round_trip(dir / "side.glb", expected_export(overrides, 60, 0, 60), 60);
+  for (const char* mode : {"orbit", "static"}) {
+    std::vector<std::string> o = kOneSecond;
+    o.push_back(std::string("camera.mode=") + mode);
+    const std::string file = (dir / (std::string(mode) + ".glb")).string();
+    ASSERT_EQ(run_papilio("export --out " + file + kOneSecondArgs + " --set camera.mode=" + mode)
+                  .exit_code,
+              0);
+    check_gltf_round_trip(file, expected_export(o, 60, 0, 60), 60);
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -263,6 +272,9 @@ TEST(ExportBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
       {"export --format glb --out " + (dir / "x.gltf").string(),
        "must be written to a file ending in .glb"},
       {"export --format glb", "--out"},
+      {"export --format glb --set camera.mode=fixed --set camera.hold_screen_fraction=0.3 --out " +
+           out,
+       "export it with camera.hold_screen_fraction = 0"},
   };
   for (const BadCase& c : cases) {
     const CommandResult r = run_papilio(c.args + kOneSecondArgs);

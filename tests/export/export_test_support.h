@@ -19,6 +19,7 @@
 #include "io/model/model_import.h"
 #include "io/scene/scene_file.h"
 #include "scene/camera_rig.h"
+#include "scene/model_span.h"
 #include "scene/pose_transforms.h"
 
 namespace papilio::testing {
@@ -57,6 +58,8 @@ inline ExpectedExport expected_export(const std::vector<std::string>& overrides,
   const auto model_file = cli::model_path(e.scene);
   e.model = io::load_model(model_file);
   e.binding = io::bind_model_nodes(e.model, "body", "wing_left", "wing_right", model_file.string());
+  // The cameras frame the model's wingspan, as cli::frame_settings sets it.
+  e.scene.frame.camera.subject_span_m = scene::wingspan_m(e.model, e.binding);
   anim::BakeOptions bake;
   bake.fps = fps;
   bake.first_frame = first;

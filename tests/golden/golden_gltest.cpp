@@ -36,7 +36,7 @@ constexpr int kWidth = 256;
 constexpr int kHeight = 144;
 constexpr int kUpstrokeFrame = 120;       // t = 2.0 s: θ = 0, ω = ω_max (mid-upstroke)
 constexpr int kFixedUpstrokeFrame = 612;  // t = 10.2 s: the same phase, near the fixed camera
-constexpr int kTurnBankFrame = 234;       // t = 3.9 s: mid-upstroke, mid-turn, facing the camera
+constexpr int kTurnBankFrame = 234;       // t = 3.9 s: mid-upstroke, mid-turn
 
 struct GoldenCase {
   std::string name;  // golden file is tests/golden/<name>.png
@@ -72,7 +72,7 @@ const std::vector<GoldenCase>& golden_cases() {
       {"turn_bank",
        kTurnBankFrame,
        "user scene file: [path] a 270° left turn of radius 1.2 m at 2 m/s, planned; heading "
-       "about 180° (flying at the camera), bank 18.5°; --camera follow --transparent",
+       "about 180°, bank 18.5°, seen from behind; --camera follow --transparent",
        {"camera.mode=\"follow\"", "render.transparent=true"}},
   };
   return cases;
@@ -284,9 +284,10 @@ TEST(GoldenGLTest, PlannedTurnShowsItsBank) {
   const double level = silhouette_tilt_deg(read_png(golden_dir() / "transparent_upstroke.png"));
   std::cout << "silhouette tilt: turning " << banked << "°, straight " << level << "°\n";
   EXPECT_LT(std::abs(level), 3.0);
-  // Flying at the camera, a left bank drops the butterfly's left wing, on the
-  // image's right.
-  EXPECT_GT(banked, 10.0);
+  // Seen from behind (the follow camera rides with the heading), a left bank
+  // drops the butterfly's left wing, on the image's left: the silhouette rises
+  // to the right.
+  EXPECT_LT(banked, -10.0);
 }
 
 }  // namespace

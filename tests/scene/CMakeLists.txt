@@ -1,1 +1,1 @@
-papilio_add_test_folder(papilio_scene LIBS papilio_scene)
+papilio_add_test_folder(papilio_scene LIBS papilio_scene papilio_io_model)

@@ -14,13 +14,18 @@ using testing::apply;
 using testing::kBinding;
 using testing::toy_model;
 
-TEST(CameraRig, SideCameraLooksAlongPlusXSoTheFlightRunsLeftToRight) {
+TEST(CameraRig, SideCameraStandsToTheRightAboveAndAheadSoTheFlightRunsLeftToRight) {
   anim::Pose pose;
   pose.beat_mean_position_m = {0, -1, 10};
   CameraSettings s;
   s.mode = CameraMode::side;
   const CameraView v = camera_view(s, pose, 0.1, 16.0 / 9.0);
-  EXPECT_NEAR(v.position_m.x, -s.side_distance_m, 1e-6);
+  // To the flight's right, a little above and ahead, at the side distance.
+  EXPECT_LT(v.position_m.x, -0.5 * s.side_distance_m);
+  EXPECT_GT(v.position_m.y, -1.0 + 0.2 * s.side_distance_m);
+  EXPECT_GT(v.position_m.z, 10.0 + 0.1 * s.side_distance_m);
+  EXPECT_NEAR(glm::length(glm::dvec3(v.position_m) - glm::dvec3(0, -1, 10)), s.side_distance_m,
+              1e-5);
   const glm::vec4 ahead = v.projection * v.view * glm::vec4(0, -1, 10.1f, 1);
   EXPECT_GT(ahead.x / ahead.w, 0.0);  // forward (+z) is to the right
   const glm::vec4 centre = v.projection * v.view * glm::vec4(0, -1, 10, 1);

@@ -147,3 +147,35 @@ TEST(SceneFile, NearestKeyFindsCloseMisspellings) {
 
 }  // namespace
 }  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+TEST(SceneFile, CameraKeysFrameTheSubjectWithinTheirRanges) {
+  const SceneConfig c = load_scene(
+      std::nullopt, {"camera.mode=orbit", "camera.orbit_radius_m=0.5", "camera.orbit_period_s=4",
+                     "camera.follow_screen_fraction=0.4", "camera.hold_screen_fraction=0.2",
+                     "camera.static_target_m=[1, 2, 3]", "camera.side_elevation_deg=30"});
+  EXPECT_EQ(c.frame.camera.mode, scene::CameraMode::orbit);
+  EXPECT_EQ(c.frame.camera.orbit_radius_m, 0.5);
+  EXPECT_EQ(c.frame.camera.orbit_period_s, 4.0);
+  EXPECT_EQ(c.frame.camera.follow_screen_fraction, 0.4);
+  EXPECT_EQ(c.frame.camera.hold_screen_fraction, 0.2);
+  EXPECT_EQ(c.frame.camera.static_target_m, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(c.frame.camera.side_elevation_deg, 30.0);
+  EXPECT_EQ(load_scene(std::nullopt, {"camera.mode=static"}).frame.camera.mode,
+            scene::CameraMode::static_);
+  EXPECT_NE(error_of_set({"camera.mode=crane"})
+                .find("one of \"follow\", \"side\", \"fixed\", "
+                      "\"static\", \"orbit\""),
+            std::string::npos);
+  EXPECT_NE(error_of_set({"camera.hold_screen_fraction=2"}).find("a number in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of_set({"camera.side_elevation_deg=90"}).find("a number in [-80, 80]"),
+            std::string::npos);
+  EXPECT_NE(error_of_set({"camera.orbit_period_s=0"}).find("camera.orbit_period_s"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace papilio::io
