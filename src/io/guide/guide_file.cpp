@@ -7,13 +7,13 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
-#include <glm/gtc/quaternion.hpp>
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
 #include "io/file/csv_table.h"
 #include "io/file/text_file.h"
 #include "io/model/model_import.h"
+#include "io/model/node_animation.h"
 
 namespace papilio::io {
 namespace {
@@ -44,60 +44,6 @@ double bounded(double v, double lo, double hi, std::string_view what, const std:
 
 std::string guide_location(const std::filesystem::path& file, const std::string& node) {
   return file.string() + " node '" + node + "'";
-}
-
-// Keyed value at time t of a channel's keys (LINEAR, held outside the keys).
-template <typename Key, typename Mix>
-auto sample(const Key* keys, unsigned count, double t, Mix mix) {
-  if (t <= keys[0].mTime) return keys[0].mValue;
-  for (unsigned i = 1; i < count; ++i)
-    if (t <= keys[i].mTime) {
-      const double span = keys[i].mTime - keys[i - 1].mTime;
-      const double f = span > 0 ? (t - keys[i - 1].mTime) / span : 1.0;
-      return mix(keys[i - 1].mValue, keys[i].mValue, static_cast<float>(f));
-    }
-  return keys[count - 1].mValue;
-}
-
-glm::dmat4 to_glm(const aiMatrix4x4& m) {
-  glm::dmat4 out;
-  for (int row = 0; row < 4; ++row)
-    for (int col = 0; col < 4; ++col)
-      out[col][row] = m[static_cast<unsigned>(row)][static_cast<unsigned>(col)];
-  return out;
-}
-
-// A node's local transform at tick t: its channel's keys where it has them,
-// else its rest transform's part.
-glm::dmat4 local_at(const aiNode& node, const aiNodeAnim* channel, double t) {
-  if (channel == nullptr) return to_glm(node.mTransformation);
-  aiVector3D rest_scale, rest_position;
-  aiQuaternion rest_rotation;
-  node.mTransformation.Decompose(rest_scale, rest_rotation, rest_position);
-  const auto lerp = [](const aiVector3D& a, const aiVector3D& b, float f) {
-    return a + (b - a) * f;
-  };
-  const auto slerp = [](const aiQuaternion& a, const aiQuaternion& b, float f) {
-    aiQuaternion out;
-    aiQuaternion::Interpolate(out, a, b, f);
-    return out;
-  };
-  const aiVector3D p = channel->mNumPositionKeys
-                           ? sample(channel->mPositionKeys, channel->mNumPositionKeys, t, lerp)
-                           : rest_position;
-  const aiQuaternion q = channel->mNumRotationKeys
-                             ? sample(channel->mRotationKeys, channel->mNumRotationKeys, t, slerp)
-                             : rest_rotation;
-  const aiVector3D s = channel->mNumScalingKeys
-                           ? sample(channel->mScalingKeys, channel->mNumScalingKeys, t, lerp)
-                           : rest_scale;
-  const glm::dquat rotation(q.w, q.x, q.y, q.z);
-  glm::dmat4 m = glm::mat4_cast(glm::normalize(rotation));
-  m[0] *= s.x;
-  m[1] *= s.y;
-  m[2] *= s.z;
-  m[3] = glm::dvec4(p.x, p.y, p.z, 1.0);
-  return m;
 }
 
 }  // namespace
@@ -170,20 +116,12 @@ std::vector<plan::GuideKey> read_guide_node(const std::filesystem::path& file,
                      " translation keys; at most " + std::to_string(plan::kMaxGuideKeys));
   if (!(animation->mTicksPerSecond > 0) || !std::isfinite(animation->mTicksPerSecond))
     throw InputError(where + ": its animation has no time base (ticks per second)");
-  // Each ancestor's channel in the same animation, if it has one.
-  auto channel_of = [animation](const aiNode* n) -> const aiNodeAnim* {
-    for (unsigned c = 0; c < animation->mNumChannels; ++c)
-      if (animation->mChannels[c]->mNodeName == n->mName) return animation->mChannels[c];
-    return nullptr;
-  };
   std::vector<plan::GuideKey> keys;
   keys.reserve(guide->mNumPositionKeys);
   for (unsigned i = 0; i < guide->mNumPositionKeys; ++i) {
     if ((i & 0xFFFF) == 0) throw_if_stop_requested();
     const double tick = guide->mPositionKeys[i].mTime;
-    glm::dmat4 world = local_at(*node, guide, tick);
-    for (const aiNode* p = node->mParent; p != nullptr; p = p->mParent)
-      world = local_at(*p, channel_of(p), tick) * world;
+    const glm::dmat4 world = detail::node_world_at(*node, animation, tick);
     plan::GuideKey k;
     k.t_s = tick / animation->mTicksPerSecond;
     k.position_m = glm::dvec3(world[3]);
