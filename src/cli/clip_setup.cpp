@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "io/export/camera_file.h"
 #include "io/model/model_binding.h"
 #include "io/model/model_import.h"
 #include "io/scene/scene_file.h"
@@ -79,6 +80,17 @@ anim::BakeOptions bake_options(const io::RenderConfig& rc, std::int64_t first, s
 scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel& model) {
   scene::FrameSettings frame = sc.frame;
   frame.camera.subject_span_m = scene::wingspan_m(model.model, model.binding);
+  if (frame.camera.mode == scene::CameraMode::file) {
+    if (sc.camera_file.empty())
+      throw InputError("camera.mode = \"file\" needs camera.file, a .glb or .gltf with a camera");
+    std::filesystem::path file = sc.camera_file;
+    if (file.is_relative() && !sc.source_dir.empty()) file = sc.source_dir / file;
+    frame.camera.file_keys = io::read_camera_file(file, sc.camera_node);
+    // The file's times are its clip's; the poses' are the physics'.
+    for (scene::CameraKey& k : frame.camera.file_keys) k.t_s /= sc.render.time_scale;
+    // What export writes as the camera's one field of view.
+    frame.camera.vertical_fov_deg = frame.camera.file_keys.front().vertical_fov_deg;
+  }
   frame.environment.transparent = sc.render.transparent;
   frame.trail = sc.trail.value_or(frame.camera.mode == scene::CameraMode::side);
   frame.aspect_ratio = static_cast<double>(sc.render.width_px) / sc.render.height_px;

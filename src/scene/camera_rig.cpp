@@ -6,6 +6,7 @@
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "base/input_error.h"
 
@@ -23,13 +24,15 @@ std::string_view camera_mode_name(CameraMode mode) {
       return "static";
     case CameraMode::orbit:
       return "orbit";
+    case CameraMode::file:
+      return "file";
   }
   return "?";
 }
 
 std::optional<CameraMode> parse_camera_mode(std::string_view name) {
   for (CameraMode m : {CameraMode::follow, CameraMode::side, CameraMode::fixed, CameraMode::static_,
-                       CameraMode::orbit})
+                       CameraMode::orbit, CameraMode::file})
     if (camera_mode_name(m) == name) return m;
   return std::nullopt;
 }
@@ -68,6 +71,28 @@ struct Aim {
   glm::dvec3 look_at{0.0};
   double vertical_fov_deg = 35.0;
 };
+
+// The file camera at physics time t: translation and field of view LINEAR,
+// rotation slerped between the keys around t, held outside them.
+CameraKey file_camera_at(const std::vector<CameraKey>& keys, double t) {
+  if (keys.size() == 1 || t <= keys.front().t_s) return keys.front();
+  if (t >= keys.back().t_s) return keys.back();
+  const auto after = std::lower_bound(keys.begin(), keys.end(), t,
+                                      [](const CameraKey& k, double time) { return k.t_s < time; });
+  const CameraKey& a = *(after - 1);
+  const CameraKey& b = *after;
+  const double f = (t - a.t_s) / (b.t_s - a.t_s);
+  if (f <= 0) return a;
+  if (f >= 1) return b;
+  const glm::dquat qa = glm::quat_cast(glm::dmat3(a.camera_to_world));
+  const glm::dquat qb = glm::quat_cast(glm::dmat3(b.camera_to_world));
+  CameraKey k;
+  k.t_s = t;
+  k.camera_to_world = glm::mat4_cast(glm::slerp(qa, qb, f));
+  k.camera_to_world[3] = glm::mix(a.camera_to_world[3], b.camera_to_world[3], f);
+  k.vertical_fov_deg = a.vertical_fov_deg + (b.vertical_fov_deg - a.vertical_fov_deg) * f;
+  return k;
+}
 
 // A vector in the flight's frame (x left, y up, z along the heading) in world axes.
 glm::dvec3 in_flight_frame(const glm::dvec3& v, double heading_rad) {
@@ -131,6 +156,8 @@ Aim aim(const CameraSettings& s, const anim::Pose& pose, double period_s, double
                                                     -std::cos(up) * std::cos(turn));
       break;
     }
+    case CameraMode::file:
+      break;  // file_camera_at: no aim, the keys are the camera
   }
   return a;
 }
@@ -146,6 +173,8 @@ const char* key_that_moves(CameraMode mode) {
       return "camera.side_elevation_deg";
     case CameraMode::orbit:
       return "camera.orbit_elevation_deg";
+    case CameraMode::file:
+      return "camera.file";
   }
   return "camera.mode";
 }
@@ -153,6 +182,7 @@ const char* key_that_moves(CameraMode mode) {
 }  // namespace
 
 void check_camera_views(const CameraSettings& s, const anim::Track& track, double period_s) {
+  if (s.mode == CameraMode::file) return;  // a file camera is aimed by its keys
   for (std::size_t i = 0; i < track.poses.size(); ++i) {
     const Aim a = aim(s, track.poses[i], period_s, 1.0);
     const glm::dvec3 d = a.look_at - a.eye;
@@ -172,12 +202,21 @@ void check_camera_views(const CameraSettings& s, const anim::Track& track, doubl
 
 CameraView camera_view(const CameraSettings& s, const anim::Pose& pose, double period_s,
                        double aspect) {
-  const Aim a = aim(s, pose, period_s, aspect);
   CameraView v;
-  v.position_m = glm::vec3(a.eye);
-  v.vertical_fov_rad = static_cast<float>(glm::radians(a.vertical_fov_deg));
   v.near_m = static_cast<float>(s.near_m);
   v.far_m = static_cast<float>(s.far_m);
+  if (s.mode == CameraMode::file && !s.file_keys.empty()) {
+    const CameraKey k = file_camera_at(s.file_keys, pose.t_s);
+    v.position_m = glm::vec3(k.camera_to_world[3]);
+    v.vertical_fov_rad = static_cast<float>(glm::radians(k.vertical_fov_deg));
+    v.view = glm::mat4(glm::inverse(k.camera_to_world));
+    v.projection =
+        glm::mat4(glm::perspective(glm::radians(k.vertical_fov_deg), aspect, s.near_m, s.far_m));
+    return v;
+  }
+  const Aim a = aim(s, pose, period_s, aspect);
+  v.position_m = glm::vec3(a.eye);
+  v.vertical_fov_rad = static_cast<float>(glm::radians(a.vertical_fov_deg));
   // Built in double, then rounded: keeps precision far along the flight (z ~ 70 m).
   v.view = glm::mat4(glm::lookAt(a.eye, a.look_at, glm::dvec3(0.0, 1.0, 0.0)));
   v.projection =

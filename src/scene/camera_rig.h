@@ -8,10 +8,12 @@
 // - fixed: a tripod at a point in the world that pans and tilts to keep the
 //   butterfly centred, and optionally zooms to hold its screen size;
 // - static: the same tripod, never turning (it looks at one point);
-// - orbit: circles the butterfly at a radius and period (a turntable).
+// - orbit: circles the butterfly at a radius and period (a turntable);
+// - file: an animated camera from a DCC file (a shot laid out in Blender).
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -20,7 +22,14 @@
 
 namespace papilio::scene {
 
-enum class CameraMode { follow, side, fixed, static_, orbit };
+enum class CameraMode { follow, side, fixed, static_, orbit, file };
+
+// One key of a camera read from a DCC file (io/export/camera_file.h).
+struct CameraKey {
+  double t_s = 0;                   // physics time (the clip's key time / time scale)
+  glm::dmat4 camera_to_world{1.0};  // looks down its local -Z, +Y up
+  double vertical_fov_deg = 35.0;
+};
 
 std::string_view camera_mode_name(CameraMode mode);
 std::optional<CameraMode> parse_camera_mode(std::string_view name);
@@ -59,6 +68,8 @@ struct CameraSettings {
   double orbit_radius_m = 0.35;
   double orbit_period_s = 8.0;
   double orbit_elevation_deg = 15.0;
+  // file: the camera's keys in time order (at least one), LINEAR between them.
+  std::vector<CameraKey> file_keys;
   double near_m = 0.02;
   double far_m = 400.0;
 };

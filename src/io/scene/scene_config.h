@@ -42,6 +42,9 @@ struct SceneConfig {
   // [path] file (and node): a guide, read when the path is planned
   // (io/guide/guide_file.h); relative to source_dir.
   std::string path_guide_file, path_guide_node;
+  // [camera] file and node: an animated camera (camera.mode "file"), read by
+  // the clip set-up (io/export/camera_file.h); relative to source_dir.
+  std::string camera_file, camera_node = "Camera";
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

@@ -111,7 +111,7 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                          }));
   // [camera]
   k.push_back(string_key("camera.mode",
-                         "one of \"follow\", \"side\", \"fixed\", \"static\", \"orbit\"",
+                         "one of \"follow\", \"side\", \"fixed\", \"static\", \"orbit\", \"file\"",
                          [](SceneConfig& c, const std::string& v) {
                            const auto m = scene::parse_camera_mode(v);
                            if (m) c.frame.camera.mode = *m;
@@ -154,6 +154,19 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "camera.static_target_m", "an array [x, y, z] of numbers within +-1e5 m",
       [](glm::dvec3) { return true; },
       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.static_target_m = v; }));
+  // A DCC file's camera: setting the file selects camera.mode "file".
+  k.push_back(string_key("camera.file",
+                         "a path to a .glb or .gltf with an animated camera (at most 4096 bytes)",
+                         [](SceneConfig& c, const std::string& v) {
+                           c.camera_file = v;
+                           c.frame.camera.mode = scene::CameraMode::file;
+                           return !v.empty() && v.size() <= 4096;
+                         }));
+  k.push_back(string_key("camera.node", "the camera node's name (at most 1024 bytes)",
+                         [](SceneConfig& c, const std::string& v) {
+                           c.camera_node = v;
+                           return !v.empty() && v.size() <= 1024;
+                         }));
   k.push_back(number_key(
       "camera.orbit_radius_m", "a number in (0, 1e4]", [](double v) { return v > 0 && v <= 1e4; },
       [](SceneConfig& c, double v) { c.frame.camera.orbit_radius_m = v; }));
