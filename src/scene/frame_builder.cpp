@@ -17,8 +17,15 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
   const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
     for (int mesh : model.nodes[n].meshes) f.items.push_back({mesh, world[n]});
-  f.shadow_focus_m =
-      glm::vec3(pose.body_position_m.x, s.environment.ground_height_m, pose.body_position_m.z);
+  // The map covers where the shadow falls: down the sun's rays from the body
+  // to the ground (a low sun casts it metres away), or under it for a sun at
+  // or below the horizon.
+  const glm::dvec3 body = pose.body_position_m;
+  const glm::dvec3 to_sun = glm::normalize(glm::dvec3(s.sun.direction_to_sun));
+  const double height = body.y - s.environment.ground_height_m;
+  const glm::dvec3 shadow =
+      to_sun.y > 1e-3 && height > 0 ? body - to_sun * (height / to_sun.y) : body;
+  f.shadow_focus_m = glm::vec3(shadow.x, s.environment.ground_height_m, shadow.z);
   if (s.trail && !track.path_m.empty()) {
     // The path up to this instant, then the body itself, so the trail meets it.
     const double dt = track.path_interval_s;

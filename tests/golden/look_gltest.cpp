@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "golden_image.h"
+#include "io/scene/scene_file.h"
 #include "support/command_line.h"
 
 namespace papilio::golden {
@@ -55,6 +58,58 @@ TEST(LookGLTest, SideViewButterflyIsNotDark) {
               << ratio << "\n";
     EXPECT_GE(ratio, 0.7) << frame;
   }
+}
+
+// Where the sun's shadow of the body lands, against the frame: the follow
+// view of frame 300 (t = 5 s, 1.1 m above the ground) shows it. The shadow is
+// what the frame loses against the same frame without shadows; its
+// darkness-weighted centre is compared with the projection (the frame's own
+// camera, from its sidecar) of the point where the sun's ray through the body
+// centre meets the ground.
+TEST(LookGLTest, TheShadowLiesWhereTheSunCastsTheBody) {
+  const fs::path dir = testing::fresh_folder("golden", "look_shadow");
+  const std::string common = " --quiet --camera follow --size 640x360 --frames 300";
+  ASSERT_EQ(testing::run_papilio("render" + common + " --sidecar --output " +
+                                 (dir / "s_####.png").string())
+                .exit_code,
+            0);
+  ASSERT_EQ(testing::run_papilio("render" + common + " --set environment.shadows=false --output " +
+                                 (dir / "n_####.png").string())
+                .exit_code,
+            0);
+  const papilio::Image shadowed = read_png(dir / "s_0300.png");
+  const papilio::Image unshadowed = read_png(dir / "n_0300.png");
+  double sum = 0, sx = 0, sy = 0;
+  for (int y = 0; y < shadowed.height; ++y)
+    for (int x = 0; x < shadowed.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * shadowed.width + x;
+      const double drop = luminance(unshadowed, i) - luminance(shadowed, i);
+      if (drop <= 0) continue;
+      sum += drop;
+      sx += drop * (x + 0.5);
+      sy += drop * (y + 0.5);
+    }
+  ASSERT_GT(sum, 1.0) << "no shadow in the follow view";
+  const glm::dvec2 measured(sx / sum, sy / sum);
+
+  const nlohmann::json car = nlohmann::json::parse(testing::file_text(dir / "s_0300.json"));
+  const auto& body = car["body_to_world"];
+  const glm::dvec3 centre(body[0][3], body[1][3], body[2][3]);
+  const io::SceneConfig scene = io::load_scene(std::nullopt, {});
+  const glm::dvec3 to_sun = glm::normalize(glm::dvec3(scene.frame.sun.direction_to_sun));
+  const double ground = scene.frame.environment.ground_height_m;
+  const glm::dvec3 cast = centre - to_sun * ((centre.y - ground) / to_sun.y);
+  const auto& w2c = car["camera"]["extrinsics"]["world_to_camera"];
+  glm::dvec3 c(0.0);
+  for (int r = 0; r < 3; ++r)
+    c[r] = w2c[r][0].get<double>() * cast.x + w2c[r][1].get<double>() * cast.y +
+           w2c[r][2].get<double>() * cast.z + w2c[r][3].get<double>();
+  const auto& k = car["camera"]["intrinsics"];
+  const glm::dvec2 predicted(k["cx_px"].get<double>() + k["fx_px"].get<double>() * c.x / -c.z,
+                             k["cy_px"].get<double>() - k["fy_px"].get<double>() * c.y / -c.z);
+  std::cout << "shadow centre: measured (" << measured.x << ", " << measured.y << ") px, cast ("
+            << predicted.x << ", " << predicted.y << ") px\n";
+  EXPECT_LT(glm::length(measured - predicted), 4.0);
 }
 
 }  // namespace

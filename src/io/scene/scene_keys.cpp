@@ -197,6 +197,8 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "environment.ground_tile_m", "a number in [0.001, 1e4]",
       [](double v) { return v >= 1e-3 && v <= 1e4; },
       [](SceneConfig& c, double v) { c.frame.environment.ground_tile_m = static_cast<float>(v); }));
+  k.push_back(bool_key("environment.shadows",
+                       [](SceneConfig& c, bool v) { c.frame.environment.shadows = v; }));
   k.push_back(vec3_key(
       "environment.sun_direction", "an array [x, y, z] within +-1e5, not all 0 (towards the sun)",
       [](glm::dvec3 v) { return glm::length(v) > 1e-9; },
