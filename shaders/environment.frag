@@ -7,5 +7,5 @@ void main() {
   bool hit = ground_hit(p_m, dir);
   vec3 ground = ground_color(p_m, 1.0);
   vec3 sky = sky_color(normalize(dir));
-  o_color = vec4(hit ? ground : sky, 1.0);
+  o_color = vec4(display(hit ? ground : sky), 1.0);
 }

@@ -23,5 +23,5 @@ void main() {
   lit += texture(u_shadow_map, vec3(s.xy + vec2(0.5, 0.5) * u_shadow_texel, s.z));
   vec3 color = ground_color(p_m, lit * 0.25);
   if (!inside) discard;
-  o_color = vec4(color, 1.0);
+  o_color = vec4(display(color), 1.0);
 }

@@ -1,11 +1,27 @@
 // Shared lighting, prepended to fragment shaders that shade surfaces.
-// Everything is linear RGB; the sRGB framebuffer encodes on write.
+// Everything is linear RGB (scene radiance) until display(): exposure, then a
+// filmic tone curve to display-linear; the sRGB framebuffer encodes on write.
 
 uniform vec3 u_sun_dir;        // unit vector towards the sun, world space
 uniform vec3 u_sun_radiance;   // colour * intensity
 uniform float u_ambient;       // sky fill strength
 uniform vec3 u_sky_zenith;
 uniform vec3 u_sky_horizon;
+uniform float u_exposure;      // 2^EV (render.exposure_ev)
+uniform bool u_filmic;         // render.tone_curve: "filmic", or "none" (scene-linear, clipped)
+
+// Narkowicz's fit of the ACES filmic curve (2015): a toe, a shoulder that
+// rolls highlights off instead of clipping them.
+vec3 filmic(vec3 x) {
+  return clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
+// Scene radiance to the display's linear value, for every shaded output.
+// The fit's own pre-exposure, 0.6, keeps 0 EV near the untoned image in the
+// mid-tones (mid grey 0.18 -> 0.14) while the sky and sunlit wings roll off.
+vec3 display(vec3 radiance) {
+  return u_filmic ? filmic(0.6 * u_exposure * radiance) : u_exposure * radiance;
+}
 
 // Sky colour seen along a world direction: horizon below, zenith straight up.
 vec3 sky_color(vec3 dir) {

@@ -18,5 +18,5 @@ void main() {
   // A double-sided surface seen from behind is lit as its back face.
   if (!gl_FrontFacing) n = -n;
   // Alpha-cut surfaces are opaque where kept: alpha 1 keeps straight-alpha output exact.
-  o_color = vec4(shade(color.rgb, n, 1.0), 1.0);
+  o_color = vec4(display(shade(color.rgb, n, 1.0)), 1.0);
 }

@@ -86,7 +86,9 @@ LightingUniforms::LightingUniforms(const ShaderProgram& program)
       sun_radiance(program.uniform("u_sun_radiance")),
       ambient(program.uniform("u_ambient")),
       sky_zenith(program.uniform("u_sky_zenith")),
-      sky_horizon(program.uniform("u_sky_horizon")) {}
+      sky_horizon(program.uniform("u_sky_horizon")),
+      exposure(program.uniform("u_exposure")),
+      filmic(program.uniform("u_filmic")) {}
 
 void LightingUniforms::set(const scene::FrameDrawList& frame,
                            const FrameConstants& constants) const {
@@ -95,6 +97,8 @@ void LightingUniforms::set(const scene::FrameDrawList& frame,
   set_uniform(ambient, frame.sun.ambient);
   set_uniform(sky_zenith, frame.environment.sky_zenith_linear);
   set_uniform(sky_horizon, frame.environment.sky_horizon_linear);
+  set_uniform(exposure, std::exp2(frame.environment.exposure_ev));
+  set_uniform(filmic, frame.environment.filmic ? 1 : 0);
 }
 
 }  // namespace papilio::render::detail

@@ -29,7 +29,7 @@ struct LightingUniforms {
   explicit LightingUniforms(const ShaderProgram& program);
   void set(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
 
-  GLint sun_dir, sun_radiance, ambient, sky_zenith, sky_horizon;
+  GLint sun_dir, sun_radiance, ambient, sky_zenith, sky_horizon, exposure, filmic;
 };
 
 }  // namespace papilio::render::detail

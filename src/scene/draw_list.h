@@ -23,12 +23,14 @@ struct SunLight {
   glm::vec3 direction_to_sun{0.35f, 0.55f, -1.0f};
   glm::vec3 color_linear{1.0f, 0.97f, 0.9f};
   float intensity = 5.0f;  // the low sun gives the ground sin 27° of it
-  float ambient = 0.35f;  // sky fill, multiplies the sky colour
+  float ambient = 0.35f;   // sky fill, multiplies the sky colour
 };
 
 struct Environment {
   bool transparent = false;  // no sky, no ground, straight alpha out
   bool shadows = true;       // the sun's shadow on the ground
+  float exposure_ev = 0.0f;  // stops on the scene's radiance before the tone curve
+  bool filmic = true;        // the filmic tone curve; false: scene-linear, clipped at 1
   glm::vec3 sky_zenith_linear{0.18f, 0.36f, 0.75f};
   glm::vec3 sky_horizon_linear{0.70f, 0.80f, 0.92f};
   glm::vec3 ground_linear_a{0.22f, 0.38f, 0.12f};  // ground checker colours

@@ -60,6 +60,36 @@ TEST(LookGLTest, SideViewButterflyIsNotDark) {
   }
 }
 
+double mean_luminance(const papilio::Image& image) {
+  double sum = 0;
+  const std::size_t pixels = image.rgba.size() / 4;
+  for (std::size_t i = 0; i < pixels; ++i) sum += luminance(image, i);
+  return sum / static_cast<double>(pixels);
+}
+
+// render.exposure_ev scales the scene's radiance before the filmic curve: one
+// stop up brightens the frame, one down darkens it, and the curve's shoulder
+// compresses the step (a linear response would double the mean linear value).
+TEST(LookGLTest, ExposureStopsPassThroughTheFilmicCurve) {
+  const fs::path dir = testing::fresh_folder("golden", "look_exposure");
+  double mean[3] = {};
+  for (int ev = -1; ev <= 1; ++ev) {
+    const std::string out = (dir / ("ev" + std::to_string(ev + 1) + "_####.png")).string();
+    ASSERT_EQ(testing::run_papilio("render --quiet --size 320x180 --frames 300 --set "
+                                   "render.exposure_ev=" +
+                                   std::to_string(ev) + " --output " + out)
+                  .exit_code,
+              0);
+    mean[ev + 1] = mean_luminance(read_png(dir / ("ev" + std::to_string(ev + 1) + "_0300.png")));
+  }
+  std::cout << "mean linear luminance at -1, 0, +1 EV: " << mean[0] << ", " << mean[1] << ", "
+            << mean[2] << "\n";
+  EXPECT_LT(mean[0], mean[1]);
+  EXPECT_LT(mean[1], mean[2]);
+  EXPECT_GT(mean[2] / mean[1], 1.2);  // a stop is a visible step
+  EXPECT_LT(mean[2] / mean[1], 1.8);  // and the shoulder rolls it off
+}
+
 // Where the sun's shadow of the body lands, against the frame: the follow
 // view of frame 300 (t = 5 s, 1.1 m above the ground) shows it. The shadow is
 // what the frame loses against the same frame without shadows; its

@@ -19,8 +19,8 @@ namespace papilio::render::testing {
 
 // sRGB byte a linear value encodes to (what the sRGB framebuffer writes).
 inline int srgb_byte(float linear) {
-  const float s = linear <= 0.0031308f ? linear * 12.92f
-                                        : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  const float s =
+      linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
   return static_cast<int>(std::lround(s * 255.0f));
 }
 
@@ -62,6 +62,7 @@ inline scene::Model square_model(float side_m, glm::vec4 color_linear) {
 // Lighting that makes every surface show exactly its base colour:
 // no sun, ambient 1 from a white sky.
 inline void make_lighting_flat(scene::FrameDrawList& frame) {
+  frame.environment.filmic = false;  // the output is then the albedo itself
   frame.sun.intensity = 0.0f;
   frame.sun.ambient = 1.0f;
   frame.environment.sky_zenith_linear = glm::vec3(1.0f);
@@ -115,8 +116,9 @@ inline scene::Model butterfly_like_model() {
     for (int sign = -1; sign <= 1; sign += 2) {
       glm::vec3 n(0.0f);
       n[axis] = static_cast<float>(sign);
-      const glm::vec3 u = axis == 0 ? glm::vec3(0, 1, 0) : axis == 1 ? glm::vec3(0, 0, 1)
-                                                                     : glm::vec3(1, 0, 0);
+      const glm::vec3 u = axis == 0   ? glm::vec3(0, 1, 0)
+                          : axis == 1 ? glm::vec3(0, 0, 1)
+                                      : glm::vec3(1, 0, 0);
       const glm::vec3 v = glm::cross(n, u);
       const auto base = static_cast<std::uint32_t>(box.vertices.size());
       for (int c = 0; c < 4; ++c) {
@@ -140,10 +142,9 @@ inline scene::FrameDrawList butterfly_like_frame(int width_px, int height_px) {
   frame.camera.position_m = {0.6f, 0.2f, -0.9f};
   frame.camera.view =
       glm::lookAt(frame.camera.position_m, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
-  frame.camera.projection =
-      glm::perspective(frame.camera.vertical_fov_rad,
-                       static_cast<float>(width_px) / static_cast<float>(height_px),
-                       frame.camera.near_m, frame.camera.far_m);
+  frame.camera.projection = glm::perspective(
+      frame.camera.vertical_fov_rad, static_cast<float>(width_px) / static_cast<float>(height_px),
+      frame.camera.near_m, frame.camera.far_m);
   frame.environment.ground_height_m = -0.25f;
   frame.environment.ground_tile_m = 0.25f;
   frame.shadow_focus_m = {0.0f, -0.25f, 0.0f};
@@ -151,9 +152,8 @@ inline scene::FrameDrawList butterfly_like_frame(int width_px, int height_px) {
   frame.items.push_back({0, glm::mat4(1.0f)});
   const float flap_rad = 0.4f;
   frame.items.push_back({1, glm::rotate(glm::mat4(1.0f), flap_rad, glm::vec3(0, 0, 1))});
-  frame.items.push_back(
-      {1, glm::scale(glm::rotate(glm::mat4(1.0f), -flap_rad, glm::vec3(0, 0, 1)),
-                     glm::vec3(-1.0f, 1.0f, 1.0f))});
+  frame.items.push_back({1, glm::scale(glm::rotate(glm::mat4(1.0f), -flap_rad, glm::vec3(0, 0, 1)),
+                                       glm::vec3(-1.0f, 1.0f, 1.0f))});
   for (int i = 0; i <= 60; ++i) {
     const float t = static_cast<float>(i) / 60.0f;
     frame.trail.points_m.push_back({0.1f * std::sin(6.0f * t), -0.2f + 0.1f * t, -1.0f + t});

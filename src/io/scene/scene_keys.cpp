@@ -197,6 +197,16 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "environment.ground_tile_m", "a number in [0.001, 1e4]",
       [](double v) { return v >= 1e-3 && v <= 1e4; },
       [](SceneConfig& c, double v) { c.frame.environment.ground_tile_m = static_cast<float>(v); }));
+  k.push_back(string_key("render.tone_curve",
+                         "\"filmic\" (an ACES fit) or \"none\" (scene-linear, clipped at 1)",
+                         [](SceneConfig& c, const std::string& v) {
+                           c.frame.environment.filmic = v == "filmic";
+                           return v == "filmic" || v == "none";
+                         }));
+  k.push_back(number_key(
+      "render.exposure_ev", "a number in [-10, 10] (stops before the filmic tone curve)",
+      [](double v) { return v >= -10 && v <= 10; },
+      [](SceneConfig& c, double v) { c.frame.environment.exposure_ev = static_cast<float>(v); }));
   k.push_back(bool_key("environment.shadows",
                        [](SceneConfig& c, bool v) { c.frame.environment.shadows = v; }));
   k.push_back(vec3_key(

@@ -177,5 +177,17 @@ TEST(SceneFile, CameraKeysFrameTheSubjectWithinTheirRanges) {
             std::string::npos);
 }
 
+TEST(SceneFile, ToneCurveAndExposureKeys) {
+  const SceneConfig c =
+      load_scene(std::nullopt, {"render.tone_curve=none", "render.exposure_ev=-1.5"});
+  EXPECT_FALSE(c.frame.environment.filmic);
+  EXPECT_EQ(c.frame.environment.exposure_ev, -1.5f);
+  EXPECT_TRUE(load_scene(std::nullopt, {}).frame.environment.filmic);  // the default
+  EXPECT_NE(error_of_set({"render.tone_curve=aces"}).find("\"filmic\" (an ACES fit) or \"none\""),
+            std::string::npos);
+  EXPECT_NE(error_of_set({"render.exposure_ev=11"}).find("a number in [-10, 10]"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace papilio::io
