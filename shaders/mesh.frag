@@ -1,11 +1,33 @@
 // Lit, textured, alpha-cut, optionally double-sided material.
 in vec3 v_normal;
 in vec2 v_uv;
+in vec3 v_world_m;
 
 uniform vec4 u_base_color;     // linear RGB + alpha
 uniform bool u_use_texture;
 uniform sampler2D u_albedo;    // GL_SRGB8_ALPHA8: sampling returns linear
 uniform float u_alpha_cutoff;
+uniform vec3 u_camera_m;
+uniform float u_translucency;  // wing: sunlight through from behind
+uniform float u_sheen;         // wing: scales scattering at grazing view
+uniform float u_fuzz;          // body: hairs brightening the rim
+
+// Beyond shade()'s Lambert and sky: n faces the viewer, v points to it.
+vec3 shade_surface(vec3 albedo, vec3 n, vec3 v) {
+  vec3 color = shade(albedo, n, 1.0);
+  vec3 fill = u_ambient * mix(u_sky_horizon, u_sky_zenith, 0.5 + 0.5 * n.y);
+  // Sun on the far side of a thin wing: its pattern shows through, tinted by itself.
+  float behind = max(-dot(n, u_sun_dir), 0.0);
+  color += u_translucency * albedo * u_sun_radiance * (behind / 3.14159265);
+  // A soft grazing lobe (Fresnel-like), lit by sun and sky.
+  float grazing = pow(1.0 - abs(dot(n, v)), 5.0);
+  float lit = max(dot(n, u_sun_dir), 0.0);
+  color += u_sheen * grazing * (u_sun_radiance * (lit / 3.14159265) + fill);
+  // Fur: the silhouette's rim catches light.
+  float rim = pow(1.0 - abs(dot(n, v)), 2.0);
+  color += u_fuzz * rim * albedo * (0.5 * u_sun_radiance / 3.14159265 + fill);
+  return color;
+}
 
 out vec4 o_color;
 
@@ -18,5 +40,6 @@ void main() {
   // A double-sided surface seen from behind is lit as its back face.
   if (!gl_FrontFacing) n = -n;
   // Alpha-cut surfaces are opaque where kept: alpha 1 keeps straight-alpha output exact.
-  o_color = vec4(display(shade(color.rgb, n, 1.0)), 1.0);
+  vec3 v = normalize(u_camera_m - v_world_m);
+  o_color = vec4(display(shade_surface(color.rgb, n, v)), 1.0);
 }

@@ -9,9 +9,12 @@ uniform mat4 u_world_to_clip;
 
 out vec3 v_normal;
 out vec2 v_uv;
+out vec3 v_world_m;
 
 void main() {
   v_normal = u_normal_to_world * a_normal;
   v_uv = a_uv;
-  gl_Position = u_world_to_clip * (u_model_to_world * vec4(a_position_m, 1.0));
+  vec4 world = u_model_to_world * vec4(a_position_m, 1.0);
+  v_world_m = world.xyz;
+  gl_Position = u_world_to_clip * world;
 }

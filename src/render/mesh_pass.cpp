@@ -6,6 +6,23 @@ namespace papilio::render::detail {
 namespace {
 constexpr int kAlbedoUnit = 0;
 
+// The butterfly's surfaces (scene::Surface): how much sun a wing lets
+// through from behind, its grazing sheen, the body's rim fuzz.
+struct SurfaceLook {
+  float translucency = 0, sheen = 0, fuzz = 0;
+};
+SurfaceLook look_of(scene::Surface s) {
+  switch (s) {
+    case scene::Surface::wing:
+      return {0.45f, 0.25f, 0.0f};
+    case scene::Surface::body:
+      return {0.0f, 0.0f, 0.6f};
+    case scene::Surface::plain:
+      break;
+  }
+  return {};
+}
+
 void bind_albedo(const GpuModel& model, const scene::Material& material) {
   glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
   glBindTexture(GL_TEXTURE_2D, model.texture(material.texture));
@@ -22,8 +39,12 @@ MeshPass::MeshPass()
       base_color_(lit_.uniform("u_base_color")),
       use_texture_(lit_.uniform("u_use_texture")),
       alpha_cutoff_(lit_.uniform("u_alpha_cutoff")),
-      shadow_("shadow", {{GL_VERTEX_SHADER, {"shadow.vert"}},
-                         {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
+      camera_(lit_.uniform("u_camera_m")),
+      translucency_(lit_.uniform("u_translucency")),
+      sheen_(lit_.uniform("u_sheen")),
+      fuzz_(lit_.uniform("u_fuzz")),
+      shadow_("shadow",
+              {{GL_VERTEX_SHADER, {"shadow.vert"}}, {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
       shadow_model_to_world_(shadow_.uniform("u_model_to_world")),
       shadow_world_to_light_(shadow_.uniform("u_world_to_light_clip")),
       shadow_base_alpha_(shadow_.uniform("u_base_alpha")),
@@ -61,6 +82,7 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
   lit_.use();
   lighting_.set(frame, constants);
   set_uniform(world_to_clip_, constants.world_to_clip);
+  set_uniform(camera_, frame.camera.position_m);
   for (const scene::DrawItem& item : frame.items) {
     const GpuMesh& mesh = model.mesh(item.mesh);
     if (mesh.index_count == 0) continue;
@@ -78,6 +100,10 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     set_uniform(base_color_, material.base_color);
     set_uniform(use_texture_, material.texture >= 0 ? 1 : 0);
     set_uniform(alpha_cutoff_, material.alpha_cutoff);
+    const SurfaceLook look = look_of(item.surface);
+    set_uniform(translucency_, look.translucency);
+    set_uniform(sheen_, look.sheen);
+    set_uniform(fuzz_, look.fuzz);
     bind_albedo(model, material);
     glBindVertexArray(mesh.vertex_array.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

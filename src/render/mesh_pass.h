@@ -20,8 +20,8 @@ class MeshPass {
  private:
   ShaderProgram lit_;
   LightingUniforms lighting_;
-  GLint model_to_world_, normal_to_world_, world_to_clip_, base_color_, use_texture_,
-      alpha_cutoff_;
+  GLint model_to_world_, normal_to_world_, world_to_clip_, base_color_, use_texture_, alpha_cutoff_,
+      camera_, translucency_, sheen_, fuzz_;
   ShaderProgram shadow_;
   GLint shadow_model_to_world_, shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_,
       shadow_alpha_cutoff_;

@@ -39,9 +39,15 @@ struct Environment {
   float ground_tile_m = 1.0f;     // checker size, shows motion
 };
 
+// What a mesh is on the butterfly, for its shading: wings are thin scales
+// over membrane (back-lit they glow, at grazing angles they sheen), the body
+// is furred (its rim brightens).
+enum class Surface { plain, wing, body };
+
 struct DrawItem {
   int mesh = 0;  // index into Model::meshes
   glm::mat4 model_to_world{1.0f};
+  Surface surface = Surface::plain;
 };
 
 struct Trail {

@@ -6,6 +6,16 @@
 #include "scene/pose_transforms.h"
 
 namespace papilio::scene {
+namespace {
+
+// A node under a wing node is wing; anything else of a bound model is body.
+Surface surface_of(const Model& model, const ModelBinding& binding, int node) {
+  for (int n = node; n >= 0; n = model.nodes[static_cast<std::size_t>(n)].parent)
+    if (n == binding.left_wing || n == binding.right_wing) return Surface::wing;
+  return binding.body >= 0 ? Surface::body : Surface::plain;
+}
+
+}  // namespace
 
 FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const anim::Track& track,
                           const anim::Pose& pose, const anim::Pose& camera_pose,
@@ -16,7 +26,8 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
   f.sun = s.sun;
   const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
-    for (int mesh : model.nodes[n].meshes) f.items.push_back({mesh, world[n]});
+    for (int mesh : model.nodes[n].meshes)
+      f.items.push_back({mesh, world[n], surface_of(model, binding, static_cast<int>(n))});
   // The map covers where the shadow falls: down the sun's rays from the body
   // to the ground (a low sun casts it metres away), or under it for a sun at
   // or below the horizon.
