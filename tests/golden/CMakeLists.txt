@@ -8,3 +8,9 @@ papilio_add_test_folder(papilio_golden
        papilio_scene papilio_anim)
 # The split-render test runs the real binary.
 add_dependencies(papilio_golden_gltests papilio)
+# The README's gallery script remakes every still (into the build tree).
+add_test(NAME GalleryGLTest.MakeGalleryRemakesEveryStill
+         COMMAND bash ${PAPILIO_SOURCE_DIR}/docs/gallery/make_gallery.sh $<TARGET_FILE:papilio>
+                 ${PROJECT_BINARY_DIR}/test_scratch/gallery)
+set_tests_properties(GalleryGLTest.MakeGalleryRemakesEveryStill PROPERTIES
+  LABELS gl PASS_REGULAR_EXPRESSION "wrote 5 stills")
