@@ -6,6 +6,6 @@ void main() {
   vec3 p_m, dir;
   bool hit = ground_hit(p_m, dir);
   vec3 ground = ground_color(p_m, 1.0);
-  vec3 sky = sky_color(normalize(dir));
+  vec3 sky = background(normalize(dir));
   o_color = vec4(display(hit ? ground : sky), 1.0);
 }

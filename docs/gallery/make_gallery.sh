@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Remakes the README's gallery: one still of the default clip per camera, at
+# Remakes the README's gallery: one still of the default clip per camera (in
+# the default meadow) and per environment (from the follow camera), at
 # 480x270, into docs/gallery/ (or the folder given second).
 #   bash docs/gallery/make_gallery.sh [PAPILIO_BINARY] [OUT_DIR]
 set -euo pipefail
@@ -18,4 +19,6 @@ still side 300 --camera side
 still fixed_hold 612 --camera fixed --set camera.hold_screen_fraction=0.3
 still static 612 --camera static
 still orbit 240 --camera orbit --set camera.orbit_elevation_deg=-10
+still studio 300 --camera follow --set environment.style=studio
+still checker 300 --camera follow --set environment.style=checker
 echo "make_gallery: wrote $(ls "$out"/*.png | wc -l) stills to $out"

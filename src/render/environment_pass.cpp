@@ -18,7 +18,8 @@ EnvironmentPass::GroundUniforms::GroundUniforms(const ShaderProgram& program)
       ground_b(program.uniform("u_ground_b")),
       camera(program.uniform("u_camera_m")),
       fade_start(program.uniform("u_fade_start_m")),
-      fade_end(program.uniform("u_fade_end_m")) {}
+      fade_end(program.uniform("u_fade_end_m")),
+      style(program.uniform("u_style")) {}
 
 void EnvironmentPass::GroundUniforms::set(const scene::FrameDrawList& frame,
                                           const FrameConstants& constants) const {
@@ -35,6 +36,7 @@ void EnvironmentPass::GroundUniforms::set(const scene::FrameDrawList& frame,
   set_uniform(camera, frame.camera.position_m);
   set_uniform(fade_start, 0.2f * far_m);
   set_uniform(fade_end, 0.95f * far_m);
+  set_uniform(style, static_cast<int>(env.style));
 }
 
 EnvironmentPass::EnvironmentPass()
@@ -76,8 +78,7 @@ void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
 }
 
 void EnvironmentPass::draw_ground_shadow(const scene::FrameDrawList& frame,
-                                         const FrameConstants& constants,
-                                         const FrameBounds& bounds,
+                                         const FrameConstants& constants, const FrameBounds& bounds,
                                          const ShadowMap& shadow_map) const {
   if (!bounds.shadow || bounds.shadow_screen.empty()) return;
   shadowed_.use();

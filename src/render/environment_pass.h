@@ -30,8 +30,8 @@ class EnvironmentPass {
     GroundUniforms(const ShaderProgram& program);
     void set(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
     LightingUniforms lighting;
-    GLint clip_to_world, ground_y, half_extent, tile, ground_a, ground_b, camera,
-        fade_start, fade_end;
+    GLint clip_to_world, ground_y, half_extent, tile, ground_a, ground_b, camera, fade_start,
+        fade_end, style;
   };
 
   GlObject empty_vertex_array_;  // core profile needs a VAO bound even without attributes

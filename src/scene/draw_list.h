@@ -26,7 +26,13 @@ struct SunLight {
   float ambient = 0.35f;   // sky fill, multiplies the sky colour
 };
 
+// environment.style: where the butterfly flies.
+enum class EnvironmentStyle { checker, meadow, studio };
+
 struct Environment {
+  // meadow (grass, a sun in the sky, haze), studio (a grey seamless floor and
+  // backdrop), or checker (tiles that show motion, for reference and tests).
+  EnvironmentStyle style = EnvironmentStyle::meadow;
   bool transparent = false;  // no sky, no ground, straight alpha out
   bool shadows = true;       // the sun's shadow on the ground
   float exposure_ev = 0.0f;  // stops on the scene's radiance before the tone curve

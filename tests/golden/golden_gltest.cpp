@@ -36,6 +36,7 @@ constexpr int kWidth = 256;
 constexpr int kHeight = 144;
 constexpr int kUpstrokeFrame = 120;       // t = 2.0 s: θ = 0, ω = ω_max (mid-upstroke)
 constexpr int kFixedUpstrokeFrame = 612;  // t = 10.2 s: the same phase, near the fixed camera
+constexpr int kMeadowFrame = 240;         // t = 4 s: mid-upstroke, the orbit camera in front
 constexpr int kTurnBankFrame = 234;       // t = 3.9 s: mid-upstroke, mid-turn
 
 struct GoldenCase {
@@ -50,16 +51,16 @@ const std::vector<GoldenCase>& golden_cases() {
   static const std::vector<GoldenCase> cases = {
       {"follow_upstroke",
        kUpstrokeFrame,
-       "default scene, --camera follow",
-       {"camera.mode=\"follow\""}},
+       "default scene, --camera follow, environment.style checker",
+       {"camera.mode=\"follow\"", "environment.style=\"checker\""}},
       {"side_upstroke",
        kUpstrokeFrame,
-       "default scene, --camera side (trail on)",
-       {"camera.mode=\"side\""}},
+       "default scene, --camera side (trail on), environment.style checker",
+       {"camera.mode=\"side\"", "environment.style=\"checker\""}},
       {"fixed_upstroke",
        kFixedUpstrokeFrame,
-       "default scene, --camera fixed",
-       {"camera.mode=\"fixed\""}},
+       "default scene, --camera fixed, environment.style checker",
+       {"camera.mode=\"fixed\"", "environment.style=\"checker\""}},
       {"transparent_upstroke",
        kUpstrokeFrame,
        "default scene, --camera follow --transparent (RGBA, straight alpha)",
@@ -67,8 +68,17 @@ const std::vector<GoldenCase>& golden_cases() {
       {"user_model_upstroke",
        kUpstrokeFrame,
        "user scene file: [model] a generated .gltf+.bin (wing length 0.07 m, nodes Thorax/LeftWing/"
-       "RightWing), --camera follow",
-       {}},
+       "RightWing), --camera follow, environment.style checker",
+       {"environment.style=\"checker\""}},
+      {"meadow_backlit",
+       kMeadowFrame,
+       "default scene (meadow), --camera orbit from 10° below, in front of the butterfly: "
+       "the wings back-lit by the sun, haze on the ground",
+       {"camera.mode=\"orbit\"", "camera.orbit_elevation_deg=-10"}},
+      {"studio_follow",
+       kUpstrokeFrame,
+       "default scene, environment.style studio, --camera follow",
+       {"camera.mode=\"follow\"", "environment.style=\"studio\""}},
       {"turn_bank",
        kTurnBankFrame,
        "user scene file: [path] a 270° left turn of radius 1.2 m at 2 m/s, planned; heading "
@@ -180,6 +190,10 @@ TEST(GoldenGLTest, FollowCameraMidUpstroke) { check_golden("follow_upstroke"); }
 TEST(GoldenGLTest, SideCameraWithTrailMidUpstroke) { check_golden("side_upstroke"); }
 
 TEST(GoldenGLTest, FixedCameraMidUpstroke) { check_golden("fixed_upstroke"); }
+
+TEST(GoldenGLTest, MeadowBackLitFromTheOrbitCamera) { check_golden("meadow_backlit"); }
+
+TEST(GoldenGLTest, StudioFollowCamera) { check_golden("studio_follow"); }
 
 TEST(GoldenGLTest, TransparentStraightAlphaMidUpstroke) {
   check_golden("transparent_upstroke");

@@ -207,6 +207,19 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "render.exposure_ev", "a number in [-10, 10] (stops before the filmic tone curve)",
       [](double v) { return v >= -10 && v <= 10; },
       [](SceneConfig& c, double v) { c.frame.environment.exposure_ev = static_cast<float>(v); }));
+  k.push_back(string_key("environment.style", "one of \"meadow\", \"studio\", \"checker\"",
+                         [](SceneConfig& c, const std::string& v) {
+                           using scene::EnvironmentStyle;
+                           if (v == "meadow")
+                             c.frame.environment.style = EnvironmentStyle::meadow;
+                           else if (v == "studio")
+                             c.frame.environment.style = EnvironmentStyle::studio;
+                           else if (v == "checker")
+                             c.frame.environment.style = EnvironmentStyle::checker;
+                           else
+                             return false;
+                           return true;
+                         }));
   k.push_back(bool_key("environment.shadows",
                        [](SceneConfig& c, bool v) { c.frame.environment.shadows = v; }));
   k.push_back(vec3_key(
