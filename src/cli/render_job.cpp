@@ -68,17 +68,29 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
   return s;
 }
 
-// One frame's image: its own pose, or the mean of its shutter's sub-frame poses.
+// One frame's image: its own pose, or the mean of its shutter's sub-frame
+// poses, each seen from its own point of the lens's aperture when the camera
+// has a depth of field (focused on the frame's body).
 Image render_frame(render::Renderer& renderer, const BoundModel& bound, const anim::Track& track,
                    std::size_t index, const scene::FrameDrawList& draw,
                    const scene::FrameSettings& frame) {
-  if (track.shutter_samples.empty()) return renderer.render(draw);
   const anim::Pose& pose = track.poses[index];
+  const double radius = scene::aperture_radius_m(frame.camera.lens, draw.camera.vertical_fov_rad);
+  const bool blur = !track.shutter_samples.empty();
+  if (!blur && radius == 0) return renderer.render(draw);
+  const int count =
+      blur ? static_cast<int>(track.shutter_samples[index].size()) : frame.camera.dof_samples;
+  std::vector<scene::CameraView> lens_views;
+  if (radius > 0)
+    lens_views = scene::aperture_views(draw.camera, pose.body_position_m, radius, count);
   std::vector<Image> sub_frames;
-  for (const anim::Pose& sub : track.shutter_samples[index]) {
+  for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();  // up to 64 sub-frames: a frame can take seconds
-    sub_frames.push_back(
-        renderer.render(scene::build_frame(bound.model, bound.binding, track, sub, pose, frame)));
+    const anim::Pose& sub = blur ? track.shutter_samples[index][static_cast<std::size_t>(k)] : pose;
+    scene::FrameDrawList d =
+        scene::build_frame(bound.model, bound.binding, track, sub, pose, frame);
+    if (radius > 0) d.camera = lens_views[static_cast<std::size_t>(k)];
+    sub_frames.push_back(renderer.render(d));
   }
   return scene::average_images(sub_frames);
 }

@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include "anim/track.h"
+#include "scene/depth_of_field.h"
 #include "scene/draw_list.h"
 
 namespace papilio::scene {
@@ -70,6 +71,11 @@ struct CameraSettings {
   double orbit_elevation_deg = 15.0;
   // file: the camera's keys in time order (at least one), LINEAR between them.
   std::vector<CameraKey> file_keys;
+  // Depth of field (camera.f_stop > 0), focused on the butterfly's body: the
+  // frame is the mean of dof_samples views across the aperture (the motion
+  // blur's sub-frames, one view each, when that is on).
+  Lens lens;
+  int dof_samples = 16;
   double near_m = 0.02;
   double far_m = 400.0;
 };

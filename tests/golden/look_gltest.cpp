@@ -90,6 +90,51 @@ TEST(LookGLTest, ExposureStopsPassThroughTheFilmicCurve) {
   EXPECT_LT(mean[2] / mean[1], 1.8);  // and the shoulder rolls it off
 }
 
+// Mean luminance step to the right-hand neighbour over the pixels `keep` picks.
+template <typename Keep>
+double sharpness(const papilio::Image& image, Keep keep) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x + 1 < image.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
+      if (!keep(x, y, i)) continue;
+      sum += std::abs(luminance(image, i + 1) - luminance(image, i));
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+// camera.f_stop: focused on the butterfly, the butterfly stays sharp and the
+// ground in front of the camera (a metre and more away) blurs.
+TEST(LookGLTest, DepthOfFieldKeepsTheButterflySharpAndBlursTheGround) {
+  const fs::path dir = testing::fresh_folder("golden", "look_dof");
+  const std::string common = " --quiet --size 640x360 --frames 300";
+  for (const char* run : {"pinhole", "f2", "mask"}) {
+    const std::string extra = std::string(run) == "f2"     ? " --set camera.f_stop=2"
+                              : std::string(run) == "mask" ? " --transparent"
+                                                           : "";
+    ASSERT_EQ(testing::run_papilio("render" + common + extra + " --output " +
+                                   (dir / (std::string(run) + ".png")).string())
+                  .exit_code,
+              0)
+        << run;
+  }
+  const papilio::Image pinhole = read_png(dir / "pinhole.png");
+  const papilio::Image lens = read_png(dir / "f2.png");
+  const papilio::Image mask = read_png(dir / "mask.png");
+  const auto on_butterfly = [&](int, int, std::size_t i) {
+    return mask.rgba[i * 4 + 3] > 250 && mask.rgba[(i + 1) * 4 + 3] > 250;
+  };
+  const auto near_ground = [&](int, int y, std::size_t) { return y >= 3 * pinhole.height / 4; };
+  const double butterfly = sharpness(lens, on_butterfly) / sharpness(pinhole, on_butterfly);
+  const double ground = sharpness(lens, near_ground) / sharpness(pinhole, near_ground);
+  std::cout << "f/2 against a pinhole: butterfly detail x" << butterfly << ", near ground x"
+            << ground << "\n";
+  EXPECT_GT(butterfly, 0.8);
+  EXPECT_LT(ground, 0.5);
+}
+
 // Where the sun's shadow of the body lands, against the frame: the follow
 // view of frame 300 (t = 5 s, 1.1 m above the ground) shows it. The shadow is
 // what the frame loses against the same frame without shadows; its

@@ -154,6 +154,16 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "camera.static_target_m", "an array [x, y, z] of numbers within +-1e5 m",
       [](glm::dvec3) { return true; },
       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.static_target_m = v; }));
+  k.push_back(number_key(
+      "camera.f_stop", "0 (no depth of field) or an f-number in [0.5, 64]",
+      [](double v) { return v == 0 || (v >= 0.5 && v <= 64); },
+      [](SceneConfig& c, double v) { c.frame.camera.lens.f_stop = v; }));
+  k.push_back(number_key(
+      "camera.sensor_height_mm", "a number in [1, 100] (24: full frame)",
+      [](double v) { return v >= 1 && v <= 100; },
+      [](SceneConfig& c, double v) { c.frame.camera.lens.sensor_height_mm = v; }));
+  k.push_back(int_key("camera.dof_samples", 2, 64,
+                      [](SceneConfig& c, int v) { c.frame.camera.dof_samples = v; }));
   // A DCC file's camera: setting the file selects camera.mode "file".
   k.push_back(string_key("camera.file",
                          "a path to a .glb or .gltf with an animated camera (at most 4096 bytes)",
