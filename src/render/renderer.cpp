@@ -8,6 +8,7 @@
 #include "render/gl_check.h"
 #include "render/gpu_model.h"
 #include "render/mesh_pass.h"
+#include "render/plant_pass.h"
 #include "render/readback.h"
 #include "render/render_targets.h"
 #include "render/shadow_map.h"
@@ -31,6 +32,7 @@ struct Renderer::Impl {
   detail::RenderTargets targets;
   detail::GpuModel gpu_model;
   detail::ShadowMap shadow_map;
+  detail::PlantPass plants;
   detail::MeshPass meshes;
   detail::EnvironmentPass environment;
   detail::TrailPass trail;
@@ -122,8 +124,8 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
     // Environment at one sample per pixel, then the layer over it. The ground
     // therefore never hides the model: the butterfly flies above it.
     r.environment.draw_background(frame, constants);
-    if (constants.shadows)
-      r.environment.draw_ground_shadow(frame, constants, bounds, r.shadow_map);
+    if (constants.shadows) r.environment.draw_ground_shadow(frame, constants, bounds, r.shadow_map);
+    if (frame.environment.style == scene::EnvironmentStyle::meadow) r.plants.draw(frame, constants);
   }
   r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);
   detail::check_gl("the environment and composite passes");

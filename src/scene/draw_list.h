@@ -2,6 +2,7 @@
 // One frame to draw, as plain data (DESIGN.md: Poses + camera + lights -> draw list).
 // render/ turns this into pixels; it knows nothing of how the poses came about.
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -33,6 +34,7 @@ struct Environment {
   // meadow (grass, a sun in the sky, haze), studio (a grey seamless floor and
   // backdrop), or checker (tiles that show motion, for reference and tests).
   EnvironmentStyle style = EnvironmentStyle::meadow;
+  std::uint32_t seed = 1;    // meadow: where its tufts and flowers grow
   bool transparent = false;  // no sky, no ground, straight alpha out
   bool shadows = true;       // the sun's shadow on the ground
   float exposure_ev = 0.0f;  // stops on the scene's radiance before the tone curve

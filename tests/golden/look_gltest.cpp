@@ -90,7 +90,9 @@ TEST(LookGLTest, ExposureStopsPassThroughTheFilmicCurve) {
   EXPECT_LT(mean[2] / mean[1], 1.8);  // and the shoulder rolls it off
 }
 
-// Mean luminance step to the right-hand neighbour over the pixels `keep` picks.
+// Mean squared luminance step to the right-hand neighbour over the pixels
+// `keep` picks: blur spreads an edge and so lowers it (a mean absolute step
+// would not: it keeps an edge's total rise).
 template <typename Keep>
 double sharpness(const papilio::Image& image, Keep keep) {
   double sum = 0;
@@ -99,7 +101,8 @@ double sharpness(const papilio::Image& image, Keep keep) {
     for (int x = 0; x + 1 < image.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
       if (!keep(x, y, i)) continue;
-      sum += std::abs(luminance(image, i + 1) - luminance(image, i));
+      const double step = luminance(image, i + 1) - luminance(image, i);
+      sum += step * step;
       ++n;
     }
   return n ? sum / static_cast<double>(n) : 0.0;
@@ -109,7 +112,9 @@ double sharpness(const papilio::Image& image, Keep keep) {
 // ground in front of the camera (a metre and more away) blurs.
 TEST(LookGLTest, DepthOfFieldKeepsTheButterflySharpAndBlursTheGround) {
   const fs::path dir = testing::fresh_folder("golden", "look_dof");
-  const std::string common = " --quiet --size 640x360 --frames 300";
+  // On the checker: its edges are the detail to lose (the meadow's blades,
+  // 16 offset copies of them, keep sharp edges of their own).
+  const std::string common = " --quiet --size 640x360 --frames 300 --set environment.style=checker";
   for (const char* run : {"pinhole", "f2", "mask"}) {
     const std::string extra = std::string(run) == "f2"     ? " --set camera.f_stop=2"
                               : std::string(run) == "mask" ? " --transparent"
@@ -131,8 +136,9 @@ TEST(LookGLTest, DepthOfFieldKeepsTheButterflySharpAndBlursTheGround) {
   const double ground = sharpness(lens, near_ground) / sharpness(pinhole, near_ground);
   std::cout << "f/2 against a pinhole: butterfly detail x" << butterfly << ", near ground x"
             << ground << "\n";
-  EXPECT_GT(butterfly, 0.8);
-  EXPECT_LT(ground, 0.5);
+  EXPECT_GT(butterfly, 0.6);  // its wings reach a little out of the focus plane
+  EXPECT_LT(ground, 0.3);
+  EXPECT_GT(butterfly, 3 * ground);
 }
 
 // Where the sun's shadow of the body lands, against the frame: the follow

@@ -230,6 +230,9 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                              return false;
                            return true;
                          }));
+  k.push_back(int_key("environment.seed", 0, 1000000000, [](SceneConfig& c, int v) {
+    c.frame.environment.seed = static_cast<std::uint32_t>(v);
+  }));
   k.push_back(bool_key("environment.shadows",
                        [](SceneConfig& c, bool v) { c.frame.environment.shadows = v; }));
   k.push_back(vec3_key(

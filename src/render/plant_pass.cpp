@@ -1,0 +1,109 @@
+#include "render/plant_pass.h"
+
+#include <cmath>
+#include <vector>
+
+#include "scene/meadow_plants.h"
+
+namespace papilio::render::detail {
+namespace {
+
+struct PlantVertex {
+  glm::vec3 position;  // in units of the plant's height
+  glm::vec2 part;      // kind (0 tuft, 1 flower), takes the tint
+};
+
+struct PlantInstance {
+  glm::vec4 place;  // x, z, turn, height
+  glm::vec4 tint;   // rgb, kind
+};
+
+void triangle(std::vector<PlantVertex>& v, glm::vec3 a, glm::vec3 b, glm::vec3 c, float kind,
+              float tinted) {
+  for (const glm::vec3& p : {a, b, c}) v.push_back({p, {kind, tinted}});
+}
+
+// A tuft: seven blades fanning out and leaning. A flower: a stem and five
+// petals round its head.
+std::vector<PlantVertex> plant_model() {
+  std::vector<PlantVertex> v;
+  for (int i = 0; i < 7; ++i) {
+    const float a = 6.2831853f * i / 7.0f, lean = 0.25f + 0.05f * (i % 3);
+    const glm::vec3 out(std::cos(a), 0.0f, std::sin(a)), side(-out.z, 0.0f, out.x);
+    triangle(v, 0.02f * out - 0.07f * side, 0.02f * out + 0.07f * side,
+             lean * out + glm::vec3(0.0f, 0.85f + 0.05f * (i % 2), 0.0f), 0.0f, 1.0f);
+  }
+  triangle(v, {-0.02f, 0, 0}, {0.02f, 0, 0}, {0.0f, 1.0f, 0.01f}, 1.0f, 0.0f);
+  for (int i = 0; i < 5; ++i) {
+    const float a = 6.2831853f * i / 5.0f, b = a + 6.2831853f / 10.0f, c = a - 6.2831853f / 10.0f;
+    const glm::vec3 top(0.0f, 1.0f, 0.0f);
+    triangle(v, top, top + 0.28f * glm::vec3(std::cos(b), 0.05f, std::sin(b)),
+             top + 0.28f * glm::vec3(std::cos(c), 0.05f, std::sin(c)), 1.0f, 1.0f);
+  }
+  return v;
+}
+
+}  // namespace
+
+PlantPass::PlantPass()
+    : program_("plant", {{GL_VERTEX_SHADER, {"plant.vert"}},
+                         {GL_FRAGMENT_SHADER, {"lighting.glsl", "plant.frag"}}}),
+      lighting_(program_),
+      world_to_clip_(program_.uniform("u_world_to_clip")),
+      ground_y_(program_.uniform("u_ground_y_m")),
+      camera_(program_.uniform("u_camera_m")),
+      vertex_array_(GlKind::vertex_array),
+      model_(GlKind::buffer),
+      instances_(GlKind::buffer) {
+  const std::vector<PlantVertex> model = plant_model();
+  model_vertices_ = static_cast<GLsizei>(model.size());
+  glBindVertexArray(vertex_array_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, model_.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(model.size() * sizeof(PlantVertex)),
+               model.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(PlantVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(PlantVertex),
+                        reinterpret_cast<const void*>(offsetof(PlantVertex, part)));
+  glBindBuffer(GL_ARRAY_BUFFER, instances_.id());
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(PlantInstance), nullptr);
+  glVertexAttribDivisor(2, 1);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(PlantInstance),
+                        reinterpret_cast<const void*>(offsetof(PlantInstance, tint)));
+  glVertexAttribDivisor(3, 1);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants) {
+  const scene::Environment& env = frame.environment;
+  const glm::vec2 camera_xz(frame.camera.position_m.x, frame.camera.position_m.z);
+  std::vector<PlantInstance> instances;
+  for (const scene::Plant& p : scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed))
+    instances.push_back({{p.position_xz_m.x, p.position_xz_m.y, p.turn_rad, p.height_m},
+                         {p.color_linear, p.kind == scene::PlantKind::flower ? 1.0f : 0.0f}});
+  if (instances.empty()) return;
+  glBindBuffer(GL_ARRAY_BUFFER, instances_.id());
+  const auto bytes = static_cast<GLsizeiptr>(instances.size() * sizeof(PlantInstance));
+  if (instances.size() > capacity_) {
+    glBufferData(GL_ARRAY_BUFFER, bytes, instances.data(), GL_DYNAMIC_DRAW);
+    capacity_ = instances.size();
+  } else {
+    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, instances.data());
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  program_.use();
+  lighting_.set(frame, constants);
+  set_uniform(world_to_clip_, constants.world_to_clip);
+  set_uniform(ground_y_, env.ground_height_m);
+  set_uniform(camera_, frame.camera.position_m);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(vertex_array_.id());
+  glDrawArraysInstanced(GL_TRIANGLES, 0, model_vertices_, static_cast<GLsizei>(instances.size()));
+  glBindVertexArray(0);
+}
+
+}  // namespace papilio::render::detail

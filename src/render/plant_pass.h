@@ -1,0 +1,28 @@
+#pragma once
+// Internal: the meadow's grass tufts and flowers (scene/meadow_plants.h), one
+// instanced draw over the ground, back to front, before the model layer is
+// composited (they stand on the ground, below the butterfly).
+
+#include <cstddef>
+
+#include "render/frame_constants.h"
+#include "render/gl_object.h"
+#include "render/shader_program.h"
+
+namespace papilio::render::detail {
+
+class PlantPass {
+ public:
+  PlantPass();
+  void draw(const scene::FrameDrawList& frame, const FrameConstants& constants);
+
+ private:
+  ShaderProgram program_;
+  LightingUniforms lighting_;
+  GLint world_to_clip_, ground_y_, camera_;
+  GlObject vertex_array_, model_, instances_;
+  GLsizei model_vertices_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+}  // namespace papilio::render::detail
