@@ -29,7 +29,8 @@ papilio::Image square_lit_from_behind(scene::Surface surface) {
 }
 
 TEST(SurfaceGLTest, AWingGlowsWithTheSunBehindItAPlainSurfaceStaysDark) {
-  const std::uint8_t* plain = testing::pixel(square_lit_from_behind(scene::Surface::plain), 32, 32);
+  const papilio::Image plain_image = square_lit_from_behind(scene::Surface::plain);
+  const std::uint8_t* plain = testing::pixel(plain_image, 32, 32);
   EXPECT_EQ(plain[0], 0);  // no sun on its face, no sky: black
   const papilio::Image wing_image = square_lit_from_behind(scene::Surface::wing);
   const std::uint8_t* wing = testing::pixel(wing_image, 32, 32);
