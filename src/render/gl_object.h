@@ -4,6 +4,7 @@
 
 #include <glad/gl.h>
 
+#include <cstddef>
 #include <utility>
 
 namespace papilio::render::detail {
@@ -16,8 +17,7 @@ class GlObject {
   // Creates a new object of `kind` (for shaders, `shader_type` is its stage).
   explicit GlObject(GlKind kind, GLenum shader_type = 0);
   ~GlObject() { reset(); }
-  GlObject(GlObject&& other) noexcept
-      : kind_(other.kind_), id_(std::exchange(other.id_, 0u)) {}
+  GlObject(GlObject&& other) noexcept : kind_(other.kind_), id_(std::exchange(other.id_, 0u)) {}
   GlObject& operator=(GlObject&& other) noexcept {
     if (this != &other) {
       reset();
@@ -36,5 +36,11 @@ class GlObject {
   GlKind kind_ = GlKind::buffer;
   GLuint id_ = 0;
 };
+
+// Per-frame vertex data (a trail, the meadow's plants) into `buffer`: its
+// store grows only (capacity_bytes tracks it), so steady frames do not
+// reallocate. Leaves GL_ARRAY_BUFFER unbound.
+void upload_dynamic(const GlObject& buffer, const void* data, std::size_t bytes,
+                    std::size_t& capacity_bytes);
 
 }  // namespace papilio::render::detail

@@ -86,15 +86,8 @@ void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
     instances.push_back({{p.position_xz_m.x, p.position_xz_m.y, p.turn_rad, p.height_m},
                          {p.color_linear, p.kind == scene::PlantKind::flower ? 1.0f : 0.0f}});
   if (instances.empty()) return;
-  glBindBuffer(GL_ARRAY_BUFFER, instances_.id());
-  const auto bytes = static_cast<GLsizeiptr>(instances.size() * sizeof(PlantInstance));
-  if (instances.size() > capacity_) {
-    glBufferData(GL_ARRAY_BUFFER, bytes, instances.data(), GL_DYNAMIC_DRAW);
-    capacity_ = instances.size();
-  } else {
-    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, instances.data());
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  upload_dynamic(instances_, instances.data(), instances.size() * sizeof(PlantInstance),
+                 capacity_bytes_);
   program_.use();
   lighting_.set(frame, constants);
   set_uniform(world_to_clip_, constants.world_to_clip);

@@ -22,7 +22,7 @@ class PlantPass {
   GLint world_to_clip_, ground_y_, camera_;
   GlObject vertex_array_, model_, instances_;
   GLsizei model_vertices_ = 0;
-  std::size_t capacity_ = 0;
+  std::size_t capacity_bytes_ = 0;
 };
 
 }  // namespace papilio::render::detail

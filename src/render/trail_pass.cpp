@@ -24,15 +24,7 @@ void TrailPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
                      int viewport_width_px, int viewport_height_px) {
   const std::vector<glm::vec3>& points = frame.trail.points_m;
   if (points.size() < 2) return;
-  glBindBuffer(GL_ARRAY_BUFFER, points_.id());
-  const auto bytes = static_cast<GLsizeiptr>(points.size() * sizeof(glm::vec3));
-  if (points.size() > capacity_points_) {
-    glBufferData(GL_ARRAY_BUFFER, bytes, points.data(), GL_DYNAMIC_DRAW);
-    capacity_points_ = points.size();
-  } else {
-    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, points.data());
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  upload_dynamic(points_, points.data(), points.size() * sizeof(glm::vec3), capacity_bytes_);
 
   program_.use();
   set_uniform(world_to_clip_, constants.world_to_clip);

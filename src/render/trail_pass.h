@@ -19,7 +19,7 @@ class TrailPass {
   GLint world_to_clip_, viewport_, width_, color_;
   GlObject vertex_array_;
   GlObject points_;
-  std::size_t capacity_points_ = 0;  // grows only, so steady frames do not reallocate
+  std::size_t capacity_bytes_ = 0;  // upload_dynamic's: the store grows only
 };
 
 }  // namespace papilio::render::detail
