@@ -40,14 +40,10 @@ ExportFormat parse_format(const std::string& format, const std::filesystem::path
     name = ext.substr(1);
   }
   ExportFormat f;
-  if (name == "glb")
-    f = ExportFormat::glb;
-  else if (name == "gltf")
-    f = ExportFormat::gltf;
-  else if (name == "fbx")
-    f = ExportFormat::fbx;
-  else if (name == "chan")
-    f = ExportFormat::chan;
+  if (name == "glb") f = ExportFormat::glb;
+  else if (name == "gltf") f = ExportFormat::gltf;
+  else if (name == "fbx") f = ExportFormat::fbx;
+  else if (name == "chan") f = ExportFormat::chan;
   else
     throw InputError("--format '" + name +
                      "': unknown export format; allowed are glb, gltf, fbx, chan");
@@ -108,12 +104,8 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
 
   std::string written = out.string();
   switch (format) {
-    case ExportFormat::glb:
-      io::write_animated_gltf(in, out, io::GltfFormat::glb);
-      break;
-    case ExportFormat::gltf:
-      io::write_animated_gltf(in, out, io::GltfFormat::gltf);
-      break;
+    case ExportFormat::glb: io::write_animated_gltf(in, out, io::GltfFormat::glb); break;
+    case ExportFormat::gltf: io::write_animated_gltf(in, out, io::GltfFormat::gltf); break;
     case ExportFormat::fbx: {
       const io::FbxReport report = io::write_fbx(in, out, conversion_script());
       written += " (Blender re-import: " + std::to_string(report.body_keys) + " of " +

@@ -62,7 +62,8 @@ constexpr double kMaxCoordinateM = 1e5;
 
 SceneKey vec3_key(std::string name, std::string allowed, std::function<bool(glm::dvec3)> ok,
                   std::function<void(SceneConfig&, glm::dvec3)> set) {
-  return {std::move(name), std::move(allowed), [ok, set](const toml::node& n, SceneConfig& c) {
+  return {std::move(name), std::move(allowed),
+          [ok, set](const toml::node& n, SceneConfig& c) {
             const toml::array* a = n.as_array();
             if (!a || a->size() != 3) return false;
             glm::dvec3 v;
@@ -84,25 +85,23 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       int_key("render.width_px", 1, 16384, [](SceneConfig& c, int v) { c.render.width_px = v; }));
   k.push_back(
       int_key("render.height_px", 1, 16384, [](SceneConfig& c, int v) { c.render.height_px = v; }));
-  k.push_back(number_key(
-      "render.fps", "a number in [0.001, 10000]", [](double v) { return v >= 0.001 && v <= 10000; },
-      [](SceneConfig& c, double v) { c.render.fps = v; }));
+  k.push_back(number_key("render.fps", "a number in [0.001, 10000]",
+                         [](double v) { return v >= 0.001 && v <= 10000; },
+                         [](SceneConfig& c, double v) { c.render.fps = v; }));
   k.push_back(int_key("render.msaa", 0, 32, [](SceneConfig& c, int v) { c.render.msaa = v; }));
-  k.push_back(number_key(
-      "render.time_scale", "a number in [0.001, 1000]",
-      [](double v) { return v >= 0.001 && v <= 1000; },
-      [](SceneConfig& c, double v) { c.render.time_scale = v; }));
+  k.push_back(number_key("render.time_scale", "a number in [0.001, 1000]",
+                         [](double v) { return v >= 0.001 && v <= 1000; },
+                         [](SceneConfig& c, double v) { c.render.time_scale = v; }));
   k.push_back(
       bool_key("render.transparent", [](SceneConfig& c, bool v) { c.render.transparent = v; }));
   k.push_back(int_key("render.motion_blur_samples", 0, 64,
                       [](SceneConfig& c, int v) { c.render.motion_blur_samples = v; }));
-  k.push_back(number_key(
-      "render.shutter_fraction", "a number in (0, 1]", [](double v) { return v > 0 && v <= 1; },
-      [](SceneConfig& c, double v) { c.render.shutter_fraction = v; }));
-  k.push_back(number_key(
-      "render.pitch_smoothing_s", "a number >= 0 (0: sharp, as the physics)",
-      [](double v) { return v >= 0; },
-      [](SceneConfig& c, double v) { c.render.pitch_smoothing_s = v; }));
+  k.push_back(number_key("render.shutter_fraction", "a number in (0, 1]",
+                         [](double v) { return v > 0 && v <= 1; },
+                         [](SceneConfig& c, double v) { c.render.shutter_fraction = v; }));
+  k.push_back(number_key("render.pitch_smoothing_s", "a number >= 0 (0: sharp, as the physics)",
+                         [](double v) { return v >= 0; },
+                         [](SceneConfig& c, double v) { c.render.pitch_smoothing_s = v; }));
   k.push_back(string_key("render.output",
                          "an output path pattern, e.g. \"renders/x/frame_####.png\"",
                          [](SceneConfig& c, const std::string& v) {
@@ -117,21 +116,20 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                            if (m) c.frame.camera.mode = *m;
                            return m.has_value();
                          }));
-  k.push_back(number_key(
-      "camera.vertical_fov_deg", "a number in (0, 179]", [](double v) { return v > 0 && v <= 179; },
-      [](SceneConfig& c, double v) { c.frame.camera.vertical_fov_deg = v; }));
+  k.push_back(number_key("camera.vertical_fov_deg", "a number in (0, 179]",
+                         [](double v) { return v > 0 && v <= 179; },
+                         [](SceneConfig& c, double v) { c.frame.camera.vertical_fov_deg = v; }));
   // lookAt needs the camera off the vertical through its target.
   k.push_back(vec3_key(
       "camera.follow_offset_m",
       "an array [x, y, z] of numbers within +-1e5 m, at least 1 mm off the vertical",
       [](glm::dvec3 v) { return std::hypot(v.x, v.z) >= 1e-3; },
       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.follow_offset_m = v; }));
-  k.push_back(number_key(
-      "camera.follow_lag_s", "a number >= 0", [](double v) { return v >= 0; },
-      [](SceneConfig& c, double v) { c.frame.camera.follow_lag_s = v; }));
-  k.push_back(number_key(
-      "camera.side_distance_m", "a number in (0, 1e4]", [](double v) { return v > 0 && v <= 1e4; },
-      [](SceneConfig& c, double v) { c.frame.camera.side_distance_m = v; }));
+  k.push_back(number_key("camera.follow_lag_s", "a number >= 0", [](double v) { return v >= 0; },
+                         [](SceneConfig& c, double v) { c.frame.camera.follow_lag_s = v; }));
+  k.push_back(number_key("camera.side_distance_m", "a number in (0, 1e4]",
+                         [](double v) { return v > 0 && v <= 1e4; },
+                         [](SceneConfig& c, double v) { c.frame.camera.side_distance_m = v; }));
   k.push_back(number_key(
       "camera.follow_screen_fraction",
       "a number in [0, 1] (the wingspan's share of the frame width; 0: follow_offset_m's length)",
@@ -188,21 +186,19 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "camera.orbit_elevation_deg", "a number in [-80, 80]",
       [](double v) { return v >= -80 && v <= 80; },
       [](SceneConfig& c, double v) { c.frame.camera.orbit_elevation_deg = v; }));
-  k.push_back(vec3_key(
-      "camera.fixed_position_m", "an array [x, y, z] of numbers within +-1e5 m",
-      [](glm::dvec3) { return true; },
-      [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.fixed_position_m = v; }));
+  k.push_back(vec3_key("camera.fixed_position_m", "an array [x, y, z] of numbers within +-1e5 m",
+                       [](glm::dvec3) { return true; },
+                       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.fixed_position_m = v; }));
   k.push_back(bool_key("camera.trail", [](SceneConfig& c, bool v) { c.trail = v; }));
-  k.push_back(number_key(
-      "camera.trail_length_s", "a number in (0, 1e4]", [](double v) { return v > 0 && v <= 1e4; },
-      [](SceneConfig& c, double v) { c.frame.trail_length_s = v; }));
+  k.push_back(number_key("camera.trail_length_s", "a number in (0, 1e4]",
+                         [](double v) { return v > 0 && v <= 1e4; },
+                         [](SceneConfig& c, double v) { c.frame.trail_length_s = v; }));
   // [environment]
-  k.push_back(number_key(
-      "environment.ground_height_m", "a number in [-1e4, 1e4] (metres)",
-      [](double v) { return std::abs(v) <= 1e4; },
-      [](SceneConfig& c, double v) {
-        c.frame.environment.ground_height_m = static_cast<float>(v);
-      }));
+  k.push_back(number_key("environment.ground_height_m", "a number in [-1e4, 1e4] (metres)",
+                         [](double v) { return std::abs(v) <= 1e4; },
+                         [](SceneConfig& c, double v) {
+                           c.frame.environment.ground_height_m = static_cast<float>(v);
+                         }));
   k.push_back(number_key(
       "environment.ground_tile_m", "a number in [0.001, 1e4]",
       [](double v) { return v >= 1e-3 && v <= 1e4; },
@@ -235,10 +231,12 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
   }));
   k.push_back(bool_key("environment.shadows",
                        [](SceneConfig& c, bool v) { c.frame.environment.shadows = v; }));
-  k.push_back(vec3_key(
-      "environment.sun_direction", "an array [x, y, z] within +-1e5, not all 0 (towards the sun)",
-      [](glm::dvec3 v) { return glm::length(v) > 1e-9; },
-      [](SceneConfig& c, glm::dvec3 v) { c.frame.sun.direction_to_sun = glm::vec3(v); }));
+  k.push_back(vec3_key("environment.sun_direction",
+                       "an array [x, y, z] within +-1e5, not all 0 (towards the sun)",
+                       [](glm::dvec3 v) { return glm::length(v) > 1e-9; },
+                       [](SceneConfig& c, glm::dvec3 v) {
+    c.frame.sun.direction_to_sun = glm::vec3(v);
+  }));
   k.push_back(number_key(
       "environment.sun_intensity", "a number in [0, 1000]",
       [](double v) { return v >= 0 && v <= 1000; },
