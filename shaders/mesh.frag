@@ -11,21 +11,43 @@ uniform vec3 u_camera_m;
 uniform float u_translucency;  // wing: sunlight through from behind
 uniform float u_sheen;         // wing: scales scattering at grazing view
 uniform float u_fuzz;          // body: hairs brightening the rim
+// The model's shadow on itself (self_shadow.h): wings onto the body.
+uniform bool u_self_shadow;
+uniform mat4 u_world_to_self_uv;
+uniform sampler2DShadow u_self_shadow_map;
+uniform float u_self_texel_uv;
+uniform float u_self_offset_m;  // lookup pushed this far off the surface, sunwards
+
+// 1 where the sun reaches this point, 0 where the model itself hides it.
+float sun_visibility(vec3 n) {
+  if (!u_self_shadow) return 1.0;
+  // Off the sheet on the sun's side, so a wing does not shadow its own far face.
+  vec3 sunward = dot(n, u_sun_dir) >= 0.0 ? n : -n;
+  vec3 s = (u_world_to_self_uv * vec4(v_world_m + sunward * u_self_offset_m, 1.0)).xyz;
+  // 4 bilinear compare taps = a smooth 3x3-texel PCF footprint, as on the ground.
+  float t = 0.5 * u_self_texel_uv;
+  float lit = texture(u_self_shadow_map, vec3(s.xy + vec2(-t, -t), s.z));
+  lit += texture(u_self_shadow_map, vec3(s.xy + vec2(t, -t), s.z));
+  lit += texture(u_self_shadow_map, vec3(s.xy + vec2(-t, t), s.z));
+  lit += texture(u_self_shadow_map, vec3(s.xy + vec2(t, t), s.z));
+  return 0.25 * lit;
+}
 
 // Beyond shade()'s Lambert and sky: n faces the viewer, v points to it.
 vec3 shade_surface(vec3 albedo, vec3 n, vec3 v) {
-  vec3 color = shade(albedo, n, 1.0);
+  float sun = sun_visibility(n);
+  vec3 color = shade(albedo, n, sun);
   vec3 fill = u_ambient * mix(u_sky_horizon, u_sky_zenith, 0.5 + 0.5 * n.y);
   // Sun on the far side of a thin wing: its pattern shows through, tinted by itself.
   float behind = max(-dot(n, u_sun_dir), 0.0);
-  color += u_translucency * albedo * u_sun_radiance * (behind / 3.14159265);
+  color += u_translucency * albedo * u_sun_radiance * (sun * behind / 3.14159265);
   // A soft grazing lobe (Fresnel-like), lit by sun and sky.
   float grazing = pow(1.0 - abs(dot(n, v)), 5.0);
   float lit = max(dot(n, u_sun_dir), 0.0);
-  color += u_sheen * grazing * (u_sun_radiance * (lit / 3.14159265) + fill);
+  color += u_sheen * grazing * (u_sun_radiance * (sun * lit / 3.14159265) + fill);
   // Fur: the silhouette's rim catches light.
   float rim = pow(1.0 - abs(dot(n, v)), 2.0);
-  color += u_fuzz * rim * albedo * (0.5 * u_sun_radiance / 3.14159265 + fill);
+  color += u_fuzz * rim * albedo * (0.5 * sun * u_sun_radiance / 3.14159265 + fill);
   return color;
 }
 

@@ -82,16 +82,6 @@ class ScreenBox {
   bool any_ = false, whole_ = false;
 };
 
-std::array<glm::vec4, 8> box_corners(const PlacedBox& box) {
-  std::array<glm::vec4, 8> c;
-  for (int i = 0; i < 8; ++i) {
-    c[static_cast<std::size_t>(i)] = glm::vec4(i & 1 ? box.max_m.x : box.min_m.x,
-                                               i & 2 ? box.max_m.y : box.min_m.y,
-                                               i & 4 ? box.max_m.z : box.min_m.z, 1.0f);
-  }
-  return c;
-}
-
 PixelBox grow_clamped(const PixelBox& b, int margin, int size) {
   return {std::max(0, b.x0 - margin), std::max(0, b.y0 - margin), std::min(size, b.x1 + margin),
           std::min(size, b.y1 + margin)};
@@ -180,6 +170,16 @@ PixelBox ground_screen_box(const glm::vec4& region_uv, float ground_height_m,
 }
 
 }  // namespace
+
+std::array<glm::vec4, 8> box_corners(const PlacedBox& box) {
+  std::array<glm::vec4, 8> c;
+  for (int i = 0; i < 8; ++i) {
+    c[static_cast<std::size_t>(i)] = glm::vec4(i & 1 ? box.max_m.x : box.min_m.x,
+                                               i & 2 ? box.max_m.y : box.min_m.y,
+                                               i & 4 ? box.max_m.z : box.min_m.z, 1.0f);
+  }
+  return c;
+}
 
 FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDrawList& frame,
                          const FrameConstants& constants, int width_px, int height_px,

@@ -15,6 +15,7 @@
 // their draw list. Where a box cannot be bounded (a point behind the camera,
 // a sun in the ground plane, non-finite input) it is the whole target.
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct PlacedBox {
   glm::vec3 max_m{0.0f};
   glm::mat4 model_to_world{1.0f};
 };
+
+// The box's corners in its node's frame (w = 1); corner i takes max on axis k
+// where bit k of i is set.
+std::array<glm::vec4, 8> box_corners(const PlacedBox& box);
 
 // `meshes` are the frame's drawn (non-empty) meshes; the trail and the ground
 // height come from `frame`.

@@ -5,6 +5,13 @@
 namespace papilio::render::detail {
 namespace {
 constexpr int kAlbedoUnit = 0;
+constexpr int kSelfShadowUnit = 1;
+// Slope-scaled depth offset of the self-shadow map, in GL's polygon-offset
+// units (factor x depth slope + units x the smallest depth step).
+constexpr float kSelfOffsetFactor = 1.5f, kSelfOffsetUnits = 4.0f;
+// Lookup point pushed off the surface towards the sun by this many texels: a
+// wing is a single sheet, and its own depth must not shadow its far side.
+constexpr float kSelfNormalOffsetTexels = 1.5f;
 
 // The butterfly's surfaces (scene::Surface): how much sun a wing lets
 // through from behind, its grazing sheen, the body's rim fuzz.
@@ -43,6 +50,10 @@ MeshPass::MeshPass()
       translucency_(lit_.uniform("u_translucency")),
       sheen_(lit_.uniform("u_sheen")),
       fuzz_(lit_.uniform("u_fuzz")),
+      self_shadow_(lit_.uniform("u_self_shadow")),
+      world_to_self_uv_(lit_.uniform("u_world_to_self_uv")),
+      self_texel_uv_(lit_.uniform("u_self_texel_uv")),
+      self_offset_m_(lit_.uniform("u_self_offset_m")),
       shadow_("shadow",
               {{GL_VERTEX_SHADER, {"shadow.vert"}}, {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
       shadow_model_to_world_(shadow_.uniform("u_model_to_world")),
@@ -52,15 +63,20 @@ MeshPass::MeshPass()
       shadow_alpha_cutoff_(shadow_.uniform("u_alpha_cutoff")) {
   lit_.use();
   set_uniform(lit_.uniform("u_albedo"), kAlbedoUnit);
+  set_uniform(lit_.uniform("u_self_shadow_map"), kSelfShadowUnit);
   shadow_.use();
   set_uniform(shadow_.uniform("u_albedo"), kAlbedoUnit);
   glUseProgram(0);
 }
 
 void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                                   const FrameConstants& constants) const {
+                                   const glm::mat4& world_to_light_clip, bool self_map) const {
   shadow_.use();
-  set_uniform(shadow_world_to_light_, constants.world_to_light_clip);
+  set_uniform(shadow_world_to_light_, world_to_light_clip);
+  if (self_map) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kSelfOffsetFactor, kSelfOffsetUnits);
+  }
   // Both faces cast: wings are thin and seen by the sun from either side.
   glDisable(GL_CULL_FACE);
   for (const scene::DrawItem& item : frame.items) {
@@ -75,12 +91,21 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
     glBindVertexArray(mesh.vertex_array.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
+  glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
-                        const FrameConstants& constants) const {
+                        const FrameConstants& constants, const SelfShadowMap* self_shadow) const {
   lit_.use();
   lighting_.set(frame, constants);
+  set_uniform(self_shadow_, self_shadow != nullptr ? 1 : 0);
+  if (self_shadow != nullptr) {
+    set_uniform(world_to_self_uv_, self_shadow->view.world_to_uv);
+    set_uniform(self_texel_uv_, 1.0f / static_cast<float>(self_shadow->size_px));
+    set_uniform(self_offset_m_, kSelfNormalOffsetTexels * self_shadow->view.texel_m);
+    glActiveTexture(GL_TEXTURE0 + kSelfShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, self_shadow->depth_texture);
+  }
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(camera_, frame.camera.position_m);
   for (const scene::DrawItem& item : frame.items) {

@@ -1,27 +1,40 @@
 #pragma once
-// Internal: draws the frame's items (model meshes) twice: depth-only into the
-// shadow map, and lit into the colour target.
+// Internal: draws the frame's items (model meshes) depth-only into the shadow
+// maps (the ground's and the model's own), and lit into the colour target.
 
 #include "render/frame_constants.h"
 #include "render/gpu_model.h"
+#include "render/self_shadow.h"
 #include "render/shader_program.h"
 
 namespace papilio::render::detail {
+
+// The model's shadow on itself this frame: the sun's view and its depth map.
+struct SelfShadowMap {
+  SelfShadowView view;
+  GLuint depth_texture = 0;
+  int size_px = 0;
+};
 
 class MeshPass {
  public:
   MeshPass();
 
+  // Depth from the sun through `world_to_light_clip`, into the bound map.
+  // `self_map` offsets the depth by the slope: the model then receives its
+  // own shadow without shadowing a surface with itself.
   void draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                           const FrameConstants& constants) const;
+                           const glm::mat4& world_to_light_clip, bool self_map) const;
+  // `self_shadow`: the map the model cast on itself (null: the sun is unoccluded).
   void draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
-                const FrameConstants& constants) const;
+                const FrameConstants& constants, const SelfShadowMap* self_shadow) const;
 
  private:
   ShaderProgram lit_;
   LightingUniforms lighting_;
   GLint model_to_world_, normal_to_world_, world_to_clip_, base_color_, use_texture_, alpha_cutoff_,
-      camera_, translucency_, sheen_, fuzz_;
+      camera_, translucency_, sheen_, fuzz_, self_shadow_, world_to_self_uv_, self_texel_uv_,
+      self_offset_m_;
   ShaderProgram shadow_;
   GLint shadow_model_to_world_, shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_,
       shadow_alpha_cutoff_;

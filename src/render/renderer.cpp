@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include <optional>
+
 #include <glad/gl.h>
 
 #include "render/environment_pass.h"
@@ -10,6 +12,7 @@
 #include "render/mesh_pass.h"
 #include "render/plant_pass.h"
 #include "render/readback.h"
+#include "render/self_shadow.h"
 #include "render/render_targets.h"
 #include "render/shadow_map.h"
 #include "render/trail_pass.h"
@@ -19,19 +22,23 @@ namespace {
 // 1024^2 covers shadow_radius_m = 3 m at ~6 mm per texel and keeps the depth
 // pass cheap on llvmpipe.
 constexpr int kShadowMapSizePx = 1024;
+// The model's map on itself spans only its bounding sphere (self_shadow.h).
+constexpr int kSelfShadowMapSizePx = 512;
 }  // namespace
 
 struct Renderer::Impl {
   Impl(const scene::Model& model, const RenderSettings& settings)
       : targets(settings.width, settings.height, settings.msaa),
         gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE)),
-        shadow_map(kShadowMapSizePx) {
+        shadow_map(kShadowMapSizePx),
+        self_shadow_map(kSelfShadowMapSizePx) {
     detail::check_gl("building the renderer");
   }
 
   detail::RenderTargets targets;
   detail::GpuModel gpu_model;
   detail::ShadowMap shadow_map;
+  detail::ShadowMap self_shadow_map;
   detail::PlantPass plants;
   detail::MeshPass meshes;
   detail::EnvironmentPass environment;
@@ -93,9 +100,22 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
     glDisable(GL_FRAMEBUFFER_SRGB);
     const detail::PixelBox& c = bounds.shadow_clear;
     r.shadow_map.begin(c.x0, c.y0, c.width(), c.height());
-    r.meshes.draw_shadow_casters(r.gpu_model, frame, constants);
+    r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip, false);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the shadow pass");
+  }
+  // The model's shadow on itself: wanted with or without a ground.
+  std::optional<detail::SelfShadowMap> self_shadow;
+  if (frame.environment.shadows && !bounds.layer.empty()) {
+    if (const auto view = detail::fit_self_shadow(drawn, constants.sun_dir, kSelfShadowMapSizePx)) {
+      glDisable(GL_FRAMEBUFFER_SRGB);
+      r.self_shadow_map.begin(0, 0, kSelfShadowMapSizePx, kSelfShadowMapSizePx);
+      r.meshes.draw_shadow_casters(r.gpu_model, frame, view->world_to_light_clip, true);
+      glDisable(GL_SCISSOR_TEST);
+      detail::check_gl("the self-shadow pass");
+      self_shadow = detail::SelfShadowMap{*view, r.self_shadow_map.depth_texture(),
+                                          kSelfShadowMapSizePx};
+    }
   }
 
   // Shading is linear; the sRGB targets encode on write and blend in linear.
@@ -110,7 +130,7 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    r.meshes.draw_lit(r.gpu_model, frame, constants);
+    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr);
     r.trail.draw(frame, constants, width, height);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the model layer");
