@@ -11,6 +11,7 @@ namespace {
 struct PlantVertex {
   glm::vec3 position;  // in units of the plant's height
   glm::vec2 part;      // kind (0 tuft, 1 flower), takes the tint
+  glm::vec3 corner;    // barycentric: 1 at this vertex, 0 on the opposite edge
 };
 
 struct PlantInstance {
@@ -18,9 +19,16 @@ struct PlantInstance {
   glm::vec4 tint;   // rgb, kind
 };
 
+// An edge shared with a neighbouring triangle (between two petals) must not
+// fade: lifting the barycentric of the corner opposite it by a constant puts
+// that edge thousands of pixels away (plant.frag), derivatives unchanged.
+constexpr float kInnerEdge = 16.0f;
+
 void triangle(std::vector<PlantVertex>& v, glm::vec3 a, glm::vec3 b, glm::vec3 c, float kind,
-              float tinted) {
-  for (const glm::vec3& p : {a, b, c}) v.push_back({p, {kind, tinted}});
+              float tinted, glm::vec3 inner = glm::vec3(0.0f)) {
+  v.push_back({a, {kind, tinted}, glm::vec3(1, 0, 0) + inner});
+  v.push_back({b, {kind, tinted}, glm::vec3(0, 1, 0) + inner});
+  v.push_back({c, {kind, tinted}, glm::vec3(0, 0, 1) + inner});
 }
 
 // A tuft: seven blades fanning out and leaning. A flower: a stem and five
@@ -38,7 +46,8 @@ std::vector<PlantVertex> plant_model() {
     const float a = 6.2831853f * i / 5.0f, b = a + 6.2831853f / 10.0f, c = a - 6.2831853f / 10.0f;
     const glm::vec3 top(0.0f, 1.0f, 0.0f);
     triangle(v, top, top + 0.28f * glm::vec3(std::cos(b), 0.05f, std::sin(b)),
-             top + 0.28f * glm::vec3(std::cos(c), 0.05f, std::sin(c)), 1.0f, 1.0f);
+             top + 0.28f * glm::vec3(std::cos(c), 0.05f, std::sin(c)), 1.0f, 1.0f,
+             glm::vec3(0.0f, kInnerEdge, kInnerEdge));  // only the rim is an outline
   }
   return v;
 }
@@ -47,11 +56,13 @@ std::vector<PlantVertex> plant_model() {
 
 PlantPass::PlantPass()
     : program_("plant", {{GL_VERTEX_SHADER, {"plant.vert"}},
+                         {GL_GEOMETRY_SHADER, {"plant.geom"}},
                          {GL_FRAGMENT_SHADER, {"lighting.glsl", "plant.frag"}}}),
       lighting_(program_),
       world_to_clip_(program_.uniform("u_world_to_clip")),
       ground_y_(program_.uniform("u_ground_y_m")),
       camera_(program_.uniform("u_camera_m")),
+      viewport_(program_.uniform("u_viewport_px")),
       vertex_array_(GlKind::vertex_array),
       model_(GlKind::buffer),
       instances_(GlKind::buffer) {
@@ -66,6 +77,9 @@ PlantPass::PlantPass()
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(PlantVertex),
                         reinterpret_cast<const void*>(offsetof(PlantVertex, part)));
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 3, GL_FLOAT, GL_FALSE, sizeof(PlantVertex),
+                        reinterpret_cast<const void*>(offsetof(PlantVertex, corner)));
   glBindBuffer(GL_ARRAY_BUFFER, instances_.id());
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(PlantInstance), nullptr);
@@ -76,9 +90,15 @@ PlantPass::PlantPass()
   glVertexAttribDivisor(3, 1);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+  program_.use();
+  // Fragments up to a pixel outside the outline: enough for the half-pixel
+  // box filter with room for the tip's clamp.
+  set_uniform(program_.uniform("u_grow_px"), 1.0f);
+  glUseProgram(0);
 }
 
-void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants) {
+void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                     glm::ivec2 viewport_px) {
   const scene::Environment& env = frame.environment;
   const glm::vec2 camera_xz(frame.camera.position_m.x, frame.camera.position_m.z);
   std::vector<PlantInstance> instances;
@@ -93,10 +113,17 @@ void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(ground_y_, env.ground_height_m);
   set_uniform(camera_, frame.camera.position_m);
+  set_uniform(viewport_, glm::vec2(viewport_px));
   glDisable(GL_CULL_FACE);
+  // Edges blend by their pixel coverage (plant.frag), over the ground and the
+  // farther plants already drawn: the instances come back to front.
+  glEnable(GL_BLEND);
+  // The frame's alpha stays as the ground left it (opaque).
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   glBindVertexArray(vertex_array_.id());
   glDrawArraysInstanced(GL_TRIANGLES, 0, model_vertices_, static_cast<GLsizei>(instances.size()));
   glBindVertexArray(0);
+  glDisable(GL_BLEND);
 }
 
 }  // namespace papilio::render::detail

@@ -14,12 +14,13 @@ namespace papilio::render::detail {
 class PlantPass {
  public:
   PlantPass();
-  void draw(const scene::FrameDrawList& frame, const FrameConstants& constants);
+  void draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
+            glm::ivec2 viewport_px);
 
  private:
   ShaderProgram program_;
   LightingUniforms lighting_;
-  GLint world_to_clip_, ground_y_, camera_;
+  GLint world_to_clip_, ground_y_, camera_, viewport_;
   GlObject vertex_array_, model_, instances_;
   GLsizei model_vertices_ = 0;
   std::size_t capacity_bytes_ = 0;

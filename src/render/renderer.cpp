@@ -145,7 +145,7 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
     // therefore never hides the model: the butterfly flies above it.
     r.environment.draw_background(frame, constants);
     if (constants.shadows) r.environment.draw_ground_shadow(frame, constants, bounds, r.shadow_map);
-    if (frame.environment.style == scene::EnvironmentStyle::meadow) r.plants.draw(frame, constants);
+    if (frame.environment.style == scene::EnvironmentStyle::meadow) r.plants.draw(frame, constants, {width, height});
   }
   r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);
   detail::check_gl("the environment and composite passes");
