@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Remakes the README's gallery: one still of the default clip per camera (in
 # the default meadow) and per environment (from the follow camera), at
-# 480x270, into docs/gallery/ (or the folder given second).
+# 400x225, into docs/gallery/ (or the folder given second).
 #   bash docs/gallery/make_gallery.sh [PAPILIO_BINARY] [OUT_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -12,7 +12,7 @@ mkdir -p "$out"
 still() {  # name, frame, then scene overrides
   local name=$1 frame=$2
   shift 2
-  "$papilio" render --quiet --size 480x270 --frames "$frame" "$@" --output "$out/$name.png"
+  "$papilio" render --quiet --size 400x225 --frames "$frame" "$@" --output "$out/$name.png"
 }
 still follow 300 --camera follow
 still side 300 --camera side
