@@ -9,6 +9,8 @@ uniform vec3 u_sky_zenith;
 uniform vec3 u_sky_horizon;
 uniform float u_exposure;      // 2^EV (render.exposure_ev)
 uniform bool u_filmic;         // render.tone_curve: "filmic", or "none" (scene-linear, clipped)
+uniform vec3 u_extra_dir[2];       // the studio's fill and rim (unit, towards the light)
+uniform vec3 u_extra_radiance[2];  // zero outside the studio
 
 // Narkowicz's fit of the ACES filmic curve (2015): a toe, a shoulder that
 // rolls highlights off instead of clipping them.
@@ -29,9 +31,13 @@ vec3 sky_color(vec3 dir) {
   return mix(u_sky_horizon, u_sky_zenith, sqrt(up));
 }
 
-// Lambert sun (energy-conserving 1/pi) plus a hemisphere sky fill.
+// Lambert sun (energy-conserving 1/pi) plus a hemisphere sky fill, plus the
+// studio's unshadowed fill and rim lights.
 vec3 shade(vec3 albedo, vec3 n, float sun_visibility) {
   float n_dot_l = max(dot(n, u_sun_dir), 0.0);
   vec3 fill = u_ambient * mix(u_sky_horizon, u_sky_zenith, 0.5 + 0.5 * n.y);
-  return albedo * (u_sun_radiance * (n_dot_l * sun_visibility / 3.14159265) + fill);
+  vec3 color = albedo * (u_sun_radiance * (n_dot_l * sun_visibility / 3.14159265) + fill);
+  for (int i = 0; i < 2; ++i)
+    color += albedo * u_extra_radiance[i] * (max(dot(n, u_extra_dir[i]), 0.0) / 3.14159265);
+  return color;
 }

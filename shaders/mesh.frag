@@ -41,6 +41,9 @@ vec3 shade_surface(vec3 albedo, vec3 n, vec3 v) {
   // Sun on the far side of a thin wing: its pattern shows through, tinted by itself.
   float behind = max(-dot(n, u_sun_dir), 0.0);
   color += u_translucency * albedo * u_sun_radiance * (sun * behind / 3.14159265);
+  for (int i = 0; i < 2; ++i)  // the studio's rim glows through the wings too
+    color += u_translucency * albedo * u_extra_radiance[i] *
+             (max(-dot(n, u_extra_dir[i]), 0.0) / 3.14159265);
   // A soft grazing lobe (Fresnel-like), lit by sun and sky.
   float grazing = pow(1.0 - abs(dot(n, v)), 5.0);
   float lit = max(dot(n, u_sun_dir), 0.0);

@@ -1,5 +1,6 @@
 #include "render/frame_constants.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -89,7 +90,9 @@ LightingUniforms::LightingUniforms(const ShaderProgram& program)
       sky_zenith(program.uniform("u_sky_zenith")),
       sky_horizon(program.uniform("u_sky_horizon")),
       exposure(program.uniform("u_exposure")),
-      filmic(program.uniform("u_filmic")) {}
+      filmic(program.uniform("u_filmic")),
+      extra_dir(program.uniform("u_extra_dir")),
+      extra_radiance(program.uniform("u_extra_radiance")) {}
 
 void LightingUniforms::set(const scene::FrameDrawList& frame,
                            const FrameConstants& constants) const {
@@ -100,6 +103,13 @@ void LightingUniforms::set(const scene::FrameDrawList& frame,
   set_uniform(sky_horizon, frame.environment.sky_horizon_linear);
   set_uniform(exposure, std::exp2(frame.environment.exposure_ev));
   set_uniform(filmic, frame.environment.filmic ? 1 : 0);
+  std::array<glm::vec3, 2> dirs, radiances;
+  for (std::size_t i = 0; i < 2; ++i) {
+    dirs[i] = frame.extra_lights[i].direction_to_light;
+    radiances[i] = frame.extra_lights[i].radiance_linear;
+  }
+  glUniform3fv(extra_dir, 2, &dirs[0][0]);
+  glUniform3fv(extra_radiance, 2, &radiances[0][0]);
 }
 
 }  // namespace papilio::render::detail

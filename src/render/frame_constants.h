@@ -29,7 +29,8 @@ struct LightingUniforms {
   explicit LightingUniforms(const ShaderProgram& program);
   void set(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
 
-  GLint sun_dir, sun_radiance, ambient, sky_zenith, sky_horizon, exposure, filmic;
+  GLint sun_dir, sun_radiance, ambient, sky_zenith, sky_horizon, exposure, filmic, extra_dir,
+      extra_radiance;
 };
 
 }  // namespace papilio::render::detail

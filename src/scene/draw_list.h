@@ -3,6 +3,7 @@
 // render/ turns this into pixels; it knows nothing of how the poses came about.
 
 #include <cstdint>
+#include <array>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -64,9 +65,16 @@ struct Trail {
   float width_px = 2.0f;
 };
 
+// A light at infinity without a shadow: the studio's fill and rim.
+struct DirectionalLight {
+  glm::vec3 direction_to_light{0.0f, 1.0f, 0.0f};  // world space, unit
+  glm::vec3 radiance_linear{0.0f};                 // colour * intensity; 0 = off
+};
+
 struct FrameDrawList {
   CameraView camera;
-  SunLight sun;
+  SunLight sun;  // the key light: the one that casts shadows
+  std::array<DirectionalLight, 2> extra_lights{};  // studio: fill, rim
   Environment environment;
   std::vector<DrawItem> items;
   Trail trail;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "scene/pose_transforms.h"
+#include "scene/studio_lights.h"
 
 namespace papilio::scene {
 namespace {
@@ -24,6 +25,7 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
   f.camera = camera_view(s.camera, camera_pose, s.stroke_period_s, s.aspect_ratio);
   f.environment = s.environment;
   f.sun = s.sun;
+  if (s.environment.style == EnvironmentStyle::studio) place_studio_lights(f);
   const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
     for (int mesh : model.nodes[n].meshes)
@@ -32,7 +34,7 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
   // to the ground (a low sun casts it metres away), or under it for a sun at
   // or below the horizon.
   const glm::dvec3 body = pose.body_position_m;
-  const glm::dvec3 to_sun = glm::normalize(glm::dvec3(s.sun.direction_to_sun));
+  const glm::dvec3 to_sun = glm::normalize(glm::dvec3(f.sun.direction_to_sun));
   const double height = body.y - s.environment.ground_height_m;
   const glm::dvec3 shadow =
       to_sun.y > 1e-3 && height > 0 ? body - to_sun * (height / to_sun.y) : body;

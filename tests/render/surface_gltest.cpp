@@ -43,6 +43,35 @@ TEST(SurfaceGLTest, AWingGlowsWithTheSunBehindItAPlainSurfaceStaysDark) {
   EXPECT_NEAR(wing[2], testing::srgb_byte(0.45f * 0.2f), 2);
 }
 
+// The studio's fill and rim light a surface as the sun does (Lambert, 1/pi),
+// and glow through a wing from behind; nothing when their radiance is zero.
+TEST(SurfaceGLTest, ExtraLightsShadeLikeTheSunWithoutAShadow) {
+  const auto context = create_gl_context(GlBackend::osmesa);
+  const scene::Model model = testing::square_model(1.0f, glm::vec4(0.8f, 0.6f, 0.2f, 1.0f));
+  scene::FrameDrawList frame;
+  testing::make_lighting_flat(frame);
+  frame.sun.ambient = 0.0f;
+  frame.sun.intensity = 0.0f;
+  frame.camera = testing::top_down_camera(2.0f, glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, 0.1f, 10.0f));
+  frame.camera.far_m = 10.0f;
+  frame.environment.ground_height_m = -20.0f;
+  // From above at 60° off the normal, radiance pi: the face shows albedo x cos 60°.
+  frame.extra_lights[0] = {glm::vec3(std::sin(1.0471976f), std::cos(1.0471976f), 0.0f),
+                           glm::vec3(3.14159265f)};
+  // From straight below, radiance pi: a wing lets 0.45 of it through.
+  frame.extra_lights[1] = {glm::vec3(0.0f, -1.0f, 0.0f), glm::vec3(3.14159265f)};
+  for (const scene::Surface surface : {scene::Surface::plain, scene::Surface::wing}) {
+    frame.items = {{0, glm::mat4(1.0f), surface}};
+    Renderer renderer(*context, model, {64, 64, 4});
+    const papilio::Image image = renderer.render(frame);
+    const std::uint8_t* p = testing::pixel(image, 32, 32);
+    const float through = surface == scene::Surface::wing ? 0.45f : 0.0f;
+    EXPECT_NEAR(p[0], testing::srgb_byte(0.8f * (0.5f + through)), 2);
+    EXPECT_NEAR(p[1], testing::srgb_byte(0.6f * (0.5f + through)), 2);
+    EXPECT_NEAR(p[2], testing::srgb_byte(0.2f * (0.5f + through)), 2);
+  }
+}
+
 // A small square (the "wing") 0.2 m above a large one (the "body"), the sun
 // at 45 degrees: the small one's shadow is its own outline moved 0.2 m away
 // from the sun along x. Seen from straight above, linear output.
