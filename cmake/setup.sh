@@ -23,6 +23,10 @@ packages=(
   python3-glad libglm-dev libassimp-dev libstb-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # video out (H.264, VP9, ProRes through FFmpeg's libraries) and EXR out (OpenEXR 3)
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libopenexr-dev
+  # readers in the tests: ffprobe and exrheader beside our own libav/OpenEXR reads
+  ffmpeg openexr
   # export: FBX through Blender (its glTF importer needs numpy), the glTF validator on node
   blender python3-numpy nodejs
   # farm tests: GNU parallel runs render chunks at once; a single-node Slurm cluster

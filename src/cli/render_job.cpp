@@ -1,9 +1,11 @@
 #include "cli/render_job.h"
 
 #include <chrono>
+#include <optional>
 #include <vector>
 
 #include "anim/bake.h"
+#include "base/input_error.h"
 #include "base/stop_request.h"
 #include "cli/clip_setup.h"
 #include "cli/flight_setup.h"
@@ -13,6 +15,8 @@
 #include "io/frames/frame_pattern.h"
 #include "io/frames/frame_sidecar.h"
 #include "io/frames/frame_writer.h"
+#include "io/video/video_format.h"
+#include "io/video/video_writer.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
 #include "scene/camera_rig.h"
@@ -23,11 +27,21 @@
 namespace papilio::cli {
 namespace {
 
+io::VideoWriterOptions video_options(const io::RenderConfig& rc) {
+  io::VideoWriterOptions v;
+  v.width_px = rc.width_px;
+  v.height_px = rc.height_px;
+  v.fps = rc.fps;
+  v.crf = rc.video_crf;
+  return v;
+}
+
 // Everything a user can get wrong, checked before the first frame.
 struct CheckedJob {
   physics::FlightModel flight;
   std::vector<std::int64_t> frames;
   io::FramePattern pattern;
+  std::optional<io::VideoFormat> video;  // set: one video file instead of a frame sequence
   BoundModel bound;
   anim::Track track;  // the poses of the frames' span (the camera is checked on each)
 };
@@ -37,15 +51,62 @@ CheckedJob check_job(const RenderJobOptions& o) {
   physics::FlightModel flight = flight_for(sc, o.controls_file);
   std::vector<std::int64_t> frames = clip_frames(sc, flight, o.frames);
   io::FramePattern pattern(sc.render.output);
-  pattern.check_frame_count(frames.size());
+  std::optional<io::VideoFormat> video =
+      io::video_format_for(sc.render.output, sc.render.transparent);
+  if (video) {
+    io::check_video_options(*video, video_options(sc.render), sc.render.output);
+    if (o.sidecar == SidecarMode::per_frame || o.no_overwrite || o.placeholders)
+      throw InputError(std::string(o.sidecar == SidecarMode::per_frame ? "--sidecar frame"
+                                   : o.no_overwrite                    ? "--no-overwrite"
+                                                                       : "--placeholders") +
+                       " is for frame sequences; " + sc.render.output + " is one " +
+                       io::video_format_name(*video) +
+                       " file (use --sidecar clip for its camera and poses)");
+  } else {
+    pattern.check_frame_count(frames.size());
+  }
   BoundModel bound = load_bound_model(sc);
   anim::Track track =
       anim::bake_track(flight, bake_options(sc.render, frames.front(), frames.back()));
   const scene::FrameSettings settings = frame_settings(sc, bound);
   scene::check_camera_views(settings.camera, track, settings.stroke_period_s);
-  return {std::move(flight), std::move(frames), std::move(pattern), std::move(bound),
-          std::move(track)};
+  return {std::move(flight), std::move(frames), std::move(pattern), std::move(video),
+          std::move(bound), std::move(track)};
 }
+
+// Where finished frames go: the PNG encode pool, or one video's encoder.
+class FrameOutput {
+ public:
+  FrameOutput(const CheckedJob& job, const io::RenderConfig& rc, unsigned encode_threads) {
+    if (job.video) {
+      video_.emplace(job.pattern.text(), *job.video, video_options(rc));
+    } else {
+      io::FrameWriterOptions o;
+      o.with_alpha = rc.transparent;
+      o.encode_threads = encode_threads;
+      png_.emplace(job.pattern, o);
+    }
+  }
+  void submit(std::int64_t frame, Image&& image, std::string sidecar_text,
+              std::filesystem::path sidecar_path) {
+    if (video_)
+      video_->submit(std::move(image));
+    else
+      png_->submit(frame, std::move(image), std::move(sidecar_text), std::move(sidecar_path));
+  }
+  void cancel() { video_ ? video_->cancel() : png_->cancel(); }
+  void finish() { video_ ? video_->finish() : png_->finish(); }
+  std::int64_t frames_written() const {
+    return video_ ? video_->frames_written() : png_->frames_written();
+  }
+  std::uint64_t bytes_written() const {
+    return video_ ? video_->bytes_written() : png_->bytes_written();
+  }
+
+ private:
+  std::optional<io::FrameWriter> png_;
+  std::optional<io::VideoWriter> video_;
+};
 
 io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& image,
                               const io::RenderConfig& rc, const scene::FrameDrawList& draw,
@@ -113,10 +174,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // Stage 2: frame claims (declared first, so they outlive the encode pool
   // whose writes replace them), and the encode pool.
   io::FrameClaims claims(o.no_overwrite, o.placeholders);
-  io::FrameWriterOptions writer_options;
-  writer_options.with_alpha = rc.transparent;
-  writer_options.encode_threads = o.encode_threads;
-  io::FrameWriter writer(job.pattern, writer_options);
+  FrameOutput writer(job, rc, o.encode_threads);
   ProgressReporter progress(static_cast<std::int64_t>(job.frames.size()), "render", o.quiet);
 
   RenderJobResult result;
@@ -132,7 +190,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       result.interrupted = true;
       break;
     }
-    if (!claims.take(job.pattern.path_for(f))) {
+    if (!job.video && !claims.take(job.pattern.path_for(f))) {
       progress.update(static_cast<std::size_t>(++done));
       continue;
     }

@@ -46,6 +46,7 @@ struct Case {
   int height = 720;
   int msaa = 4;
   std::string frames = "0-239";
+  std::string output = "frame_####.png";  // clip.mp4: one H.264 video
 };
 
 struct Figures {
@@ -54,7 +55,8 @@ struct Figures {
   double cpu_ms_per_frame = 0;  // process CPU time (all threads) / frames
   double peak_mb = 0;        // VmHWM, MiB
   long long frames = 0;
-  double mean_png_kb = 0;
+  double mean_png_kb = 0;   // bytes written per frame
+  double total_mb = 0;      // all bytes written
 };
 
 double vm_hwm_mib() {
@@ -85,7 +87,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.scene.render.width_px = c.width;
   job.scene.render.height_px = c.height;
   job.scene.render.msaa = c.msaa;
-  job.scene.render.output = (dir / "frame_####.png").string();
+  job.scene.render.output = (dir / c.output).string();
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;
@@ -100,6 +102,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   f.peak_mb = vm_hwm_mib();
   f.mean_png_kb = static_cast<double>(r.bytes_written) / 1024.0 /
                   static_cast<double>(std::max<long long>(1, r.frames_written));
+  f.total_mb = static_cast<double>(r.bytes_written) / (1024.0 * 1024.0);
   f.ok = r.frames_written > 0 && !r.interrupted;
   fs::remove_all(dir);
   return f;
@@ -148,7 +151,8 @@ double median(std::vector<double> v) {
 }
 
 struct Summary {
-  double fps = 0, fps_min = 0, fps_max = 0, cpu_ms = 0, peak_mb = 0, peak_max_mb = 0, png_kb = 0;
+  double fps = 0, fps_min = 0, fps_max = 0, cpu_ms = 0, peak_mb = 0, peak_max_mb = 0, png_kb = 0,
+         total_mb = 0;
   long long frames = 0;
 };
 
@@ -163,6 +167,7 @@ Summary measure(const Case& c, int reps, const std::string& gl, unsigned encode_
     peak.push_back(f.peak_mb);
     s.frames = f.frames;
     s.png_kb = f.mean_png_kb;
+    s.total_mb = f.total_mb;
   }
   s.fps = median(fps);
   s.fps_min = *std::min_element(fps.begin(), fps.end());
@@ -173,13 +178,15 @@ Summary measure(const Case& c, int reps, const std::string& gl, unsigned encode_
   return s;
 }
 
+// Memory: under `peak_cap_mb` at any clip length (the long-clip rows repeat
+// a short row over 5x the frames, so the two peaks show it stays flat).
 void print_row(const std::string& label, const Case& c, int reps, const Summary& s,
-               double fps_target) {
+               double fps_target, double peak_cap_mb = 200.0) {
   std::printf("%-16s %4dx%-4d msaa %d frames %-8s x%d  fps %6.2f (min %6.2f max %6.2f)  "
-              "cpu %6.1f ms/frame  peak %6.1f MB (max %6.1f)  png %5.0f KB  %s\n",
+              "cpu %6.1f ms/frame  peak %6.1f MB (max %6.1f)  out %5.0f KB/frame %6.1f MB  %s\n",
               label.c_str(), c.width, c.height, c.msaa, c.frames.c_str(), reps, s.fps, s.fps_min,
-              s.fps_max, s.cpu_ms, s.peak_mb, s.peak_max_mb, s.png_kb,
-              (s.fps >= fps_target && s.peak_max_mb < 200.0) ? "meets target" : "BELOW TARGET");
+              s.fps_max, s.cpu_ms, s.peak_mb, s.peak_max_mb, s.png_kb, s.total_mb,
+              (s.fps >= fps_target && s.peak_max_mb < peak_cap_mb) ? "meets target" : "BELOW TARGET");
   std::fflush(stdout);
 }
 
@@ -225,12 +232,19 @@ int main(int argc, char** argv) {
   try {
     const Case hd{1280, 720, 4, frames};
     print_row("720p", hd, reps, measure(hd, reps, gl, encode_threads), 20.0);
+    // One H.264 video: the encoder on the second core while GL draws.
+    const Case mp4{1280, 720, 4, frames, "clip.mp4"};
+    // x264's lookahead and reference frames: about 75 MB over the PNG path.
+    print_row("720p MP4", mp4, reps, measure(mp4, reps, gl, encode_threads), 20.0, 250.0);
     const Case full_hd{1920, 1080, 4, frames};
     print_row("1080p", full_hd, reps, measure(full_hd, reps, gl, encode_threads), 10.0);
     if (run_long) {
       // The whole clip: peak memory must not grow with the clip's length.
       const Case whole{1280, 720, 4, long_frames};
       print_row("720p long clip", whole, 1, measure(whole, 1, gl, encode_threads), 20.0);
+      const Case whole_mp4{1280, 720, 4, long_frames, "clip.mp4"};
+      print_row("720p MP4 long", whole_mp4, 1, measure(whole_mp4, 1, gl, encode_threads), 20.0,
+                250.0);
     }
   } catch (const std::exception& e) {
     std::cerr << "papilio_render_bench: " << e.what() << "\n";

@@ -17,6 +17,7 @@
 
 #include "io/image/image_decode.h"
 #include "support/command_line.h"
+#include "support/decoded_video.h"
 
 namespace papilio::testing {
 namespace {
@@ -142,6 +143,31 @@ TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
     EXPECT_LT(s.seconds_to_exit, 2.0) << delay_ms << " ms";
     const auto left = names_in(dir);
     EXPECT_TRUE(left.empty()) << delay_ms << " ms: " << left.front();
+  }
+}
+
+// A stopped video is finalized as a shorter clip that plays (the frames
+// encoded so far), never a broken container, and nothing else is left.
+TEST(SignalsGLTest, AStoppedVideoIsAShorterClipThatPlays) {
+  for (const char* name : {"clip.mp4", "clip.webm", "clip.mov"}) {
+    SCOPED_TRACE(name);
+    const fs::path dir = fresh_folder("signals", std::string("video_") + name);
+    // Signalled once the encoder has written its first packets.
+    const Stopped s = run_and_signal(
+        dir, {"render", "--quiet", "--size", "320x180", "--output", name}, SIGINT, [&dir] {
+          for (const auto& e : fs::directory_iterator(dir))
+            if (fs::file_size(e.path()) > 20000) return true;
+          return false;
+        });
+    EXPECT_EQ(s.exit_code, 130);
+    EXPECT_LT(s.seconds_to_exit, 2.0) << "the encoder's flush is a fraction of a second";
+    const auto left = names_in(dir);
+    ASSERT_EQ(left.size(), 1u) << "left behind: " << left.front();
+    EXPECT_EQ(left.front(), name);
+    const DecodedVideo v = decode_video(dir / name);
+    EXPECT_GT(v.frames.size(), 0u);
+    EXPECT_LT(v.frames.size(), 1201u) << "the render was not stopped";
+    EXPECT_NEAR(v.duration_s, static_cast<double>(v.frames.size()) / 60.0, 1e-3);
   }
 }
 

@@ -21,7 +21,8 @@ struct RenderConfig {
   int motion_blur_samples = 0;    // 0 or 1: off
   double shutter_fraction = 0.5;  // of the frame interval
   double pitch_smoothing_s = 0;   // 0: φ switches sharply, as in the physics
-  std::string output = "renders/default/frame_####.png";
+  std::string output = "renders/default/frame_####.png";  // .mp4 .webm .mov: one video
+  int video_crf = 18;             // H.264 / VP9 constant quality (lower: better, larger)
 };
 
 // [model]: which mesh, and which of its nodes the animation drives.

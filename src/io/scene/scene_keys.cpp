@@ -89,6 +89,9 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                          [](double v) { return v >= 0.001 && v <= 10000; },
                          [](SceneConfig& c, double v) { c.render.fps = v; }));
   k.push_back(int_key("render.msaa", 0, 32, [](SceneConfig& c, int v) { c.render.msaa = v; }));
+  // H.264's scale is 0..51, VP9's 0..63; the video writer checks the codec's own.
+  k.push_back(
+      int_key("render.video_crf", 0, 63, [](SceneConfig& c, int v) { c.render.video_crf = v; }));
   k.push_back(number_key("render.time_scale", "a number in [0.001, 1000]",
                          [](double v) { return v >= 0.001 && v <= 1000; },
                          [](SceneConfig& c, double v) { c.render.time_scale = v; }));
