@@ -1,6 +1,9 @@
 #include "cli/render_job.h"
 
+#include <algorithm>
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -8,8 +11,10 @@
 #include "base/input_error.h"
 #include "base/stop_request.h"
 #include "cli/clip_setup.h"
+#include "cli/exr_frame.h"
 #include "cli/flight_setup.h"
 #include "cli/progress.h"
+#include "io/file/file_names.h"
 #include "io/file/output_folder.h"
 #include "io/frames/frame_claims.h"
 #include "io/frames/frame_pattern.h"
@@ -42,6 +47,7 @@ struct CheckedJob {
   std::vector<std::int64_t> frames;
   io::FramePattern pattern;
   std::optional<io::VideoFormat> video;  // set: one video file instead of a frame sequence
+  bool exr = false;                      // multi-layer EXR frames (cli/exr_frame.h)
   BoundModel bound;
   anim::Track track;  // the poses of the frames' span (the camera is checked on each)
 };
@@ -53,6 +59,10 @@ CheckedJob check_job(const RenderJobOptions& o) {
   io::FramePattern pattern(sc.render.output);
   std::optional<io::VideoFormat> video =
       io::video_format_for(sc.render.output, sc.render.transparent);
+  const bool exr = io::lowercase_extension(sc.render.output) == ".exr";
+  if (sc.render.passes.given && !exr)
+    throw InputError("render.passes: only an EXR output takes passes; " + sc.render.output +
+                     " is not a .exr (PNG and video frames are the beauty)");
   if (video) {
     io::check_video_options(*video, video_options(sc.render), sc.render.output);
     if (o.sidecar == SidecarMode::per_frame || o.no_overwrite || o.placeholders)
@@ -66,11 +76,16 @@ CheckedJob check_job(const RenderJobOptions& o) {
     pattern.check_frame_count(frames.size());
   }
   BoundModel bound = load_bound_model(sc);
-  anim::Track track =
-      anim::bake_track(flight, bake_options(sc.render, frames.front(), frames.back()));
+  // Motion vectors look one frame ahead: bake it too, where the clip has it.
+  const std::int64_t last =
+      exr && sc.render.passes.motion &&
+              frames.back() + 1 < anim::frame_count(flight, sc.render.fps, sc.render.time_scale)
+          ? frames.back() + 1
+          : frames.back();
+  anim::Track track = anim::bake_track(flight, bake_options(sc.render, frames.front(), last));
   const scene::FrameSettings settings = frame_settings(sc, bound);
   scene::check_camera_views(settings.camera, track, settings.stroke_period_s);
-  return {std::move(flight), std::move(frames), std::move(pattern), std::move(video),
+  return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
           std::move(bound), std::move(track)};
 }
 
@@ -93,6 +108,11 @@ class FrameOutput {
       video_->submit(std::move(image));
     else
       png_->submit(frame, std::move(image), std::move(sidecar_text), std::move(sidecar_path));
+  }
+  void submit_encoded(std::int64_t frame, std::function<std::vector<std::uint8_t>()> encode,
+                      std::string sidecar_text, std::filesystem::path sidecar_path) {
+    png_->submit_encoded(frame, std::move(encode), std::move(sidecar_text),
+                         std::move(sidecar_path));
   }
   void cancel() { video_ ? video_->cancel() : png_->cancel(); }
   void finish() { video_ ? video_->finish() : png_->finish(); }
@@ -156,6 +176,65 @@ Image render_frame(render::Renderer& renderer, const BoundModel& bound, const an
   return scene::average_images(sub_frames);
 }
 
+// render_frame's linear twin for EXR: the same sub-frames and lens views,
+// averaged in float.
+void render_linear_frame(render::Renderer& renderer, const BoundModel& bound,
+                         const anim::Track& track, std::size_t index,
+                         const scene::FrameDrawList& draw, const scene::FrameSettings& frame,
+                         LinearImage& out) {
+  const anim::Pose& pose = track.poses[index];
+  const double radius = scene::aperture_radius_m(frame.camera.lens, draw.camera.vertical_fov_rad);
+  const bool blur = !track.shutter_samples.empty();
+  if (!blur && radius == 0) return renderer.render_linear(draw, out);
+  const int count =
+      blur ? static_cast<int>(track.shutter_samples[index].size()) : frame.camera.dof_samples;
+  std::vector<scene::CameraView> lens_views;
+  if (radius > 0)
+    lens_views = scene::aperture_views(draw.camera, pose.body_position_m, radius, count);
+  LinearImage sub;
+  for (int k = 0; k < count; ++k) {
+    throw_if_stop_requested();
+    const anim::Pose& s = blur ? track.shutter_samples[index][static_cast<std::size_t>(k)] : pose;
+    scene::FrameDrawList d = scene::build_frame(bound.model, bound.binding, track, s, pose, frame);
+    if (radius > 0) d.camera = lens_views[static_cast<std::size_t>(k)];
+    renderer.render_linear(d, sub);
+    if (k == 0) {
+      out = sub;
+    } else {
+      for (std::size_t i = 0; i < out.values.size(); ++i) out.values[i] += sub.values[i];
+    }
+  }
+  const float inv = 1.0f / static_cast<float>(count);
+  for (float& v : out.values) v *= inv;
+}
+
+// One EXR frame's layers, rendered on the GL thread; encoded by the pool.
+std::shared_ptr<ExrFrameData> render_exr_frame(render::Renderer& renderer,
+                                               const RenderJobOptions& o, const CheckedJob& job,
+                                               std::size_t index,
+                                               const scene::FrameDrawList& draw,
+                                               const scene::FrameSettings& frame) {
+  const io::RenderConfig& rc = o.scene.render;
+  auto data = std::make_shared<ExrFrameData>();
+  data->passes = rc.passes;
+  data->camera = draw.camera;
+  data->sensor_height_mm = frame.camera.lens.sensor_height_mm;
+  data->mattes = {o.scene.model.body_node, o.scene.model.left_wing_node,
+                  o.scene.model.right_wing_node};
+  if (rc.passes.beauty)
+    render_linear_frame(renderer, job.bound, job.track, index, draw, frame, data->beauty);
+  if (rc.passes.depth || rc.passes.motion || rc.passes.cryptomatte) {
+    // One frame later; the clip's last frame has none, and stands still.
+    const anim::Pose& next_pose =
+        job.track.poses[std::min(index + 1, job.track.poses.size() - 1)];
+    const scene::FrameDrawList next = scene::build_frame(job.bound.model, job.bound.binding,
+                                                         job.track, next_pose, next_pose, frame);
+    data->data.emplace();
+    renderer.render_data(draw, data_pass_input(draw, next, data->mattes), *data->data);
+  }
+  return data;
+}
+
 }  // namespace
 
 RenderJobResult run_render_job(const RenderJobOptions& o) {
@@ -166,9 +245,12 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // by building the renderer; only then make the output folder.
   const CheckedJob job = check_job(o);
   const anim::Track& track = job.track;
-  const scene::FrameSettings frame = frame_settings(o.scene, job.bound);
+  scene::FrameSettings frame = frame_settings(o.scene, job.bound);
+  // EXR holds scene-linear light: the exposure applies, the tone curve is the compositor's.
+  if (job.exr) frame.environment.filmic = false;
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
-  render::Renderer renderer(*context, job.bound.model, {rc.width_px, rc.height_px, rc.msaa});
+  render::Renderer renderer(*context, job.bound.model,
+                            {rc.width_px, rc.height_px, rc.msaa, job.exr});
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool
@@ -212,8 +294,17 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
         clip_sidecars.push_back(std::move(side));
       }
     }
-    writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame),
-                  std::move(sidecar_text), std::move(sidecar_path));
+    if (job.exr) {
+      const io::ExrCompression compression =
+          rc.exr_dwaa ? io::ExrCompression::dwaa : io::ExrCompression::zip;
+      std::shared_ptr<const ExrFrameData> data = render_exr_frame(renderer, o, job, i, draw, frame);
+      writer.submit_encoded(
+          f, [data, compression] { return encode_exr_frame(*data, compression); },
+          std::move(sidecar_text), std::move(sidecar_path));
+    } else {
+      writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame),
+                    std::move(sidecar_text), std::move(sidecar_path));
+    }
     progress.update(static_cast<std::size_t>(++done));
   }
 

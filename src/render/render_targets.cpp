@@ -60,8 +60,9 @@ GlObject make_renderbuffer(GLsizei samples, GLenum format, GLsizei w, GLsizei h)
 
 }  // namespace
 
-RenderTargets::RenderTargets(int width_px, int height_px, int msaa)
+RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_color)
     : width_px_(width_px), height_px_(height_px) {
+  const GLenum color_format = float_color ? GL_RGBA16F : GL_SRGB8_ALPHA8;
   validate(width_px, height_px, msaa);
   const int requested = msaa <= 1 ? 0 : msaa;
   const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
@@ -72,7 +73,7 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa)
     // A multisampled texture, not a renderbuffer: the composite pass reads
     // its samples directly, so no resolve blit and no resolved copy.
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, layer_texture_.id());
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, requested, GL_SRGB8_ALPHA8, width_px,
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, requested, color_format, width_px,
                             height_px, GL_TRUE);
     glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &samples_);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
@@ -82,7 +83,7 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa)
                            layer_texture_.id(), 0);
   } else {
     glBindTexture(GL_TEXTURE_2D, layer_texture_.id());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, width_px, height_px, 0, GL_RGBA,
+    glTexImage2D(GL_TEXTURE_2D, 0, color_format, width_px, height_px, 0, GL_RGBA,
                  GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -101,7 +102,7 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa)
 
   // Colour only: the environment is ray cast per pixel and needs no depth.
   output_fbo_ = GlObject(GlKind::framebuffer);
-  output_color_ = make_renderbuffer(0, GL_SRGB8_ALPHA8, width_px, height_px);
+  output_color_ = make_renderbuffer(0, color_format, width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             output_color_.id());

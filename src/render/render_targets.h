@@ -17,7 +17,8 @@ namespace papilio::render::detail {
 class RenderTargets {
  public:
   // Throws InputError for sizes outside 1..GL limits or msaa outside 0..GL_MAX_SAMPLES.
-  RenderTargets(int width_px, int height_px, int msaa);
+  // `float_color`: RGBA16F instead of sRGB8 (the EXR path's linear beauty).
+  RenderTargets(int width_px, int height_px, int msaa, bool float_color = false);
 
   void bind_layer_for_drawing() const;
   // GL_TEXTURE_2D_MULTISAMPLE when samples() > 0, else GL_TEXTURE_2D.

@@ -4,7 +4,11 @@
 
 #include <glad/gl.h>
 
+#include <stdexcept>
+
+#include "render/data_pass.h"
 #include "render/environment_pass.h"
+#include "render/float_readback.h"
 #include "render/frame_bounds.h"
 #include "render/frame_constants.h"
 #include "render/gl_check.h"
@@ -28,7 +32,7 @@ constexpr int kSelfShadowMapSizePx = 512;
 
 struct Renderer::Impl {
   Impl(const scene::Model& model, const RenderSettings& settings)
-      : targets(settings.width, settings.height, settings.msaa),
+      : targets(settings.width, settings.height, settings.msaa, settings.linear_output),
         gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE)),
         shadow_map(kShadowMapSizePx),
         self_shadow_map(kSelfShadowMapSizePx) {
@@ -43,6 +47,7 @@ struct Renderer::Impl {
   detail::MeshPass meshes;
   detail::EnvironmentPass environment;
   detail::TrailPass trail;
+  std::unique_ptr<detail::DataPass> data;  // made on the first render_data()
 };
 
 Renderer::Renderer(GlContext& context, const scene::Model& model, RenderSettings settings)
@@ -70,6 +75,51 @@ Image Renderer::render(const scene::FrameDrawList& frame) {
 }
 
 void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
+  if (settings_.linear_output)
+    throw std::logic_error("Renderer::render: made for linear output; call render_linear");
+  draw(frame);
+  Impl& r = *impl_;
+  r.targets.bind_output_for_reading();
+  out.width = settings_.width;
+  out.height = settings_.height;
+  out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4u);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, out.width, out.height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+  detail::check_gl("reading back the frame");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  detail::flip_rows_in_place(out);
+  if (frame.environment.transparent) detail::unpremultiply_srgb_in_place(out);
+}
+
+void Renderer::render_linear(const scene::FrameDrawList& frame, LinearImage& out) {
+  if (!settings_.linear_output)
+    throw std::logic_error("Renderer::render_linear: made for 8-bit output; call render");
+  draw(frame);
+  impl_->targets.bind_output_for_reading();
+  detail::read_float_pixels(settings_.width, settings_.height, out);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::render_data(const scene::FrameDrawList& frame, const DataPassInput& input,
+                           DataPasses& out) {
+  if (input.next_model_to_world.size() != frame.items.size() ||
+      input.item_matte_id.size() != frame.items.size())
+    throw std::invalid_argument("Renderer::render_data: one next transform and id per item");
+  context_.make_current();
+  Impl& r = *impl_;
+  const detail::FrameConstants constants =
+      detail::prepare_frame(frame, r.gpu_model.mesh_count(), kShadowMapSizePx);
+  if (!r.data)
+    r.data = std::make_unique<detail::DataPass>(settings_.width, settings_.height, settings_.msaa);
+  r.data->draw(r.gpu_model, frame, constants, input);
+  r.data->read(out);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  detail::check_gl("the data passes");
+}
+
+void Renderer::draw(const scene::FrameDrawList& frame) {
   context_.make_current();
   Impl& r = *impl_;
   const int width = settings_.width;
@@ -149,19 +199,8 @@ void Renderer::render(const scene::FrameDrawList& frame, Image& out) {
   }
   r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);
   detail::check_gl("the environment and composite passes");
-  r.targets.bind_output_for_reading();
-  out.width = settings_.width;
-  out.height = settings_.height;
-  out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4u);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, out.width, out.height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-  detail::check_gl("reading back the frame");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);
-
-  detail::flip_rows_in_place(out);
-  if (transparent) detail::unpremultiply_srgb_in_place(out);
 }
 
 }  // namespace papilio::render

@@ -8,7 +8,12 @@
 
 #include <memory>
 
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include "base/image.h"
+#include "base/linear_image.h"
 #include "render/gl_context.h"
 #include "scene/draw_list.h"
 #include "scene/model.h"
@@ -19,6 +24,27 @@ struct RenderSettings {
   int width = 1280;  // px
   int height = 720;  // px
   int msaa = 4;      // samples per pixel; 0 or 1 = no multisampling
+  // Half-float targets for render_linear() (EXR); render() then is not allowed.
+  bool linear_output = false;
+};
+
+// The EXR passes beside the beauty, one sample per pixel except the mattes.
+struct DataPasses {
+  // Per pixel: camera distance (m; 1e10 where nothing is hit, as Blender's
+  // Z), screen motion to the next frame (px, x right, y up), unused.
+  LinearImage depth_motion;
+  // Per pixel 12 floats: Cryptomatte ranks 0..5 as (id float, coverage),
+  // highest coverage first; coverage from the MSAA samples.
+  LinearImage mattes;
+};
+
+// Where the frame's items and camera are one frame later (motion vectors),
+// and each item's matte id (io/exr/cryptomatte.h's float of its name's hash).
+struct DataPassInput {
+  glm::mat4 next_world_to_clip{1.0f};
+  std::vector<glm::mat4> next_model_to_world;  // one per frame item
+  std::vector<float> item_matte_id;            // one per frame item
+  float ground_matte_id = 0.0f;
 };
 
 class Renderer {
@@ -35,11 +61,21 @@ class Renderer {
   // Same, reusing `out`'s storage (no allocation once it has the right size).
   void render(const scene::FrameDrawList& frame, Image& out);
 
+  // Linear light, premultiplied RGBA (render.tone_curve applies as in
+  // render(); the EXR path turns it off), rows top to bottom.
+  void render_linear(const scene::FrameDrawList& frame, LinearImage& out);
+  // Distance, motion and mattes of the frame's meshes and ground (not its
+  // plants or trail). std::invalid_argument when `input`'s sizes do not
+  // match the frame's items.
+  void render_data(const scene::FrameDrawList& frame, const DataPassInput& input,
+                   DataPasses& out);
+
   const RenderSettings& settings() const { return settings_; }
   int samples() const;  // actual MSAA samples the driver gave, 0 = none
 
  private:
   struct Impl;
+  void draw(const scene::FrameDrawList& frame);
   GlContext& context_;
   RenderSettings settings_;
   std::unique_ptr<Impl> impl_;

@@ -53,10 +53,14 @@ struct Environment {
 // is furred (its rim brightens).
 enum class Surface { plain, wing, body };
 
+// Which bound node a mesh hangs under: the object a compositor's matte picks.
+enum class ModelPart { body, left_wing, right_wing };
+
 struct DrawItem {
   int mesh = 0;  // index into Model::meshes
   glm::mat4 model_to_world{1.0f};
   Surface surface = Surface::plain;
+  ModelPart part = ModelPart::body;
 };
 
 struct Trail {

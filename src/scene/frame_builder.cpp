@@ -16,6 +16,14 @@ Surface surface_of(const Model& model, const ModelBinding& binding, int node) {
   return binding.body >= 0 ? Surface::body : Surface::plain;
 }
 
+ModelPart part_of(const Model& model, const ModelBinding& binding, int node) {
+  for (int n = node; n >= 0; n = model.nodes[static_cast<std::size_t>(n)].parent) {
+    if (n == binding.left_wing) return ModelPart::left_wing;
+    if (n == binding.right_wing) return ModelPart::right_wing;
+  }
+  return ModelPart::body;
+}
+
 }  // namespace
 
 FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const anim::Track& track,
@@ -29,7 +37,8 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
   const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
     for (int mesh : model.nodes[n].meshes)
-      f.items.push_back({mesh, world[n], surface_of(model, binding, static_cast<int>(n))});
+      f.items.push_back({mesh, world[n], surface_of(model, binding, static_cast<int>(n)),
+                         part_of(model, binding, static_cast<int>(n))});
   // The map covers where the shadow falls: down the sun's rays from the body
   // to the ground (a low sun casts it metres away), or under it for a sun at
   // or below the horizon.

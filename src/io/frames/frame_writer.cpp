@@ -49,6 +49,17 @@ FrameWriter::~FrameWriter() {
 
 void FrameWriter::submit(std::int64_t frame_number, Image&& image, std::string sidecar_text,
                          std::filesystem::path sidecar_path) {
+  enqueue(Job{frame_number, std::move(image), {}, std::move(sidecar_text), std::move(sidecar_path)});
+}
+
+void FrameWriter::submit_encoded(std::int64_t frame_number,
+                                 std::function<std::vector<std::uint8_t>()> encode,
+                                 std::string sidecar_text, std::filesystem::path sidecar_path) {
+  enqueue(
+      Job{frame_number, {}, std::move(encode), std::move(sidecar_text), std::move(sidecar_path)});
+}
+
+void FrameWriter::enqueue(Job job) {
   std::unique_lock lock(mutex_);
   if (finished_) throw std::logic_error("FrameWriter::submit after finish()");
   not_full_.wait(lock, [&] { return queue_.size() < capacity_ || error_ || cancelled_; });
@@ -57,8 +68,7 @@ void FrameWriter::submit(std::int64_t frame_number, Image&& image, std::string s
     frames_dropped_.fetch_add(1);
     return;
   }
-  queue_.push_back(
-      Job{frame_number, std::move(image), std::move(sidecar_text), std::move(sidecar_path)});
+  queue_.push_back(std::move(job));
   max_queued_ = std::max(max_queued_, queue_.size());
   lock.unlock();
   not_empty_.notify_one();
@@ -130,7 +140,8 @@ void FrameWriter::run_worker() {
 }
 
 void FrameWriter::write_job(Job& job) {
-  const std::vector<std::uint8_t> png = encode_png(std::move(job.image), with_alpha_);
+  const std::vector<std::uint8_t> png =
+      job.encode ? job.encode() : encode_png(std::move(job.image), with_alpha_);
   write_file_(pattern_.path_for(job.frame_number), png);
   if (!job.sidecar_text.empty()) write_file_atomically(job.sidecar_path, job.sidecar_text);
   bytes_written_.fetch_add(png.size());

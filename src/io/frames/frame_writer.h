@@ -55,6 +55,11 @@ class FrameWriter {
   void submit(std::int64_t frame_number, Image&& image, std::string sidecar_text = {},
               std::filesystem::path sidecar_path = {});
 
+  // The same for a frame in another format: a worker calls `encode` (which
+  // owns the frame's data) and writes the bytes it returns as the frame's file.
+  void submit_encoded(std::int64_t frame_number, std::function<std::vector<std::uint8_t>()> encode,
+                      std::string sidecar_text = {}, std::filesystem::path sidecar_path = {});
+
   // Waits until every queued frame is written, stops the workers and
   // rethrows the first worker error (InputError from a bad output folder,
   // std::runtime_error otherwise).
@@ -78,11 +83,13 @@ class FrameWriter {
   struct Job {
     std::int64_t frame_number = 0;
     Image image;
+    std::function<std::vector<std::uint8_t>()> encode;  // set: not a PNG
     std::string sidecar_text;
     std::filesystem::path sidecar_path;
   };
 
   void run_worker();
+  void enqueue(Job job);
   void write_job(Job& job);
   void drop_queued_locked();
 

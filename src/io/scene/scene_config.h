@@ -11,6 +11,12 @@
 namespace papilio::io {
 
 // [render]: how frames are made (command-line options override these).
+// render.passes: the layers of an EXR frame (README "Compositing").
+struct RenderPasses {
+  bool beauty = true, depth = false, motion = false, cryptomatte = false;
+  bool given = false;  // set in the scene or by --set (only EXR output takes it)
+};
+
 struct RenderConfig {
   int width_px = 1280;
   int height_px = 720;
@@ -23,6 +29,8 @@ struct RenderConfig {
   double pitch_smoothing_s = 0;   // 0: φ switches sharply, as in the physics
   std::string output = "renders/default/frame_####.png";  // .mp4 .webm .mov: one video
   int video_crf = 18;             // H.264 / VP9 constant quality (lower: better, larger)
+  RenderPasses passes;
+  bool exr_dwaa = false;          // render.exr_compression: "zip" (lossless) or "dwaa"
 };
 
 // [model]: which mesh, and which of its nodes the animation drives.

@@ -206,6 +206,35 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "environment.ground_tile_m", "a number in [0.001, 1e4]",
       [](double v) { return v >= 1e-3 && v <= 1e4; },
       [](SceneConfig& c, double v) { c.frame.environment.ground_tile_m = static_cast<float>(v); }));
+  k.push_back({"render.passes",
+                "a list of 1 to 4 distinct names from \"beauty\", \"depth\", \"motion\", "
+                "\"cryptomatte\"",
+                [](const toml::node& n, SceneConfig& c) {
+                  const toml::array* a = n.as_array();
+                  if (!a || a->empty() || a->size() > 4) return false;
+                  RenderPasses p;
+                  p.beauty = false;
+                  p.given = true;
+                  for (const toml::node& item : *a) {
+                    const auto name = item.value_exact<std::string>();
+                    if (!name) return false;
+                    bool* flag = *name == "beauty"        ? &p.beauty
+                                 : *name == "depth"       ? &p.depth
+                                 : *name == "motion"      ? &p.motion
+                                 : *name == "cryptomatte" ? &p.cryptomatte
+                                                          : nullptr;
+                    if (flag == nullptr || *flag) return false;  // unknown, or twice
+                    *flag = true;
+                  }
+                  c.render.passes = p;
+                  return true;
+                }});
+  k.push_back(string_key("render.exr_compression",
+                         "\"zip\" (lossless) or \"dwaa\" (lossy beauty, lossless data)",
+                         [](SceneConfig& c, const std::string& v) {
+                           c.render.exr_dwaa = v == "dwaa";
+                           return v == "zip" || v == "dwaa";
+                         }));
   k.push_back(string_key("render.tone_curve",
                          "\"filmic\" (an ACES fit) or \"none\" (scene-linear, clipped at 1)",
                          [](SceneConfig& c, const std::string& v) {

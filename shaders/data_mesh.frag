@@ -1,0 +1,24 @@
+// (camera distance m, motion px to the next frame, matte id) of a mesh
+// fragment; alpha-cut as the lit pass is, so the mattes match the beauty.
+in vec3 v_world_m;
+in vec2 v_uv;
+in vec4 v_clip_now;
+in vec4 v_clip_next;
+
+uniform vec3 u_camera_m;
+uniform vec2 u_viewport_px;
+uniform float u_matte_id;
+uniform float u_base_alpha;
+uniform bool u_use_texture;
+uniform sampler2D u_albedo;
+uniform float u_alpha_cutoff;
+
+out vec4 o_data;
+
+void main() {
+  float alpha = u_base_alpha;
+  if (u_use_texture) alpha *= texture(u_albedo, v_uv).a;
+  if (alpha < u_alpha_cutoff) discard;
+  vec2 now = v_clip_now.xy / v_clip_now.w, next = v_clip_next.xy / v_clip_next.w;
+  o_data = vec4(distance(v_world_m, u_camera_m), (next - now) * 0.5 * u_viewport_px, u_matte_id);
+}

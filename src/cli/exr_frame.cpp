@@ -1,0 +1,83 @@
+#include "cli/exr_frame.h"
+
+#include <cmath>
+
+#include "io/exr/cryptomatte.h"
+
+namespace papilio::cli {
+namespace {
+
+const std::string& name_of(const MatteNames& m, scene::ModelPart part) {
+  switch (part) {
+    case scene::ModelPart::left_wing:
+      return m.left_wing;
+    case scene::ModelPart::right_wing:
+      return m.right_wing;
+    case scene::ModelPart::body:
+      break;
+  }
+  return m.body;
+}
+
+float matte_id(const std::string& name) { return io::cryptomatte_id_float(io::murmur3_32(name)); }
+
+}  // namespace
+
+render::DataPassInput data_pass_input(const scene::FrameDrawList& now,
+                                      const scene::FrameDrawList& next, const MatteNames& mattes) {
+  render::DataPassInput in;
+  in.next_world_to_clip = next.camera.projection * next.camera.view;
+  for (std::size_t i = 0; i < now.items.size(); ++i) {
+    in.next_model_to_world.push_back(i < next.items.size() ? next.items[i].model_to_world
+                                                           : now.items[i].model_to_world);
+    in.item_matte_id.push_back(matte_id(name_of(mattes, now.items[i].part)));
+  }
+  in.ground_matte_id = matte_id(mattes.ground);
+  return in;
+}
+
+std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompression compression) {
+  io::ExrFrame exr;
+  const LinearImage& size = f.passes.beauty ? f.beauty : f.data->depth_motion;
+  exr.width = size.width;
+  exr.height = size.height;
+  if (f.passes.beauty) {
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c)
+      exr.channels.push_back({names[c], false, f.beauty.values.data() + c, 4});
+  }
+  if (f.data) {
+    const float* dm = f.data->depth_motion.values.data();
+    // Z as float: half's 11 bits would step by 2 mm at 4 m.
+    if (f.passes.depth) exr.channels.push_back({"Z", true, dm, 4});
+    if (f.passes.motion) {
+      exr.channels.push_back({"motion.u", false, dm + 1, 4});
+      exr.channels.push_back({"motion.v", false, dm + 2, 4});
+    }
+    if (f.passes.cryptomatte) {
+      const float* ranks = f.data->mattes.values.data();
+      const char* rgba[4] = {"R", "G", "B", "A"};
+      for (int layer = 0; layer < 3; ++layer)
+        for (int c = 0; c < 4; ++c)
+          exr.channels.push_back({"CryptoObject0" + std::to_string(layer) + "." + rgba[c], true,
+                                  ranks + 4 * layer + c, 12});
+      for (auto& attribute : io::cryptomatte_header("CryptoObject", f.mattes.all()))
+        exr.strings.push_back(std::move(attribute));
+    }
+  }
+  // The camera, as the sidecar has it: OpenEXR's standard worldToCamera and
+  // worldToNDC, and the lens as a DCC's camera sets it.
+  exr.world_to_camera = f.camera.view;
+  exr.world_to_ndc = f.camera.projection * f.camera.view;
+  const double aspect = static_cast<double>(exr.width) / exr.height;
+  const double focal_mm = 0.5 * f.sensor_height_mm / std::tan(0.5 * f.camera.vertical_fov_rad);
+  exr.floats.push_back({"focalLength_mm", static_cast<float>(focal_mm)});
+  exr.floats.push_back({"apertureHeight_mm", static_cast<float>(f.sensor_height_mm)});
+  exr.floats.push_back({"apertureWidth_mm", static_cast<float>(f.sensor_height_mm * aspect)});
+  exr.floats.push_back({"verticalFov_deg", static_cast<float>(f.camera.vertical_fov_rad * 57.29577951308232)});
+  exr.floats.push_back({"near_m", f.camera.near_m});
+  exr.floats.push_back({"far_m", f.camera.far_m});
+  return io::encode_exr(exr, compression);
+}
+
+}  // namespace papilio::cli

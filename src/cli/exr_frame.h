@@ -1,0 +1,42 @@
+#pragma once
+// One rendered frame as a multi-layer EXR (README "Compositing"): the linear
+// premultiplied beauty R,G,B,A (half), Z (camera distance in metres, float),
+// motion.u, motion.v (pixels to the next frame, x right, y up; half) and
+// CryptoObject00..02 (float) with its manifest, and the camera in the header.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/linear_image.h"
+#include "io/exr/exr_encoder.h"
+#include "io/scene/scene_config.h"
+#include "render/renderer.h"
+#include "scene/draw_list.h"
+
+namespace papilio::cli {
+
+// The matte names: the bound nodes' names (as a DCC shows them) and "ground".
+struct MatteNames {
+  std::string body, left_wing, right_wing, ground = "ground";
+  std::vector<std::string> all() const { return {body, left_wing, right_wing, ground}; }
+};
+
+struct ExrFrameData {
+  io::RenderPasses passes;
+  LinearImage beauty;                      // when passes.beauty
+  std::optional<render::DataPasses> data;  // when depth, motion or cryptomatte
+  scene::CameraView camera;
+  double sensor_height_mm = 24;
+  MatteNames mattes;
+};
+
+// What the data passes need beyond `now`: where its items and camera are in
+// `next` (the frame one 1/fps later: same model, so the same items in order).
+render::DataPassInput data_pass_input(const scene::FrameDrawList& now,
+                                      const scene::FrameDrawList& next, const MatteNames& mattes);
+
+std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& frame, io::ExrCompression compression);
+
+}  // namespace papilio::cli

@@ -1,0 +1,155 @@
+#include "render/data_pass.h"
+
+#include <string>
+
+#include "render/float_readback.h"
+#include "render/gl_check.h"
+
+namespace papilio::render::detail {
+namespace {
+constexpr int kAlbedoUnit = 0;
+constexpr int kDataUnit = 1;
+}  // namespace
+
+DataPass::DataPass(int width_px, int height_px, int msaa)
+    : width_px_(width_px),
+      height_px_(height_px),
+      samples_(msaa <= 1 ? 1 : msaa),
+      mesh_("data mesh",
+            {{GL_VERTEX_SHADER, {"data_mesh.vert"}}, {GL_FRAGMENT_SHADER, {"data_mesh.frag"}}}),
+      ground_("data ground", {{GL_VERTEX_SHADER, {"environment.vert"}},
+                              {GL_FRAGMENT_SHADER, {"data_ground.frag"}}}),
+      resolve_("data resolve", {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
+                                {GL_FRAGMENT_SHADER, {"data_resolve.frag"}}}),
+      samples_fbo_(GlKind::framebuffer),
+      samples_texture_(GlKind::texture),
+      samples_depth_(GlKind::renderbuffer),
+      resolved_fbo_(GlKind::framebuffer),
+      resolved_{GlObject(GlKind::renderbuffer), GlObject(GlKind::renderbuffer),
+                GlObject(GlKind::renderbuffer), GlObject(GlKind::renderbuffer)},
+      empty_vertex_array_(GlKind::vertex_array) {
+  const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, samples_texture_.id());
+  glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA32F, width_px, height_px,
+                          GL_TRUE);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &samples_);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  glBindRenderbuffer(GL_RENDERBUFFER, samples_depth_.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width_px,
+                                   height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_fbo_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                         samples_texture_.id(), 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            samples_depth_.id());
+  check_framebuffer(GL_FRAMEBUFFER, "data passes' samples (" + size + ")");
+
+  glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_.id());
+  const GLenum attachments[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                 GL_COLOR_ATTACHMENT3};
+  for (int i = 0; i < 4; ++i) {
+    glBindRenderbuffer(GL_RENDERBUFFER, resolved_[i].id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width_px, height_px);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, resolved_[i].id());
+  }
+  glDrawBuffers(4, attachments);
+  check_framebuffer(GL_FRAMEBUFFER, "data passes (" + size + ")");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+
+  mesh_.use();
+  set_uniform(mesh_.uniform("u_albedo"), kAlbedoUnit);
+  resolve_.use();
+  set_uniform(resolve_.uniform("u_data"), kDataUnit);
+  glUseProgram(0);
+  check_gl("creating the data passes");
+}
+
+void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
+                    const FrameConstants& constants, const DataPassInput& input) const {
+  const glm::vec2 viewport(static_cast<float>(width_px_), static_cast<float>(height_px_));
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_fbo_.id());
+  glViewport(0, 0, width_px_, height_px_);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glClearColor(1e10f, 0.0f, 0.0f, 0.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  glBindVertexArray(empty_vertex_array_.id());
+  if (!frame.environment.transparent) {  // no ground in a transparent render
+    ground_.use();
+    set_uniform(ground_.uniform("u_clip_to_world"), constants.clip_to_world);
+    set_uniform(ground_.uniform("u_ground_y_m"), frame.environment.ground_height_m);
+    set_uniform(ground_.uniform("u_half_extent_m"), frame.camera.far_m);
+    set_uniform(ground_.uniform("u_camera_m"), frame.camera.position_m);
+    set_uniform(ground_.uniform("u_world_to_clip"), constants.world_to_clip);
+    set_uniform(ground_.uniform("u_next_world_to_clip"), input.next_world_to_clip);
+    set_uniform(ground_.uniform("u_viewport_px"), viewport);
+    set_uniform(ground_.uniform("u_matte_id"), input.ground_matte_id);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+
+  mesh_.use();
+  set_uniform(mesh_.uniform("u_world_to_clip"), constants.world_to_clip);
+  set_uniform(mesh_.uniform("u_next_world_to_clip"), input.next_world_to_clip);
+  set_uniform(mesh_.uniform("u_camera_m"), frame.camera.position_m);
+  set_uniform(mesh_.uniform("u_viewport_px"), viewport);
+  glDisable(GL_CULL_FACE);  // both faces: the thin wings are seen from either side
+  for (std::size_t i = 0; i < frame.items.size(); ++i) {
+    const scene::DrawItem& item = frame.items[i];
+    const GpuMesh& mesh = model.mesh(item.mesh);
+    if (mesh.index_count == 0) continue;
+    const scene::Material& material = model.material(mesh.material);
+    set_uniform(mesh_.uniform("u_model_to_world"), item.model_to_world);
+    set_uniform(mesh_.uniform("u_next_model_to_world"), input.next_model_to_world[i]);
+    set_uniform(mesh_.uniform("u_matte_id"), input.item_matte_id[i]);
+    set_uniform(mesh_.uniform("u_base_alpha"), material.base_color.a);
+    set_uniform(mesh_.uniform("u_use_texture"), material.texture >= 0 ? 1 : 0);
+    set_uniform(mesh_.uniform("u_alpha_cutoff"), material.alpha_cutoff);
+    glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
+    glBindTexture(GL_TEXTURE_2D, model.texture(material.texture));
+    glBindVertexArray(mesh.vertex_array.id());
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+
+  glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_.id());
+  glViewport(0, 0, width_px_, height_px_);
+  glDisable(GL_DEPTH_TEST);
+  resolve_.use();
+  set_uniform(resolve_.uniform("u_samples"), samples_);
+  glActiveTexture(GL_TEXTURE0 + kDataUnit);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, samples_texture_.id());
+  glBindVertexArray(empty_vertex_array_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glEnable(GL_DEPTH_TEST);
+}
+
+void DataPass::read(DataPasses& out) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  read_float_pixels(width_px_, height_px_, out.depth_motion);
+  // The three rank targets side by side: 12 floats a pixel.
+  LinearImage part;
+  out.mattes.width = width_px_;
+  out.mattes.height = height_px_;
+  out.mattes.channels = 12;
+  out.mattes.values.resize(static_cast<std::size_t>(width_px_) * height_px_ * 12);
+  for (int k = 0; k < 3; ++k) {
+    glReadBuffer(GL_COLOR_ATTACHMENT1 + static_cast<GLenum>(k));
+    read_float_pixels(width_px_, height_px_, part);
+    const std::size_t pixels = static_cast<std::size_t>(width_px_) * height_px_;
+    for (std::size_t p = 0; p < pixels; ++p)
+      for (std::size_t c = 0; c < 4; ++c)
+        out.mattes.values[p * 12 + static_cast<std::size_t>(k) * 4 + c] = part.values[p * 4 + c];
+  }
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+}
+
+}  // namespace papilio::render::detail

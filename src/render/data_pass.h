@@ -1,0 +1,34 @@
+#pragma once
+// Internal: the EXR data passes. The frame's ground and meshes are drawn into
+// a multisampled RGBA32F target as (camera distance, motion to the next
+// frame in pixels, matte id), then resolved into four single-sample targets:
+// distance and motion from sample 0, Cryptomatte ranks from all samples
+// (data_resolve.frag). Plants and the trail are not in these passes.
+
+#include "render/frame_constants.h"
+#include "render/gl_object.h"
+#include "render/gpu_model.h"
+#include "render/renderer.h"
+#include "render/shader_program.h"
+
+namespace papilio::render::detail {
+
+class DataPass {
+ public:
+  DataPass(int width_px, int height_px, int msaa);
+
+  void draw(const GpuModel& model, const scene::FrameDrawList& frame,
+            const FrameConstants& constants, const DataPassInput& input) const;
+  // Reads the resolved targets (bound by draw()) into `out`.
+  void read(DataPasses& out) const;
+
+ private:
+  int width_px_, height_px_, samples_;
+  ShaderProgram mesh_, ground_, resolve_;
+  GlObject samples_fbo_, samples_texture_, samples_depth_;
+  GlObject resolved_fbo_;
+  GlObject resolved_[4];
+  GlObject empty_vertex_array_;
+};
+
+}  // namespace papilio::render::detail
