@@ -33,12 +33,16 @@ render::DataPassInput data_pass_input(const scene::FrameDrawList& now,
     in.item_matte_id.push_back(matte_id(name_of(mattes, now.items[i].part)));
   }
   in.ground_matte_id = matte_id(mattes.ground);
+  in.distance_and_motion = true;
+  in.mattes = true;
   return in;
 }
 
 std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompression compression) {
   io::ExrFrame exr;
-  const LinearImage& size = f.passes.beauty ? f.beauty : f.data->depth_motion;
+  const LinearImage& size = f.passes.beauty                              ? f.beauty
+                            : f.passes.depth || f.passes.motion ? f.data->depth_motion
+                                                                  : f.data->mattes[0];
   exr.width = size.width;
   exr.height = size.height;
   if (f.passes.beauty) {
@@ -47,7 +51,7 @@ std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompres
       exr.channels.push_back({names[c], false, f.beauty.values.data() + c, 4});
   }
   if (f.data) {
-    const float* dm = f.data->depth_motion.values.data();
+    const float* dm = f.data->depth_motion.values.data();  // empty unless depth or motion
     // Z as float: half's 11 bits would step by 2 mm at 4 m.
     if (f.passes.depth) exr.channels.push_back({"Z", true, dm, 4});
     if (f.passes.motion) {
@@ -55,12 +59,11 @@ std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompres
       exr.channels.push_back({"motion.v", false, dm + 2, 4});
     }
     if (f.passes.cryptomatte) {
-      const float* ranks = f.data->mattes.values.data();
       const char* rgba[4] = {"R", "G", "B", "A"};
       for (int layer = 0; layer < 3; ++layer)
         for (int c = 0; c < 4; ++c)
           exr.channels.push_back({"CryptoObject0" + std::to_string(layer) + "." + rgba[c], true,
-                                  ranks + 4 * layer + c, 12});
+                                  f.data->mattes[layer].values.data() + c, 4});
       for (auto& attribute : io::cryptomatte_header("CryptoObject", f.mattes.all()))
         exr.strings.push_back(std::move(attribute));
     }

@@ -230,7 +230,10 @@ std::shared_ptr<ExrFrameData> render_exr_frame(render::Renderer& renderer,
     const scene::FrameDrawList next = scene::build_frame(job.bound.model, job.bound.binding,
                                                          job.track, next_pose, next_pose, frame);
     data->data.emplace();
-    renderer.render_data(draw, data_pass_input(draw, next, data->mattes), *data->data);
+    render::DataPassInput input = data_pass_input(draw, next, data->mattes);
+    input.distance_and_motion = rc.passes.depth || rc.passes.motion;
+    input.mattes = rc.passes.cryptomatte;
+    renderer.render_data(draw, input, *data->data);
   }
   return data;
 }

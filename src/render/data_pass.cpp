@@ -131,23 +131,18 @@ void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
   glEnable(GL_DEPTH_TEST);
 }
 
-void DataPass::read(DataPasses& out) const {
+void DataPass::read(const DataPassInput& input, DataPasses& out) const {
+  // Only what was asked for: each target is 16 bytes a pixel to copy.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_.id());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  read_float_pixels(width_px_, height_px_, out.depth_motion);
-  // The three rank targets side by side: 12 floats a pixel.
-  LinearImage part;
-  out.mattes.width = width_px_;
-  out.mattes.height = height_px_;
-  out.mattes.channels = 12;
-  out.mattes.values.resize(static_cast<std::size_t>(width_px_) * height_px_ * 12);
-  for (int k = 0; k < 3; ++k) {
-    glReadBuffer(GL_COLOR_ATTACHMENT1 + static_cast<GLenum>(k));
-    read_float_pixels(width_px_, height_px_, part);
-    const std::size_t pixels = static_cast<std::size_t>(width_px_) * height_px_;
-    for (std::size_t p = 0; p < pixels; ++p)
-      for (std::size_t c = 0; c < 4; ++c)
-        out.mattes.values[p * 12 + static_cast<std::size_t>(k) * 4 + c] = part.values[p * 4 + c];
+  if (input.distance_and_motion) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    read_float_pixels(width_px_, height_px_, out.depth_motion);
+  }
+  if (input.mattes) {
+    for (int k = 0; k < 3; ++k) {
+      glReadBuffer(GL_COLOR_ATTACHMENT1 + static_cast<GLenum>(k));
+      read_float_pixels(width_px_, height_px_, out.mattes[k]);
+    }
   }
   glReadBuffer(GL_COLOR_ATTACHMENT0);
 }

@@ -20,7 +20,7 @@ class DataPass {
   void draw(const GpuModel& model, const scene::FrameDrawList& frame,
             const FrameConstants& constants, const DataPassInput& input) const;
   // Reads the resolved targets (bound by draw()) into `out`.
-  void read(DataPasses& out) const;
+  void read(const DataPassInput& input, DataPasses& out) const;
 
  private:
   int width_px_, height_px_, samples_;

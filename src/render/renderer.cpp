@@ -48,6 +48,7 @@ struct Renderer::Impl {
   detail::EnvironmentPass environment;
   detail::TrailPass trail;
   std::unique_ptr<detail::DataPass> data;  // made on the first render_data()
+  int data_samples = 0;
 };
 
 Renderer::Renderer(GlContext& context, const scene::Model& model, RenderSettings settings)
@@ -109,10 +110,15 @@ void Renderer::render_data(const scene::FrameDrawList& frame, const DataPassInpu
   Impl& r = *impl_;
   const detail::FrameConstants constants =
       detail::prepare_frame(frame, r.gpu_model.mesh_count(), kShadowMapSizePx);
-  if (!r.data)
-    r.data = std::make_unique<detail::DataPass>(settings_.width, settings_.height, settings_.msaa);
+  // Mattes need every MSAA sample; distance and motion are one sample a pixel,
+  // and drawing them multisampled would cost 4x the fill for nothing.
+  const int samples = input.mattes ? settings_.msaa : 1;
+  if (!r.data || r.data_samples != samples) {
+    r.data = std::make_unique<detail::DataPass>(settings_.width, settings_.height, samples);
+    r.data_samples = samples;
+  }
   r.data->draw(r.gpu_model, frame, constants, input);
-  r.data->read(out);
+  r.data->read(input, out);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);

@@ -47,6 +47,7 @@ struct Case {
   int msaa = 4;
   std::string frames = "0-239";
   std::string output = "frame_####.png";  // clip.mp4: one H.264 video
+  bool all_passes = false;  // EXR: beauty, depth, motion and cryptomatte
 };
 
 struct Figures {
@@ -88,6 +89,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.scene.render.height_px = c.height;
   job.scene.render.msaa = c.msaa;
   job.scene.render.output = (dir / c.output).string();
+  if (c.all_passes) job.scene.render.passes = {true, true, true, true, true};
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;
@@ -236,6 +238,9 @@ int main(int argc, char** argv) {
     const Case mp4{1280, 720, 4, frames, "clip.mp4"};
     // x264's lookahead and reference frames: about 75 MB over the PNG path.
     print_row("720p MP4", mp4, reps, measure(mp4, reps, gl, encode_threads), 20.0, 250.0);
+    // Multi-layer EXR frames with every pass, encoded on the frame pool.
+    const Case exr{1280, 720, 4, frames, "frame_####.exr", true};
+    print_row("720p EXR all", exr, reps, measure(exr, reps, gl, encode_threads), 10.0, 400.0);
     const Case full_hd{1920, 1080, 4, frames};
     print_row("1080p", full_hd, reps, measure(full_hd, reps, gl, encode_threads), 10.0);
     if (run_long) {

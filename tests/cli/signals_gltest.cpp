@@ -18,6 +18,7 @@
 #include "io/image/image_decode.h"
 #include "support/command_line.h"
 #include "support/decoded_video.h"
+#include "support/read_exr.h"
 
 namespace papilio::testing {
 namespace {
@@ -169,6 +170,27 @@ TEST(SignalsGLTest, AStoppedVideoIsAShorterClipThatPlays) {
     EXPECT_LT(v.frames.size(), 1201u) << "the render was not stopped";
     EXPECT_NEAR(v.duration_s, static_cast<double>(v.frames.size()) / 60.0, 1e-3);
   }
+}
+
+// EXR frames go through the same atomic writes as PNGs: each file on disk
+// opens whole in OpenEXR, nothing temporary is left.
+TEST(SignalsGLTest, AStoppedExrRenderKeepsOnlyWholeFrames) {
+  const fs::path dir = fresh_folder("signals", "exr");
+  const Stopped s = run_and_signal(
+      dir,
+      {"render", "--quiet", "--size", "320x180", "--set",
+       "render.passes=['beauty','depth','motion','cryptomatte']", "--output", "f_####.exr"},
+      SIGTERM, [&dir] { return fs::exists(dir / "f_0002.exr"); });
+  EXPECT_EQ(s.exit_code, 143);
+  EXPECT_LT(s.seconds_to_exit, 2.0);
+  std::size_t frames = 0;
+  for (const std::string& name : names_in(dir)) {
+    EXPECT_EQ(name.front(), 'f') << "left behind: " << name;
+    EXPECT_NO_THROW(read_exr(dir / name)) << name;
+    ++frames;
+  }
+  EXPECT_GE(frames, 3u);
+  EXPECT_LT(frames, 1201u);
 }
 
 TEST(SignalsGLTest, AStoppedRenderLeavesNoSidecarWithoutItsFrameAndCountsWhatIsOnDisk) {

@@ -1,0 +1,1 @@
+papilio_add_test_folder(papilio_io_exr LIBS papilio_io_exr PkgConfig::OPENEXR)
