@@ -1,0 +1,68 @@
+// Blender's EXR reader on papilio's multi-layer frames: its compositor's Image
+// node finds every pass, and the beauty and depth it passes on (written back
+// out by its Composite node as float EXR) are papilio's. Blender 3.4's
+// compositor carries 1-, 3- and 4-channel passes only: the two-channel
+// motion.u/v (Nuke's layout) is listed but arrives as its "missing" magenta,
+// as any two-channel pass does. Skipped with a visible
+// notice where `blender` is not on PATH.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "io/export/fbx_export.h"
+#include "support/command_line.h"
+#include "support/read_exr.h"
+
+namespace papilio::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(BlenderExr, TheCompositorReadsEveryPassWithPapiliosValues) {
+  const auto blender = io::find_program_on_path("blender");
+  if (!blender) {
+    std::cerr << "NOTICE: blender is not on PATH: skipping the Blender EXR check "
+                 "(apt-get install blender to run it)\n";
+    GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
+  }
+  const fs::path dir = fresh_folder("blender", "exr");
+  ASSERT_EQ(run_papilio("render --quiet --size 160x90 --frames 300 --set "
+                        "\"render.passes=['beauty','depth','motion','cryptomatte']\" --output " +
+                        (dir / "f_####.exr").string())
+                .exit_code,
+            0);
+  const fs::path script = fs::path(PAPILIO_SOURCE_DIR) / "tests/export/blender_read_exr.py";
+  const CommandResult r = run_command(
+      blender->string() + " -b --factory-startup --python-exit-code 1 --python " + script.string() +
+          " -- " + (dir / "f_0300.exr").string() + " 160 90 " + dir.string() +
+          " Combined Depth",
+      true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* socket : {"\"Combined\"", "\"Alpha\"", "\"Depth\"", "\"motion\"",
+                             "\"CryptoObject00\"", "\"CryptoObject01\"", "\"CryptoObject02\""})
+    EXPECT_NE(r.out.find(socket), std::string::npos) << socket << " missing from " << r.out;
+
+  const ExrContents ours = read_exr(dir / "f_0300.exr");
+  const ExrContents combined = read_exr(dir / "Combined.exr");
+  const ExrContents depth = read_exr(dir / "Depth.exr");
+  ASSERT_EQ(depth.width, 160);
+  ASSERT_EQ(depth.height, 90);
+  double worst_rgb = 0, worst_z = 0;
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 160; ++x) {
+      for (const char* c : {"R", "G", "B", "A"})
+        worst_rgb = std::max(worst_rgb,
+                             static_cast<double>(std::abs(combined.at(c, x, y) - ours.at(c, x, y))));
+      const double z = ours.at("Z", x, y);
+      if (z < 1e9) worst_z = std::max(worst_z, std::abs(depth.at("R", x, y) - z) / z);
+    }
+  std::cout << "Blender against papilio: beauty " << worst_rgb << ", Z (relative) " << worst_z
+            << "\n";
+  EXPECT_LT(worst_rgb, 1e-3);  // half in, float out
+  EXPECT_LT(worst_z, 1e-6);
+}
+
+}  // namespace
+}  // namespace papilio::testing
