@@ -96,6 +96,16 @@ TEST(ExrGLTest, TheFrameHoldsEveryLayerAndTheCamera) {
               12.0 / std::tan(glm::radians(0.5 * fov)), 1e-3);  // 24 mm sensor height
 }
 
+// OpenEXR's own command-line reader (Debian's openexr) lists the same layers.
+TEST(ExrGLTest, ExrheaderReadsTheFile) {
+  const CommandResult r = run_command("exrheader " + (frame_300().dir / "f_0300.exr").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* line : {"CryptoObject02.A, 32-bit floating-point", "R, 16-bit floating-point",
+                           "Z, 32-bit floating-point", "motion.v, 16-bit floating-point",
+                           "compression (type compression): zip", "worldToCamera (type m44f)"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " not in\n" << r.out;
+}
+
 // The share of pixels where a PNG equals the EXR's beauty after the filmic
 // curve and sRGB within 1/255, among those where neither clips and one
 // surface covers the pixel and its neighbours whole (by the mattes).
