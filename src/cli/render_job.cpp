@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -99,6 +100,9 @@ class FrameOutput {
       io::FrameWriterOptions o;
       o.with_alpha = rc.transparent;
       o.encode_threads = encode_threads;
+      // An EXR frame with every pass is ~75 MB at 720p: one waiting per
+      // worker is enough to keep them busy, and bounds the memory.
+      if (job.exr) o.queue_capacity = 1;
       png_.emplace(job.pattern, o);
     }
   }
@@ -208,14 +212,44 @@ void render_linear_frame(render::Renderer& renderer, const BoundModel& bound,
   for (float& v : out.values) v *= inv;
 }
 
+// EXR frames are tens of MB of floats: their buffers are reused once a frame
+// is written, instead of faulting fresh pages in (and zeroing them) for every
+// frame. Holds as many as are in flight, so memory stays flat.
+class ExrFramePool {
+ public:
+  std::shared_ptr<ExrFrameData> take() {
+    std::unique_ptr<ExrFrameData> data;
+    {
+      std::lock_guard lock(state_->mutex);
+      if (!state_->free.empty()) {
+        data = std::move(state_->free.back());
+        state_->free.pop_back();
+      }
+    }
+    if (!data) data = std::make_unique<ExrFrameData>();
+    // Returned, not deleted, when the encoder drops its last reference.
+    return std::shared_ptr<ExrFrameData>(data.release(), [state = state_](ExrFrameData* d) {
+      std::lock_guard lock(state->mutex);
+      state->free.emplace_back(d);
+    });
+  }
+
+ private:
+  struct State {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<ExrFrameData>> free;
+  };
+  std::shared_ptr<State> state_ = std::make_shared<State>();
+};
+
 // One EXR frame's layers, rendered on the GL thread; encoded by the pool.
-std::shared_ptr<ExrFrameData> render_exr_frame(render::Renderer& renderer,
+std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Renderer& renderer,
                                                const RenderJobOptions& o, const CheckedJob& job,
                                                std::size_t index,
                                                const scene::FrameDrawList& draw,
                                                const scene::FrameSettings& frame) {
   const io::RenderConfig& rc = o.scene.render;
-  auto data = std::make_shared<ExrFrameData>();
+  std::shared_ptr<ExrFrameData> data = pool.take();
   data->passes = rc.passes;
   data->camera = draw.camera;
   data->sensor_height_mm = frame.camera.lens.sensor_height_mm;
@@ -229,7 +263,7 @@ std::shared_ptr<ExrFrameData> render_exr_frame(render::Renderer& renderer,
         job.track.poses[std::min(index + 1, job.track.poses.size() - 1)];
     const scene::FrameDrawList next = scene::build_frame(job.bound.model, job.bound.binding,
                                                          job.track, next_pose, next_pose, frame);
-    data->data.emplace();
+    if (!data->data) data->data.emplace();
     render::DataPassInput input = data_pass_input(draw, next, data->mattes);
     input.distance_and_motion = rc.passes.depth || rc.passes.motion;
     input.mattes = rc.passes.cryptomatte;
@@ -259,6 +293,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // Stage 2: frame claims (declared first, so they outlive the encode pool
   // whose writes replace them), and the encode pool.
   io::FrameClaims claims(o.no_overwrite, o.placeholders);
+  ExrFramePool exr_buffers;  // its buffers outlive the writer that holds them
   FrameOutput writer(job, rc, o.encode_threads);
   ProgressReporter progress(static_cast<std::int64_t>(job.frames.size()), "render", o.quiet);
 
@@ -300,7 +335,8 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     if (job.exr) {
       const io::ExrCompression compression =
           rc.exr_dwaa ? io::ExrCompression::dwaa : io::ExrCompression::zip;
-      std::shared_ptr<const ExrFrameData> data = render_exr_frame(renderer, o, job, i, draw, frame);
+      std::shared_ptr<const ExrFrameData> data =
+          render_exr_frame(exr_buffers, renderer, o, job, i, draw, frame);
       writer.submit_encoded(
           f, [data, compression] { return encode_exr_frame(*data, compression); },
           std::move(sidecar_text), std::move(sidecar_path));
