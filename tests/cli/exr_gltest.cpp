@@ -32,7 +32,9 @@ struct Rendered {
 const Rendered& frame_300() {
   static const Rendered r = [] {
     Rendered out;
-    out.dir = fresh_folder("exr_cli", "frame300");
+    // ctest runs each test in its own process, at once: one folder per test.
+    out.dir = fresh_folder("exr_cli", std::string("frame300_") +
+                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const std::string common = "render --quiet --size 320x180 ";
     EXPECT_EQ(run_papilio(common + "--frames 300 " + kAllPasses + " --output " +
                           (out.dir / "f_####.exr").string())
