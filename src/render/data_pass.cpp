@@ -66,7 +66,8 @@ DataPass::DataPass(int width_px, int height_px, int msaa)
 }
 
 void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
-                    const FrameConstants& constants, const DataPassInput& input) const {
+                    const FrameConstants& constants, const DataPassInput& input,
+                    PlantPass& plants) const {
   const glm::vec2 viewport(static_cast<float>(width_px_), static_cast<float>(height_px_));
   glBindFramebuffer(GL_FRAMEBUFFER, samples_fbo_.id());
   glViewport(0, 0, width_px_, height_px_);
@@ -92,6 +93,10 @@ void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
     set_uniform(ground_.uniform("u_viewport_px"), viewport);
     set_uniform(ground_.uniform("u_matte_id"), input.ground_matte_id);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (frame.environment.style == scene::EnvironmentStyle::meadow)
+      plants.draw_data(frame, constants, {width_px_, height_px_}, input.next_world_to_clip,
+                       input.ground_matte_id);
+    glBindVertexArray(empty_vertex_array_.id());
   }
 
   mesh_.use();

@@ -3,11 +3,13 @@
 // a multisampled RGBA32F target as (camera distance, motion to the next
 // frame in pixels, matte id), then resolved into four single-sample targets:
 // distance and motion from sample 0, Cryptomatte ranks from all samples
-// (data_resolve.frag). Plants and the trail are not in these passes.
+// (data_resolve.frag). The meadow's plants are in them (as ground); the
+// trail, a guide drawn over the picture, is not.
 
 #include "render/frame_constants.h"
 #include "render/gl_object.h"
 #include "render/gpu_model.h"
+#include "render/plant_pass.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
 
@@ -18,7 +20,7 @@ class DataPass {
   DataPass(int width_px, int height_px, int msaa);
 
   void draw(const GpuModel& model, const scene::FrameDrawList& frame,
-            const FrameConstants& constants, const DataPassInput& input) const;
+            const FrameConstants& constants, const DataPassInput& input, PlantPass& plants) const;
   // Reads the resolved targets (bound by draw()) into `out`.
   void read(const DataPassInput& input, DataPasses& out) const;
 

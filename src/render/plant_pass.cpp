@@ -58,6 +58,9 @@ PlantPass::PlantPass()
     : program_("plant", {{GL_VERTEX_SHADER, {"plant.vert"}},
                          {GL_GEOMETRY_SHADER, {"plant.geom"}},
                          {GL_FRAGMENT_SHADER, {"lighting.glsl", "plant.frag"}}}),
+      data_("plant data", {{GL_VERTEX_SHADER, {"plant.vert"}},
+                           {GL_GEOMETRY_SHADER, {"plant.geom"}},
+                           {GL_FRAGMENT_SHADER, {"plant_data.frag"}}}),
       lighting_(program_),
       world_to_clip_(program_.uniform("u_world_to_clip")),
       ground_y_(program_.uniform("u_ground_y_m")),
@@ -94,20 +97,48 @@ PlantPass::PlantPass()
   // Fragments up to a pixel outside the outline: enough for the half-pixel
   // box filter with room for the tip's clamp.
   set_uniform(program_.uniform("u_grow_px"), 1.0f);
+  data_.use();
+  set_uniform(data_.uniform("u_grow_px"), 0.0f);  // the data passes' MSAA covers the edges
   glUseProgram(0);
 }
 
-void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                     glm::ivec2 viewport_px) {
+GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame) {
   const scene::Environment& env = frame.environment;
   const glm::vec2 camera_xz(frame.camera.position_m.x, frame.camera.position_m.z);
   std::vector<PlantInstance> instances;
   for (const scene::Plant& p : scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed))
     instances.push_back({{p.position_xz_m.x, p.position_xz_m.y, p.turn_rad, p.height_m},
                          {p.color_linear, p.kind == scene::PlantKind::flower ? 1.0f : 0.0f}});
-  if (instances.empty()) return;
-  upload_dynamic(instances_, instances.data(), instances.size() * sizeof(PlantInstance),
-                 capacity_bytes_);
+  if (!instances.empty())
+    upload_dynamic(instances_, instances.data(), instances.size() * sizeof(PlantInstance),
+                   capacity_bytes_);
+  return static_cast<GLsizei>(instances.size());
+}
+
+void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                          glm::ivec2 viewport_px, const glm::mat4& next_world_to_clip,
+                          float matte_id) {
+  const GLsizei count = upload_instances(frame);
+  if (count == 0) return;
+  data_.use();
+  set_uniform(data_.uniform("u_world_to_clip"), constants.world_to_clip);
+  set_uniform(data_.uniform("u_next_world_to_clip"), next_world_to_clip);
+  set_uniform(data_.uniform("u_ground_y_m"), frame.environment.ground_height_m);
+  set_uniform(data_.uniform("u_camera_m"), frame.camera.position_m);
+  set_uniform(data_.uniform("u_viewport_px"), glm::vec2(viewport_px));
+  set_uniform(data_.uniform("u_matte_id"), matte_id);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glBindVertexArray(vertex_array_.id());
+  glDrawArraysInstanced(GL_TRIANGLES, 0, model_vertices_, count);
+  glBindVertexArray(0);
+}
+
+void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                     glm::ivec2 viewport_px) {
+  const scene::Environment& env = frame.environment;
+  const GLsizei count = upload_instances(frame);
+  if (count == 0) return;
   program_.use();
   lighting_.set(frame, constants);
   set_uniform(world_to_clip_, constants.world_to_clip);
@@ -121,7 +152,7 @@ void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
   // The frame's alpha stays as the ground left it (opaque).
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   glBindVertexArray(vertex_array_.id());
-  glDrawArraysInstanced(GL_TRIANGLES, 0, model_vertices_, static_cast<GLsizei>(instances.size()));
+  glDrawArraysInstanced(GL_TRIANGLES, 0, model_vertices_, count);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
 }

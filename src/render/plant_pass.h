@@ -16,9 +16,16 @@ class PlantPass {
   PlantPass();
   void draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
             glm::ivec2 viewport_px);
+  // Into the bound data target (data_pass.h): distance, motion, matte id.
+  void draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                 glm::ivec2 viewport_px, const glm::mat4& next_world_to_clip, float matte_id);
 
  private:
+  // The plants round this frame's camera into the instance buffer; their count.
+  GLsizei upload_instances(const scene::FrameDrawList& frame);
+
   ShaderProgram program_;
+  ShaderProgram data_;
   LightingUniforms lighting_;
   GLint world_to_clip_, ground_y_, camera_, viewport_;
   GlObject vertex_array_, model_, instances_;

@@ -117,7 +117,7 @@ void Renderer::render_data(const scene::FrameDrawList& frame, const DataPassInpu
     r.data = std::make_unique<detail::DataPass>(settings_.width, settings_.height, samples);
     r.data_samples = samples;
   }
-  r.data->draw(r.gpu_model, frame, constants, input);
+  r.data->draw(r.gpu_model, frame, constants, input, r.plants);
   r.data->read(input, out);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);

@@ -66,8 +66,8 @@ class Renderer {
   // Linear light, premultiplied RGBA (render.tone_curve applies as in
   // render(); the EXR path turns it off), rows top to bottom.
   void render_linear(const scene::FrameDrawList& frame, LinearImage& out);
-  // Distance, motion and mattes of the frame's meshes and ground (not its
-  // plants or trail). std::invalid_argument when `input`'s sizes do not
+  // Distance, motion and mattes of the frame's meshes, ground and plants
+  // (not its trail). std::invalid_argument when `input`'s sizes do not
   // match the frame's items.
   void render_data(const scene::FrameDrawList& frame, const DataPassInput& input,
                    DataPasses& out);

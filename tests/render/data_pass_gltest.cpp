@@ -33,6 +33,7 @@ Scene square_over_ground(bool transparent) {
       2.0f, glm::perspective(glm::radians(40.0f), 1.0f, 0.1f, 10.0f));
   s.frame.camera.far_m = 10.0f;
   s.frame.environment.ground_height_m = -0.5f;
+  s.frame.environment.style = scene::EnvironmentStyle::checker;  // a bare plane: no plants
   s.frame.environment.transparent = transparent;
   // Turned 20 degrees, so its outline crosses pixels at a slant.
   const glm::mat4 turned = glm::rotate(glm::mat4(1.0f), glm::radians(20.0f), glm::vec3(0, 1, 0));
@@ -127,6 +128,42 @@ TEST(DataPassGLTest, TransparentHasNoGroundAndNothingElsewhere) {
   EXPECT_EQ(s.out.depth_motion.pixel(2, 2)[0], 1e10f);  // Blender's background Z
   EXPECT_EQ(ranks_at(s.out, 48, 48)[0], kSquareId);
   EXPECT_EQ(ranks_at(s.out, 48, 48)[1], 1.0f);
+}
+
+// The meadow's plants stand in front of the ground in the data passes too:
+// seen from grass height, many pixels are nearer than the ground plane they
+// show, and they carry the ground's matte (the plants belong to it).
+TEST(DataPassGLTest, MeadowPlantsStandInFrontOfTheGround) {
+  const auto context = create_gl_context(GlBackend::osmesa);
+  const scene::Model model = testing::square_model(1.0f, glm::vec4(1.0f));
+  scene::FrameDrawList frame;
+  frame.environment.ground_height_m = 0.0f;
+  frame.camera.position_m = {0.3f, 0.12f, 0.1f};
+  frame.camera.view = glm::lookAt(frame.camera.position_m, glm::vec3(0.3f, 0.0f, 3.0f),
+                                  glm::vec3(0.0f, 1.0f, 0.0f));
+  frame.camera.projection = glm::perspective(frame.camera.vertical_fov_rad, 1.0f,
+                                             frame.camera.near_m, frame.camera.far_m);
+  DataPassInput input;
+  input.next_world_to_clip = frame.camera.projection * frame.camera.view;
+  input.ground_matte_id = kGroundId;
+  Renderer renderer(*context, model, {kSize, kSize, 4});
+  DataPasses out;
+  renderer.render_data(frame, input, out);
+  int in_front = 0;
+  for (int y = kSize / 2; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const glm::dvec3 ground = seen_on_plane(frame, x + 0.5, y + 0.5, 0.0);
+      const double plane_m = glm::distance(ground, glm::dvec3(frame.camera.position_m));
+      const float z = out.depth_motion.pixel(x, y)[0];
+      EXPECT_LE(z, plane_m + 1e-3) << x << "," << y;  // nothing behind the ground
+      if (z < plane_m - 0.01) {
+        ++in_front;
+        EXPECT_EQ(ranks_at(out, x, y)[0], kGroundId);
+      }
+      EXPECT_NEAR(ranks_at(out, x, y)[1] + ranks_at(out, x, y)[3] + ranks_at(out, x, y)[5], 1.0,
+                  1e-3);
+    }
+  EXPECT_GT(in_front, 200) << "no plant in the depth pass";
 }
 
 }  // namespace
