@@ -34,12 +34,12 @@ void main() {
       ++n;
     }
   }
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      if (counts[b] > counts[a]) {
-        float t = counts[a]; counts[a] = counts[b]; counts[b] = t;
-        t = ids[a]; ids[a] = ids[b]; ids[b] = t;
-      }
+  // Insertion sort, highest count first: stable, so ties keep the order met.
+  for (int a = 1; a < n; ++a)
+    for (int b = a; b > 0 && counts[b] > counts[b - 1]; --b) {
+      float t = counts[b]; counts[b] = counts[b - 1]; counts[b - 1] = t;
+      t = ids[b]; ids[b] = ids[b - 1]; ids[b - 1] = t;
+    }
   float r[12];
   for (int k = 0; k < 6; ++k) {
     r[2 * k] = k < n ? ids[k] : 0.0;

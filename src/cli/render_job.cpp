@@ -229,8 +229,12 @@ class ExrFramePool {
     if (!data) data = std::make_unique<ExrFrameData>();
     // Returned, not deleted, when the encoder drops its last reference.
     return std::shared_ptr<ExrFrameData>(data.release(), [state = state_](ExrFrameData* d) {
-      std::lock_guard lock(state->mutex);
-      state->free.emplace_back(d);
+      try {
+        std::lock_guard lock(state->mutex);
+        state->free.emplace_back(d);
+      } catch (...) {
+        delete d;  // a deleter must not throw: no room to keep it, so free it
+      }
     });
   }
 
@@ -340,6 +344,18 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       writer.submit_encoded(
           f, [data, compression] { return encode_exr_frame(*data, compression); },
           std::move(sidecar_text), std::move(sidecar_path));
+    } else if (job.video) {
+      Image image;
+      try {
+        image = render_frame(renderer, job.bound, track, i, draw, frame);
+      } catch (const Interrupted&) {
+        // Stopped inside a frame's sub-frames: the clip so far is still
+        // finalized (below), as a stop between frames leaves it.
+        writer.cancel();
+        result.interrupted = true;
+        break;
+      }
+      writer.submit(f, std::move(image), {}, {});
     } else {
       writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame),
                     std::move(sidecar_text), std::move(sidecar_path));

@@ -99,6 +99,9 @@ void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
     glBindVertexArray(empty_vertex_array_.id());
   }
 
+  // The beauty lays the butterfly over its environment, never behind it (a
+  // plant nearer the camera, a wing dipping below the ground): so here.
+  glClear(GL_DEPTH_BUFFER_BIT);
   mesh_.use();
   set_uniform(mesh_.uniform("u_world_to_clip"), constants.world_to_clip);
   set_uniform(mesh_.uniform("u_next_world_to_clip"), input.next_world_to_clip);

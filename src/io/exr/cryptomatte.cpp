@@ -92,7 +92,11 @@ std::vector<std::pair<std::string, std::string>> cryptomatte_header(
   std::string manifest = "{";
   for (std::size_t i = 0; i < object_names.size(); ++i) {
     if (i > 0) manifest += ",";
-    manifest += json_string(object_names[i]) + ":\"" + hex8(murmur3_32(object_names[i])) + "\"";
+    // The spec's manifest holds the id's float bits, exponent nudge and all.
+    const float id = cryptomatte_id_float(murmur3_32(object_names[i]));
+    std::uint32_t bits;
+    std::memcpy(&bits, &id, sizeof bits);
+    manifest += json_string(object_names[i]) + ":\"" + hex8(bits) + "\"";
   }
   manifest += "}";
   return {{key + "name", std::string(layer)},

@@ -184,6 +184,9 @@ struct VideoWriter::Encoder {
       int r = avcodec_receive_packet(codec, packet);
       if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return bytes;
       if (r < 0) fail("encoding", r);
+      // One frame each (the rate is constant): the muxer takes the last
+      // sample's length from it.
+      if (packet->duration == 0) packet->duration = 1;
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
       bytes += static_cast<std::uint64_t>(packet->size);
@@ -195,8 +198,9 @@ struct VideoWriter::Encoder {
   std::uint64_t encode(const Image& image) {
     int r = av_frame_make_writable(frame);
     if (r < 0) fail("frame buffer", r);
-    const std::uint8_t* rows[1] = {image.rgba.data()};
-    const int stride[1] = {image.width * 4};
+    // sws_scale reads four plane pointers and strides whatever the format.
+    const std::uint8_t* rows[4] = {image.rgba.data(), nullptr, nullptr, nullptr};
+    const int stride[4] = {image.width * 4, 0, 0, 0};
     sws_scale(scaler, rows, stride, 0, image.height, frame->data, frame->linesize);
     frame->pts = next_pts++;
     r = avcodec_send_frame(codec, frame);
@@ -229,6 +233,7 @@ VideoWriter::VideoWriter(std::filesystem::path target, VideoFormat format,
   encoder_->options = options;
   try {
     encoder_->open();
+    thread_ = std::thread([this] { run(); });
   } catch (...) {
     const std::filesystem::path temp = encoder_->temp_path;
     encoder_.reset();  // closes the file first
@@ -236,7 +241,6 @@ VideoWriter::VideoWriter(std::filesystem::path target, VideoFormat format,
     std::filesystem::remove(temp, ignored);
     throw;
   }
-  thread_ = std::thread([this] { run(); });
 }
 
 VideoWriter::~VideoWriter() {
@@ -257,10 +261,10 @@ VideoWriter::~VideoWriter() {
 }
 
 void VideoWriter::submit(Image&& image) {
-  if (image.width != encoder_->options.width_px || image.height != encoder_->options.height_px)
-    throw std::logic_error("VideoWriter::submit: frame size differs from the video's");
   std::unique_lock lock(mutex_);
   if (finished_) throw std::logic_error("VideoWriter::submit after finish");
+  if (image.width != encoder_->options.width_px || image.height != encoder_->options.height_px)
+    throw std::logic_error("VideoWriter::submit: frame size differs from the video's");
   not_full_.wait(lock, [this] { return queue_.size() < capacity_ || cancelled_ || error_; });
   if (error_) std::rethrow_exception(error_);
   if (cancelled_) {
@@ -313,6 +317,16 @@ void VideoWriter::finish() {
   not_empty_.notify_all();
   if (thread_.joinable()) thread_.join();
   if (error_) std::rethrow_exception(error_);
+  // Stopped before its first frame: no clip, rather than an empty one over
+  // whatever the target held (the destructor removes the temporary file).
+  if (frames_written_ == 0) {
+    const std::filesystem::path temp = encoder_->temp_path;
+    encoder_.reset();  // closes the file first
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    finished_ = true;
+    return;
+  }
   bytes_written_ += encoder_->finalize();
   std::filesystem::rename(encoder_->temp_path, target_);
   finished_ = true;

@@ -55,7 +55,8 @@ class VideoWriter {
   void submit(Image&& image);
   // Encodes what is queued (none after cancel()), flushes the encoder, writes
   // the trailer and renames the file into place; rethrows the first error
-  // (the temporary file is then removed).
+  // (the temporary file is then removed). With no frame encoded (stopped
+  // before the first), writes nothing.
   void finish();
   // Stop taking frames and drop those queued; wakes a blocked submit().
   void cancel();

@@ -53,5 +53,26 @@ TEST(Cryptomatte, HeaderNamesTheLayerTheHashAndEveryObject) {
             }() + "\"}");
 }
 
+// The manifest holds the float ids' bits, which differ from the raw hash for
+// the names whose hash has exponent 0 or 255 (about 1 in 128): those must
+// still match the pixels.
+TEST(Cryptomatte, TheManifestHoldsTheIdsAsThePixelsDo) {
+  std::string nudged;
+  for (int i = 0; i < 100000 && nudged.empty(); ++i) {
+    const std::string name = "object" + std::to_string(i);
+    const std::uint32_t exponent = (murmur3_32(name) >> 23) & 255u;
+    if (exponent == 0 || exponent == 255) nudged = name;
+  }
+  ASSERT_FALSE(nudged.empty());
+  const float id = cryptomatte_id_float(murmur3_32(nudged));
+  std::uint32_t bits;
+  std::memcpy(&bits, &id, sizeof bits);
+  ASSERT_NE(bits, murmur3_32(nudged));
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08x", bits);
+  const auto header = cryptomatte_header("CryptoObject", {nudged});
+  EXPECT_EQ(header[3].second, "{\"" + nudged + "\":\"" + hex + "\"}");
+}
+
 }  // namespace
 }  // namespace papilio::io

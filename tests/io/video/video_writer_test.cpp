@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -134,6 +135,22 @@ TEST(VideoWriter, StoppedEarlyItFinalizesTheFramesAlreadyEncoded) {
   EXPECT_EQ(static_cast<std::int64_t>(v.frames.size()), writer.frames_written());
   EXPECT_LE(v.frames.size(), 5u);
   EXPECT_EQ(writer.frames_written() + writer.frames_dropped(), 6);
+  EXPECT_EQ(entries_in(dir), 1u);
+}
+
+// Stopped before its first frame: no empty clip over what the target held.
+TEST(VideoWriter, StoppedBeforeAnyFrameKeepsTheOldFile) {
+  const fs::path dir = testing::fresh_folder("video", "none_encoded");
+  { std::ofstream(dir / "clip.mp4") << "an older clip"; }
+  VideoWriterOptions o;
+  o.width_px = 96;
+  o.height_px = 64;
+  VideoWriter writer(dir / "clip.mp4", *video_format_for("clip.mp4", false), o);
+  writer.cancel();
+  writer.submit(test_frame(96, 64, 0));
+  writer.finish();
+  EXPECT_EQ(writer.frames_written(), 0);
+  EXPECT_EQ(testing::file_text(dir / "clip.mp4"), "an older clip");
   EXPECT_EQ(entries_in(dir), 1u);
 }
 
