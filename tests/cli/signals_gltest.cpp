@@ -156,8 +156,12 @@ TEST(SignalsGLTest, AStoppedVideoIsAShorterClipThatPlays) {
     // Signalled once the encoder has written its first packets.
     const Stopped s = run_and_signal(
         dir, {"render", "--quiet", "--size", "320x180", "--output", name}, SIGINT, [&dir] {
-          for (const auto& e : fs::directory_iterator(dir))
-            if (fs::file_size(e.path()) > 20000) return true;
+          // Files come and go meanwhile (the folder's write probe): ask without throwing.
+          std::error_code ec;
+          for (const auto& e : fs::directory_iterator(dir, ec)) {
+            const auto size = fs::file_size(e.path(), ec);
+            if (!ec && size > 20000) return true;
+          }
           return false;
         });
     EXPECT_EQ(s.exit_code, 130);
