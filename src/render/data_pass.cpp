@@ -17,10 +17,18 @@ DataPass::DataPass(int width_px, int height_px, int msaa)
       samples_(msaa <= 1 ? 1 : msaa),
       mesh_("data mesh",
             {{GL_VERTEX_SHADER, {"data_mesh.vert"}}, {GL_FRAGMENT_SHADER, {"data_mesh.frag"}}}),
-      ground_("data ground", {{GL_VERTEX_SHADER, {"environment.vert"}},
-                              {GL_FRAGMENT_SHADER, {"data_ground.frag"}}}),
-      resolve_("data resolve", {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
+      resolve_("data resolve", {{GL_VERTEX_SHADER, {"environment.vert"}},
                                 {GL_FRAGMENT_SHADER, {"data_resolve.frag"}}}),
+      mesh_uniforms_{mesh_.uniform("u_world_to_clip"),  mesh_.uniform("u_next_world_to_clip"),
+                     mesh_.uniform("u_camera_m"),       mesh_.uniform("u_viewport_px"),
+                     mesh_.uniform("u_model_to_world"), mesh_.uniform("u_next_model_to_world"),
+                     mesh_.uniform("u_matte_id"),       mesh_.uniform("u_base_alpha"),
+                     mesh_.uniform("u_use_texture"),    mesh_.uniform("u_alpha_cutoff")},
+      resolve_uniforms_{resolve_.uniform("u_clip_to_world"), resolve_.uniform("u_ground"),
+                        resolve_.uniform("u_ground_y_m"),    resolve_.uniform("u_half_extent_m"),
+                        resolve_.uniform("u_camera_m"),      resolve_.uniform("u_world_to_clip"),
+                        resolve_.uniform("u_next_world_to_clip"),
+                        resolve_.uniform("u_viewport_px"),   resolve_.uniform("u_ground_matte_id")},
       samples_fbo_(GlKind::framebuffer),
       samples_texture_(GlKind::texture),
       samples_depth_(GlKind::renderbuffer),
@@ -61,6 +69,7 @@ DataPass::DataPass(int width_px, int height_px, int msaa)
   set_uniform(mesh_.uniform("u_albedo"), kAlbedoUnit);
   resolve_.use();
   set_uniform(resolve_.uniform("u_data"), kDataUnit);
+  set_uniform(resolve_.uniform("u_samples"), samples_);
   glUseProgram(0);
   check_gl("creating the data passes");
 }
@@ -77,48 +86,39 @@ void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glClearColor(1e10f, 0.0f, 0.0f, 0.0f);
+  // Id 0 marks a sample nothing covered: the resolve gives it the ground or sky.
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  glBindVertexArray(empty_vertex_array_.id());
-  if (!frame.environment.transparent) {  // no ground in a transparent render
-    ground_.use();
-    set_uniform(ground_.uniform("u_clip_to_world"), constants.clip_to_world);
-    set_uniform(ground_.uniform("u_ground_y_m"), frame.environment.ground_height_m);
-    set_uniform(ground_.uniform("u_half_extent_m"), frame.camera.far_m);
-    set_uniform(ground_.uniform("u_camera_m"), frame.camera.position_m);
-    set_uniform(ground_.uniform("u_world_to_clip"), constants.world_to_clip);
-    set_uniform(ground_.uniform("u_next_world_to_clip"), input.next_world_to_clip);
-    set_uniform(ground_.uniform("u_viewport_px"), viewport);
-    set_uniform(ground_.uniform("u_matte_id"), input.ground_matte_id);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    if (frame.environment.style == scene::EnvironmentStyle::meadow)
-      plants.draw_data(frame, constants, {width_px_, height_px_}, input.next_world_to_clip,
-                       input.ground_matte_id);
-    glBindVertexArray(empty_vertex_array_.id());
-  }
+  // The plants stand on the ground, so none is behind it: they need no
+  // ground depth to test against.
+  const bool ground = !frame.environment.transparent;  // no ground in a transparent render
+  if (ground && frame.environment.style == scene::EnvironmentStyle::meadow)
+    plants.draw_data(frame, constants, {width_px_, height_px_}, input.next_world_to_clip,
+                     input.ground_matte_id);
 
   // The beauty lays the butterfly over its environment, never behind it (a
   // plant nearer the camera, a wing dipping below the ground): so here.
   glClear(GL_DEPTH_BUFFER_BIT);
   mesh_.use();
-  set_uniform(mesh_.uniform("u_world_to_clip"), constants.world_to_clip);
-  set_uniform(mesh_.uniform("u_next_world_to_clip"), input.next_world_to_clip);
-  set_uniform(mesh_.uniform("u_camera_m"), frame.camera.position_m);
-  set_uniform(mesh_.uniform("u_viewport_px"), viewport);
+  const MeshUniforms& m = mesh_uniforms_;
+  set_uniform(m.world_to_clip, constants.world_to_clip);
+  set_uniform(m.next_world_to_clip, input.next_world_to_clip);
+  set_uniform(m.camera, frame.camera.position_m);
+  set_uniform(m.viewport, viewport);
   glDisable(GL_CULL_FACE);  // both faces: the thin wings are seen from either side
   for (std::size_t i = 0; i < frame.items.size(); ++i) {
     const scene::DrawItem& item = frame.items[i];
     const GpuMesh& mesh = model.mesh(item.mesh);
     if (mesh.index_count == 0) continue;
     const scene::Material& material = model.material(mesh.material);
-    set_uniform(mesh_.uniform("u_model_to_world"), item.model_to_world);
-    set_uniform(mesh_.uniform("u_next_model_to_world"), input.next_model_to_world[i]);
-    set_uniform(mesh_.uniform("u_matte_id"), input.item_matte_id[i]);
-    set_uniform(mesh_.uniform("u_base_alpha"), material.base_color.a);
-    set_uniform(mesh_.uniform("u_use_texture"), material.texture >= 0 ? 1 : 0);
-    set_uniform(mesh_.uniform("u_alpha_cutoff"), material.alpha_cutoff);
+    set_uniform(m.model_to_world, item.model_to_world);
+    set_uniform(m.next_model_to_world, input.next_model_to_world[i]);
+    set_uniform(m.matte_id, input.item_matte_id[i]);
+    set_uniform(m.base_alpha, material.base_color.a);
+    set_uniform(m.use_texture, material.texture >= 0 ? 1 : 0);
+    set_uniform(m.alpha_cutoff, material.alpha_cutoff);
     glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
     glBindTexture(GL_TEXTURE_2D, model.texture(material.texture));
     glBindVertexArray(mesh.vertex_array.id());
@@ -129,7 +129,16 @@ void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
   glViewport(0, 0, width_px_, height_px_);
   glDisable(GL_DEPTH_TEST);
   resolve_.use();
-  set_uniform(resolve_.uniform("u_samples"), samples_);
+  const ResolveUniforms& r = resolve_uniforms_;
+  set_uniform(r.clip_to_world, constants.clip_to_world);
+  set_uniform(r.ground, ground ? 1 : 0);
+  set_uniform(r.ground_y, frame.environment.ground_height_m);
+  set_uniform(r.half_extent, frame.camera.far_m);
+  set_uniform(r.camera, frame.camera.position_m);
+  set_uniform(r.world_to_clip, constants.world_to_clip);
+  set_uniform(r.next_world_to_clip, input.next_world_to_clip);
+  set_uniform(r.viewport, viewport);
+  set_uniform(r.ground_matte_id, input.ground_matte_id);
   glActiveTexture(GL_TEXTURE0 + kDataUnit);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, samples_texture_.id());
   glBindVertexArray(empty_vertex_array_.id());

@@ -1,9 +1,9 @@
 #pragma once
 // Internal: the EXR data passes. The frame's ground and meshes are drawn into
 // a multisampled RGBA32F target as (camera distance, motion to the next
-// frame in pixels, matte id), then resolved into four single-sample targets:
-// distance and motion from sample 0, Cryptomatte ranks from all samples
-// (data_resolve.frag). The meadow's plants are in them (as ground); the
+// frame in pixels, matte id), then resolved into four single-sample targets,
+// the ground filling the samples nothing covered: distance and motion from
+// sample 0, Cryptomatte ranks from all samples (data_resolve.frag). The meadow's plants are in them (as ground); the
 // trail, a guide drawn over the picture, is not.
 
 #include "render/frame_constants.h"
@@ -26,7 +26,15 @@ class DataPass {
 
  private:
   int width_px_, height_px_, samples_;
-  ShaderProgram mesh_, ground_, resolve_;
+  ShaderProgram mesh_, resolve_;
+  struct MeshUniforms {
+    GLint world_to_clip, next_world_to_clip, camera, viewport, model_to_world,
+        next_model_to_world, matte_id, base_alpha, use_texture, alpha_cutoff;
+  } mesh_uniforms_;
+  struct ResolveUniforms {
+    GLint clip_to_world, ground, ground_y, half_extent, camera, world_to_clip,
+        next_world_to_clip, viewport, ground_matte_id;
+  } resolve_uniforms_;
   GlObject samples_fbo_, samples_texture_, samples_depth_;
   GlObject resolved_fbo_;
   GlObject resolved_[4];

@@ -66,6 +66,9 @@ PlantPass::PlantPass()
       ground_y_(program_.uniform("u_ground_y_m")),
       camera_(program_.uniform("u_camera_m")),
       viewport_(program_.uniform("u_viewport_px")),
+      data_uniforms_{data_.uniform("u_world_to_clip"), data_.uniform("u_next_world_to_clip"),
+                     data_.uniform("u_ground_y_m"),    data_.uniform("u_camera_m"),
+                     data_.uniform("u_viewport_px"),   data_.uniform("u_matte_id")},
       vertex_array_(GlKind::vertex_array),
       model_(GlKind::buffer),
       instances_(GlKind::buffer) {
@@ -121,12 +124,13 @@ void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstant
   const GLsizei count = upload_instances(frame);
   if (count == 0) return;
   data_.use();
-  set_uniform(data_.uniform("u_world_to_clip"), constants.world_to_clip);
-  set_uniform(data_.uniform("u_next_world_to_clip"), next_world_to_clip);
-  set_uniform(data_.uniform("u_ground_y_m"), frame.environment.ground_height_m);
-  set_uniform(data_.uniform("u_camera_m"), frame.camera.position_m);
-  set_uniform(data_.uniform("u_viewport_px"), glm::vec2(viewport_px));
-  set_uniform(data_.uniform("u_matte_id"), matte_id);
+  const DataUniforms& u = data_uniforms_;
+  set_uniform(u.world_to_clip, constants.world_to_clip);
+  set_uniform(u.next_world_to_clip, next_world_to_clip);
+  set_uniform(u.ground_y, frame.environment.ground_height_m);
+  set_uniform(u.camera, frame.camera.position_m);
+  set_uniform(u.viewport, glm::vec2(viewport_px));
+  set_uniform(u.matte_id, matte_id);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glBindVertexArray(vertex_array_.id());

@@ -28,6 +28,9 @@ class PlantPass {
   ShaderProgram data_;
   LightingUniforms lighting_;
   GLint world_to_clip_, ground_y_, camera_, viewport_;
+  struct DataUniforms {
+    GLint world_to_clip, next_world_to_clip, ground_y, camera, viewport, matte_id;
+  } data_uniforms_;
   GlObject vertex_array_, model_, instances_;
   GLsizei model_vertices_ = 0;
   std::size_t capacity_bytes_ = 0;
