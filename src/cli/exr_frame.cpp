@@ -23,13 +23,18 @@ float matte_id(const std::string& name) { return io::cryptomatte_id_float(io::mu
 
 }  // namespace
 
-render::DataPassInput data_pass_input(const scene::FrameDrawList& now,
+render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
+                                      const scene::FrameDrawList& now,
                                       const scene::FrameDrawList& next, const MatteNames& mattes) {
   render::DataPassInput in;
   in.next_world_to_clip = next.camera.projection * next.camera.view;
+  in.previous_world_to_clip = previous.camera.projection * previous.camera.view;
+  auto at = [&now](const scene::FrameDrawList& other, std::size_t i) {
+    return i < other.items.size() ? other.items[i].model_to_world : now.items[i].model_to_world;
+  };
   for (std::size_t i = 0; i < now.items.size(); ++i) {
-    in.next_model_to_world.push_back(i < next.items.size() ? next.items[i].model_to_world
-                                                           : now.items[i].model_to_world);
+    in.next_model_to_world.push_back(at(next, i));
+    in.previous_model_to_world.push_back(at(previous, i));
     in.item_matte_id.push_back(matte_id(name_of(mattes, now.items[i].part)));
   }
   in.ground_matte_id = matte_id(mattes.ground);
@@ -41,7 +46,8 @@ render::DataPassInput data_pass_input(const scene::FrameDrawList& now,
 std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompression compression) {
   io::ExrFrame exr;
   const LinearImage& size = f.passes.beauty                              ? f.beauty
-                            : f.passes.depth || f.passes.motion ? f.data->depth_motion
+                            : f.passes.depth || f.passes.motion || f.passes.vector
+                                ? f.data->depth_motion
                                                                   : f.data->mattes[0];
   exr.width = size.width;
   exr.height = size.height;
@@ -57,6 +63,15 @@ std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompres
     if (f.passes.motion) {
       exr.channels.push_back({"motion.u", false, dm + 1, 4});
       exr.channels.push_back({"motion.v", false, dm + 2, 4});
+    }
+    if (f.passes.vector) {
+      // Blender's layout (EEVEE's velocity pass): X, Y from the previous
+      // frame to this one, Z, W from this one to the next.
+      const float* previous = f.data->previous_motion.values.data();
+      exr.channels.push_back({"Vector.X", false, previous, 4});
+      exr.channels.push_back({"Vector.Y", false, previous + 1, 4});
+      exr.channels.push_back({"Vector.Z", false, dm + 1, 4});
+      exr.channels.push_back({"Vector.W", false, dm + 2, 4});
     }
     if (f.passes.cryptomatte) {
       const char* rgba[4] = {"R", "G", "B", "A"};

@@ -1,8 +1,10 @@
 #pragma once
 // One rendered frame as a multi-layer EXR (README "Compositing"): the linear
 // premultiplied beauty R,G,B,A (half), Z (camera distance in metres, float),
-// motion.u, motion.v (pixels to the next frame, x right, y up; half) and
-// CryptoObject00..02 (float) with its manifest, and the camera in the header.
+// motion.u, motion.v (pixels to the next frame, x right, y up; half),
+// Vector.X..W (Blender's: pixels from the previous frame, then to the next;
+// half) and CryptoObject00..02 (float) with its manifest, and the camera in
+// the header.
 
 #include <cstdint>
 #include <optional>
@@ -33,8 +35,10 @@ struct ExrFrameData {
 };
 
 // What the data passes need beyond `now`: where its items and camera are in
-// `next` (the frame one 1/fps later: same model, so the same items in order).
-render::DataPassInput data_pass_input(const scene::FrameDrawList& now,
+// `previous` and `next` (the frames 1/fps earlier and later: same model, so
+// the same items in order).
+render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
+                                      const scene::FrameDrawList& now,
                                       const scene::FrameDrawList& next, const MatteNames& mattes);
 
 std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& frame, io::ExrCompression compression);

@@ -77,13 +77,16 @@ CheckedJob check_job(const RenderJobOptions& o) {
     pattern.check_frame_count(frames.size());
   }
   BoundModel bound = load_bound_model(sc);
-  // Motion vectors look one frame ahead: bake it too, where the clip has it.
+  // Motion vectors look one frame ahead, Blender's Vector also one back:
+  // bake those too, where the clip has them.
+  const bool motion = exr && (sc.render.passes.motion || sc.render.passes.vector);
   const std::int64_t last =
-      exr && sc.render.passes.motion &&
-              frames.back() + 1 < anim::frame_count(flight, sc.render.fps, sc.render.time_scale)
+      motion && frames.back() + 1 < anim::frame_count(flight, sc.render.fps, sc.render.time_scale)
           ? frames.back() + 1
           : frames.back();
-  anim::Track track = anim::bake_track(flight, bake_options(sc.render, frames.front(), last));
+  const std::int64_t first =
+      exr && sc.render.passes.vector && frames.front() > 0 ? frames.front() - 1 : frames.front();
+  anim::Track track = anim::bake_track(flight, bake_options(sc.render, first, last));
   const scene::FrameSettings settings = frame_settings(sc, bound);
   scene::check_camera_views(settings.camera, track, settings.stroke_period_s);
   return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
@@ -261,15 +264,19 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
                   o.scene.model.right_wing_node};
   if (rc.passes.beauty)
     render_linear_frame(renderer, job.bound, job.track, index, draw, frame, data->beauty);
-  if (rc.passes.depth || rc.passes.motion || rc.passes.cryptomatte) {
-    // One frame later; the clip's last frame has none, and stands still.
-    const anim::Pose& next_pose =
-        job.track.poses[std::min(index + 1, job.track.poses.size() - 1)];
-    const scene::FrameDrawList next = scene::build_frame(job.bound.model, job.bound.binding,
-                                                         job.track, next_pose, next_pose, frame);
+  if (rc.passes.depth || rc.passes.motion || rc.passes.vector || rc.passes.cryptomatte) {
+    // One frame later and one earlier; the clip's last frame has no next
+    // one, its first no previous one: there it stands still.
+    auto at = [&](std::size_t i) {
+      const anim::Pose& pose = job.track.poses[i];
+      return scene::build_frame(job.bound.model, job.bound.binding, job.track, pose, pose, frame);
+    };
+    const scene::FrameDrawList next = at(std::min(index + 1, job.track.poses.size() - 1));
+    const scene::FrameDrawList previous = at(index == 0 ? 0 : index - 1);
     if (!data->data) data->data.emplace();
-    render::DataPassInput input = data_pass_input(draw, next, data->mattes);
-    input.distance_and_motion = rc.passes.depth || rc.passes.motion;
+    render::DataPassInput input = data_pass_input(previous, draw, next, data->mattes);
+    input.distance_and_motion = rc.passes.depth || rc.passes.motion || rc.passes.vector;
+    input.previous_motion = rc.passes.vector;
     input.mattes = rc.passes.cryptomatte;
     renderer.render_data(draw, input, *data->data);
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Internal: the EXR data passes. The frame's ground and meshes are drawn into
-// a multisampled RGBA32F target as (camera distance, motion to the next
-// frame in pixels, matte id), then resolved into four single-sample targets,
+// a multisampled RGBA32UI target as (camera distance, motion to the next
+// frame and from the previous one in pixels, matte id: data_sample.glsl),
+// then resolved into five single-sample float targets,
 // the ground filling the samples nothing covered: distance and motion from
 // sample 0, Cryptomatte ranks from all samples (data_resolve.frag). The meadow's plants are in them (as ground); the
 // trail, a guide drawn over the picture, is not.
@@ -28,16 +29,19 @@ class DataPass {
   int width_px_, height_px_, samples_;
   ShaderProgram mesh_, resolve_;
   struct MeshUniforms {
-    GLint world_to_clip, next_world_to_clip, camera, viewport, model_to_world,
-        next_model_to_world, matte_id, base_alpha, use_texture, alpha_cutoff;
+    GLint world_to_clip, previous_world_to_clip, next_world_to_clip, camera, viewport,
+        model_to_world, previous_model_to_world, next_model_to_world, matte_id, base_alpha,
+        use_texture, alpha_cutoff;
   } mesh_uniforms_;
   struct ResolveUniforms {
     GLint clip_to_world, ground, ground_y, half_extent, camera, world_to_clip,
-        next_world_to_clip, viewport, ground_matte_id;
+        previous_world_to_clip, next_world_to_clip, viewport, ground_matte_id;
   } resolve_uniforms_;
   GlObject samples_fbo_, samples_texture_, samples_depth_;
   GlObject resolved_fbo_;
-  GlObject resolved_[4];
+  // Distance and motion to next, ranks 0-1, 2-3, 4-5, motion from previous.
+  static constexpr int kResolvedTargets = 5;
+  GlObject resolved_[kResolvedTargets];
   GlObject empty_vertex_array_;
 };
 

@@ -60,15 +60,19 @@ PlantPass::PlantPass()
                          {GL_FRAGMENT_SHADER, {"lighting.glsl", "plant.frag"}}}),
       data_("plant data", {{GL_VERTEX_SHADER, {"plant.vert"}},
                            {GL_GEOMETRY_SHADER, {"plant.geom"}},
-                           {GL_FRAGMENT_SHADER, {"plant_data.frag"}}}),
+                           {GL_FRAGMENT_SHADER, {"data_sample.glsl", "plant_data.frag"}}}),
       lighting_(program_),
       world_to_clip_(program_.uniform("u_world_to_clip")),
       ground_y_(program_.uniform("u_ground_y_m")),
       camera_(program_.uniform("u_camera_m")),
       viewport_(program_.uniform("u_viewport_px")),
-      data_uniforms_{data_.uniform("u_world_to_clip"), data_.uniform("u_next_world_to_clip"),
-                     data_.uniform("u_ground_y_m"),    data_.uniform("u_camera_m"),
-                     data_.uniform("u_viewport_px"),   data_.uniform("u_matte_id")},
+      data_uniforms_{data_.uniform("u_world_to_clip"),
+                     data_.uniform("u_previous_world_to_clip"),
+                     data_.uniform("u_next_world_to_clip"),
+                     data_.uniform("u_ground_y_m"),
+                     data_.uniform("u_camera_m"),
+                     data_.uniform("u_viewport_px"),
+                     data_.uniform("u_matte_id")},
       vertex_array_(GlKind::vertex_array),
       model_(GlKind::buffer),
       instances_(GlKind::buffer) {
@@ -119,13 +123,14 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame) {
 }
 
 void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                          glm::ivec2 viewport_px, const glm::mat4& next_world_to_clip,
-                          float matte_id) {
+                          glm::ivec2 viewport_px, const glm::mat4& previous_world_to_clip,
+                          const glm::mat4& next_world_to_clip, float matte_id) {
   const GLsizei count = upload_instances(frame);
   if (count == 0) return;
   data_.use();
   const DataUniforms& u = data_uniforms_;
   set_uniform(u.world_to_clip, constants.world_to_clip);
+  set_uniform(u.previous_world_to_clip, previous_world_to_clip);
   set_uniform(u.next_world_to_clip, next_world_to_clip);
   set_uniform(u.ground_y, frame.environment.ground_height_m);
   set_uniform(u.camera, frame.camera.position_m);

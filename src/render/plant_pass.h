@@ -18,7 +18,8 @@ class PlantPass {
             glm::ivec2 viewport_px);
   // Into the bound data target (data_pass.h): distance, motion, matte id.
   void draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                 glm::ivec2 viewport_px, const glm::mat4& next_world_to_clip, float matte_id);
+                 glm::ivec2 viewport_px, const glm::mat4& previous_world_to_clip,
+                 const glm::mat4& next_world_to_clip, float matte_id);
 
  private:
   // The plants round this frame's camera into the instance buffer; their count.
@@ -29,7 +30,8 @@ class PlantPass {
   LightingUniforms lighting_;
   GLint world_to_clip_, ground_y_, camera_, viewport_;
   struct DataUniforms {
-    GLint world_to_clip, next_world_to_clip, ground_y, camera, viewport, matte_id;
+    GLint world_to_clip, previous_world_to_clip, next_world_to_clip, ground_y, camera, viewport,
+        matte_id;
   } data_uniforms_;
   GlObject vertex_array_, model_, instances_;
   GLsizei model_vertices_ = 0;

@@ -104,8 +104,10 @@ void Renderer::render_linear(const scene::FrameDrawList& frame, LinearImage& out
 void Renderer::render_data(const scene::FrameDrawList& frame, const DataPassInput& input,
                            DataPasses& out) {
   if (input.next_model_to_world.size() != frame.items.size() ||
+      input.previous_model_to_world.size() != frame.items.size() ||
       input.item_matte_id.size() != frame.items.size())
-    throw std::invalid_argument("Renderer::render_data: one next transform and id per item");
+    throw std::invalid_argument(
+        "Renderer::render_data: one previous and one next transform and an id per item");
   context_.make_current();
   Impl& r = *impl_;
   const detail::FrameConstants constants =

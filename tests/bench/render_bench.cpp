@@ -89,7 +89,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.scene.render.height_px = c.height;
   job.scene.render.msaa = c.msaa;
   job.scene.render.output = (dir / c.output).string();
-  if (c.all_passes) job.scene.render.passes = {true, true, true, true, true};
+  if (c.all_passes) job.scene.render.passes = papilio::io::RenderPasses{.beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;

@@ -245,6 +245,49 @@ TEST(ExrGLTest, DepthAndMotionAtTheBodyAreItsOwn) {
   EXPECT_NEAR(r.exr.at("motion.v", x, y), -moved.y, 0.25);
 }
 
+// Blender's Vector: X, Y the motion from the previous frame, Z, W to the
+// next (EEVEE's velocity layout), in pixels, y up.
+TEST(ExrGLTest, BlendersVectorLooksBackAFrameAndAhead) {
+  const fs::path dir = fresh_folder("exr_cli", "vector");
+  const std::string common = "render --quiet --size 320x180 ";
+  ASSERT_EQ(run_papilio(common + R"(--frames 300 --set "render.passes=['motion','vector']" )" +
+                        "--output " + (dir / "v_####.exr").string())
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run_papilio(common + "--frames 299-301 --sidecar --output " + (dir / "p_####.png").string())
+          .exit_code,
+      0);
+  const ExrContents v = read_exr(dir / "v_0300.exr");
+  for (const char* c : {"Vector.X", "Vector.Y", "Vector.Z", "Vector.W"}) {
+    ASSERT_TRUE(v.channels.count(c)) << c;
+    EXPECT_FALSE(v.full_float.at(c)) << c << " is half";
+  }
+  EXPECT_EQ(v.channels.at("Vector.Z"), v.channels.at("motion.u"));
+  EXPECT_EQ(v.channels.at("Vector.W"), v.channels.at("motion.v"));
+  const auto before = nlohmann::json::parse(file_text(dir / "p_0299.json"));
+  const auto now = nlohmann::json::parse(file_text(dir / "p_0300.json"));
+  const glm::dvec2 at = projected(now, body_centre(now));
+  const int x = static_cast<int>(at.x), y = static_cast<int>(at.y);
+  const glm::dvec2 moved = at - projected(before, body_centre(before));
+  std::printf("vector from the previous frame (%.3f, %.3f) px, projections (%.3f, %.3f) px\n",
+              v.at("Vector.X", x, y), v.at("Vector.Y", x, y), moved.x, -moved.y);
+  EXPECT_NEAR(v.at("Vector.X", x, y), moved.x, 0.25);
+  EXPECT_NEAR(v.at("Vector.Y", x, y), -moved.y, 0.25);
+  EXPECT_GT(std::abs(moved.x) + std::abs(moved.y), 1.0) << "the body moves on screen";
+
+  // The clip's first frame has no previous one: there it stands still.
+  ASSERT_EQ(
+      run_papilio(R"(render --quiet --size 64x36 --frames 0 --set "render.passes=['vector']" )"
+                  "--output " +
+                  (dir / "first_####.exr").string())
+          .exit_code,
+      0);
+  const ExrContents first = read_exr(dir / "first_0000.exr");
+  for (const char* c : {"Vector.X", "Vector.Y"})
+    for (float value : first.channels.at(c)) ASSERT_EQ(value, 0.0f) << c;
+}
+
 TEST(ExrGLTest, MattesCoverEveryPixelOnceAndNameTheFourObjects) {
   const ExrContents& e = frame_300().exr;
   std::string manifest;

@@ -1,13 +1,14 @@
 // The EXR data passes (Renderer::render_data) against geometry: a 1 m square,
 // turned 20 degrees, seen from 2 m above, over a ground 0.5 m below it, moving 0.1 m between
-// frames. Distance is the ray's length to the surface, motion the difference
-// of the surface point's projections now and next, the mattes the share of
+// frames (and seen one frame earlier by a camera 5 cm aside). Distance is the
+// ray's length to the surface, motion the difference of the surface point's
+// projections now and next (or previous and now), the mattes the share of
 // each pixel's MSAA samples.
 #include <array>
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "render/gl_context.h"
 #include "render/renderer.h"
@@ -29,8 +30,8 @@ Scene square_over_ground(bool transparent) {
   const auto context = create_gl_context(GlBackend::osmesa);
   const scene::Model model = testing::square_model(1.0f, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
   Scene s;
-  s.frame.camera = testing::top_down_camera(
-      2.0f, glm::perspective(glm::radians(40.0f), 1.0f, 0.1f, 10.0f));
+  s.frame.camera =
+      testing::top_down_camera(2.0f, glm::perspective(glm::radians(40.0f), 1.0f, 0.1f, 10.0f));
   s.frame.camera.far_m = 10.0f;
   s.frame.environment.ground_height_m = -0.5f;
   s.frame.environment.style = scene::EnvironmentStyle::checker;  // a bare plane: no plants
@@ -41,6 +42,13 @@ Scene square_over_ground(bool transparent) {
   s.input.next_world_to_clip = s.frame.camera.projection * s.frame.camera.view;
   s.input.next_model_to_world = {glm::translate(glm::mat4(1.0f), glm::vec3(0.1f, 0.0f, 0.0f)) *
                                  turned};
+  // One frame earlier the square was 5 cm back and 3 cm aside, and the
+  // camera elsewhere, so even the still ground moved on screen.
+  s.input.previous_world_to_clip = s.frame.camera.projection * s.frame.camera.view *
+                                   glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 0.05f));
+  s.input.previous_model_to_world = {
+      glm::translate(glm::mat4(1.0f), glm::vec3(-0.05f, 0.0f, 0.03f)) * turned};
+  s.input.previous_motion = true;
   s.input.item_matte_id = {kSquareId};
   s.input.ground_matte_id = kGroundId;
   Renderer renderer(*context, model, {kSize, kSize, 4});
@@ -60,7 +68,8 @@ std::array<float, 12> ranks_at(const DataPasses& d, int x, int y) {
 glm::dvec3 seen_on_plane(const scene::FrameDrawList& f, double x, double y, double height) {
   const glm::dmat4 to_world = glm::inverse(glm::dmat4(f.camera.projection * f.camera.view));
   const double nx = 2.0 * x / kSize - 1.0, ny = 1.0 - 2.0 * y / kSize;
-  glm::dvec4 a = to_world * glm::dvec4(nx, ny, -1.0, 1.0), b = to_world * glm::dvec4(nx, ny, 1.0, 1.0);
+  glm::dvec4 a = to_world * glm::dvec4(nx, ny, -1.0, 1.0),
+             b = to_world * glm::dvec4(nx, ny, 1.0, 1.0);
   const glm::dvec3 p = glm::dvec3(a) / a.w, q = glm::dvec3(b) / b.w;
   return p + (q - p) * ((height - p.y) / (q.y - p.y));
 }
@@ -90,6 +99,13 @@ TEST(DataPassGLTest, DistanceAndMotionAreTheGeometrys) {
     if (on_square) {
       EXPECT_GT(std::abs(d[1]) + std::abs(d[2]), 2.0f) << "the square moves";
     }
+    const float* from = s.out.previous_motion.pixel(x, y);
+    const glm::dvec3 before = on_square ? p + glm::dvec3(-0.05, 0.0, 0.03) : p;
+    const glm::dvec2 previous =
+        window_px(now, p) - window_px(s.input.previous_world_to_clip, before);
+    EXPECT_NEAR(from[0], previous.x, 0.25);
+    EXPECT_NEAR(from[1], previous.y, 0.25);
+    EXPECT_GT(std::abs(from[0]) + std::abs(from[1]), 1.0f) << "the camera moved";
     ++checked;
   }
   EXPECT_EQ(checked, 5);
@@ -145,6 +161,7 @@ TEST(DataPassGLTest, MeadowPlantsStandInFrontOfTheGround) {
                                              frame.camera.near_m, frame.camera.far_m);
   DataPassInput input;
   input.next_world_to_clip = frame.camera.projection * frame.camera.view;
+  input.previous_world_to_clip = input.next_world_to_clip;
   input.ground_matte_id = kGroundId;
   Renderer renderer(*context, model, {kSize, kSize, 4});
   DataPasses out;

@@ -14,6 +14,7 @@ namespace papilio::io {
 // render.passes: the layers of an EXR frame (README "Compositing").
 struct RenderPasses {
   bool beauty = true, depth = false, motion = false, cryptomatte = false;
+  bool vector = false;  // Blender's 4-channel Vector: motion from the previous frame and to the next
   bool given = false;  // set in the scene or by --set (only EXR output takes it)
 };
 

@@ -207,11 +207,11 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       [](double v) { return v >= 1e-3 && v <= 1e4; },
       [](SceneConfig& c, double v) { c.frame.environment.ground_tile_m = static_cast<float>(v); }));
   k.push_back({"render.passes",
-                "a list of 1 to 4 distinct names from \"beauty\", \"depth\", \"motion\", "
-                "\"cryptomatte\"",
+                "a list of 1 to 5 distinct names from \"beauty\", \"depth\", \"motion\", "
+                "\"vector\", \"cryptomatte\"",
                 [](const toml::node& n, SceneConfig& c) {
                   const toml::array* a = n.as_array();
-                  if (!a || a->empty() || a->size() > 4) return false;
+                  if (!a || a->empty() || a->size() > 5) return false;
                   RenderPasses p;
                   p.beauty = false;
                   p.given = true;
@@ -221,6 +221,7 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                     bool* flag = *name == "beauty"        ? &p.beauty
                                  : *name == "depth"       ? &p.depth
                                  : *name == "motion"      ? &p.motion
+                                 : *name == "vector"      ? &p.vector
                                  : *name == "cryptomatte" ? &p.cryptomatte
                                                           : nullptr;
                     if (flag == nullptr || *flag) return false;  // unknown, or twice
