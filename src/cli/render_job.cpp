@@ -297,8 +297,10 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // EXR holds scene-linear light: the exposure applies, the tone curve is the compositor's.
   if (job.exr) frame.environment.filmic = false;
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
+  const bool data_passes = job.exr && (rc.passes.depth || rc.passes.motion ||
+                                       rc.passes.vector || rc.passes.cryptomatte);
   render::Renderer renderer(*context, job.bound.model,
-                            {rc.width_px, rc.height_px, rc.msaa, job.exr});
+                            {rc.width_px, rc.height_px, rc.msaa, job.exr, data_passes});
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool

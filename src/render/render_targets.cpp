@@ -5,6 +5,7 @@
 
 #include "base/input_error.h"
 #include "render/gl_check.h"
+#include "render/gl_memory.h"
 
 namespace papilio::render::detail {
 namespace {
@@ -18,7 +19,7 @@ GLint max_side_px() {
                    viewport[0], viewport[1]});
 }
 
-void validate(int width_px, int height_px, int msaa) {
+void validate(int width_px, int height_px, int msaa, bool float_color, bool data_passes) {
   const GLint max_px = max_side_px();
   if (width_px <= 0 || height_px <= 0 || width_px > max_px || height_px > max_px) {
     throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
@@ -33,15 +34,14 @@ void validate(int width_px, int height_px, int msaa) {
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
                      "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
   }
-  // Per pixel and sample: the colour and depth renderbuffers and the layer's
-  // colour (4 bytes each); llvmpipe keeps them all in memory. In double: a
-  // 16384x16384 request must not overflow before it is refused.
-  const double samples = std::max(1, msaa);
-  const double bytes = static_cast<double>(width_px) * height_px * samples * 12.0;
-  constexpr double kMaxGlBufferBytes = 4.0 * (1 << 30);
+  const double bytes = gl_buffer_bytes({width_px, height_px, msaa, float_color, data_passes});
   if (bytes > kMaxGlBufferBytes) {
     throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
-                     " at msaa " + std::to_string(msaa) + " needs about " +
+                     " at msaa " + std::to_string(msaa) +
+                     (data_passes    ? " with EXR data passes"
+                      : float_color ? " as EXR"
+                                    : "") +
+                     " needs about " +
                      std::to_string(static_cast<int>(bytes / (1 << 20))) +
                      " MB of GL buffers; at most 4096 MB: lower the size or the msaa");
   }
@@ -60,10 +60,11 @@ GlObject make_renderbuffer(GLsizei samples, GLenum format, GLsizei w, GLsizei h)
 
 }  // namespace
 
-RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_color)
+RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_color,
+                             bool data_passes)
     : width_px_(width_px), height_px_(height_px) {
   const GLenum color_format = float_color ? GL_RGBA16F : GL_SRGB8_ALPHA8;
-  validate(width_px, height_px, msaa);
+  validate(width_px, height_px, msaa, float_color, data_passes);
   const int requested = msaa <= 1 ? 0 : msaa;
   const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
 

@@ -32,7 +32,8 @@ constexpr int kSelfShadowMapSizePx = 512;
 
 struct Renderer::Impl {
   Impl(const scene::Model& model, const RenderSettings& settings)
-      : targets(settings.width, settings.height, settings.msaa, settings.linear_output),
+      : targets(settings.width, settings.height, settings.msaa, settings.linear_output,
+                settings.data_passes),
         gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE)),
         shadow_map(kShadowMapSizePx),
         self_shadow_map(kSelfShadowMapSizePx) {

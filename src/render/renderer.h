@@ -26,6 +26,9 @@ struct RenderSettings {
   int msaa = 4;      // samples per pixel; 0 or 1 = no multisampling
   // Half-float targets for render_linear() (EXR); render() then is not allowed.
   bool linear_output = false;
+  // render_data() will be called: its targets count in the start-up memory
+  // check (render/gl_memory.h), so a size too large fails there, not mid-run.
+  bool data_passes = false;
 };
 
 // The EXR passes beside the beauty, one sample per pixel except the mattes.

@@ -1,0 +1,33 @@
+// The start-up estimate of GL memory (render/gl_memory.h): what each EXR
+// target adds, and the sizes it lets through or refuses.
+#include "render/gl_memory.h"
+
+#include <gtest/gtest.h>
+
+namespace papilio::render {
+namespace {
+
+TEST(GlMemory, EachTargetAddsItsBytesPerSampleAndPixel) {
+  const double pixels = 1280.0 * 720.0;
+  const double png = gl_buffer_bytes({1280, 720, 4, false, false});
+  const double exr = gl_buffer_bytes({1280, 720, 4, true, false});
+  const double all = gl_buffer_bytes({1280, 720, 4, true, true});
+  EXPECT_DOUBLE_EQ(png, pixels * 4 * 12);
+  EXPECT_DOUBLE_EQ(exr - png, pixels * (4 * 4 + 8));    // half-float layer and output
+  EXPECT_DOUBLE_EQ(all - exr, pixels * (4 * 20 + 80));  // sample words + depth, 5 resolved targets
+  // No multisampling counts one sample.
+  EXPECT_DOUBLE_EQ(gl_buffer_bytes({1280, 720, 0, false, false}),
+                   gl_buffer_bytes({1280, 720, 1, false, false}));
+}
+
+TEST(GlMemory, AnExrTooLargeForThePngLimitIsCaught) {
+  // 8192x8192 at 4x: 3 GiB as PNG, passes; as EXR with every pass, 14.5 GiB.
+  EXPECT_LT(gl_buffer_bytes({8192, 8192, 4, false, false}), kMaxGlBufferBytes);
+  EXPECT_GT(gl_buffer_bytes({8192, 8192, 4, true, false}), kMaxGlBufferBytes);
+  EXPECT_GT(gl_buffer_bytes({8192, 8192, 4, true, true}), kMaxGlBufferBytes);
+  // The largest side at 8x: no overflow on the way to the refusal.
+  EXPECT_GT(gl_buffer_bytes({16384, 16384, 8, true, true}), 1e11);
+}
+
+}  // namespace
+}  // namespace papilio::render
