@@ -5,11 +5,23 @@
 
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
+#include "io/wind/wind_file.h"
 
 namespace papilio::cli {
 
+physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
+  physics::FlightParams p = scene.flight;
+  if (!scene.wind_file.empty()) {
+    std::filesystem::path file = scene.wind_file;
+    if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;
+    p.air.wind.series = io::read_wind_csv(file);
+  }
+  return p;
+}
+
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
   PlannedFlight p;
+  p.flight = scene_flight_params(scene);
   p.path = scene.path.value();
   if (!scene.path_guide_file.empty()) {
     std::filesystem::path file = scene.path_guide_file;
@@ -19,18 +31,21 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
     if (!scene.path_guide_node.empty()) p.path.source += " node '" + scene.path_guide_node + "'";
   }
   const auto start = std::chrono::steady_clock::now();
-  p.plan = plan::plan_flight(scene.flight, p.path);
+  p.plan = plan::plan_flight(p.flight, p.path);
   p.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return p;
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file) {
-  if (controls_file.empty() && scene.path)
-    return physics::make_flight_model(scene.flight, plan_scene_flight(scene).plan.schedule);
-  if (controls_file.empty()) return physics::make_flight_model(scene.flight);
+  if (controls_file.empty() && scene.path) {
+    const PlannedFlight planned = plan_scene_flight(scene);
+    return physics::make_flight_model(planned.flight, planned.plan.schedule);
+  }
+  const physics::FlightParams params = scene_flight_params(scene);
+  if (controls_file.empty()) return physics::make_flight_model(params);
   const physics::ControlSchedule schedule =
-      io::read_control_schedule(controls_file, scene.flight.stroke, scene.flight.simulation);
-  return physics::make_flight_model(scene.flight, schedule);
+      io::read_control_schedule(controls_file, params.stroke, params.simulation);
+  return physics::make_flight_model(params, schedule);
 }
 
 }  // namespace papilio::cli

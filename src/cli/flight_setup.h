@@ -18,7 +18,12 @@ inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls
                             "\"Control schedules\")");
 }
 
+// The scene's flight parameters with its wind file's series read in
+// (InputError naming the file when it is bad).
+physics::FlightParams scene_flight_params(const io::SceneConfig& scene);
+
 struct PlannedFlight {
+  physics::FlightParams flight;  // scene_flight_params(scene)
   plan::PathSpec path;  // the scene's, with a guide file's keys read in
   plan::Plan plan;
   double planning_s = 0;  // wall-clock time of the search

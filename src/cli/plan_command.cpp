@@ -61,7 +61,7 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   if (!o.trajectory.empty()) io::trajectory_format_for(o.trajectory);
   const PlannedFlight planned = plan_scene_flight(config);
   const physics::FlightModel replay =
-      physics::make_flight_model(config.flight, planned.plan.schedule);
+      physics::make_flight_model(planned.flight, planned.plan.schedule);
   const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
   io::prepare_output_folder(io::folder_of(o.out));
   io::write_control_schedule(o.out, planned.plan.schedule, config.flight.stroke);

@@ -20,6 +20,7 @@ FlightModel model_without_controls(const FlightParams& p) {
   m.wing_coefficient_kg_m = tilted_wing_coefficient_kg_m(p.air, m.moments, b.wing_length_m);
   m.inverse_mass_per_kg = 1.0 / b.mass_kg;
   m.body_coefficient_kg_m = 0.5 * p.air.density_kg_m3 * p.air.drag_coefficient * b.body_area_m2;
+  m.moving_air = !p.air.wind.still();
   return m;
 }
 

@@ -55,6 +55,7 @@ struct FlightModel {
   // With one: [k] is half-stroke k; times past the last row keep the last row.
   std::vector<ControlTrig> controls;
   bool scheduled = false;
+  bool moving_air = false;  // params.air.wind is not still: velocities are taken relative to it
 };
 
 // The paper's flight: φ_up on upstrokes, φ_down on downstrokes, no bank.
@@ -71,6 +72,7 @@ inline const ControlTrig& controls_at(const FlightModel& m, double t_s, bool ome
 
 // The time-only part of eq. 11: stroke angle, rate and the controls at one instant.
 struct StrokeKinematics {
+  double t_s = 0;
   StrokeSample stroke;
   double cos_theta = 1;
   const ControlTrig* control = nullptr;
@@ -78,6 +80,7 @@ struct StrokeKinematics {
 
 inline StrokeKinematics kinematics_at(const FlightModel& m, double t) {
   StrokeKinematics k;
+  k.t_s = t;
   k.stroke = stroke_at(m.params.stroke, t);
   k.cos_theta = std::cos(k.stroke.theta_rad);
   k.control = &controls_at(m, t, k.stroke.omega_rad_s > 0.0);
@@ -107,11 +110,23 @@ struct ForceSample {
   double lateral_n = 0;  // F_up sin β cos θ, to the butterfly's left
 };
 
-inline ForceSample forces_with(const FlightModel& m, const StrokeKinematics& k, const State& x,
-                               const Heading& h) {
+// The butterfly's velocity relative to the air (MODEL.md §8 "Wind"): its own
+// minus the wind's at its body. In still air it is the state's own, untouched.
+struct AirRelative {
+  double vx_m_s = 0, vy_m_s = 0, vz_m_s = 0;
+};
+
+inline AirRelative air_relative(const FlightModel& m, const StrokeKinematics& k, const State& x) {
+  if (!m.moving_air) return {x.vx_m_s, x.vy_m_s, x.vz_m_s};
+  const AirVelocity u = wind_at(m.params.air.wind, x.x_m, x.y_m, x.z_m, k.t_s);
+  return {x.vx_m_s - u.x_m_s, x.vy_m_s - u.y_m_s, x.vz_m_s - u.z_m_s};
+}
+
+inline ForceSample forces_with(const FlightModel& m, const StrokeKinematics& k,
+                               const AirRelative& v, const Heading& h) {
   const ControlTrig& c = *k.control;
-  // Eq. 7 with the forward speed along the heading: v_f = v · (sin ψ, 0, cos ψ).
-  const double v_forward = x.vx_m_s * h.sin_psi + x.vz_m_s * h.cos_psi;
+  // Eq. 7 with the forward airspeed along the heading: v_f = v · (sin ψ, 0, cos ψ).
+  const double v_forward = v.vx_m_s * h.sin_psi + v.vz_m_s * h.cos_psi;
   const double v_normal =
       m.params.butterfly.wing_length_m * k.stroke.omega_rad_s - v_forward * c.sin_phi;
   const double push = m.wing_coefficient_kg_m * v_normal * std::abs(v_normal);
@@ -128,19 +143,21 @@ inline ForceSample forces_with(const FlightModel& m, const StrokeKinematics& k, 
 }
 
 inline ForceSample forces_at(const FlightModel& m, double t, const State& x) {
-  return forces_with(m, kinematics_at(m, t), x, heading_of(x));
+  const StrokeKinematics k = kinematics_at(m, t);
+  return forces_with(m, k, air_relative(m, k, x), heading_of(x));
 }
 
 inline State derivative(const FlightModel& m, const StrokeKinematics& k, const State& x) {
   const Heading h = heading_of(x);
-  const ForceSample f = forces_with(m, k, x, h);
+  const AirRelative v = air_relative(m, k, x);
+  const ForceSample f = forces_with(m, k, v, h);
   const double mass = m.params.butterfly.mass_kg;
   const double c = m.body_coefficient_kg_m;
-  // Eq. 10 per axis of the heading frame (forward, left, up): turning about the
-  // vertical does not change the drag.
-  const double v_forward = x.vx_m_s * h.sin_psi + x.vz_m_s * h.cos_psi;
-  const double v_left = x.vx_m_s * h.cos_psi - x.vz_m_s * h.sin_psi;
-  const double body_y = -c * x.vy_m_s * std::abs(x.vy_m_s);
+  // Eq. 10 per axis of the heading frame (forward, left, up), on the airspeed:
+  // turning about the vertical does not change the drag.
+  const double v_forward = v.vx_m_s * h.sin_psi + v.vz_m_s * h.cos_psi;
+  const double v_left = v.vx_m_s * h.cos_psi - v.vz_m_s * h.sin_psi;
+  const double body_y = -c * v.vy_m_s * std::abs(v.vy_m_s);
   const double body_f = -c * v_forward * std::abs(v_forward);
   const double body_l = -c * v_left * std::abs(v_left);
   const double a_forward = (f.forward_n + body_f) / mass;

@@ -4,6 +4,8 @@
 
 #include <numbers>
 
+#include "physics/wind.h"
+
 namespace papilio::physics {
 
 enum class WingShape { narrowing, widening, rectangle };
@@ -12,6 +14,7 @@ struct AirParams {
   double density_kg_m3 = 1.28;
   double drag_coefficient = 2.2;
   double gravity_m_s2 = 9.8;
+  WindField wind;  // still air by default (MODEL.md §8 "Wind")
 };
 
 struct ButterflyParams {

@@ -141,6 +141,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"analyze forces --vz nan", "--vz 'nan'"},
         BadInput{"analyze forces --vz inf", "--vz 'inf'"},
         BadInput{"analyze forces --vz 0,,2", "--vz ''"},
+        BadInput{"simulate --set air.wind_m_s=[0,0,200]", "within +-100 m/s"},
+        BadInput{"simulate --set air.wind_m_s=[0,0]", "air.wind_m_s"},
+        BadInput{"simulate --set air.gusts=[{start_s=1,duration_s=0,peak_m_s=[0,1,0]}]",
+                 "duration_s = (0, 1e4]"},
+        BadInput{"simulate --set air.gusts=[{start_s=1,duration_s=1,peak_m_s=[0,1,0],x=1}]",
+                 "and nothing else"},
+        BadInput{"simulate --set air.turbulence_m_s=-1", "air.turbulence_m_s"},
+        BadInput{"simulate --set air.turbulence_scale_m=0", "air.turbulence_scale_m"},
+        BadInput{"simulate --set air.turbulence_seed=-3", "air.turbulence_seed"},
+        BadInput{"simulate --set air.wind_file=/nonexistent/wind.csv", "/nonexistent/wind.csv"},
         BadInput{"simulate --stride 0 --out x.csv", "--stride"},
         BadInput{"simulate --set simulation.duration_s=1000 --out x.csv", "with --stride N"}));
 
@@ -166,6 +176,22 @@ TEST(SimulateCommand, ReplayingThePapersScheduleEqualsSimulateBitForBit) {
   const std::string a = file_text(plain), b = file_text(replayed);
   EXPECT_EQ(a.size(), b.size());
   EXPECT_TRUE(a == b) << "the replayed trajectory differs from simulate's";
+}
+
+// A wind file beside its scene (found relative to it) flies as the same
+// wind given as a constant; and any wind changes the flight.
+TEST(SimulateCommand, AWindFileBesideTheSceneIsTheWindItHolds) {
+  const fs::path scene = scratch("windy/scene.toml");
+  fs::create_directories(scene.parent_path());
+  std::ofstream(scene.parent_path() / "wind.csv") << "t,x,y,z\n0,0,0.2,-1\n20,0,0.2,-1\n";
+  std::ofstream(scene) << "[air]\nwind_file = \"wind.csv\"\n";
+  const CommandResult from_file = run_papilio("simulate --summary --scene " + scene.string());
+  const CommandResult constant = run_papilio("simulate --summary --set 'air.wind_m_s=[0,0.2,-1]'");
+  const CommandResult still = run_papilio("simulate --summary");
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  ASSERT_EQ(constant.exit_code, 0) << constant.err;
+  EXPECT_EQ(from_file.out, constant.out);
+  EXPECT_NE(constant.out, still.out);
 }
 
 TEST(SimulateCommand, ABadScheduleIsExitTwoNamingTheFileAndLine) {

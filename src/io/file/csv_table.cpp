@@ -78,4 +78,17 @@ double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
   return value;
 }
 
+std::size_t csv_column(const CsvTable& table, std::string_view name, std::string_view source,
+                       std::string_view expected) {
+  for (std::size_t c = 0; c < table.header.size(); ++c)
+    if (table.header[c] == name) return c;
+  std::string found;
+  for (std::string_view h : table.header) {
+    if (!found.empty()) found += ',';
+    found.append(h);
+  }
+  throw InputError(std::string(source) + ": the header has no column '" + std::string(name) +
+                   "' (" + std::string(expected) + "; the header is '" + found + "')");
+}
+
 }  // namespace papilio::io

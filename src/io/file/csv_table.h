@@ -31,4 +31,9 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::size_t m
 double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
                   std::string_view source);
 
+// The index of the header's column `name`; InputError naming source, the
+// columns the file should have (`expected`, as "t,x,y,z") and the header it has.
+std::size_t csv_column(const CsvTable& table, std::string_view name, std::string_view source,
+                       std::string_view expected);
+
 }  // namespace papilio::io

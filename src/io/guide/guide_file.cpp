@@ -22,15 +22,7 @@ constexpr std::uintmax_t kMaxGuideCsvBytes = std::uintmax_t{256} << 20;
 constexpr double kMaxCoordinateM = 1e4;  // as a [[path.waypoint]]'s position_m
 
 std::size_t column(const CsvTable& table, std::string_view name, std::string_view source) {
-  for (std::size_t c = 0; c < table.header.size(); ++c)
-    if (table.header[c] == name) return c;
-  std::string found;
-  for (std::string_view h : table.header) {
-    if (!found.empty()) found += ',';
-    found.append(h);
-  }
-  throw InputError(std::string(source) + ": the header has no column '" + std::string(name) +
-                   "' (a guide has columns t,x,y,z; the header is '" + found + "')");
+  return csv_column(table, name, source, "a guide has columns t,x,y,z");
 }
 
 double bounded(double v, double lo, double hi, std::string_view what, const std::string& where) {

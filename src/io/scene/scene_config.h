@@ -55,6 +55,9 @@ struct SceneConfig {
   // [camera] file and node: an animated camera (camera.mode "file"), read by
   // the clip set-up (io/export/camera_file.h); relative to source_dir.
   std::string camera_file, camera_node = "Camera";
+  // air.wind_file: a wind time series (io/wind/wind_file.h), read into
+  // flight.air.wind.series when the flight is set up; relative to source_dir.
+  std::string wind_file;
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

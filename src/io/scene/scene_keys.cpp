@@ -1,6 +1,8 @@
 #include "io/scene/scene_keys.h"
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "physics/wing_shape.h"
 
@@ -288,6 +290,86 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
   model_name("model.right_wing_node", &ModelConfig::right_wing_node);
 }
 
+// Wind speeds: a butterfly flies at 3-4 m/s; 100 m/s is beyond any air it
+// could be in, and keeps every product in eq. 7 and 10 far from overflow.
+constexpr double kMaxWindM_S = 100.0;
+constexpr std::size_t kMaxGusts = 1000;
+
+std::optional<physics::AirVelocity> wind_vector(const toml::node& n) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3) return std::nullopt;
+  double v[3];
+  for (int i = 0; i < 3; ++i) {
+    const auto x = number_of(*a->get(static_cast<std::size_t>(i)));
+    if (!x || !std::isfinite(*x) || std::abs(*x) > kMaxWindM_S) return std::nullopt;
+    v[i] = *x;
+  }
+  return physics::AirVelocity{v[0], v[1], v[2]};
+}
+
+std::optional<double> number_in(const toml::table& t, const char* key, double lo, double hi) {
+  const toml::node* n = t.get(key);
+  const auto v = n ? number_of(*n) : std::nullopt;
+  if (!v || !std::isfinite(*v) || *v < lo || *v > hi) return std::nullopt;
+  return v;
+}
+
+// The air's motion (MODEL.md §8 "Wind", physics/wind.h).
+void add_wind_keys(std::vector<SceneKey>& k) {
+  k.push_back({"air.wind_m_s", "an array [x, y, z] of numbers within +-100 m/s",
+               [](const toml::node& n, SceneConfig& c) {
+                 const auto v = wind_vector(n);
+                 if (!v) return false;
+                 c.flight.air.wind.constant = *v;
+                 return true;
+               }});
+  k.push_back(string_key("air.wind_file",
+                         "a CSV file path (columns t,x,y,z: seconds and m/s; README \"Wind\")",
+                         [](SceneConfig& c, const std::string& v) {
+                           if (v.empty()) return false;
+                           c.wind_file = v;
+                           return true;
+                         }));
+  k.push_back({"air.gusts",
+               "an array of at most 1000 tables {start_s = [0, 1e5], duration_s = (0, 1e4], "
+               "peak_m_s = [x, y, z] within +-100 m/s} and nothing else",
+               [](const toml::node& n, SceneConfig& c) {
+                 const toml::array* a = n.as_array();
+                 if (!a || a->size() > kMaxGusts) return false;
+                 std::vector<physics::Gust> gusts;
+                 for (const toml::node& item : *a) {
+                   const toml::table* t = item.as_table();
+                   if (!t || t->size() != 3) return false;
+                   const auto start = number_in(*t, "start_s", 0.0, 1e5);
+                   const auto duration = number_in(*t, "duration_s", 0.0, 1e4);
+                   const toml::node* peak_node = t->get("peak_m_s");
+                   const auto peak = peak_node ? wind_vector(*peak_node) : std::nullopt;
+                   if (!start || !duration || *duration <= 0.0 || !peak) return false;
+                   gusts.push_back({*start, *duration, *peak});
+                 }
+                 c.flight.air.wind.gusts = std::move(gusts);
+                 return true;
+               }});
+  auto turbulence = [](SceneConfig& c, auto change) {
+    physics::WindField& w = c.flight.air.wind;
+    change(w.turbulence_params);
+    w.turbulence = physics::make_turbulence(w.turbulence_params);
+  };
+  k.push_back(number_key("air.turbulence_m_s", "a number in [0, 20] (m/s, RMS per axis)",
+                         [](double v) { return v >= 0 && v <= 20; },
+                         [turbulence](SceneConfig& c, double v) {
+                           turbulence(c, [v](physics::TurbulenceParams& p) { p.intensity_m_s = v; });
+                         }));
+  k.push_back(number_key("air.turbulence_scale_m", "a number in [0.001, 1e4] (m)",
+                         [](double v) { return v >= 1e-3 && v <= 1e4; },
+                         [turbulence](SceneConfig& c, double v) {
+                           turbulence(c, [v](physics::TurbulenceParams& p) { p.length_scale_m = v; });
+                         }));
+  k.push_back(int_key("air.turbulence_seed", 0, 2147483647, [turbulence](SceneConfig& c, int v) {
+    turbulence(c, [v](physics::TurbulenceParams& p) { p.seed = static_cast<std::uint64_t>(v); });
+  }));
+}
+
 }  // namespace
 
 const std::vector<SceneKey>& scene_key_table() {
@@ -301,6 +383,7 @@ const std::vector<SceneKey>& scene_key_table() {
     k.push_back(number_key("air.gravity_m_s2",
                            "a finite number (0 gives the paper's printed eq. 11)", any_finite,
                            [](SceneConfig& c, double v) { c.flight.air.gravity_m_s2 = v; }));
+    add_wind_keys(k);
     k.push_back(number_key("butterfly.mass_kg", pos, positive,
                            [](SceneConfig& c, double v) { c.flight.butterfly.mass_kg = v; }));
     k.push_back(number_key("butterfly.wing_length_m", pos, positive,
