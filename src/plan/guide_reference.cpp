@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "plan/number_text.h"
 #include "plan/smooth_curve.h"
 
 namespace papilio::plan {
@@ -12,20 +13,6 @@ namespace {
 
 constexpr double kSettleS = 1.3;
 constexpr double kMinKeySpacingS = 1e-6;  // past the last key: the planner's settling, and margin
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
-std::string vector_text(const glm::dvec3& p) {
-  std::ostringstream s;
-  s.precision(3);
-  s << '[' << p.x << ", " << p.y << ", " << p.z << ']';
-  return s.str();
-}
 
 void check_keys(const PathSpec& path, const glm::dvec3& start) {
   const std::vector<GuideKey>& g = path.guide;

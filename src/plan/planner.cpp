@@ -6,6 +6,7 @@
 
 #include "base/stop_request.h"
 #include "plan/body_position.h"
+#include "plan/wind_check.h"
 
 namespace papilio::plan {
 namespace {
@@ -402,6 +403,8 @@ Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
   const FlightModel model = physics::make_flight_model(params);
   plan.limits = flight_limits(model);
   plan.reference = build_reference(path, glm::dvec3(0.0), plan.limits, params.air.gravity_m_s2);
+  check_wind_against_reference(params.air.wind, plan.reference, plan.limits,
+                               path.source);
   // Past the last waypoint (and its hover), a few beats to settle.
   const double end_s = plan.reference.end_s + 0.3;
   bool planar = true;

@@ -7,6 +7,7 @@
 #include "base/input_error.h"
 #include "base/stop_request.h"
 #include "plan/guide_reference.h"
+#include "plan/number_text.h"
 #include "plan/smooth_curve.h"
 
 namespace papilio::plan {
@@ -33,12 +34,6 @@ std::string waypoint_name(const PathSpec& path, std::size_t k) {
   return s.str();
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
 
 struct Curve {
   std::vector<glm::dvec3> point;
