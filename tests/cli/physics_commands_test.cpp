@@ -194,6 +194,14 @@ TEST(SimulateCommand, AWindFileBesideTheSceneIsTheWindItHolds) {
   EXPECT_NE(constant.out, still.out);
 }
 
+// README "Wind"'s worked scene flies, its series found beside it.
+TEST(SimulateCommand, TheWorkedWindySceneFlies) {
+  const CommandResult windy = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR
+                                          "/docs/scenes/windy.toml");
+  ASSERT_EQ(windy.exit_code, 0) << windy.err;
+  EXPECT_NE(windy.out, run_papilio("simulate --summary").out);
+}
+
 TEST(SimulateCommand, ABadScheduleIsExitTwoNamingTheFileAndLine) {
   const fs::path controls = scratch("bad_controls.csv");
   std::ofstream(controls) << "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n0,0.025,up,12.77,0\n"

@@ -24,5 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     papilio::io::bind_model_nodes(model, "body", "wing_left", "wing_right", file.string());
   } catch (const papilio::InputError&) {
   }
+  // Each input's file goes when it is read: a fuzz run leaves /tmp as it found it.
+  std::error_code ignored;
+  std::filesystem::remove(file, ignored);
   return 0;
 }
