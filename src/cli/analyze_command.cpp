@@ -10,6 +10,7 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
+#include "cli/flight_setup.h"
 #include "cli/scene_options.h"
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
@@ -28,10 +29,19 @@ struct AnalyzeOptions {
   std::string out;
 };
 
+// The paper's coefficient, or null for a measured planform (it has none).
+nlohmann::ordered_json paper_or_null(double v) {
+  return v > 0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
 int analyze_shapes(const AnalyzeOptions& o) {
   const io::SceneConfig c = load_scene(o.scene);
-  const auto reports = physics::analyze_shapes(c.flight.air, c.flight.butterfly.wing_length_m,
-                                               c.flight.butterfly.wing_width_m);
+  auto reports = physics::analyze_shapes(c.flight.air, c.flight.butterfly.wing_length_m,
+                                         c.flight.butterfly.wing_width_m);
+  // The model's own wings beside the paper's three, when the scene flies them.
+  if (c.flight.butterfly.wing_shape == physics::WingShape::mesh)
+    reports.push_back(
+        physics::analyze_planform(c.flight.air, scene_flight_params(c).butterfly.planform));
   std::size_t best_speed = 0, best_torque = 0;
   for (std::size_t i = 1; i < reports.size(); ++i) {
     if (reports[i].speed_efficiency_kg_m > reports[best_speed].speed_efficiency_kg_m)
@@ -48,10 +58,12 @@ int analyze_shapes(const AnalyzeOptions& o) {
       j["shapes"].push_back({{"shape", physics::wing_shape_name(r.shape)},
                              {"s2_m4", r.moments.s2_m4},
                              {"s3_m5", r.moments.s3_m5},
+                             {"wing_length_m", r.wing_length_m},
+                             {"area_m2", r.area_m2},
                              {"force_per_alpha_vw2", r.force_coefficient},
-                             {"paper_force_per_alpha_vw2", r.paper_force_coefficient},
+                             {"paper_force_per_alpha_vw2", paper_or_null(r.paper_force_coefficient)},
                              {"torque_per_alpha_L_vw2", r.torque_coefficient},
-                             {"paper_torque_per_alpha_L_vw2", r.paper_torque_coefficient},
+                             {"paper_torque_per_alpha_L_vw2", paper_or_null(r.paper_torque_coefficient)},
                              {"speed_efficiency_kg_m", r.speed_efficiency_kg_m},
                              {"torque_efficiency_per_m", r.torque_efficiency_per_m}});
     j["best_speed_efficiency"] = name(best_speed);
@@ -61,16 +73,23 @@ int analyze_shapes(const AnalyzeOptions& o) {
   }
   std::cout << std::left << std::setw(11) << "shape" << std::setw(26) << "F/(a vw^2) [paper]"
             << std::setw(26) << "tau/(a L vw^2) [paper]" << std::setw(18) << "F/vw^2 [kg/m]"
-            << "F/tau [1/m]\n";
+            << std::setw(14) << "F/tau [1/m]" << std::setw(14) << "S2 [m^4]" << std::setw(14)
+            << "S3 [m^5]" << "area [cm^2]\n";
   for (const auto& r : reports) {
     std::ostringstream f, t;
-    f << std::setprecision(10) << r.force_coefficient << " [1/" << std::setprecision(3)
-      << 1.0 / r.paper_force_coefficient << "]";
-    t << std::setprecision(10) << r.torque_coefficient << " [1/" << std::setprecision(3)
-      << 1.0 / r.paper_torque_coefficient << "]";
+    const auto paper = [](double v) {
+      std::ostringstream s;
+      s << std::setprecision(3) << " [" << (v > 0 ? "1/" : "-");
+      if (v > 0) s << 1.0 / v;
+      s << "]";
+      return s.str();
+    };
+    f << std::setprecision(10) << r.force_coefficient << paper(r.paper_force_coefficient);
+    t << std::setprecision(10) << r.torque_coefficient << paper(r.paper_torque_coefficient);
     std::cout << std::setw(11) << physics::wing_shape_name(r.shape) << std::setw(26) << f.str()
               << std::setw(26) << t.str() << std::setw(18) << r.speed_efficiency_kg_m
-              << r.torque_efficiency_per_m << "\n";
+              << std::setw(14) << r.torque_efficiency_per_m << std::setw(14) << r.moments.s2_m4
+              << std::setw(14) << r.moments.s3_m5 << r.area_m2 * 1e4 << "\n";
   }
   std::cout << "best speed efficiency (F/vw^2): " << name(best_speed) << "\n"
             << "best torque efficiency (F/tau): " << name(best_torque) << "\n";

@@ -5,12 +5,20 @@
 
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
+#include "cli/clip_setup.h"
 #include "io/wind/wind_file.h"
+#include "scene/wing_planform.h"
 
 namespace papilio::cli {
 
 physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
   physics::FlightParams p = scene.flight;
+  if (p.butterfly.wing_shape == physics::WingShape::mesh) {
+    // The model's own wings (MODEL.md §8 "Planform"): their span is the wing length.
+    const BoundModel bound = load_bound_model(scene);
+    p.butterfly.planform = scene::measure_wing_planforms(bound.model, bound.binding).mean;
+    p.butterfly.wing_length_m = p.butterfly.planform.span_m;
+  }
   if (!scene.wind_file.empty()) {
     std::filesystem::path file = scene.wind_file;
     if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;

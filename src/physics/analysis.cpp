@@ -5,6 +5,26 @@
 
 namespace papilio::physics {
 
+namespace {
+
+ShapeReport report_for(const AirParams& air, WingShape shape, const ChordFunction& chord,
+                       double L, double W) {
+  ShapeReport r;
+  r.shape = shape;
+  r.wing_length_m = L;
+  r.moments = span_moments(chord, L);
+  const double omega = 1.0;  // the coefficients do not depend on ω
+  const double alpha = air.density_kg_m3 * air.drag_coefficient * L * W;
+  const double v_w = L * omega;
+  r.force_coefficient = flap_force_n(air, r.moments, omega) / (alpha * v_w * v_w);
+  r.torque_coefficient = flap_torque_n_m(air, r.moments, omega) / (alpha * L * v_w * v_w);
+  r.speed_efficiency_kg_m = speed_efficiency_kg_m(air, r.moments, L);
+  r.torque_efficiency_per_m = torque_efficiency_per_m(r.moments);
+  return r;
+}
+
+}  // namespace
+
 std::vector<ShapeReport> analyze_shapes(const AirParams& air, double L, double W) {
   struct Paper {
     WingShape shape;
@@ -15,21 +35,22 @@ std::vector<ShapeReport> analyze_shapes(const AirParams& air, double L, double W
                          {WingShape::rectangle, 1.0 / 12, 1.0 / 16}};
   std::vector<ShapeReport> out;
   for (const Paper& p : paper) {
-    ShapeReport r;
-    r.shape = p.shape;
-    r.moments = span_moments(chord_function(p.shape, L, W), L);
-    const double omega = 1.0;  // the coefficients do not depend on ω
-    const double alpha = air.density_kg_m3 * air.drag_coefficient * L * W;
-    const double v_w = L * omega;
-    r.force_coefficient = flap_force_n(air, r.moments, omega) / (alpha * v_w * v_w);
-    r.torque_coefficient = flap_torque_n_m(air, r.moments, omega) / (alpha * L * v_w * v_w);
+    ShapeReport r = report_for(air, p.shape, chord_function(p.shape, L, W), L, W);
     r.paper_force_coefficient = p.force;
     r.paper_torque_coefficient = p.torque;
-    r.speed_efficiency_kg_m = speed_efficiency_kg_m(air, r.moments, L);
-    r.torque_efficiency_per_m = torque_efficiency_per_m(r.moments);
+    r.area_m2 = 0.5 * W * L;
     out.push_back(r);
   }
   return out;
+}
+
+ShapeReport analyze_planform(const AirParams& air, const Planform& planform) {
+  const double L = planform.span_m;
+  double area = 0;
+  for (double c : planform.chord_m) area += c * L / static_cast<double>(planform.chord_m.size());
+  ShapeReport r = report_for(air, WingShape::mesh, chord_function(planform), L, 2.0 * area / L);
+  r.area_m2 = area;
+  return r;
 }
 
 std::vector<ForcePoint> force_curves(const FlightModel& m, const std::vector<double>& vzs,

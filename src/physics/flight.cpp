@@ -15,8 +15,7 @@ FlightModel model_without_controls(const FlightParams& p) {
   FlightModel m;
   m.params = p;
   const auto& b = p.butterfly;
-  m.moments = span_moments(chord_function(b.wing_shape, b.wing_length_m, b.wing_width_m),
-                           b.wing_length_m);
+  m.moments = span_moments(chord_function(b), b.wing_length_m);
   m.wing_coefficient_kg_m = tilted_wing_coefficient_kg_m(p.air, m.moments, b.wing_length_m);
   m.inverse_mass_per_kg = 1.0 / b.mass_kg;
   m.body_coefficient_kg_m = 0.5 * p.air.density_kg_m3 * p.air.drag_coefficient * b.body_area_m2;

@@ -3,12 +3,21 @@
 // Plain structs, SI units inside; degrees appear only in the scene file.
 
 #include <numbers>
+#include <vector>
 
 #include "physics/wind.h"
 
 namespace papilio::physics {
 
-enum class WingShape { narrowing, widening, rectangle };
+enum class WingShape { narrowing, widening, rectangle, mesh };
+
+// A measured planform (WingShape::mesh, scene/wing_planform.h): the chord at
+// the centres of equal cells over [0, span], linear between them, falling to
+// the first and last value at the ends.
+struct Planform {
+  double span_m = 0;
+  std::vector<double> chord_m;
+};
 
 struct AirParams {
   double density_kg_m3 = 1.28;
@@ -22,6 +31,9 @@ struct ButterflyParams {
   double wing_length_m = 0.055;
   double wing_width_m = 0.05;
   WingShape wing_shape = WingShape::widening;
+  // WingShape::mesh: the model's own, measured when the flight is set up
+  // (cli/flight_setup.h); wing_length_m is then its span.
+  Planform planform;
   double body_area_m2 = 1.0e-4;
   // v_s of the heading equation (docs/flight-model-3d.md): below this forward speed a
   // bank turns the heading ever more slowly, so a hover has no singular turn rate.

@@ -10,8 +10,28 @@ ChordFunction chord_function(WingShape shape, double L, double W) {
     case WingShape::narrowing: return [L, W](double x) { return W * (1.0 - x / L); };
     case WingShape::widening: return [L, W](double x) { return W * x / L; };
     case WingShape::rectangle: return [W](double) { return W / 2.0; };
+    case WingShape::mesh: break;  // needs its planform: chord_function(butterfly)
   }
   return [](double) { return 0.0; };
+}
+
+ChordFunction chord_function(const Planform& p) {
+  const auto n = p.chord_m.size();
+  if (n == 0 || p.span_m <= 0) return [](double) { return 0.0; };
+  const double cell = p.span_m / static_cast<double>(n);
+  return [chord = p.chord_m, cell, n](double x) {
+    const double u = x / cell - 0.5;  // in cells from the first centre
+    if (u <= 0) return chord.front();
+    if (u >= static_cast<double>(n - 1)) return chord.back();
+    const auto i = static_cast<std::size_t>(u);
+    const double f = u - static_cast<double>(i);
+    return chord[i] + f * (chord[i + 1] - chord[i]);
+  };
+}
+
+ChordFunction chord_function(const ButterflyParams& b) {
+  if (b.wing_shape == WingShape::mesh) return chord_function(b.planform);
+  return chord_function(b.wing_shape, b.wing_length_m, b.wing_width_m);
 }
 
 std::string_view wing_shape_name(WingShape shape) {
@@ -19,12 +39,14 @@ std::string_view wing_shape_name(WingShape shape) {
     case WingShape::narrowing: return "narrowing";
     case WingShape::widening: return "widening";
     case WingShape::rectangle: return "rectangle";
+    case WingShape::mesh: return "mesh";
   }
   return "?";
 }
 
 std::optional<WingShape> parse_wing_shape(std::string_view name) {
-  for (WingShape s : {WingShape::narrowing, WingShape::widening, WingShape::rectangle})
+  for (WingShape s :
+       {WingShape::narrowing, WingShape::widening, WingShape::rectangle, WingShape::mesh})
     if (wing_shape_name(s) == name) return s;
   return std::nullopt;
 }

@@ -13,6 +13,9 @@ namespace papilio::physics {
 using ChordFunction = std::function<double(double x_s_m)>;
 
 ChordFunction chord_function(WingShape shape, double wing_length_m, double wing_width_m);
+// The butterfly's own: its shape's, or its measured planform's for WingShape::mesh.
+ChordFunction chord_function(const ButterflyParams& butterfly);
+ChordFunction chord_function(const Planform& planform);
 
 std::string_view wing_shape_name(WingShape shape);
 std::optional<WingShape> parse_wing_shape(std::string_view name);

@@ -194,6 +194,40 @@ TEST(SimulateCommand, AWindFileBesideTheSceneIsTheWindItHolds) {
   EXPECT_NE(constant.out, still.out);
 }
 
+// butterfly.wing_shape = "mesh": the model's own wings, beside the paper's
+// three in `analyze shapes`, and the planform the flight and trim then use.
+TEST(AnalyzeCommand, TheMeshPlanformStandsBesideThePapersShapes) {
+  const CommandResult r = run_papilio("analyze shapes --json --set butterfly.wing_shape=mesh");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["shapes"].size(), 4u);
+  const auto& mesh = j["shapes"][3];
+  EXPECT_EQ(mesh["shape"], "mesh");
+  EXPECT_TRUE(mesh["paper_force_per_alpha_vw2"].is_null());
+  // The default asset's wing: 55 mm long, 16.4 cm² (WingPlanformGLTest checks
+  // the area against a render), its S2 between the narrowing and widening triangles'.
+  EXPECT_NEAR(mesh["wing_length_m"].get<double>(), 0.055, 1e-4);
+  EXPECT_NEAR(mesh["area_m2"].get<double>(), 16.4e-4, 0.2e-4);
+  EXPECT_GT(mesh["s2_m4"].get<double>(), j["shapes"][0]["s2_m4"].get<double>());
+  EXPECT_LT(mesh["s2_m4"].get<double>(), j["shapes"][1]["s2_m4"].get<double>());
+  // Its own level flight: a different tilt from the paper's widening wing.
+  const CommandResult trim = run_papilio("trim --json --set butterfly.wing_shape=mesh");
+  ASSERT_EQ(trim.exit_code, 0) << trim.err;
+  const double phi = nlohmann::json::parse(trim.out)["phi_up_deg"].get<double>();
+  EXPECT_GT(std::abs(phi - 12.77), 1.0) << phi;
+}
+
+// README "Your own wings"'s worked scene: the mesh planform at its trimmed
+// tilt flies level ("level": MODEL.md §7, within 1 cm/s over 10-20 s).
+TEST(SimulateCommand, TheWorkedOwnWingsSceneFliesLevel) {
+  const CommandResult r = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR
+                                      "/docs/scenes/own_wings.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["mean_climb_rate_m_s"].get<double>(), 0.0, 0.01);
+  EXPECT_NEAR(j["mean_forward_speed_m_s"].get<double>(), 3.14, 0.01);
+}
+
 // README "Wind"'s worked scene flies, its series found beside it.
 TEST(SimulateCommand, TheWorkedWindySceneFlies) {
   const CommandResult windy = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR

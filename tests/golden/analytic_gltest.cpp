@@ -38,6 +38,7 @@
 #include "render/renderer.h"
 #include "scene/frame_builder.h"
 #include "scene/pose_transforms.h"
+#include "scene/wing_planform.h"
 
 namespace papilio::golden {
 namespace {
@@ -312,26 +313,44 @@ anim::Pose still_pose(double theta_rad, double pitch_rad = 0.0) {
 // Tolerance: measured alpha-weighted area within 2 % of the predicted one
 // (edge anti-aliasing, mip-level alpha vs the base level, sampling), and the
 // centroid within 1 px (both wings together: x near the body axis).
+// The wings alone at θ = 0, from 1 m straight above through an orthographic
+// camera `half_width_m` either side of the body axis.
+struct TopView {
+  scene::Model wings;
+  anim::Pose pose = still_pose(0.0);
+  scene::FrameDrawList frame;
+  papilio::Image image;
+};
+
+TopView render_top_view(int width_px, int height_px, double half_width_m, int msaa) {
+  const Asset& a = asset();
+  TopView v;
+  v.wings = with_meshes_where(a.model, [&](int n) { return is_wing(a, n); });
+  io::SceneConfig sc = io::load_scene(std::nullopt, {});
+  const scene::FrameSettings settings = transparent_settings(sc, width_px, height_px);
+  anim::Track track;  // no trail
+  v.frame = scene::build_frame(v.wings, a.binding, track, v.pose, v.pose, settings);
+  v.frame.camera.position_m = {0.0f, 1.0f, 0.0f};
+  v.frame.camera.view = glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0), glm::vec3(0, 0, 1));
+  const float hw = static_cast<float>(half_width_m);
+  const float hh = static_cast<float>(half_width_m * height_px / width_px);
+  v.frame.camera.projection = glm::ortho(-hw, hw, -hh, hh, 0.5f, 1.5f);
+  const auto context = render::create_gl_context(render::GlBackend::osmesa);
+  render::Renderer renderer(*context, v.wings, {width_px, height_px, msaa});
+  v.image = renderer.render(v.frame);
+  return v;
+}
+
 TEST(WingSilhouetteGLTest, TopViewAtZeroThetaCoversPredictedArea) {
   constexpr int kW = 480, kH = 320;
   constexpr double kHalfWidthM = 0.072;
   const Asset& a = asset();
-  const scene::Model wings = with_meshes_where(a.model, [&](int n) { return is_wing(a, n); });
+  const TopView view = render_top_view(kW, kH, kHalfWidthM, 4);
+  const scene::Model& wings = view.wings;
   ASSERT_EQ(count_meshes(wings), 2);
-  io::SceneConfig sc = io::load_scene(std::nullopt, {});
-  const scene::FrameSettings settings = transparent_settings(sc, kW, kH);
-  const anim::Pose pose = still_pose(0.0);
-  anim::Track track;  // no trail
-  scene::FrameDrawList frame = scene::build_frame(wings, a.binding, track, pose, pose, settings);
-  frame.camera.position_m = {0.0f, 1.0f, 0.0f};
-  frame.camera.view = glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0), glm::vec3(0, 0, 1));
-  const float hh = static_cast<float>(kHalfWidthM * kH / kW);
-  frame.camera.projection =
-      glm::ortho(-float(kHalfWidthM), float(kHalfWidthM), -hh, hh, 0.5f, 1.5f);
-
-  const auto context = render::create_gl_context(render::GlBackend::osmesa);
-  render::Renderer renderer(*context, wings, {kW, kH, 4});
-  const papilio::Image image = renderer.render(frame);
+  const anim::Pose& pose = view.pose;
+  const scene::FrameDrawList& frame = view.frame;
+  const papilio::Image& image = view.image;
   const Silhouette measured = measure(image);
   const Silhouette predicted = predict_silhouette(
       wings, scene::node_world_transforms(wings, a.binding, pose), frame.camera, kW, kH, 24);
@@ -361,6 +380,28 @@ TEST(WingSilhouetteGLTest, TopViewAtZeroThetaCoversPredictedArea) {
     ASSERT_EQ(alpha_at_pixel(image, 0, y), 0);
     ASSERT_EQ(alpha_at_pixel(image, kW - 1, y), 0);
   }
+}
+
+// The planform the flight uses with butterfly.wing_shape = "mesh"
+// (scene/wing_planform.h) states the area the top view's pixels cover: one
+// sample a pixel (no MSAA), so each pixel counts where its centre falls, as
+// the planform's cells do. 0.1 mm a pixel: 1,440 x 960 px over 0.144 m.
+// Tolerance 1 % (the issue's): the GPU samples the alpha texture filtered,
+// the planform its nearest texel.
+TEST(WingPlanformGLTest, TheMeshPlanformsAreaIsTheTopViewsPixelCount) {
+  constexpr int kW = 1440, kH = 960;
+  constexpr double kHalfWidthM = 0.072;
+  const TopView view = render_top_view(kW, kH, kHalfWidthM, 0);
+  std::size_t covered = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) covered += alpha_at_pixel(view.image, x, y) >= 128;
+  const double m2_per_px = (2 * kHalfWidthM / kW) * (2 * kHalfWidthM / kW);
+  const scene::WingPlanforms p = scene::measure_wing_planforms(asset().model, asset().binding);
+  const double stated = p.left.area_m2 + p.right.area_m2;
+  std::cout << "both wings from above: " << covered * m2_per_px * 1e4
+            << " cm^2 of pixels, the mesh planform states " << stated * 1e4 << " cm^2 (spans "
+            << p.left.span_m * 1e3 << ", " << p.right.span_m * 1e3 << " mm)\n";
+  EXPECT_NEAR(covered * m2_per_px, stated, 0.01 * stated);
 }
 
 // --- (c) upstroke vs downstroke ------------------------------------------------------

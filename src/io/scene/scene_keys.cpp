@@ -390,7 +390,9 @@ const std::vector<SceneKey>& scene_key_table() {
                            [](SceneConfig& c, double v) { c.flight.butterfly.wing_length_m = v; }));
     k.push_back(number_key("butterfly.wing_width_m", pos, positive,
                            [](SceneConfig& c, double v) { c.flight.butterfly.wing_width_m = v; }));
-    k.push_back({"butterfly.wing_shape", "one of \"narrowing\", \"widening\", \"rectangle\"",
+    k.push_back({"butterfly.wing_shape",
+                 "one of \"narrowing\", \"widening\", \"rectangle\", \"mesh\" (the model's own "
+                 "wings)",
                  [](const toml::node& n, SceneConfig& c) {
                    const auto s = n.value_exact<std::string>();
                    const auto shape = s ? physics::parse_wing_shape(*s) : std::nullopt;
