@@ -125,7 +125,8 @@ int analyze_forces(const AnalyzeOptions& o) {
     throw InputError("--phi-step-deg must be in (0, 90], got " + std::to_string(o.phi_step_deg));
   const io::SceneConfig c = load_scene(o.scene);
   const auto points =
-      physics::force_curves(physics::make_flight_model(c.flight), parse_speeds(o.vz_m_s),
+      physics::force_curves(physics::make_flight_model(scene_flight_params(c)),
+                            parse_speeds(o.vz_m_s),
                             physics::deg_to_rad(o.phi_step_deg));
   std::ostringstream text;
   text << std::setprecision(17);
@@ -156,7 +157,8 @@ int analyze_forces(const AnalyzeOptions& o) {
 
 int analyze_max_speed(const AnalyzeOptions& o) {
   const io::SceneConfig c = load_scene(o.scene);
-  const physics::MaxSpeed m = physics::max_forward_speed(physics::make_flight_model(c.flight));
+  const physics::MaxSpeed m =
+      physics::max_forward_speed(physics::make_flight_model(scene_flight_params(c)));
   if (o.json) {
     nlohmann::ordered_json j;
     j["body_area_m2"] = c.flight.butterfly.body_area_m2;

@@ -297,10 +297,14 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // EXR holds scene-linear light: the exposure applies, the tone curve is the compositor's.
   if (job.exr) frame.environment.filmic = false;
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
-  const bool data_passes = job.exr && (rc.passes.depth || rc.passes.motion ||
-                                       rc.passes.vector || rc.passes.cryptomatte);
+  // The data passes draw one sample a pixel, or the msaa's for the mattes.
+  const int data_pass_samples =
+      !job.exr ? 0
+      : rc.passes.cryptomatte
+          ? std::max(1, rc.msaa)
+          : (rc.passes.depth || rc.passes.motion || rc.passes.vector ? 1 : 0);
   render::Renderer renderer(*context, job.bound.model,
-                            {rc.width_px, rc.height_px, rc.msaa, job.exr, data_passes});
+                            {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples});
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool

@@ -70,9 +70,14 @@ std::vector<TurbulenceMode> make_turbulence(const TurbulenceParams& p) {
     // Wavelength log-uniform in [½, 2] length scales.
     const double wavelength_m = p.length_scale_m * std::exp2(2.0 * r.uniform() - 1.0);
     const double k = 2.0 * std::numbers::pi / wavelength_m;
-    // A direction perpendicular to k, uniform around it: k̂ × (random unit).
-    Unit a_dir = cross(k_dir, on_sphere(r));
-    const double n = std::sqrt(a_dir.x * a_dir.x + a_dir.y * a_dir.y + a_dir.z * a_dir.z);
+    // A direction perpendicular to k, uniform around it: k̂ × (random unit),
+    // drawn again in the (measure-zero) case that the two are parallel.
+    Unit a_dir{0, 0, 0};
+    double n = 0;
+    while (n < 1e-9) {
+      a_dir = cross(k_dir, on_sphere(r));
+      n = std::sqrt(a_dir.x * a_dir.x + a_dir.y * a_dir.y + a_dir.z * a_dir.z);
+    }
     a_dir = {a_dir.x / n, a_dir.y / n, a_dir.z / n};
     TurbulenceMode m;
     m.kx = k * k_dir.x;

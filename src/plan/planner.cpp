@@ -410,6 +410,8 @@ Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
   bool planar = true;
   for (const Waypoint& w : path.waypoints) planar = planar && w.position_m.x == 0.0;
   for (const GuideKey& k : path.guide) planar = planar && k.position_m.x == 0.0;
+  // Moving air can blow a flight out of the plane: then the bank must steer.
+  planar = planar && params.air.wind.still();
   Planner planner(params, plan.reference, options, planar);
   plan.schedule = planner.run(end_s, plan.half_strokes_simulated);
   return plan;

@@ -19,7 +19,7 @@ GLint max_side_px() {
                    viewport[0], viewport[1]});
 }
 
-void validate(int width_px, int height_px, int msaa, bool float_color, bool data_passes) {
+void validate(int width_px, int height_px, int msaa, bool float_color, int data_pass_samples) {
   const GLint max_px = max_side_px();
   if (width_px <= 0 || height_px <= 0 || width_px > max_px || height_px > max_px) {
     throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
@@ -34,7 +34,18 @@ void validate(int width_px, int height_px, int msaa, bool float_color, bool data
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
                      "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
   }
-  const double bytes = gl_buffer_bytes({width_px, height_px, msaa, float_color, data_passes});
+  // The mattes' samples are integer words: their own GL limit, and the resolve's.
+  if (data_pass_samples > 1) {
+    const int most = std::min(kMaxMatteSamples, get_gl_int(GL_MAX_INTEGER_SAMPLES));
+    if (data_pass_samples > most)
+      throw InputError("msaa " + std::to_string(msaa) +
+                       " with the EXR cryptomatte pass is not allowed; its mattes take up to " +
+                       std::to_string(most) +
+                       " samples (GL_MAX_INTEGER_SAMPLES, and the matte resolve's 8)");
+  }
+  const bool data_passes = data_pass_samples > 0;
+  const double bytes =
+      gl_buffer_bytes({width_px, height_px, msaa, float_color, data_pass_samples});
   if (bytes > kMaxGlBufferBytes) {
     throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
                      " at msaa " + std::to_string(msaa) +
@@ -61,10 +72,10 @@ GlObject make_renderbuffer(GLsizei samples, GLenum format, GLsizei w, GLsizei h)
 }  // namespace
 
 RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_color,
-                             bool data_passes)
+                             int data_pass_samples)
     : width_px_(width_px), height_px_(height_px) {
   const GLenum color_format = float_color ? GL_RGBA16F : GL_SRGB8_ALPHA8;
-  validate(width_px, height_px, msaa, float_color, data_passes);
+  validate(width_px, height_px, msaa, float_color, data_pass_samples);
   const int requested = msaa <= 1 ? 0 : msaa;
   const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
 

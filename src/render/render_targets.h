@@ -18,10 +18,11 @@ class RenderTargets {
  public:
   // Throws InputError for sizes outside 1..GL limits, msaa outside
   // 0..GL_MAX_SAMPLES, or more GL memory than gl_memory.h allows (counting the
-  // data passes' targets when `data_passes`, though the renderer makes them).
+  // data passes' targets at `data_pass_samples`, though the renderer makes
+  // them), or mattes at more samples than they take.
   // `float_color`: RGBA16F instead of sRGB8 (the EXR path's linear beauty).
   RenderTargets(int width_px, int height_px, int msaa, bool float_color = false,
-                bool data_passes = false);
+                int data_pass_samples = 0);
 
   void bind_layer_for_drawing() const;
   // GL_TEXTURE_2D_MULTISAMPLE when samples() > 0, else GL_TEXTURE_2D.

@@ -33,7 +33,7 @@ constexpr int kSelfShadowMapSizePx = 512;
 struct Renderer::Impl {
   Impl(const scene::Model& model, const RenderSettings& settings)
       : targets(settings.width, settings.height, settings.msaa, settings.linear_output,
-                settings.data_passes),
+                settings.data_pass_samples),
         gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE)),
         shadow_map(kShadowMapSizePx),
         self_shadow_map(kSelfShadowMapSizePx) {

@@ -26,9 +26,10 @@ struct RenderSettings {
   int msaa = 4;      // samples per pixel; 0 or 1 = no multisampling
   // Half-float targets for render_linear() (EXR); render() then is not allowed.
   bool linear_output = false;
-  // render_data() will be called: its targets count in the start-up memory
-  // check (render/gl_memory.h), so a size too large fails there, not mid-run.
-  bool data_passes = false;
+  // render_data() will be called at this many samples a pixel (1 without
+  // mattes, msaa with them; 0: never): its targets count in the start-up
+  // checks (render/gl_memory.h), so a size too large fails there, not mid-run.
+  int data_pass_samples = 0;
 };
 
 // The EXR passes beside the beauty, one sample per pixel except the mattes.

@@ -81,12 +81,16 @@ SidePlanform measure_side(const Model& model, int wing, double side,
       z_lo = std::min(z_lo, p.y);
       z_hi = std::max(z_hi, p.y);
     }
-  if (triangles.empty() || !(span_hi > 0) || !(z_hi > z_lo))
+  // A wing must reach out from its hinge at least a tenth of a millimetre.
+  constexpr double kMinSpanM = 1e-4;
+  if (triangles.empty() || !(span_hi >= kMinSpanM) || !(z_hi > z_lo))
     throw InputError("butterfly.wing_shape \"mesh\": the wing node '" + name +
-                     "' has no triangles reaching out from its hinge to measure");
-  // Square cells over the wing's extent; the chord grid bounded at 8x the span's.
+                     "' has no triangles reaching out 0.1 mm or more from its hinge to measure");
+  // Square cells over the wing's extent; the chord grid bounded at 8x the
+  // span's (in double first: a long thin wing must not overflow the cast).
   const double cell = span_hi / columns;
-  const int rows = std::min(8 * columns, static_cast<int>(std::ceil((z_hi - z_lo) / cell)) + 1);
+  const int rows = static_cast<int>(
+      std::min(8.0 * columns, std::ceil((z_hi - z_lo) / cell) + 1.0));
   const double row_m = (z_hi - z_lo) / rows;
   std::vector<std::uint8_t> covered(static_cast<std::size_t>(columns) * rows, 0);
   for (const FlatTriangle& t : triangles) {
@@ -97,10 +101,14 @@ SidePlanform measure_side(const Model& model, int wing, double side,
       x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
       y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
     }
-    const int c0 = std::max(0, static_cast<int>(std::floor(x0 / cell)));
-    const int c1 = std::min(columns - 1, static_cast<int>(std::ceil(x1 / cell)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((y0 - z_lo) / row_m)));
-    const int r1 = std::min(rows - 1, static_cast<int>(std::ceil((y1 - z_lo) / row_m)));
+    // Cell ranges clamped in double, then cast: a triangle far behind the
+    // hinge must not overflow an int.
+    auto clamped = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, double(hi))); };
+    const int c0 = clamped(std::floor(x0 / cell), columns - 1);
+    const int c1 = clamped(std::ceil(x1 / cell), columns - 1);
+    const int r0 = clamped(std::floor((y0 - z_lo) / row_m), rows - 1);
+    const int r1 = clamped(std::ceil((y1 - z_lo) / row_m), rows - 1);
+    if (x1 < 0) continue;  // wholly behind the hinge
     for (int c = c0; c <= c1; ++c)
       for (int r = r0; r <= r1; ++r) {
         const std::size_t k = static_cast<std::size_t>(c) * rows + r;

@@ -210,6 +210,14 @@ TEST(AnalyzeCommand, TheMeshPlanformStandsBesideThePapersShapes) {
   EXPECT_NEAR(mesh["area_m2"].get<double>(), 16.4e-4, 0.2e-4);
   EXPECT_GT(mesh["s2_m4"].get<double>(), j["shapes"][0]["s2_m4"].get<double>());
   EXPECT_LT(mesh["s2_m4"].get<double>(), j["shapes"][1]["s2_m4"].get<double>());
+  // analyze forces and max-speed take the same planform (not an empty one).
+  const CommandResult speed =
+      run_papilio("analyze max-speed --json --set butterfly.wing_shape=mesh");
+  ASSERT_EQ(speed.exit_code, 0) << speed.err;
+  // Less force per tip speed than the paper's wing: a lower top speed, not none.
+  const double top = nlohmann::json::parse(speed.out)["closed_form_max_speed_m_s"].get<double>();
+  EXPECT_GT(top, 3.0);
+  EXPECT_LT(top, 4.38);
   // Its own level flight: a different tilt from the paper's widening wing.
   const CommandResult trim = run_papilio("trim --json --set butterfly.wing_shape=mesh");
   ASSERT_EQ(trim.exit_code, 0) << trim.err;

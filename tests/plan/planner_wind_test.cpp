@@ -45,6 +45,20 @@ TEST(PlannerWind, ClimbsAgainstAHeadwindWithAnUpdraft) {
   EXPECT_LT(r.rms_deviation_m, 2 * 0.05);
 }
 
+// A path in the y-z plane is flown unbanked in still air; a crosswind blows
+// the flight out of the plane, so there the bank steers it back.
+TEST(PlannerWind, HoldsAPlanarPathInACrosswind) {
+  PathSpec path;
+  path.waypoints = {at(0, 1, 6), at(0, 1, 12)};
+  physics::WindField wind;
+  wind.constant = {0.4, 0.0, 0.0};
+  const PlanReport r = fly_in(wind, path);
+  print("planar path, crosswind 0.4 m/s", r);
+  for (const WaypointResult& w : r.waypoints) EXPECT_LT(w.miss_m, kPassM);
+  EXPECT_GT(r.max_bank_deg, 1.0) << "it banks to hold the plane";
+  EXPECT_LT(r.mean_deviation_m, 2 * 0.10);
+}
+
 TEST(PlannerWind, TurnsInACrosswindWithTurbulence) {
   physics::WindField wind;
   wind.constant = {0.5, 0.0, 0.0};
