@@ -48,6 +48,10 @@ struct StrokeParams {
   double amplitude_rad = std::numbers::pi / 2.0;
   double phi_up_rad = 12.77 * std::numbers::pi / 180.0;
   double phi_down_rad = 0.0;
+  // θ(t) = Θ sin(2π f t + phase): a flock's butterflies do not beat in sync.
+  // 0 is the paper's stroke; a control schedule needs 0 (its half-strokes
+  // are timed from the paper's reversals).
+  double phase_rad = 0.0;
 };
 
 // The most RK4 steps one flight may take: the default run is 240,000 steps

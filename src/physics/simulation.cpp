@@ -77,10 +77,11 @@ std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t s
   return record_and_summarize_flight(m, stride).samples;
 }
 
-FlightSummary summarize_flight(const FlightModel& m) {
+FlightSummary summarize_flight(const FlightModel& m, const State& start) {
   SummaryBuilder summary(m);
   const State end = run_flight(
-      m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); });
+      m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); },
+      start);
   return summary.finish(end);
 }
 

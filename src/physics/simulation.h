@@ -27,10 +27,11 @@ std::int64_t step_count(const SimulationParams& s);
 // The loop of run_flight in the state type Integrated (State, or PlanarState
 // for a planar flight); the observer always sees a State.
 template <typename Integrated, typename Observer>
-State run_flight_as(const FlightModel& m, Observer&& observer) {
+State run_flight_as(const FlightModel& m, Observer&& observer, const State& start = State{}) {
   const std::int64_t n = step_count(m.params.simulation);
   const double h = m.params.simulation.time_step_s;
   Integrated x{};
+  if constexpr (std::is_same_v<Integrated, State>) x = start; else x = to_planar(start);
   auto as_state = [](const Integrated& s) {
     if constexpr (std::is_same_v<Integrated, State>) return s; else return to_state(s);
   };
@@ -51,12 +52,12 @@ State run_flight_as(const FlightModel& m, Observer&& observer) {
   return as_state(x);
 }
 
-// Calls observer(step_index, t_s, state) for the initial state (rest at the
-// origin) and after each step.
+// Calls observer(step_index, t_s, state) for the initial state (by default
+// rest at the origin) and after each step.
 template <typename Observer>
-State run_flight(const FlightModel& m, Observer&& observer) {
-  if (is_planar(m, State{})) return run_flight_as<PlanarState>(m, observer);
-  return run_flight_as<State>(m, observer);
+State run_flight(const FlightModel& m, Observer&& observer, const State& start = State{}) {
+  if (is_planar(m, start)) return run_flight_as<PlanarState>(m, observer, start);
+  return run_flight_as<State>(m, observer, start);
 }
 
 struct TrajectorySample {
@@ -79,7 +80,7 @@ struct FlightSummary {
   std::int64_t steps = 0;
 };
 
-FlightSummary summarize_flight(const FlightModel& m);
+FlightSummary summarize_flight(const FlightModel& m, const State& start = State{});
 
 // One run gives both the recorded steps and the summary.
 struct RecordedFlight {

@@ -1,6 +1,7 @@
 #pragma once
 // The flapping stroke of MODEL.md §6: θ(t) = Θ sin(2π f t), ω = dθ/dt, and the
-// up/down φ switch (upstroke is ω > 0 and uses φ_up).
+// up/down φ switch (upstroke is ω > 0 and uses φ_up). A flock member's stroke
+// runs ahead by its phase; the paper's has none (adding 0 changes no bit).
 
 #include <cmath>
 #include <numbers>
@@ -18,7 +19,7 @@ struct StrokeSample {
 
 inline StrokeSample stroke_at(const StrokeParams& s, double t_s) {
   const double angular_frequency = 2.0 * std::numbers::pi * s.frequency_hz;
-  const double phase = angular_frequency * t_s;
+  const double phase = angular_frequency * t_s + s.phase_rad;
   const double omega = angular_frequency * s.amplitude_rad * std::cos(phase);
   return {s.amplitude_rad * std::sin(phase), omega, omega > 0.0 ? s.phi_up_rad : s.phi_down_rad};
 }

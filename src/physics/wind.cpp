@@ -4,24 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "physics/seeded_random.h"
+
 namespace papilio::physics {
 namespace {
 
-// splitmix64 (Steele, Lea, Flood 2014): a fixed stream for a seed.
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-
- private:
-  std::uint64_t state_;
-};
+using SplitMix = SeededRandom;
 
 struct Unit {
   double x, y, z;

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "physics/flock.h"
 #include "physics/simulation.h"
 #include "physics/trim.h"
 #include "plan/plan_report.h"
@@ -85,6 +86,26 @@ BENCHMARK(BM_PlanManyTimedWaypoints)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Complexity(benchmark::oN);
+
+// Issue 12's target: physics alone for 1000 butterflies over 20 s in under
+// 20 s, on the machine's cores (the flock's default variation: sizes 0.9-1.1,
+// 9.5-10.5 Hz, phases spread, each trimmed for level flight on a 3 x 3 grid).
+void BM_Flock(benchmark::State& state) {
+  FlockParams f;
+  f.count = static_cast<int>(state.range(0));
+  double worst_climb = 0;
+  for (auto _ : state) {
+    std::vector<FlockMember> members = make_flock(paper_defaults(), f);
+    trim_flock(members, f);
+    const std::vector<FlightSummary> runs = summarize_flock(members);
+    for (const FlightSummary& r : runs)
+      worst_climb = std::max(worst_climb, std::abs(r.mean_climb_rate_m_s));
+    benchmark::DoNotOptimize(runs.data());
+  }
+  state.counters["butterflies"] = static_cast<double>(f.count);
+  state.counters["worst_climb_cm_s"] = 100 * worst_climb;
+}
+BENCHMARK(BM_Flock)->Arg(200)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

@@ -1,0 +1,124 @@
+#include "physics/flock.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "physics/parallel_for.h"
+#include "physics/seeded_random.h"
+#include "physics/trim.h"
+
+namespace papilio::physics {
+namespace {
+
+// Member k's own stream: the seed and k mixed through splitmix once, so
+// neighbouring seeds and members do not share draws.
+SeededRandom member_stream(std::uint64_t seed, std::size_t k) {
+  SeededRandom mix(seed ^ (0xD1B54A32D192ED03ull * (static_cast<std::uint64_t>(k) + 1)));
+  return SeededRandom(mix.next());
+}
+
+FlightParams scaled(const FlightParams& base, double size, double frequency_hz) {
+  FlightParams p = base;
+  ButterflyParams& b = p.butterfly;
+  b.wing_length_m *= size;
+  b.wing_width_m *= size;
+  b.body_area_m2 *= size * size;
+  b.mass_kg *= size * size * size;
+  b.planform.span_m *= size;
+  for (double& c : b.planform.chord_m) c *= size;
+  p.stroke.frequency_hz = frequency_hz;
+  return p;
+}
+
+// The grid's nodes over [lo, hi]: one when the range is a point, else three.
+std::vector<double> nodes(double lo, double hi) {
+  if (!(hi > lo)) return {lo};
+  return {lo, 0.5 * (lo + hi), hi};
+}
+
+// Linear weights of x between the nodes: the cell's index and fraction.
+std::pair<std::size_t, double> cell_of(const std::vector<double>& n, double x) {
+  if (n.size() == 1) return {0, 0.0};
+  std::size_t i = x < n[1] ? 0 : 1;
+  const double f = std::clamp((x - n[i]) / (n[i + 1] - n[i]), 0.0, 1.0);
+  return {i, f};
+}
+
+}  // namespace
+
+std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams& f) {
+  std::vector<FlockMember> members;
+  members.reserve(static_cast<std::size_t>(std::max(0, f.count)));
+  for (int k = 0; k < f.count; ++k) {
+    SeededRandom r = member_stream(f.seed, static_cast<std::size_t>(k));
+    FlockMember m;
+    m.size = r.uniform(f.size_min, f.size_max);
+    m.params = scaled(base, m.size, r.uniform(f.frequency_min_hz, f.frequency_max_hz));
+    m.params.stroke.phase_rad = 2.0 * std::numbers::pi * r.uniform(f.phase_min, f.phase_max);
+    m.start.x_m = r.uniform(-f.scatter_x_m, f.scatter_x_m);
+    m.start.y_m = r.uniform(-f.scatter_y_m, f.scatter_y_m);
+    m.start.z_m = r.uniform(-f.scatter_z_m, f.scatter_z_m);
+    members.push_back(m);
+  }
+  return members;
+}
+
+FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, unsigned threads) {
+  FlockTrim result;
+  if (members.empty()) return result;
+  const std::vector<double> sizes = nodes(f.size_min, f.size_max);
+  const std::vector<double> freqs = nodes(f.frequency_min_hz, f.frequency_max_hz);
+  result.grid_sizes = static_cast<int>(sizes.size());
+  result.grid_frequencies = static_cast<int>(freqs.size());
+  // The grid's trims, in parallel: each node is its own butterfly, phase 0.
+  std::vector<TrimResult> trims(sizes.size() * freqs.size());
+  FlightParams base = members.front().params;
+  const double base_size = members.front().size;
+  parallel_for(trims.size(), threads, [&](std::size_t i) {
+    FlightParams p = scaled(base, sizes[i / freqs.size()] / base_size, freqs[i % freqs.size()]);
+    p.stroke.phase_rad = 0.0;
+    trims[i] = trim_phi_up(p);
+    if (!trims[i].found)
+      throw std::runtime_error("flock: no level flight for size " +
+                               std::to_string(sizes[i / freqs.size()]) + " at " +
+                               std::to_string(freqs[i % freqs.size()]) + " Hz: " +
+                               trims[i].message);
+  });
+  for (const TrimResult& t : trims) result.simulations += t.simulations;
+  auto phi_at = [&](std::size_t s, std::size_t q) { return trims[s * freqs.size() + q].phi_up_deg; };
+  // Then each member's own: its stroke phase matters (eq. 7 leaves out the
+  // vertical speed, so only the body's small drag damps a climb, and the
+  // first beats' impulse carries on), so from the grid's bilinear guess one
+  // secant step on the member's own climb rate, at a 10x coarser step.
+  parallel_for(members.size(), threads, [&](std::size_t k) {
+    FlockMember& m = members[k];
+    const auto [s, fs] = cell_of(sizes, m.size);
+    const auto [q, fq] = cell_of(freqs, m.params.stroke.frequency_hz);
+    const std::size_t s1 = std::min(s + 1, sizes.size() - 1), q1 = std::min(q + 1, freqs.size() - 1);
+    const double guess = (1 - fs) * ((1 - fq) * phi_at(s, q) + fq * phi_at(s, q1)) +
+                         fs * ((1 - fq) * phi_at(s1, q) + fq * phi_at(s1, q1));
+    FlightParams coarse = m.params;
+    const double steps = coarse.simulation.duration_s / (10 * coarse.simulation.time_step_s);
+    if (std::abs(steps - std::round(steps)) < 1e-9) coarse.simulation.time_step_s *= 10;
+    constexpr double kDeltaDeg = 0.25;
+    const double r0 = level_flight_residual_m_s(coarse, guess);
+    const double r1 = level_flight_residual_m_s(coarse, guess + kDeltaDeg);
+    const double phi = r1 != r0 ? guess - r0 * kDeltaDeg / (r1 - r0) : guess;
+    m.params.stroke.phi_up_rad = deg_to_rad(phi);
+  });
+  result.simulations += 2 * static_cast<int>(members.size());
+  return result;
+}
+
+std::vector<FlightSummary> summarize_flock(const std::vector<FlockMember>& members,
+                                           unsigned threads) {
+  std::vector<FlightSummary> out(members.size());
+  parallel_for(members.size(), threads, [&](std::size_t k) {
+    const FlockMember& m = members[k];
+    out[k] = summarize_flight(make_flight_model(m.params), m.start);
+  });
+  return out;
+}
+
+}  // namespace papilio::physics

@@ -1,0 +1,27 @@
+#pragma once
+// A seeded stream of numbers that is the same on every machine and compiler:
+// splitmix64 (Steele, Lea, Flood 2014), mapped to doubles by hand, since
+// <random>'s distributions are implementation-defined. Flocks and turbulence
+// draw from it so a seed always makes the same scene.
+
+#include <cstdint>
+
+namespace papilio::physics {
+
+class SeededRandom {
+ public:
+  explicit SeededRandom(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace papilio::physics
