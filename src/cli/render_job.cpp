@@ -156,61 +156,61 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
   return s;
 }
 
-// One frame's image: its own pose, or the mean of its shutter's sub-frame
-// poses, each seen from its own point of the lens's aperture when the camera
-// has a depth of field (focused on the frame's body).
-Image render_frame(render::Renderer& renderer, const BoundModel& bound, const anim::Track& track,
-                   std::size_t index, const scene::FrameDrawList& draw,
-                   const scene::FrameSettings& frame) {
+// A frame's views: its own draw list, or one per sub-frame pose of its
+// shutter, each seen from its own point of the lens's aperture when the
+// camera has a depth of field (focused on the frame's body). Calls each(view)
+// in order; true when there were several, to be averaged.
+template <typename Each>
+bool for_each_view(const BoundModel& bound, const anim::Track& track, std::size_t index,
+                   const scene::FrameDrawList& draw, const scene::FrameSettings& frame,
+                   Each&& each) {
   const anim::Pose& pose = track.poses[index];
   const double radius = scene::aperture_radius_m(frame.camera.lens, draw.camera.vertical_fov_rad);
   const bool blur = !track.shutter_samples.empty();
-  if (!blur && radius == 0) return renderer.render(draw);
+  if (!blur && radius == 0) {
+    each(draw);
+    return false;
+  }
   const int count =
       blur ? static_cast<int>(track.shutter_samples[index].size()) : frame.camera.dof_samples;
   std::vector<scene::CameraView> lens_views;
   if (radius > 0)
     lens_views = scene::aperture_views(draw.camera, pose.body_position_m, radius, count);
-  std::vector<Image> sub_frames;
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();  // up to 64 sub-frames: a frame can take seconds
     const anim::Pose& sub = blur ? track.shutter_samples[index][static_cast<std::size_t>(k)] : pose;
     scene::FrameDrawList d =
         scene::build_frame(bound.model, bound.binding, track, sub, pose, frame);
     if (radius > 0) d.camera = lens_views[static_cast<std::size_t>(k)];
-    sub_frames.push_back(renderer.render(d));
+    each(d);
   }
-  return scene::average_images(sub_frames);
+  return true;
 }
 
-// render_frame's linear twin for EXR: the same sub-frames and lens views,
-// averaged in float.
+// One frame's image: its view, or the mean of its views in linear light.
+Image render_frame(render::Renderer& renderer, const BoundModel& bound, const anim::Track& track,
+                   std::size_t index, const scene::FrameDrawList& draw,
+                   const scene::FrameSettings& frame) {
+  std::vector<Image> views;
+  const bool averaged = for_each_view(bound, track, index, draw, frame, [&](const auto& d) {
+    views.push_back(renderer.render(d));
+  });
+  return averaged ? scene::average_images(views) : std::move(views.front());
+}
+
+// render_frame's linear twin for EXR: the same views, averaged in float.
 void render_linear_frame(render::Renderer& renderer, const BoundModel& bound,
                          const anim::Track& track, std::size_t index,
                          const scene::FrameDrawList& draw, const scene::FrameSettings& frame,
                          LinearImage& out) {
-  const anim::Pose& pose = track.poses[index];
-  const double radius = scene::aperture_radius_m(frame.camera.lens, draw.camera.vertical_fov_rad);
-  const bool blur = !track.shutter_samples.empty();
-  if (!blur && radius == 0) return renderer.render_linear(draw, out);
-  const int count =
-      blur ? static_cast<int>(track.shutter_samples[index].size()) : frame.camera.dof_samples;
-  std::vector<scene::CameraView> lens_views;
-  if (radius > 0)
-    lens_views = scene::aperture_views(draw.camera, pose.body_position_m, radius, count);
   LinearImage sub;
-  for (int k = 0; k < count; ++k) {
-    throw_if_stop_requested();
-    const anim::Pose& s = blur ? track.shutter_samples[index][static_cast<std::size_t>(k)] : pose;
-    scene::FrameDrawList d = scene::build_frame(bound.model, bound.binding, track, s, pose, frame);
-    if (radius > 0) d.camera = lens_views[static_cast<std::size_t>(k)];
+  int count = 0;
+  const bool averaged = for_each_view(bound, track, index, draw, frame, [&](const auto& d) {
+    if (count++ == 0) return renderer.render_linear(d, out);
     renderer.render_linear(d, sub);
-    if (k == 0) {
-      out = sub;
-    } else {
-      for (std::size_t i = 0; i < out.values.size(); ++i) out.values[i] += sub.values[i];
-    }
-  }
+    for (std::size_t i = 0; i < out.values.size(); ++i) out.values[i] += sub.values[i];
+  });
+  if (!averaged) return;
   const float inv = 1.0f / static_cast<float>(count);
   for (float& v : out.values) v *= inv;
 }
