@@ -5,6 +5,7 @@
 
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
+#include "base/input_error.h"
 #include "cli/clip_setup.h"
 #include "io/wind/wind_file.h"
 #include "scene/wing_planform.h"
@@ -45,6 +46,10 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file) {
+  if (scene.flock.count > 0)
+    throw InputError("flock.count = " + std::to_string(scene.flock.count) +
+                     ": only `papilio simulate` flies a flock so far; render, export and plan "
+                     "take one butterfly (set flock.count = 0)");
   if (controls_file.empty() && scene.path) {
     const PlannedFlight planned = plan_scene_flight(scene);
     return physics::make_flight_model(planned.flight, planned.plan.schedule);

@@ -1,5 +1,9 @@
 // papilio simulate: run the flight, write the trajectory, print a summary.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
 #include "cli/commands.h"
@@ -9,6 +13,7 @@
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "physics/flock.h"
 
 namespace papilio::cli {
 namespace {
@@ -24,8 +29,55 @@ struct SimulateOptions {
   std::int64_t stride = 1;
 };
 
+// [flock]: every member made, trimmed for level flight and flown (physics/flock.h).
+int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
+  if (!o.controls.empty() || !o.out.empty() || config.path)
+    throw InputError("flock.count = " + std::to_string(config.flock.count) +
+                     ": simulate reports the flock; --controls, --out and a [path] fly one "
+                     "butterfly so far (set flock.count = 0)");
+  std::vector<physics::FlockMember> members =
+      physics::make_flock(scene_flight_params(config), config.flock);
+  const physics::FlockTrim trim = physics::trim_flock(members, config.flock);
+  const std::vector<physics::FlightSummary> runs = physics::summarize_flock(members);
+  double slowest = 1e300, fastest = -1e300, mean = 0, worst_climb = 0;
+  for (const physics::FlightSummary& r : runs) {
+    slowest = std::min(slowest, r.mean_forward_speed_m_s);
+    fastest = std::max(fastest, r.mean_forward_speed_m_s);
+    mean += r.mean_forward_speed_m_s / static_cast<double>(runs.size());
+    worst_climb = std::max(worst_climb, std::abs(r.mean_climb_rate_m_s));
+  }
+  if (o.summary) {
+    nlohmann::ordered_json j;
+    j["count"] = config.flock.count;
+    j["seed"] = config.flock.seed;
+    j["trim"] = {{"grid_sizes", trim.grid_sizes},
+                 {"grid_frequencies", trim.grid_frequencies},
+                 {"simulations", trim.simulations}};
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const physics::FlockMember& m = members[k];
+      j["members"].push_back(
+          {{"size", m.size},
+           {"frequency_hz", m.params.stroke.frequency_hz},
+           {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
+           {"phi_up_deg", physics::rad_to_deg(m.params.stroke.phi_up_rad)},
+           {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
+           {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
+           {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "flew a flock of " << runs.size() << " for " << runs.front().final_t_s
+            << " s, each trimmed for level flight (" << trim.simulations << " simulations)\n"
+            << "mean forward speed (second half): " << mean * 100 << " cm/s (" << slowest * 100
+            << " to " << fastest * 100 << ")\n"
+            << "largest mean climb rate (second half): " << worst_climb * 100 << " cm/s\n";
+  return 0;
+}
+
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
+  if (config.flock.count > 0) return run_flock(config, o);
   const physics::FlightModel model = flight_for(config, o.controls);
   physics::FlightSummary s;
   if (!o.out.empty()) {

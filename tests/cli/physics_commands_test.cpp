@@ -1,6 +1,8 @@
 // The physics commands from the outside: output formats, exit codes, messages.
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -151,6 +153,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --set air.turbulence_scale_m=0", "air.turbulence_scale_m"},
         BadInput{"simulate --set air.turbulence_seed=-3", "air.turbulence_seed"},
         BadInput{"simulate --set air.wind_file=/nonexistent/wind.csv", "/nonexistent/wind.csv"},
+        BadInput{"simulate --set flock.count=10001", "flock.count"},
+        BadInput{"simulate --set flock.size_range=[1.2,0.9]", "0.2 <= lo <= hi <= 5"},
+        BadInput{"simulate --set flock.phase_range=[0,2]", "flock.phase_range"},
+        BadInput{"simulate --set flock.scatter_m=[-1,0,0]", "flock.scatter_m"},
+        BadInput{"simulate --set flock.count=3 --out x.csv", "fly one butterfly so far"},
+        BadInput{"export --set flock.count=3 --format glb --out x.glb", "only `papilio simulate`"},
         BadInput{"simulate --stride 0 --out x.csv", "--stride"},
         BadInput{"simulate --set simulation.duration_s=1000 --out x.csv", "with --stride N"}));
 
@@ -234,6 +242,23 @@ TEST(SimulateCommand, TheWorkedOwnWingsSceneFliesLevel) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["mean_climb_rate_m_s"].get<double>(), 0.0, 0.01);
   EXPECT_NEAR(j["mean_forward_speed_m_s"].get<double>(), 3.14, 0.01);
+}
+
+// --set flock.count on the default scene: that many butterflies, each trimmed
+// level for its own size, and the same flock from the same seed.
+TEST(SimulateCommand, AFlockOnTheDefaultSceneFliesLevelEachAtItsOwnSize) {
+  const CommandResult r = run_papilio("simulate --summary --set flock.count=12");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["members"].size(), 12u);
+  double smallest = 10, largest = 0;
+  for (const auto& m : j["members"]) {
+    EXPECT_LT(std::abs(m["mean_climb_rate_m_s"].get<double>()), 0.01);  // level: MODEL.md §7
+    smallest = std::min(smallest, m["size"].get<double>());
+    largest = std::max(largest, m["size"].get<double>());
+  }
+  EXPECT_GT(largest - smallest, 0.05) << "the sizes vary";
+  EXPECT_EQ(run_papilio("simulate --summary --set flock.count=12").out, r.out);
 }
 
 // README "Wind"'s worked scene flies, its series found beside it.

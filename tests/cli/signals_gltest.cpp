@@ -131,6 +131,15 @@ TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
   EXPECT_TRUE(names_in(dir).empty()) << names_in(dir).front();
 }
 
+TEST(SignalsGLTest, AFlockStopsOnEveryThreadWithinASecond) {
+  const fs::path dir = fresh_folder("signals", "flock");
+  // 10,000 butterflies: a minute and more of computing on two cores.
+  const Stopped s = run_and_signal(dir, {"simulate", "--set", "flock.count=10000"}, SIGTERM,
+                                   std::chrono::milliseconds(1500));
+  EXPECT_EQ(s.exit_code, 143);
+  EXPECT_LT(s.seconds_to_exit, 1.0) << "each thread checks every 4096 steps (~0.3 ms)";
+}
+
 TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
   const fs::path dir = fresh_folder("signals", "export");
   // The largest export allowed, 200,000 keys (about a second and a half in all), stopped at

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "physics/flock.h"
 #include "physics/params.h"
 #include "plan/path.h"
 #include "scene/frame_builder.h"
@@ -58,6 +59,8 @@ struct SceneConfig {
   // air.wind_file: a wind time series (io/wind/wind_file.h), read into
   // flight.air.wind.series when the flight is set up; relative to source_dir.
   std::string wind_file;
+  // [flock]: count > 0 makes that many butterflies from this one (physics/flock.h).
+  physics::FlockParams flock;
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

@@ -314,6 +314,60 @@ std::optional<double> number_in(const toml::table& t, const char* key, double lo
   return v;
 }
 
+// A [lo, hi] pair within [min, max] (lo <= hi).
+std::optional<std::pair<double, double>> range_of(const toml::node& n, double min, double max) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 2) return std::nullopt;
+  const auto lo = number_of(*a->get(0)), hi = number_of(*a->get(1));
+  if (!lo || !hi || !std::isfinite(*lo) || !std::isfinite(*hi) || *lo < min || *hi > max ||
+      *lo > *hi)
+    return std::nullopt;
+  return std::pair{*lo, *hi};
+}
+
+SceneKey range_key(std::string name, std::string allowed, double min, double max,
+                   std::function<void(SceneConfig&, double, double)> set) {
+  return {std::move(name), std::move(allowed),
+          [min, max, set](const toml::node& n, SceneConfig& c) {
+            const auto r = range_of(n, min, max);
+            if (!r) return false;
+            set(c, r->first, r->second);
+            return true;
+          }};
+}
+
+// Group flight (physics/flock.h).
+void add_flock_keys(std::vector<SceneKey>& k) {
+  k.push_back(int_key("flock.count", 0, physics::kMaxFlockCount,
+                      [](SceneConfig& c, int v) { c.flock.count = v; }));
+  k.push_back(int_key("flock.seed", 0, 2147483647, [](SceneConfig& c, int v) {
+    c.flock.seed = static_cast<std::uint64_t>(v);
+  }));
+  k.push_back(range_key("flock.size_range", "[lo, hi] with 0.2 <= lo <= hi <= 5 (scale factors)",
+                        0.2, 5.0, [](SceneConfig& c, double lo, double hi) {
+                          c.flock.size_min = lo;
+                          c.flock.size_max = hi;
+                        }));
+  k.push_back(range_key("flock.frequency_range_hz", "[lo, hi] with 0.1 <= lo <= hi <= 1000 (Hz)",
+                        0.1, 1000.0, [](SceneConfig& c, double lo, double hi) {
+                          c.flock.frequency_min_hz = lo;
+                          c.flock.frequency_max_hz = hi;
+                        }));
+  k.push_back(range_key("flock.phase_range", "[lo, hi] with 0 <= lo <= hi <= 1 (stroke periods)",
+                        0.0, 1.0, [](SceneConfig& c, double lo, double hi) {
+                          c.flock.phase_min = lo;
+                          c.flock.phase_max = hi;
+                        }));
+  k.push_back(vec3_key("flock.scatter_m", "an array [x, y, z] of numbers in [0, 1e4] (m)",
+                       [](glm::dvec3 v) { return v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x <= 1e4 &&
+                                                 v.y <= 1e4 && v.z <= 1e4; },
+                       [](SceneConfig& c, glm::dvec3 v) {
+                         c.flock.scatter_x_m = v.x;
+                         c.flock.scatter_y_m = v.y;
+                         c.flock.scatter_z_m = v.z;
+                       }));
+}
+
 // The air's motion (MODEL.md §8 "Wind", physics/wind.h).
 void add_wind_keys(std::vector<SceneKey>& k) {
   k.push_back({"air.wind_m_s", "an array [x, y, z] of numbers within +-100 m/s",
@@ -384,6 +438,7 @@ const std::vector<SceneKey>& scene_key_table() {
                            "a finite number (0 gives the paper's printed eq. 11)", any_finite,
                            [](SceneConfig& c, double v) { c.flight.air.gravity_m_s2 = v; }));
     add_wind_keys(k);
+    add_flock_keys(k);
     k.push_back(number_key("butterfly.mass_kg", pos, positive,
                            [](SceneConfig& c, double v) { c.flight.butterfly.mass_kg = v; }));
     k.push_back(number_key("butterfly.wing_length_m", pos, positive,
