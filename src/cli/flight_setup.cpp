@@ -11,6 +11,17 @@
 #include "scene/wing_planform.h"
 
 namespace papilio::cli {
+namespace {
+
+// One butterfly's commands, until flocks are drawn, exported and planned.
+void refuse_flock(const io::SceneConfig& scene) {
+  if (scene.flock.count > 0)
+    throw InputError("flock.count = " + std::to_string(scene.flock.count) +
+                     ": only `papilio simulate` flies a flock so far; render, export and plan "
+                     "take one butterfly (set flock.count = 0)");
+}
+
+}  // namespace
 
 physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
   physics::FlightParams p = scene.flight;
@@ -29,6 +40,7 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
 }
 
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
+  refuse_flock(scene);
   PlannedFlight p;
   p.flight = scene_flight_params(scene);
   p.path = scene.path.value();
@@ -46,10 +58,7 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file) {
-  if (scene.flock.count > 0)
-    throw InputError("flock.count = " + std::to_string(scene.flock.count) +
-                     ": only `papilio simulate` flies a flock so far; render, export and plan "
-                     "take one butterfly (set flock.count = 0)");
+  refuse_flock(scene);
   if (controls_file.empty() && scene.path) {
     const PlannedFlight planned = plan_scene_flight(scene);
     return physics::make_flight_model(planned.flight, planned.plan.schedule);

@@ -35,6 +35,14 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
                      ": simulate reports the flock; --controls, --out and a [path] fly one "
                      "butterfly so far (set flock.count = 0)");
+  // Every member's run in all: ~7 minutes on two cores at most.
+  constexpr double kMaxFlockSteps = 1e10;
+  const double steps = static_cast<double>(config.flock.count) *
+                       static_cast<double>(physics::step_count(config.flight.simulation));
+  if (steps > kMaxFlockSteps)
+    throw InputError("flock.count x the run's RK4 steps = " + std::to_string(steps) +
+                     "; a flock runs at most 1e10 steps in all (lower flock.count or "
+                     "simulation.duration_s)");
   std::vector<physics::FlockMember> members =
       physics::make_flock(scene_flight_params(config), config.flock);
   const physics::FlockTrim trim = physics::trim_flock(members, config.flock);

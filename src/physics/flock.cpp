@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "base/input_error.h"
 #include "physics/parallel_for.h"
 #include "physics/seeded_random.h"
 #include "physics/trim.h"
@@ -47,14 +48,22 @@ std::pair<std::size_t, double> cell_of(const std::vector<double>& n, double x) {
 
 }  // namespace
 
+std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
+                                                   const FlockParams& f) {
+  if (std::isnan(f.frequency_min_hz) || std::isnan(f.frequency_max_hz))
+    return {0.95 * base.stroke.frequency_hz, 1.05 * base.stroke.frequency_hz};
+  return {f.frequency_min_hz, f.frequency_max_hz};
+}
+
 std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams& f) {
+  const auto [f_lo, f_hi] = flock_frequency_range_hz(base, f);
   std::vector<FlockMember> members;
   members.reserve(static_cast<std::size_t>(std::max(0, f.count)));
   for (int k = 0; k < f.count; ++k) {
     SeededRandom r = member_stream(f.seed, static_cast<std::size_t>(k));
     FlockMember m;
     m.size = r.uniform(f.size_min, f.size_max);
-    m.params = scaled(base, m.size, r.uniform(f.frequency_min_hz, f.frequency_max_hz));
+    m.params = scaled(base, m.size, r.uniform(f_lo, f_hi));
     m.params.stroke.phase_rad = 2.0 * std::numbers::pi * r.uniform(f.phase_min, f.phase_max);
     m.start.x_m = r.uniform(-f.scatter_x_m, f.scatter_x_m);
     m.start.y_m = r.uniform(-f.scatter_y_m, f.scatter_y_m);
@@ -68,7 +77,16 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
   FlockTrim result;
   if (members.empty()) return result;
   const std::vector<double> sizes = nodes(f.size_min, f.size_max);
-  const std::vector<double> freqs = nodes(f.frequency_min_hz, f.frequency_max_hz);
+  // The members' own frequencies came from this range (make_flock).
+  const auto [f_lo, f_hi] = [&] {
+    double lo = 1e300, hi = -1e300;
+    for (const FlockMember& m : members) {
+      lo = std::min(lo, m.params.stroke.frequency_hz);
+      hi = std::max(hi, m.params.stroke.frequency_hz);
+    }
+    return std::pair{lo, hi};
+  }();
+  const std::vector<double> freqs = nodes(f_lo, f_hi);
   result.grid_sizes = static_cast<int>(sizes.size());
   result.grid_frequencies = static_cast<int>(freqs.size());
   // The grid's trims, in parallel: each node is its own butterfly, phase 0.
@@ -80,10 +98,11 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
     p.stroke.phase_rad = 0.0;
     trims[i] = trim_phi_up(p);
     if (!trims[i].found)
-      throw std::runtime_error("flock: no level flight for size " +
-                               std::to_string(sizes[i / freqs.size()]) + " at " +
-                               std::to_string(freqs[i % freqs.size()]) + " Hz: " +
-                               trims[i].message);
+      throw InputError("flock.size_range and flock.frequency_range_hz: a butterfly of size " +
+                       std::to_string(sizes[i / freqs.size()]) + " at " +
+                       std::to_string(freqs[i % freqs.size()]) +
+                       " Hz has no level flight (" + trims[i].message +
+                       "); narrow the ranges");
   });
   for (const TrimResult& t : trims) result.simulations += t.simulations;
   auto phi_at = [&](std::size_t s, std::size_t q) { return trims[s * freqs.size() + q].phi_up_deg; };
@@ -98,14 +117,24 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
     const std::size_t s1 = std::min(s + 1, sizes.size() - 1), q1 = std::min(q + 1, freqs.size() - 1);
     const double guess = (1 - fs) * ((1 - fq) * phi_at(s, q) + fq * phi_at(s, q1)) +
                          fs * ((1 - fq) * phi_at(s1, q) + fq * phi_at(s1, q1));
+    // Coarser only while a beat keeps 100 steps, and only by whole steps.
     FlightParams coarse = m.params;
-    const double steps = coarse.simulation.duration_s / (10 * coarse.simulation.time_step_s);
-    if (std::abs(steps - std::round(steps)) < 1e-9) coarse.simulation.time_step_s *= 10;
+    const double h10 = 10 * coarse.simulation.time_step_s;
+    const double steps = coarse.simulation.duration_s / h10;
+    if (std::abs(steps - std::round(steps)) < 1e-9 &&
+        1.0 / (coarse.stroke.frequency_hz * h10) >= 100.0)
+      coarse.simulation.time_step_s = h10;
+    // From the member's own start: turbulence differs from place to place.
+    auto climb = [&](double phi_deg) {
+      FlightParams q = coarse;
+      q.stroke.phi_up_rad = deg_to_rad(phi_deg);
+      return summarize_flight(make_flight_model(q), m.start).mean_climb_rate_m_s;
+    };
     constexpr double kDeltaDeg = 0.25;
-    const double r0 = level_flight_residual_m_s(coarse, guess);
-    const double r1 = level_flight_residual_m_s(coarse, guess + kDeltaDeg);
+    const double r0 = climb(guess);
+    const double r1 = climb(guess + kDeltaDeg);
     const double phi = r1 != r0 ? guess - r0 * kDeltaDeg / (r1 - r0) : guess;
-    m.params.stroke.phi_up_rad = deg_to_rad(phi);
+    m.params.stroke.phi_up_rad = deg_to_rad(std::clamp(phi, -90.0, 90.0));  // the key's range
   });
   result.simulations += 2 * static_cast<int>(members.size());
   return result;

@@ -7,6 +7,7 @@
 // start scattered about the scene's, and its own φ_up for level flight.
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "physics/params.h"
@@ -20,7 +21,9 @@ struct FlockParams {
   int count = 0;
   std::uint64_t seed = 1;
   double size_min = 0.9, size_max = 1.1;  // geometric scale of the scene's butterfly
-  double frequency_min_hz = 9.5, frequency_max_hz = 10.5;
+  // Unset (NaN): the scene's frequency ± 5 %.
+  double frequency_min_hz = std::numeric_limits<double>::quiet_NaN();
+  double frequency_max_hz = std::numeric_limits<double>::quiet_NaN();
   double phase_min = 0.0, phase_max = 1.0;  // of a stroke period
   double scatter_x_m = 1.0, scatter_y_m = 0.3, scatter_z_m = 1.0;  // start within ± these
 };
@@ -35,6 +38,10 @@ struct FlockMember {
 // whatever the count. φ_up is the base's until trim_flock sets it.
 std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams& flock);
 
+// The frequency range the flock draws from: its own, or the base's ± 5 %.
+std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
+                                                   const FlockParams& flock);
+
 // Each member's φ_up for level flight (MODEL.md §7's "level": the mean climb
 // over the run's second half is 0): trimmed exactly at the nodes of a grid
 // over the flock's size and frequency ranges (phase 0); from the grid's
@@ -44,6 +51,8 @@ struct FlockTrim {
   int grid_sizes = 0, grid_frequencies = 0;
   int simulations = 0;
 };
+// InputError (naming flock.size_range and flock.frequency_range_hz) when a
+// corner of the ranges has no level flight.
 FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& flock,
                      unsigned threads = 0);
 

@@ -33,7 +33,15 @@ void parallel_for(std::size_t count, unsigned threads, Fn&& fn) {
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  pool.reserve(threads);
+  try {
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  } catch (...) {
+    // No thread to be had: stop the ones started, join them, then report.
+    failed = true;
+    for (std::thread& t : pool) t.join();
+    throw;
+  }
   work();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)

@@ -159,6 +159,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --set flock.scatter_m=[-1,0,0]", "flock.scatter_m"},
         BadInput{"simulate --set flock.count=3 --out x.csv", "fly one butterfly so far"},
         BadInput{"export --set flock.count=3 --format glb --out x.glb", "only `papilio simulate`"},
+        BadInput{"simulate --set flock.count=10000 --set simulation.duration_s=1000",
+                 "at most 1e10 steps in all"},
+        BadInput{"simulate --set flock.count=2 --set flock.frequency_range_hz=[2,2.1]",
+                 "flock.size_range and flock.frequency_range_hz"},
         BadInput{"simulate --stride 0 --out x.csv", "--stride"},
         BadInput{"simulate --set simulation.duration_s=1000 --out x.csv", "with --stride N"}));
 
@@ -259,6 +263,17 @@ TEST(SimulateCommand, AFlockOnTheDefaultSceneFliesLevelEachAtItsOwnSize) {
   }
   EXPECT_GT(largest - smallest, 0.05) << "the sizes vary";
   EXPECT_EQ(run_papilio("simulate --summary --set flock.count=12").out, r.out);
+}
+
+// plan takes one butterfly so far: a flock on a scene with a path is refused.
+TEST(PlanCommand, AFlockIsRefusedNamingFlockCount) {
+  const fs::path scene = scratch("flock_path/scene.toml");
+  fs::create_directories(scene.parent_path());
+  std::ofstream(scene) << "[flock]\ncount = 3\n[[path.waypoint]]\nposition_m = [0, 0, 6]\n";
+  const CommandResult r = run_papilio("plan --scene " + scene.string() + " --out " +
+                                      (scene.parent_path() / "c.csv").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("flock.count = 3: only `papilio simulate`"), std::string::npos) << r.err;
 }
 
 // README "Wind"'s worked scene flies, its series found beside it.

@@ -30,6 +30,18 @@ struct Stopped {
   double seconds_to_exit = 0;
 };
 
+// Whether process `pid` has a handler for `signal_number` (/proc's SigCgt mask).
+bool catches(pid_t pid, int signal_number) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (signal_number - 1)) & 1u;
+    }
+  return false;
+}
+
 // Starts papilio with `args` in `dir`, waits until `ready` (polled; 60 s at
 // most), sends `signal_number` and times the exit.
 Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
@@ -45,7 +57,10 @@ Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args
     ::_exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!ready() && std::chrono::steady_clock::now() < deadline)
+  // Ready, and past its start-up: the stop handler is installed (a signal
+  // before that ends a process that has written nothing, but not with 130/143;
+  // on a loaded machine loading the libraries alone can take 100 ms).
+  while ((!ready() || !catches(pid, signal_number)) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const auto sent = std::chrono::steady_clock::now();
   ::kill(pid, signal_number);

@@ -32,6 +32,15 @@ TEST(Flock, ASeedMakesTheSameMembersWhateverTheCount) {
     EXPECT_EQ(few[k].params.stroke.frequency_hz, many[k].params.stroke.frequency_hz);
     EXPECT_EQ(few[k].start.x_m, many[k].start.x_m);
   }
+  // Unset, the frequencies spread 5 % about the scene's own.
+  FlockParams plain;
+  plain.count = 20;
+  FlightParams at12 = paper_defaults();
+  at12.stroke.frequency_hz = 12.0;
+  for (const FlockMember& m : make_flock(at12, plain)) {
+    EXPECT_GE(m.params.stroke.frequency_hz, 0.95 * 12.0);
+    EXPECT_LT(m.params.stroke.frequency_hz, 1.05 * 12.0);
+  }
   FlockParams other = varied(5);
   other.seed = 2027;
   EXPECT_NE(make_flock(paper_defaults(), other)[0].size, few[0].size);
@@ -80,8 +89,13 @@ TEST(Flock, EveryMemberIsTrimmedToLevelFlightForItsOwnSize) {
   EXPECT_GT(raw_worst, 0.1);
 }
 
-TEST(Flock, TheRunsAreTheSameOnOneThreadAndOnMany) {
+TEST(Flock, TheTrimsAndRunsAreTheSameOnOneThreadAndOnMany) {
   std::vector<FlockMember> members = make_flock(paper_defaults(), varied(6));
+  std::vector<FlockMember> again = members;
+  trim_flock(members, varied(6), 1);
+  trim_flock(again, varied(6), 3);
+  for (std::size_t k = 0; k < members.size(); ++k)
+    EXPECT_EQ(members[k].params.stroke.phi_up_rad, again[k].params.stroke.phi_up_rad);
   const auto one = summarize_flock(members, 1);
   const auto three = summarize_flock(members, 3);
   for (std::size_t k = 0; k < members.size(); ++k) {
