@@ -47,6 +47,13 @@ struct Model {
   std::vector<Image> textures;  // sRGB colour, as in PNG/glTF
 };
 
+// Whether `node` is `ancestor` or lies below it.
+inline bool is_under(const Model& model, int node, int ancestor) {
+  for (int n = node; n >= 0; n = model.nodes[static_cast<std::size_t>(n)].parent)
+    if (n == ancestor) return true;
+  return false;
+}
+
 // Which nodes the animation drives ([model] section of the scene).
 struct ModelBinding {
   int body = -1;

@@ -8,12 +8,6 @@
 namespace papilio::scene {
 namespace {
 
-bool under(const Model& model, int node, int ancestor) {
-  for (int n = node; n >= 0; n = model.nodes[static_cast<std::size_t>(n)].parent)
-    if (n == ancestor) return true;
-  return false;
-}
-
 }  // namespace
 
 double wingspan_m(const Model& model, const ModelBinding& binding) {
@@ -22,7 +16,7 @@ double wingspan_m(const Model& model, const ModelBinding& binding) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const int node = static_cast<int>(n);
-    if (wings && !under(model, node, binding.left_wing) && !under(model, node, binding.right_wing))
+    if (wings && !is_under(model, node, binding.left_wing) && !is_under(model, node, binding.right_wing))
       continue;
     for (int mesh : model.nodes[n].meshes)
       for (const Vertex& v : model.meshes[static_cast<std::size_t>(mesh)].vertices) {

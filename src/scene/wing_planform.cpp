@@ -12,12 +12,6 @@
 namespace papilio::scene {
 namespace {
 
-bool under(const Model& model, int node, int ancestor) {
-  for (int n = node; n >= 0; n = model.nodes[static_cast<std::size_t>(n)].parent)
-    if (n == ancestor) return true;
-  return false;
-}
-
 // A wing triangle on the wing plane: (span from the hinge, along the body)
 // with its texture coordinates.
 struct FlatTriangle {
@@ -47,7 +41,7 @@ std::vector<FlatTriangle> flat_triangles(const Model& model, int wing, double si
   const glm::dvec3 hinge(world[static_cast<std::size_t>(wing)][3]);
   std::vector<FlatTriangle> out;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
-    if (!under(model, static_cast<int>(n), wing)) continue;
+    if (!is_under(model, static_cast<int>(n), wing)) continue;
     const glm::dmat4 to_world(world[n]);
     for (int mesh_index : model.nodes[n].meshes) {
       const Mesh& mesh = model.meshes[static_cast<std::size_t>(mesh_index)];

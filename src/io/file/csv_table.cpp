@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 #include "base/input_error.h"
 
@@ -76,6 +77,15 @@ double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
                      std::string(table.header[column]) + "' must be a finite number, got " +
                      quoted(text));
   return value;
+}
+
+double csv_within(double v, double lo, double hi, std::string_view what, const std::string& where) {
+  if (v < lo || v > hi) {
+    std::ostringstream s;
+    s << where << what << " must be in [" << lo << ", " << hi << "], got " << v;
+    throw InputError(s.str());
+  }
+  return v;
 }
 
 std::size_t csv_column(const CsvTable& table, std::string_view name, std::string_view source,

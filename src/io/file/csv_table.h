@@ -31,6 +31,10 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::size_t m
 double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
                   std::string_view source);
 
+// v itself when lo <= v <= hi; else InputError "<where><what> must be in
+// [lo, hi], got v" (where: "file:line: ").
+double csv_within(double v, double lo, double hi, std::string_view what, const std::string& where);
+
 // The index of the header's column `name`; InputError naming source, the
 // columns the file should have (`expected`, as "t,x,y,z") and the header it has.
 std::size_t csv_column(const CsvTable& table, std::string_view name, std::string_view source,

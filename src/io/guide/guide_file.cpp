@@ -25,15 +25,6 @@ std::size_t column(const CsvTable& table, std::string_view name, std::string_vie
   return csv_column(table, name, source, "a guide has columns t,x,y,z");
 }
 
-double bounded(double v, double lo, double hi, std::string_view what, const std::string& where) {
-  if (v < lo || v > hi) {
-    std::ostringstream s;
-    s << where << what << " must be in [" << lo << ", " << hi << "], got " << v;
-    throw InputError(s.str());
-  }
-  return v;
-}
-
 std::string guide_location(const std::filesystem::path& file, const std::string& node) {
   return file.string() + " node '" + node + "'";
 }
@@ -51,13 +42,13 @@ std::vector<plan::GuideKey> parse_guide_csv(std::string_view text, std::string_v
     const CsvRow& row = table.rows[i];
     const std::string where = std::string(source) + ":" + std::to_string(row.line) + ": ";
     plan::GuideKey k;
-    k.t_s = bounded(csv_number(row, t, table, source), 0, plan::kMaxPathDurationS, "t", where);
+    k.t_s = csv_within(csv_number(row, t, table, source), 0, plan::kMaxPathDurationS, "t", where);
     k.position_m.x =
-        bounded(csv_number(row, x, table, source), -kMaxCoordinateM, kMaxCoordinateM, "x", where);
+        csv_within(csv_number(row, x, table, source), -kMaxCoordinateM, kMaxCoordinateM, "x", where);
     k.position_m.y =
-        bounded(csv_number(row, y, table, source), -kMaxCoordinateM, kMaxCoordinateM, "y", where);
+        csv_within(csv_number(row, y, table, source), -kMaxCoordinateM, kMaxCoordinateM, "y", where);
     k.position_m.z =
-        bounded(csv_number(row, z, table, source), -kMaxCoordinateM, kMaxCoordinateM, "z", where);
+        csv_within(csv_number(row, z, table, source), -kMaxCoordinateM, kMaxCoordinateM, "z", where);
     keys.push_back(k);
   }
   return keys;
@@ -118,9 +109,9 @@ std::vector<plan::GuideKey> read_guide_node(const std::filesystem::path& file,
     k.t_s = tick / animation->mTicksPerSecond;
     k.position_m = glm::dvec3(world[3]);
     const std::string at = where + " key " + std::to_string(i + 1) + ": ";
-    bounded(k.t_s, 0, plan::kMaxPathDurationS, "t (s)", at);
+    csv_within(k.t_s, 0, plan::kMaxPathDurationS, "t (s)", at);
     for (int c = 0; c < 3; ++c)
-      bounded(k.position_m[c], -kMaxCoordinateM, kMaxCoordinateM, "the position (m)", at);
+      csv_within(k.position_m[c], -kMaxCoordinateM, kMaxCoordinateM, "the position (m)", at);
     keys.push_back(k);
   }
   return keys;

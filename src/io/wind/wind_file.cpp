@@ -16,15 +16,6 @@ constexpr double kMaxWindTimeS = 1e5;
 constexpr double kMaxWindM_S = 100.0;  // as air.wind_m_s
 constexpr std::string_view kColumns = "a wind file has columns t,x,y,z";
 
-double within(double v, double lo, double hi, std::string_view what, const std::string& where) {
-  if (v < lo || v > hi) {
-    std::ostringstream s;
-    s << where << what << " must be in [" << lo << ", " << hi << "], got " << v;
-    throw InputError(s.str());
-  }
-  return v;
-}
-
 }  // namespace
 
 std::vector<physics::WindKey> parse_wind_csv(std::string_view text, std::string_view source) {
@@ -43,18 +34,18 @@ std::vector<physics::WindKey> parse_wind_csv(std::string_view text, std::string_
     const CsvRow& row = table.rows[i];
     const std::string where = std::string(source) + ":" + std::to_string(row.line) + ": ";
     physics::WindKey k;
-    k.t_s = within(csv_number(row, t, table, source), 0.0, kMaxWindTimeS, "t (s)", where);
+    k.t_s = csv_within(csv_number(row, t, table, source), 0.0, kMaxWindTimeS, "t (s)", where);
     if (!keys.empty() && k.t_s <= keys.back().t_s) {
       std::ostringstream s;
       s << where << "t must increase from row to row; " << k.t_s << " s follows "
         << keys.back().t_s << " s";
       throw InputError(s.str());
     }
-    k.wind.x_m_s = within(csv_number(row, x, table, source), -kMaxWindM_S, kMaxWindM_S,
+    k.wind.x_m_s = csv_within(csv_number(row, x, table, source), -kMaxWindM_S, kMaxWindM_S,
                           "x (m/s)", where);
-    k.wind.y_m_s = within(csv_number(row, y, table, source), -kMaxWindM_S, kMaxWindM_S,
+    k.wind.y_m_s = csv_within(csv_number(row, y, table, source), -kMaxWindM_S, kMaxWindM_S,
                           "y (m/s)", where);
-    k.wind.z_m_s = within(csv_number(row, z, table, source), -kMaxWindM_S, kMaxWindM_S,
+    k.wind.z_m_s = csv_within(csv_number(row, z, table, source), -kMaxWindM_S, kMaxWindM_S,
                           "z (m/s)", where);
     keys.push_back(k);
   }
