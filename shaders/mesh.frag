@@ -2,6 +2,7 @@
 in vec3 v_normal;
 in vec2 v_uv;
 in vec3 v_world_m;
+flat in vec3 v_tint;  // the instance's, multiplies the material
 
 uniform vec4 u_base_color;     // linear RGB + alpha
 uniform bool u_use_texture;
@@ -59,6 +60,7 @@ out vec4 o_color;
 void main() {
   vec4 color = u_base_color;
   if (u_use_texture) color *= texture(u_albedo, v_uv);
+  color.rgb *= v_tint;
   if (color.a < u_alpha_cutoff) discard;
   float len = length(v_normal);
   vec3 n = len > 1e-8 ? v_normal / len : vec3(0.0, 1.0, 0.0);

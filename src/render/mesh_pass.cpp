@@ -1,7 +1,5 @@
 #include "render/mesh_pass.h"
 
-#include <glm/gtc/matrix_inverse.hpp>
-
 namespace papilio::render::detail {
 namespace {
 constexpr int kAlbedoUnit = 0;
@@ -40,8 +38,6 @@ MeshPass::MeshPass()
     : lit_("mesh", {{GL_VERTEX_SHADER, {"mesh.vert"}},
                     {GL_FRAGMENT_SHADER, {"lighting.glsl", "mesh.frag"}}}),
       lighting_(lit_),
-      model_to_world_(lit_.uniform("u_model_to_world")),
-      normal_to_world_(lit_.uniform("u_normal_to_world")),
       world_to_clip_(lit_.uniform("u_world_to_clip")),
       base_color_(lit_.uniform("u_base_color")),
       use_texture_(lit_.uniform("u_use_texture")),
@@ -56,7 +52,6 @@ MeshPass::MeshPass()
       self_offset_m_(lit_.uniform("u_self_offset_m")),
       shadow_("shadow",
               {{GL_VERTEX_SHADER, {"shadow.vert"}}, {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
-      shadow_model_to_world_(shadow_.uniform("u_model_to_world")),
       shadow_world_to_light_(shadow_.uniform("u_world_to_light_clip")),
       shadow_base_alpha_(shadow_.uniform("u_base_alpha")),
       shadow_use_texture_(shadow_.uniform("u_use_texture")),
@@ -70,7 +65,7 @@ MeshPass::MeshPass()
 }
 
 void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                                   const glm::mat4& world_to_light_clip, bool self_map) const {
+                                   const glm::mat4& world_to_light_clip, bool self_map) {
   shadow_.use();
   set_uniform(shadow_world_to_light_, world_to_light_clip);
   if (self_map) {
@@ -79,23 +74,21 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
   }
   // Both faces cast: wings are thin and seen by the sun from either side.
   glDisable(GL_CULL_FACE);
-  for (const scene::DrawItem& item : frame.items) {
-    const GpuMesh& mesh = model.mesh(item.mesh);
-    if (mesh.index_count == 0) continue;
+  for (const InstanceGroup& group : instances_.fill(model, frame, world_to_light_clip)) {
+    const GpuMesh& mesh = model.mesh(group.mesh);
     const scene::Material& material = model.material(mesh.material);
-    set_uniform(shadow_model_to_world_, item.model_to_world);
     set_uniform(shadow_base_alpha_, material.base_color.a);
     set_uniform(shadow_use_texture_, material.texture >= 0 ? 1 : 0);
     set_uniform(shadow_alpha_cutoff_, material.alpha_cutoff);
     bind_albedo(model, material);
-    glBindVertexArray(mesh.vertex_array.id());
-    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    instances_.bind(mesh, group);
+    glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, group.count);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
-                        const FrameConstants& constants, const SelfShadowMap* self_shadow) const {
+                        const FrameConstants& constants, const SelfShadowMap* self_shadow) {
   lit_.use();
   lighting_.set(frame, constants);
   set_uniform(self_shadow_, self_shadow != nullptr ? 1 : 0);
@@ -108,9 +101,8 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
   }
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(camera_, frame.camera.position_m);
-  for (const scene::DrawItem& item : frame.items) {
-    const GpuMesh& mesh = model.mesh(item.mesh);
-    if (mesh.index_count == 0) continue;
+  for (const InstanceGroup& group : instances_.fill(model, frame, constants.world_to_clip)) {
+    const GpuMesh& mesh = model.mesh(group.mesh);
     const scene::Material& material = model.material(mesh.material);
     if (material.double_sided) {
       glDisable(GL_CULL_FACE);
@@ -119,19 +111,17 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     }
     // A mirroring transform (say, one wing reflected from the other) flips the
     // winding, so front faces turn clockwise.
-    glFrontFace(glm::determinant(glm::mat3(item.model_to_world)) < 0.0f ? GL_CW : GL_CCW);
-    set_uniform(model_to_world_, item.model_to_world);
-    set_uniform(normal_to_world_, glm::inverseTranspose(glm::mat3(item.model_to_world)));
+    glFrontFace(group.mirrored ? GL_CW : GL_CCW);
     set_uniform(base_color_, material.base_color);
     set_uniform(use_texture_, material.texture >= 0 ? 1 : 0);
     set_uniform(alpha_cutoff_, material.alpha_cutoff);
-    const SurfaceLook look = look_of(item.surface);
+    const SurfaceLook look = look_of(group.surface);
     set_uniform(translucency_, look.translucency);
     set_uniform(sheen_, look.sheen);
     set_uniform(fuzz_, look.fuzz);
     bind_albedo(model, material);
-    glBindVertexArray(mesh.vertex_array.id());
-    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    instances_.bind(mesh, group);
+    glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, group.count);
   }
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);

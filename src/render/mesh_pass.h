@@ -4,6 +4,7 @@
 
 #include "render/frame_constants.h"
 #include "render/gpu_model.h"
+#include "render/instances.h"
 #include "render/self_shadow.h"
 #include "render/shader_program.h"
 
@@ -23,20 +24,22 @@ class MeshPass {
   // Depth from the sun through `world_to_light_clip`, into the bound map.
   // `self_map` offsets the depth by the slope: the model then receives its
   // own shadow without shadowing a surface with itself.
+  // Only the items that can reach the map are drawn, instanced.
   void draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                           const glm::mat4& world_to_light_clip, bool self_map) const;
+                           const glm::mat4& world_to_light_clip, bool self_map);
   // `self_shadow`: the map the model cast on itself (null: the sun is unoccluded).
   void draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
-                const FrameConstants& constants, const SelfShadowMap* self_shadow) const;
+                const FrameConstants& constants, const SelfShadowMap* self_shadow);
 
  private:
   ShaderProgram lit_;
   LightingUniforms lighting_;
-  GLint model_to_world_, normal_to_world_, world_to_clip_, base_color_, use_texture_, alpha_cutoff_,
+  InstanceBuffer instances_;
+  GLint world_to_clip_, base_color_, use_texture_, alpha_cutoff_,
       camera_, translucency_, sheen_, fuzz_, self_shadow_, world_to_self_uv_, self_texel_uv_,
       self_offset_m_;
   ShaderProgram shadow_;
-  GLint shadow_model_to_world_, shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_,
+  GLint shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_,
       shadow_alpha_cutoff_;
 };
 

@@ -61,6 +61,8 @@ struct DrawItem {
   glm::mat4 model_to_world{1.0f};
   Surface surface = Surface::plain;
   ModelPart part = ModelPart::body;
+  // Multiplies the material's colour: a flock's butterflies differ a little.
+  glm::vec3 tint{1.0f};
 };
 
 struct Trail {

@@ -1,0 +1,103 @@
+#include "render/instances.h"
+
+#include <cstddef>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "render/frame_bounds.h"
+
+namespace papilio::render::detail {
+namespace {
+// Vertex attribute locations of the per-instance data (mesh.vert, shadow.vert).
+constexpr GLuint kModelToWorldLocation = 3;    // 4 columns: 3..6
+constexpr GLuint kNormalToWorldLocation = 7;   // 3 columns: 7..9
+constexpr GLuint kTintLocation = 10;
+}  // namespace
+
+bool box_in_view(const glm::vec3& min_m, const glm::vec3& max_m, const glm::mat4& model_to_world,
+                 const glm::mat4& world_to_clip) {
+  const glm::mat4 to_clip = world_to_clip * model_to_world;
+  // Bit k of `outside` set while every corner so far is outside plane k.
+  unsigned outside = 0x3f;
+  for (const glm::vec4& corner : box_corners({min_m, max_m, model_to_world})) {
+    const glm::vec4 c = to_clip * corner;
+    unsigned bits = 0;
+    bits |= c.x < -c.w ? 1u : 0u;
+    bits |= c.x > c.w ? 2u : 0u;
+    bits |= c.y < -c.w ? 4u : 0u;
+    bits |= c.y > c.w ? 8u : 0u;
+    bits |= c.z < -c.w ? 16u : 0u;
+    bits |= c.z > c.w ? 32u : 0u;
+    outside &= bits;
+    if (outside == 0) return true;
+  }
+  return false;
+}
+
+InstanceBuffer::InstanceBuffer() : buffer_(GlKind::buffer) {}
+
+std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
+                                                    const scene::FrameDrawList& frame,
+                                                    const glm::mat4& world_to_clip) {
+  groups_.clear();
+  group_of_item_.assign(frame.items.size(), -1);
+  // Pass 1: each visible item's group, and the groups' sizes.
+  for (std::size_t i = 0; i < frame.items.size(); ++i) {
+    const scene::DrawItem& item = frame.items[i];
+    const GpuMesh& mesh = model.mesh(item.mesh);
+    if (mesh.index_count == 0 ||
+        !box_in_view(mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world, world_to_clip))
+      continue;
+    const bool mirrored = glm::determinant(glm::mat3(item.model_to_world)) < 0.0f;
+    int g = 0;
+    const int groups = static_cast<int>(groups_.size());
+    while (g < groups && !(groups_[static_cast<std::size_t>(g)].mesh == item.mesh &&
+                           groups_[static_cast<std::size_t>(g)].surface == item.surface &&
+                           groups_[static_cast<std::size_t>(g)].mirrored == mirrored))
+      ++g;
+    if (g == groups) groups_.push_back({item.mesh, item.surface, mirrored, 0, 0});
+    ++groups_[static_cast<std::size_t>(g)].count;
+    group_of_item_[i] = g;
+  }
+  // Pass 2: the instances, group after group.
+  GLint first = 0;
+  for (InstanceGroup& g : groups_) {
+    g.first = first;
+    first += g.count;
+  }
+  instances_.resize(static_cast<std::size_t>(first));
+  std::vector<GLint> next(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) next[g] = groups_[g].first;
+  for (std::size_t i = 0; i < frame.items.size(); ++i) {
+    if (group_of_item_[i] < 0) continue;
+    const scene::DrawItem& item = frame.items[i];
+    instances_[static_cast<std::size_t>(next[static_cast<std::size_t>(group_of_item_[i])]++)] = {
+        item.model_to_world, glm::inverseTranspose(glm::mat3(item.model_to_world)), item.tint};
+  }
+  upload_dynamic(buffer_, instances_.data(), instances_.size() * sizeof(Instance),
+                 capacity_bytes_);
+  return groups_;
+}
+
+void InstanceBuffer::bind(const GpuMesh& mesh, const InstanceGroup& group) const {
+  glBindVertexArray(mesh.vertex_array.id());
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_.id());
+  constexpr GLsizei stride = sizeof(Instance);
+  const std::size_t base = static_cast<std::size_t>(group.first) * sizeof(Instance);
+  auto attribute = [&](GLuint location, GLint size, std::size_t offset) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(base + offset));
+    glVertexAttribDivisor(location, 1);
+  };
+  for (GLuint c = 0; c < 4; ++c)
+    attribute(kModelToWorldLocation + c, 4,
+              offsetof(Instance, model_to_world) + c * sizeof(glm::vec4));
+  for (GLuint c = 0; c < 3; ++c)
+    attribute(kNormalToWorldLocation + c, 3,
+              offsetof(Instance, normal_to_world) + c * sizeof(glm::vec3));
+  attribute(kTintLocation, 3, offsetof(Instance, tint));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+}  // namespace papilio::render::detail

@@ -1,0 +1,57 @@
+#pragma once
+// Internal: the frame's items as instanced draws (a flock is one draw per mesh
+// part, not one per butterfly). Each pass culls the items to its own view
+// (the camera's, the sun's) and groups the rest by mesh, surface and winding;
+// the groups' per-instance transforms and tints go into one buffer that the
+// mesh's vertex array reads at locations 3..10 (mesh.vert, shadow.vert).
+
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/gl_object.h"
+#include "render/gpu_model.h"
+#include "scene/draw_list.h"
+
+namespace papilio::render::detail {
+
+// One instanced draw: `count` instances from `first` in the buffer.
+struct InstanceGroup {
+  int mesh = 0;
+  scene::Surface surface = scene::Surface::plain;
+  bool mirrored = false;  // the transform reflects: front faces turn clockwise
+  GLint first = 0;
+  GLsizei count = 0;
+};
+
+// Whether a box placed by `model_to_world` can reach `world_to_clip`'s view
+// volume: false only when all 8 corners lie outside one clip plane.
+bool box_in_view(const glm::vec3& min_m, const glm::vec3& max_m, const glm::mat4& model_to_world,
+                 const glm::mat4& world_to_clip);
+
+class InstanceBuffer {
+ public:
+  InstanceBuffer();
+
+  // The groups of `frame`'s non-empty items that `world_to_clip` may see, in
+  // the order their first item comes, each group's items in theirs.
+  std::span<const InstanceGroup> fill(const GpuModel& model, const scene::FrameDrawList& frame,
+                                      const glm::mat4& world_to_clip);
+  // Points `mesh`'s vertex array at the group's instances (binds the array).
+  void bind(const GpuMesh& mesh, const InstanceGroup& group) const;
+
+ private:
+  struct Instance {
+    glm::mat4 model_to_world;
+    glm::mat3 normal_to_world;
+    glm::vec3 tint;
+  };
+  GlObject buffer_;
+  std::size_t capacity_bytes_ = 0;
+  std::vector<Instance> instances_;
+  std::vector<InstanceGroup> groups_;
+  std::vector<int> group_of_item_;
+};
+
+}  // namespace papilio::render::detail
