@@ -87,7 +87,7 @@ TargetsByStep schedule_samples(const physics::FlightModel& m, const BakeOptions&
 
 // One run of the physics fills every target, the trail's path and the step positions.
 StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o,
-                             const TargetsByStep& targets, Track& track) {
+                             const TargetsByStep& targets, const State& start, Track& track) {
   const double h = m.params.simulation.time_step_s;
   const std::int64_t steps = physics::step_count(m.params.simulation);
   StepPositions s;
@@ -107,7 +107,7 @@ StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o
       *it->second.pose = pose_at(m, it->second.t_s, at, o.pitch_smoothing_s);
     }
   };
-  physics::run_flight(m, sample);
+  physics::run_flight(m, sample, start);
   return s;
 }
 
@@ -130,7 +130,7 @@ void add_beat_mean(const physics::FlightModel& m, const StepPositions& s, Pose& 
 
 }  // namespace
 
-Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
+Track bake_track(const physics::FlightModel& m, const BakeOptions& o, const State& start) {
   // Stage 1: check the range. fps and time_scale are preconditions: the
   // scene's keys (render.fps, render.time_scale) are checked where they are read.
   if (!(o.fps > 0) || !std::isfinite(o.fps))
@@ -157,7 +157,7 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o) {
   const TargetsByStep targets = schedule_samples(m, o, track);
 
   // Stage 3: one physics run fills them.
-  const StepPositions positions = run_and_sample(m, o, targets, track);
+  const StepPositions positions = run_and_sample(m, o, targets, start, track);
 
   // Stage 4: the stroke-period means the cameras follow.
   for (Pose& p : track.poses) add_beat_mean(m, positions, p);

@@ -23,7 +23,9 @@ struct BakeOptions {
 // Number of frames in the whole run: frames 0 .. floor(duration * fps * time_scale).
 std::int64_t frame_count(const physics::FlightModel& m, double fps, double time_scale);
 
-Track bake_track(const physics::FlightModel& m, const BakeOptions& options);
+// `start`: where the run begins (a flock's member starts scattered).
+Track bake_track(const physics::FlightModel& m, const BakeOptions& options,
+                 const physics::State& start = physics::State{});
 
 // φ as rendered: the physics' φ, or its mean over a window centred on t.
 double rendered_pitch_rad(const physics::FlightModel& m, double t_s, double smoothing_s);

@@ -1,5 +1,6 @@
 #include "cli/clip_setup.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "base/input_error.h"
@@ -95,6 +96,16 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
   frame.trail = sc.trail.value_or(frame.camera.mode == scene::CameraMode::side);
   frame.aspect_ratio = static_cast<double>(sc.render.width_px) / sc.render.height_px;
   frame.stroke_period_s = 1.0 / sc.flight.stroke.frequency_hz;
+  if (sc.flock.count > 0) {
+    // The cameras frame the flock's start (its scatter and its largest
+    // member), the sun's map reaches over it, and no trail: whose would it be?
+    const physics::FlockParams& f = sc.flock;
+    const double extent_m = frame.camera.subject_span_m * f.size_max +
+                            2.0 * std::max(f.scatter_x_m, f.scatter_z_m);
+    frame.camera.subject_span_m = extent_m;
+    frame.shadow_radius_m = static_cast<float>(std::max(3.0, extent_m));
+    frame.trail = false;
+  }
   return frame;
 }
 

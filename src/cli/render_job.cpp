@@ -11,6 +11,7 @@
 #include "anim/bake.h"
 #include "base/input_error.h"
 #include "base/stop_request.h"
+#include "cli/cast_setup.h"
 #include "cli/clip_setup.h"
 #include "cli/exr_frame.h"
 #include "cli/flight_setup.h"
@@ -26,6 +27,7 @@
 #include "render/gl_context.h"
 #include "render/renderer.h"
 #include "scene/camera_rig.h"
+#include "scene/cast.h"
 #include "scene/frame_builder.h"
 #include "scene/image_average.h"
 #include "scene/pose_transforms.h"
@@ -50,12 +52,12 @@ struct CheckedJob {
   std::optional<io::VideoFormat> video;  // set: one video file instead of a frame sequence
   bool exr = false;                      // multi-layer EXR frames (cli/exr_frame.h)
   BoundModel bound;
-  anim::Track track;  // the poses of the frames' span (the camera is checked on each)
+  scene::Cast cast;  // the poses of the frames' span (the camera is checked on each)
 };
 
 CheckedJob check_job(const RenderJobOptions& o) {
   const io::SceneConfig& sc = o.scene;
-  physics::FlightModel flight = flight_for(sc, o.controls_file);
+  physics::FlightModel flight = clip_flight(sc, o.controls_file);
   std::vector<std::int64_t> frames = clip_frames(sc, flight, o.frames);
   io::FramePattern pattern(sc.render.output);
   std::optional<io::VideoFormat> video =
@@ -86,11 +88,11 @@ CheckedJob check_job(const RenderJobOptions& o) {
           : frames.back();
   const std::int64_t first =
       exr && sc.render.passes.vector && frames.front() > 0 ? frames.front() - 1 : frames.front();
-  anim::Track track = anim::bake_track(flight, bake_options(sc.render, first, last));
+  scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last));
   const scene::FrameSettings settings = frame_settings(sc, bound);
-  scene::check_camera_views(settings.camera, track, settings.stroke_period_s);
+  scene::check_camera_views(settings.camera, cast.camera, settings.stroke_period_s);
   return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
-          std::move(bound), std::move(track)};
+          std::move(bound), std::move(cast)};
 }
 
 // Where finished frames go: the PNG encode pool, or one video's encoder.
@@ -161,9 +163,10 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
 // camera has a depth of field (focused on the frame's body). Calls each(view)
 // in order; true when there were several, to be averaged.
 template <typename Each>
-bool for_each_view(const BoundModel& bound, const anim::Track& track, std::size_t index,
+bool for_each_view(const BoundModel& bound, const scene::Cast& cast, std::size_t index,
                    const scene::FrameDrawList& draw, const scene::FrameSettings& frame,
                    Each&& each) {
+  const anim::Track& track = cast.camera;
   const anim::Pose& pose = track.poses[index];
   const double radius = scene::aperture_radius_m(frame.camera.lens, draw.camera.vertical_fov_rad);
   const bool blur = !track.shutter_samples.empty();
@@ -178,9 +181,8 @@ bool for_each_view(const BoundModel& bound, const anim::Track& track, std::size_
     lens_views = scene::aperture_views(draw.camera, pose.body_position_m, radius, count);
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();  // up to 64 sub-frames: a frame can take seconds
-    const anim::Pose& sub = blur ? track.shutter_samples[index][static_cast<std::size_t>(k)] : pose;
     scene::FrameDrawList d =
-        scene::build_frame(bound.model, bound.binding, track, sub, pose, frame);
+        scene::build_cast_frame(bound.model, bound.binding, cast, index, blur ? k : -1, frame);
     if (radius > 0) d.camera = lens_views[static_cast<std::size_t>(k)];
     each(d);
   }
@@ -188,11 +190,11 @@ bool for_each_view(const BoundModel& bound, const anim::Track& track, std::size_
 }
 
 // One frame's image: its view, or the mean of its views in linear light.
-Image render_frame(render::Renderer& renderer, const BoundModel& bound, const anim::Track& track,
+Image render_frame(render::Renderer& renderer, const BoundModel& bound, const scene::Cast& cast,
                    std::size_t index, const scene::FrameDrawList& draw,
                    const scene::FrameSettings& frame) {
   std::vector<Image> views;
-  const bool averaged = for_each_view(bound, track, index, draw, frame, [&](const auto& d) {
+  const bool averaged = for_each_view(bound, cast, index, draw, frame, [&](const auto& d) {
     views.push_back(renderer.render(d));
   });
   return averaged ? scene::average_images(views) : std::move(views.front());
@@ -200,12 +202,12 @@ Image render_frame(render::Renderer& renderer, const BoundModel& bound, const an
 
 // render_frame's linear twin for EXR: the same views, averaged in float.
 void render_linear_frame(render::Renderer& renderer, const BoundModel& bound,
-                         const anim::Track& track, std::size_t index,
+                         const scene::Cast& cast, std::size_t index,
                          const scene::FrameDrawList& draw, const scene::FrameSettings& frame,
                          LinearImage& out) {
   LinearImage sub;
   int count = 0;
-  const bool averaged = for_each_view(bound, track, index, draw, frame, [&](const auto& d) {
+  const bool averaged = for_each_view(bound, cast, index, draw, frame, [&](const auto& d) {
     if (count++ == 0) return renderer.render_linear(d, out);
     renderer.render_linear(d, sub);
     for (std::size_t i = 0; i < out.values.size(); ++i) out.values[i] += sub.values[i];
@@ -263,15 +265,14 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
   data->mattes = {o.scene.model.body_node, o.scene.model.left_wing_node,
                   o.scene.model.right_wing_node};
   if (rc.passes.beauty)
-    render_linear_frame(renderer, job.bound, job.track, index, draw, frame, data->beauty);
+    render_linear_frame(renderer, job.bound, job.cast, index, draw, frame, data->beauty);
   if (rc.passes.depth || rc.passes.motion || rc.passes.vector || rc.passes.cryptomatte) {
     // One frame later and one earlier; the clip's last frame has no next
     // one, its first no previous one: there it stands still.
     auto at = [&](std::size_t i) {
-      const anim::Pose& pose = job.track.poses[i];
-      return scene::build_frame(job.bound.model, job.bound.binding, job.track, pose, pose, frame);
+      return scene::build_cast_frame(job.bound.model, job.bound.binding, job.cast, i, -1, frame);
     };
-    const scene::FrameDrawList next = at(std::min(index + 1, job.track.poses.size() - 1));
+    const scene::FrameDrawList next = at(std::min(index + 1, job.cast.camera.poses.size() - 1));
     const scene::FrameDrawList previous = at(index == 0 ? 0 : index - 1);
     if (!data->data) data->data.emplace();
     render::DataPassInput input = data_pass_input(previous, draw, next, data->mattes);
@@ -292,7 +293,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // Stage 1: check every input, and the GL limits (size, samples, memory)
   // by building the renderer; only then make the output folder.
   const CheckedJob job = check_job(o);
-  const anim::Track& track = job.track;
+  const anim::Track& track = job.cast.camera;
   scene::FrameSettings frame = frame_settings(o.scene, job.bound);
   // EXR holds scene-linear light: the exposure applies, the tone curve is the compositor's.
   if (job.exr) frame.environment.filmic = false;
@@ -332,9 +333,9 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       continue;
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
-    const anim::Pose& pose = track.poses[i];
+    const anim::Pose& pose = job.cast.members.front().track.poses[i];
     const scene::FrameDrawList draw =
-        scene::build_frame(job.bound.model, job.bound.binding, track, pose, pose, frame);
+        scene::build_cast_frame(job.bound.model, job.bound.binding, job.cast, i, -1, frame);
     std::string sidecar_text;
     std::filesystem::path sidecar_path;
     if (o.sidecar != SidecarMode::none) {
@@ -360,7 +361,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     } else if (job.video) {
       Image image;
       try {
-        image = render_frame(renderer, job.bound, track, i, draw, frame);
+        image = render_frame(renderer, job.bound, job.cast, i, draw, frame);
       } catch (const Interrupted&) {
         // Stopped inside a frame's sub-frames: the clip so far is still
         // finalized (below), as a stop between frames leaves it.
@@ -370,7 +371,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       }
       writer.submit(f, std::move(image), {}, {});
     } else {
-      writer.submit(f, render_frame(renderer, job.bound, track, i, draw, frame),
+      writer.submit(f, render_frame(renderer, job.bound, job.cast, i, draw, frame),
                     std::move(sidecar_text), std::move(sidecar_path));
     }
     progress.update(static_cast<std::size_t>(++done));

@@ -13,6 +13,7 @@
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "cli/cast_setup.h"
 #include "physics/flock.h"
 
 namespace papilio::cli {
@@ -35,14 +36,7 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
                      ": simulate reports the flock; --controls, --out and a [path] fly one "
                      "butterfly so far (set flock.count = 0)");
-  // Every member's run in all: ~7 minutes on two cores at most.
-  constexpr double kMaxFlockSteps = 1e10;
-  const double steps = static_cast<double>(config.flock.count) *
-                       static_cast<double>(physics::step_count(config.flight.simulation));
-  if (steps > kMaxFlockSteps)
-    throw InputError("flock.count x the run's RK4 steps = " + std::to_string(steps) +
-                     "; a flock runs at most 1e10 steps in all (lower flock.count or "
-                     "simulation.duration_s)");
+  check_flock_size(config, 0);
   std::vector<physics::FlockMember> members =
       physics::make_flock(scene_flight_params(config), config.flock);
   const physics::FlockTrim trim = physics::trim_flock(members, config.flock);

@@ -1,13 +1,20 @@
 #include "render/gpu_model.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "base/input_error.h"
+#include "render/clustered_stand_in.h"
+#include "render/flat_stand_in.h"
 #include "render/gl_check.h"
 
 namespace papilio::render::detail {
 namespace {
+
+// Far stand-ins of meshes that are not flat wings: 8 cells along the longest
+// side, under 3 px at instances.h's kFarRadiusPx.
+constexpr int kFarClusterCells = 8;
 
 // The vertex buffer is scene::Vertex verbatim.
 static_assert(sizeof(scene::Vertex) == 8 * sizeof(float), "scene::Vertex must be tightly packed");
@@ -118,7 +125,18 @@ GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px)
     : materials_(model.materials) {
   validate(model, max_texture_size_px);
   for (const Image& tex : model.textures) textures_.push_back(upload_texture(tex));
-  for (const scene::Mesh& mesh : model.meshes) meshes_.push_back(upload_mesh(mesh));
+  for (const scene::Mesh& mesh : model.meshes) {
+    meshes_.push_back(upload_mesh(mesh));
+    const scene::Material& material = materials_[static_cast<std::size_t>(mesh.material)];
+    const Image* texture =
+        material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)] : nullptr;
+    std::optional<scene::Mesh> far = flat_stand_in(mesh, material, texture);
+    if (!far) far = clustered_stand_in(mesh, kFarClusterCells);
+    if (far) {
+      meshes_.back().far = static_cast<int>(far_.size());
+      far_.push_back(upload_mesh(*far));
+    }
+  }
   check_gl("uploading the model (meshes and textures)");
 }
 

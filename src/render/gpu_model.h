@@ -21,6 +21,7 @@ struct GpuMesh {
   // Bounds of the vertices the indices use, model space (for scissor boxes).
   glm::vec3 bounds_min_m{0.0f};
   glm::vec3 bounds_max_m{0.0f};
+  int far = -1;  // GpuModel::far_mesh index of its far stand-in (flat_stand_in.h), -1: none
 };
 
 class GpuModel {
@@ -29,6 +30,8 @@ class GpuModel {
 
   int mesh_count() const { return static_cast<int>(meshes_.size()); }
   const GpuMesh& mesh(int index) const { return meshes_[static_cast<std::size_t>(index)]; }
+  // The stand-in drawn where the mesh is small on screen (GpuMesh::far).
+  const GpuMesh& far_mesh(int index) const { return far_[static_cast<std::size_t>(index)]; }
   const scene::Material& material(int index) const {
     return materials_[static_cast<std::size_t>(index)];
   }
@@ -39,6 +42,7 @@ class GpuModel {
 
  private:
   std::vector<GpuMesh> meshes_;
+  std::vector<GpuMesh> far_;
   std::vector<scene::Material> materials_;
   std::vector<GlObject> textures_;
 };

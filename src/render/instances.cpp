@@ -1,6 +1,8 @@
 #include "render/instances.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -34,11 +36,30 @@ bool box_in_view(const glm::vec3& min_m, const glm::vec3& max_m, const glm::mat4
   return false;
 }
 
+float projected_radius_px(const glm::vec3& min_m, const glm::vec3& max_m,
+                          const glm::mat4& model_to_world, const glm::mat4& world_to_clip,
+                          int height_px) {
+  const glm::mat3 linear(model_to_world);
+  const float scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+  const float radius_m = 0.5f * glm::length(max_m - min_m) * scale;
+  const glm::vec4 centre = world_to_clip * (model_to_world * glm::vec4(0.5f * (min_m + max_m), 1.0f));
+  // Clip y per world metre across the view (P[1][1] for a camera, 1/half-height for the sun).
+  const float y_per_m = glm::length(glm::vec3(world_to_clip[0][1], world_to_clip[1][1], world_to_clip[2][1]));
+  if (!(centre.w > radius_m)) return std::numeric_limits<float>::infinity();
+  return radius_m * y_per_m / centre.w * 0.5f * static_cast<float>(height_px);
+}
+
 InstanceBuffer::InstanceBuffer() : buffer_(GlKind::buffer) {}
+
+const GpuMesh& InstanceBuffer::mesh_of(const GpuModel& model, const InstanceGroup& group) {
+  const GpuMesh& mesh = model.mesh(group.mesh);
+  return group.far ? model.far_mesh(mesh.far) : mesh;
+}
 
 std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
                                                     const scene::FrameDrawList& frame,
-                                                    const glm::mat4& world_to_clip) {
+                                                    const glm::mat4& world_to_clip,
+                                                    int height_px) {
   groups_.clear();
   group_of_item_.assign(frame.items.size(), -1);
   // Pass 1: each visible item's group, and the groups' sizes.
@@ -49,13 +70,17 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
         !box_in_view(mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world, world_to_clip))
       continue;
     const bool mirrored = glm::determinant(glm::mat3(item.model_to_world)) < 0.0f;
+    const bool far = frame.far_stand_ins && mesh.far >= 0 && projected_radius_px(mesh.bounds_min_m, mesh.bounds_max_m,
+                                                          item.model_to_world, world_to_clip,
+                                                          height_px) < kFarRadiusPx;
     int g = 0;
     const int groups = static_cast<int>(groups_.size());
-    while (g < groups && !(groups_[static_cast<std::size_t>(g)].mesh == item.mesh &&
-                           groups_[static_cast<std::size_t>(g)].surface == item.surface &&
-                           groups_[static_cast<std::size_t>(g)].mirrored == mirrored))
-      ++g;
-    if (g == groups) groups_.push_back({item.mesh, item.surface, mirrored, 0, 0});
+    auto same = [&](const InstanceGroup& o) {
+      return o.mesh == item.mesh && o.surface == item.surface && o.mirrored == mirrored &&
+             o.far == far;
+    };
+    while (g < groups && !same(groups_[static_cast<std::size_t>(g)])) ++g;
+    if (g == groups) groups_.push_back({item.mesh, item.surface, mirrored, far, 0, 0});
     ++groups_[static_cast<std::size_t>(g)].count;
     group_of_item_[i] = g;
   }

@@ -65,7 +65,8 @@ MeshPass::MeshPass()
 }
 
 void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                                   const glm::mat4& world_to_light_clip, bool self_map) {
+                                   const glm::mat4& world_to_light_clip, int map_size_px,
+                                   bool self_map) {
   shadow_.use();
   set_uniform(shadow_world_to_light_, world_to_light_clip);
   if (self_map) {
@@ -74,8 +75,9 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
   }
   // Both faces cast: wings are thin and seen by the sun from either side.
   glDisable(GL_CULL_FACE);
-  for (const InstanceGroup& group : instances_.fill(model, frame, world_to_light_clip)) {
-    const GpuMesh& mesh = model.mesh(group.mesh);
+  for (const InstanceGroup& group :
+       instances_.fill(model, frame, world_to_light_clip, map_size_px)) {
+    const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     set_uniform(shadow_base_alpha_, material.base_color.a);
     set_uniform(shadow_use_texture_, material.texture >= 0 ? 1 : 0);
@@ -88,7 +90,8 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
 }
 
 void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
-                        const FrameConstants& constants, const SelfShadowMap* self_shadow) {
+                        const FrameConstants& constants, const SelfShadowMap* self_shadow,
+                        int target_height_px) {
   lit_.use();
   lighting_.set(frame, constants);
   set_uniform(self_shadow_, self_shadow != nullptr ? 1 : 0);
@@ -101,8 +104,9 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
   }
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(camera_, frame.camera.position_m);
-  for (const InstanceGroup& group : instances_.fill(model, frame, constants.world_to_clip)) {
-    const GpuMesh& mesh = model.mesh(group.mesh);
+  for (const InstanceGroup& group :
+       instances_.fill(model, frame, constants.world_to_clip, target_height_px)) {
+    const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     if (material.double_sided) {
       glDisable(GL_CULL_FACE);

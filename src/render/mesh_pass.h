@@ -26,10 +26,12 @@ class MeshPass {
   // own shadow without shadowing a surface with itself.
   // Only the items that can reach the map are drawn, instanced.
   void draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                           const glm::mat4& world_to_light_clip, bool self_map);
+                           const glm::mat4& world_to_light_clip, int map_size_px,
+                           bool self_map);
   // `self_shadow`: the map the model cast on itself (null: the sun is unoccluded).
   void draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
-                const FrameConstants& constants, const SelfShadowMap* self_shadow);
+                const FrameConstants& constants, const SelfShadowMap* self_shadow,
+                int target_height_px);
 
  private:
   ShaderProgram lit_;

@@ -159,7 +159,8 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     glDisable(GL_FRAMEBUFFER_SRGB);
     const detail::PixelBox& c = bounds.shadow_clear;
     r.shadow_map.begin(c.x0, c.y0, c.width(), c.height());
-    r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip, false);
+    r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip,
+                                   kShadowMapSizePx, false);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the shadow pass");
   }
@@ -169,7 +170,8 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     if (const auto view = detail::fit_self_shadow(drawn, constants.sun_dir, kSelfShadowMapSizePx)) {
       glDisable(GL_FRAMEBUFFER_SRGB);
       r.self_shadow_map.begin(0, 0, kSelfShadowMapSizePx, kSelfShadowMapSizePx);
-      r.meshes.draw_shadow_casters(r.gpu_model, frame, view->world_to_light_clip, true);
+      r.meshes.draw_shadow_casters(r.gpu_model, frame, view->world_to_light_clip,
+                                     kSelfShadowMapSizePx, true);
       glDisable(GL_SCISSOR_TEST);
       detail::check_gl("the self-shadow pass");
       self_shadow = detail::SelfShadowMap{*view, r.self_shadow_map.depth_texture(),
@@ -189,7 +191,8 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr);
+    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr,
+                      height);
     r.trail.draw(frame, constants, width, height);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the model layer");

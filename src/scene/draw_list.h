@@ -63,6 +63,7 @@ struct DrawItem {
   ModelPart part = ModelPart::body;
   // Multiplies the material's colour: a flock's butterflies differ a little.
   glm::vec3 tint{1.0f};
+  int butterfly = 0;  // which of the cast's butterflies (scene/cast.h) it belongs to
 };
 
 struct Trail {
@@ -86,6 +87,9 @@ struct FrameDrawList {
   Trail trail;
   glm::vec3 shadow_focus_m{0.0f};  // centre of the shadow map's coverage
   float shadow_radius_m = 3.0f;
+  // A crowd (a flock): meshes a few pixels across are drawn as their far
+  // stand-ins (render/instances.h). A lone butterfly keeps its whole mesh.
+  bool far_stand_ins = false;
 };
 
 }  // namespace papilio::scene

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "scene/pose_transforms.h"
 #include "scene/studio_lights.h"
 
@@ -26,6 +28,27 @@ ModelPart part_of(const Model& model, const ModelBinding& binding, int node) {
 
 }  // namespace
 
+void append_butterfly(FrameDrawList& f, const Model& model, const ModelBinding& binding,
+                      const anim::Pose& pose, double scale, const glm::vec3& tint, int butterfly) {
+  const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
+  // About the body's place: the body origin's image under the pose.
+  glm::mat4 resize(1.0f);
+  if (scale != 1.0) {
+    const glm::dvec3 c = pose.body_position_m;
+    resize = glm::mat4(glm::translate(glm::dmat4(1.0), c) *
+                       glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
+                       glm::translate(glm::dmat4(1.0), -c));
+  }
+  for (std::size_t n = 0; n < model.nodes.size(); ++n)
+    for (int mesh : model.nodes[n].meshes) {
+      DrawItem item{mesh, scale != 1.0 ? resize * world[n] : world[n],
+                    surface_of(model, binding, static_cast<int>(n)),
+                    part_of(model, binding, static_cast<int>(n)), tint};
+      item.butterfly = butterfly;
+      f.items.push_back(item);
+    }
+}
+
 FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const anim::Track& track,
                           const anim::Pose& pose, const anim::Pose& camera_pose,
                           const FrameSettings& s) {
@@ -34,11 +57,8 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
   f.environment = s.environment;
   f.sun = s.sun;
   if (s.environment.style == EnvironmentStyle::studio) place_studio_lights(f);
-  const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
-  for (std::size_t n = 0; n < model.nodes.size(); ++n)
-    for (int mesh : model.nodes[n].meshes)
-      f.items.push_back({mesh, world[n], surface_of(model, binding, static_cast<int>(n)),
-                         part_of(model, binding, static_cast<int>(n))});
+  append_butterfly(f, model, binding, pose, 1.0, glm::vec3(1.0f), 0);
+  f.shadow_radius_m = s.shadow_radius_m;
   // The map covers where the shadow falls: down the sun's rays from the body
   // to the ground (a low sun casts it metres away), or under it for a sun at
   // or below the horizon.

@@ -18,10 +18,16 @@ struct FrameSettings {
   double trail_length_s = 4.0;  // how much of the past path to draw
   double aspect_ratio = 16.0 / 9.0;
   double stroke_period_s = 0.1;  // 1 / stroke frequency
+  float shadow_radius_m = 3.0f;  // the ground shadow map's reach about the focus (a flock's is wider)
 };
 
 // Draw list for one pose; the camera follows `camera_pose` (a frame's own pose,
 // also for its motion-blur sub-samples, so the blur is the butterfly's).
+// One butterfly's meshes at `pose`, `scale` times the model's size about its
+// body, its colour multiplied by `tint`; `butterfly` is its index in the cast.
+void append_butterfly(FrameDrawList& frame, const Model& model, const ModelBinding& binding,
+                      const anim::Pose& pose, double scale, const glm::vec3& tint, int butterfly);
+
 FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const anim::Track& track,
                           const anim::Pose& pose, const anim::Pose& camera_pose,
                           const FrameSettings& settings);

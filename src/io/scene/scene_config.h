@@ -61,6 +61,8 @@ struct SceneConfig {
   std::string wind_file;
   // [flock]: count > 0 makes that many butterflies from this one (physics/flock.h).
   physics::FlockParams flock;
+  // flock.tint_variation: each member's colour within 1 ± this (scene/cast.h).
+  double flock_tint_variation = 0.15;
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

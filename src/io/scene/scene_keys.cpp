@@ -366,6 +366,9 @@ void add_flock_keys(std::vector<SceneKey>& k) {
                          c.flock.scatter_y_m = v.y;
                          c.flock.scatter_z_m = v.z;
                        }));
+  k.push_back(number_key("flock.tint_variation", "a number in [0, 0.5] (0: every member alike)",
+                         [](double v) { return v >= 0 && v <= 0.5; },
+                         [](SceneConfig& c, double v) { c.flock_tint_variation = v; }));
 }
 
 // The air's motion (MODEL.md §8 "Wind", physics/wind.h).
