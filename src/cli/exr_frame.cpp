@@ -7,7 +7,7 @@
 namespace papilio::cli {
 namespace {
 
-const std::string& name_of(const MatteNames& m, scene::ModelPart part) {
+const std::string& part_name(const MatteNames& m, scene::ModelPart part) {
   switch (part) {
     case scene::ModelPart::left_wing:
       return m.left_wing;
@@ -19,9 +19,24 @@ const std::string& name_of(const MatteNames& m, scene::ModelPart part) {
   return m.body;
 }
 
+std::string name_of(const MatteNames& m, const scene::DrawItem& item) {
+  const std::string& part = part_name(m, item.part);
+  if (m.butterflies.empty()) return part;
+  return m.butterflies[static_cast<std::size_t>(item.butterfly)] + "/" + part;
+}
+
 float matte_id(const std::string& name) { return io::cryptomatte_id_float(io::murmur3_32(name)); }
 
 }  // namespace
+
+std::vector<std::string> MatteNames::all() const {
+  if (butterflies.empty()) return {body, left_wing, right_wing, ground};
+  std::vector<std::string> names;
+  for (const std::string& b : butterflies)
+    for (const std::string* part : {&body, &left_wing, &right_wing}) names.push_back(b + "/" + *part);
+  names.push_back(ground);
+  return names;
+}
 
 render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
                                       const scene::FrameDrawList& now,
@@ -35,7 +50,7 @@ render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
   for (std::size_t i = 0; i < now.items.size(); ++i) {
     in.next_model_to_world.push_back(at(next, i));
     in.previous_model_to_world.push_back(at(previous, i));
-    in.item_matte_id.push_back(matte_id(name_of(mattes, now.items[i].part)));
+    in.item_matte_id.push_back(matte_id(name_of(mattes, now.items[i])));
   }
   in.ground_matte_id = matte_id(mattes.ground);
   in.distance_and_motion = true;

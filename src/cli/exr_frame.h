@@ -20,9 +20,11 @@
 namespace papilio::cli {
 
 // The matte names: the bound nodes' names (as a DCC shows them) and "ground".
+// A flock's butterflies each have their own: "flock_0007/" before the node's name.
 struct MatteNames {
   std::string body, left_wing, right_wing, ground = "ground";
-  std::vector<std::string> all() const { return {body, left_wing, right_wing, ground}; }
+  std::vector<std::string> butterflies;  // a flock's member names; empty: one butterfly
+  std::vector<std::string> all() const;
 };
 
 struct ExrFrameData {

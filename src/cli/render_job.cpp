@@ -139,7 +139,8 @@ class FrameOutput {
 
 io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& image,
                               const io::RenderConfig& rc, const scene::FrameDrawList& draw,
-                              const BoundModel& bound, const anim::Pose& pose) {
+                              const BoundModel& bound, const scene::Cast& cast,
+                              std::size_t index) {
   io::FrameSidecar s;
   s.frame = frame;
   s.image = image.filename().string();
@@ -147,14 +148,30 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
   s.height_px = rc.height_px;
   s.camera = draw.camera;
   const scene::ModelBinding& binding = bound.binding;
-  const auto world = scene::node_world_transforms(bound.model, binding, pose);
-  auto at = [&world](int node) {
-    return node >= 0 ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f);
+  auto placed = [&](const scene::CastMember& m) {
+    io::SidecarButterfly b;
+    b.name = m.name;
+    b.scale = m.scale;
+    b.pose = m.track.poses[index];
+    const auto world = scene::butterfly_node_transforms(bound.model, binding, b.pose, m.scale);
+    auto at = [&world](int node) {
+      return node >= 0 ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f);
+    };
+    b.body_to_world = at(binding.body);
+    b.left_wing_to_world = at(binding.left_wing);
+    b.right_wing_to_world = at(binding.right_wing);
+    return b;
   };
-  s.body_to_world = at(binding.body);
-  s.left_wing_to_world = at(binding.left_wing);
-  s.right_wing_to_world = at(binding.right_wing);
-  s.pose = pose;
+  if (cast.flock) {
+    for (const scene::CastMember& m : cast.members) s.flock.push_back(placed(m));
+    s.pose = cast.camera.poses[index];
+    return s;
+  }
+  const io::SidecarButterfly one = placed(cast.members.front());
+  s.body_to_world = one.body_to_world;
+  s.left_wing_to_world = one.left_wing_to_world;
+  s.right_wing_to_world = one.right_wing_to_world;
+  s.pose = one.pose;
   return s;
 }
 
@@ -262,8 +279,12 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
   data->passes = rc.passes;
   data->camera = draw.camera;
   data->sensor_height_mm = frame.camera.lens.sensor_height_mm;
-  data->mattes = {o.scene.model.body_node, o.scene.model.left_wing_node,
-                  o.scene.model.right_wing_node};
+  data->mattes.body = o.scene.model.body_node;
+  data->mattes.left_wing = o.scene.model.left_wing_node;
+  data->mattes.right_wing = o.scene.model.right_wing_node;
+  data->mattes.butterflies.clear();
+  if (job.cast.flock)
+    for (const scene::CastMember& m : job.cast.members) data->mattes.butterflies.push_back(m.name);
   if (rc.passes.beauty)
     render_linear_frame(renderer, job.bound, job.cast, index, draw, frame, data->beauty);
   if (rc.passes.depth || rc.passes.motion || rc.passes.vector || rc.passes.cryptomatte) {
@@ -333,13 +354,13 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       continue;
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
-    const anim::Pose& pose = job.cast.members.front().track.poses[i];
     const scene::FrameDrawList draw =
         scene::build_cast_frame(job.bound.model, job.bound.binding, job.cast, i, -1, frame);
     std::string sidecar_text;
     std::filesystem::path sidecar_path;
     if (o.sidecar != SidecarMode::none) {
-      io::FrameSidecar side = make_sidecar(f, job.pattern.path_for(f), rc, draw, job.bound, pose);
+      io::FrameSidecar side =
+          make_sidecar(f, job.pattern.path_for(f), rc, draw, job.bound, job.cast, i);
       if (o.sidecar == SidecarMode::per_frame) {
         nlohmann::ordered_json j = io::sidecar_json(side);
         j["fps"] = rc.fps;

@@ -28,20 +28,25 @@ ModelPart part_of(const Model& model, const ModelBinding& binding, int node) {
 
 }  // namespace
 
+std::vector<glm::mat4> butterfly_node_transforms(const Model& model, const ModelBinding& binding,
+                                                 const anim::Pose& pose, double scale) {
+  std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
+  if (scale == 1.0) return world;
+  // About the body's place: the body origin's image under the pose.
+  const glm::dvec3 c = pose.body_position_m;
+  const glm::mat4 resize(glm::translate(glm::dmat4(1.0), c) *
+                         glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
+                         glm::translate(glm::dmat4(1.0), -c));
+  for (glm::mat4& m : world) m = resize * m;
+  return world;
+}
+
 void append_butterfly(FrameDrawList& f, const Model& model, const ModelBinding& binding,
                       const anim::Pose& pose, double scale, const glm::vec3& tint, int butterfly) {
-  const std::vector<glm::mat4> world = node_world_transforms(model, binding, pose);
-  // About the body's place: the body origin's image under the pose.
-  glm::mat4 resize(1.0f);
-  if (scale != 1.0) {
-    const glm::dvec3 c = pose.body_position_m;
-    resize = glm::mat4(glm::translate(glm::dmat4(1.0), c) *
-                       glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
-                       glm::translate(glm::dmat4(1.0), -c));
-  }
+  const std::vector<glm::mat4> world = butterfly_node_transforms(model, binding, pose, scale);
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
     for (int mesh : model.nodes[n].meshes) {
-      DrawItem item{mesh, scale != 1.0 ? resize * world[n] : world[n],
+      DrawItem item{mesh, world[n],
                     surface_of(model, binding, static_cast<int>(n)),
                     part_of(model, binding, static_cast<int>(n)), tint};
       item.butterfly = butterfly;

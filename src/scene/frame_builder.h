@@ -2,6 +2,7 @@
 // Poses + camera + lights -> the plain draw list of one frame (DESIGN.md).
 
 #include <cstddef>
+#include <vector>
 
 #include "anim/track.h"
 #include "scene/camera_rig.h"
@@ -23,6 +24,11 @@ struct FrameSettings {
 
 // Draw list for one pose; the camera follows `camera_pose` (a frame's own pose,
 // also for its motion-blur sub-samples, so the blur is the butterfly's).
+// Every node's world transform for a butterfly at `pose`, `scale` times the
+// model's size about its body (pose_transforms.h's, resized).
+std::vector<glm::mat4> butterfly_node_transforms(const Model& model, const ModelBinding& binding,
+                                                 const anim::Pose& pose, double scale);
+
 // One butterfly's meshes at `pose`, `scale` times the model's size about its
 // body, its colour multiplied by `tint`; `butterfly` is its index in the cast.
 void append_butterfly(FrameDrawList& frame, const Model& model, const ModelBinding& binding,

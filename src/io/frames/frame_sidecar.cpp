@@ -26,6 +26,22 @@ nlohmann::ordered_json conventions() {
            "pinhole: u = cx + fx * X / -Z, v = cy - fy * Y / -Z for camera-frame (X, Y, Z)"}};
 }
 
+nlohmann::ordered_json physics_json(const anim::Pose& pose) {
+  const auto& x = pose.state;
+  const auto& f = pose.forces;
+  return {{"t_s", pose.t_s},
+          {"y_m", x.y_m},
+          {"z_m", x.z_m},
+          {"vy_m_s", x.vy_m_s},
+          {"vz_m_s", x.vz_m_s},
+          {"theta_rad", f.stroke.theta_rad},
+          {"omega_rad_s", f.stroke.omega_rad_s},
+          {"phi_rad", f.stroke.phi_rad},
+          {"fy_n", f.fy_n},
+          {"fz_n", f.fz_n},
+          {"rendered_pitch_rad", pose.body_pitch_rad}};
+}
+
 }  // namespace
 
 std::filesystem::path sidecar_path_for(const std::filesystem::path& image_path) {
@@ -60,22 +76,21 @@ nlohmann::ordered_json sidecar_json(const FrameSidecar& s) {
        {{"position_m", {s.camera.position_m.x, s.camera.position_m.y, s.camera.position_m.z}},
         {"world_to_camera", matrix_rows(s.camera.view)},
         {"camera_to_world", matrix_rows(glm::inverse(s.camera.view))}}}};
+  if (!s.flock.empty()) {
+    j["butterflies"] = nlohmann::ordered_json::array();
+    for (const SidecarButterfly& b : s.flock)
+      j["butterflies"].push_back({{"name", b.name},
+                                  {"scale", b.scale},
+                                  {"body_to_world", matrix_rows(b.body_to_world)},
+                                  {"left_wing_to_world", matrix_rows(b.left_wing_to_world)},
+                                  {"right_wing_to_world", matrix_rows(b.right_wing_to_world)},
+                                  {"physics", physics_json(b.pose)}});
+    return j;
+  }
   j["body_to_world"] = matrix_rows(s.body_to_world);
   j["left_wing_to_world"] = matrix_rows(s.left_wing_to_world);
   j["right_wing_to_world"] = matrix_rows(s.right_wing_to_world);
-  const auto& x = s.pose.state;
-  const auto& f = s.pose.forces;
-  j["physics"] = {{"t_s", s.pose.t_s},
-                  {"y_m", x.y_m},
-                  {"z_m", x.z_m},
-                  {"vy_m_s", x.vy_m_s},
-                  {"vz_m_s", x.vz_m_s},
-                  {"theta_rad", f.stroke.theta_rad},
-                  {"omega_rad_s", f.stroke.omega_rad_s},
-                  {"phi_rad", f.stroke.phi_rad},
-                  {"fy_n", f.fy_n},
-                  {"fz_n", f.fz_n},
-                  {"rendered_pitch_rad", s.pose.body_pitch_rad}};
+  j["physics"] = physics_json(s.pose);
   return j;
 }
 

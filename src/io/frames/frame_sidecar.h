@@ -17,6 +17,16 @@
 
 namespace papilio::io {
 
+// One of a flock's butterflies in a frame (README "Flocks").
+struct SidecarButterfly {
+  std::string name;  // flock_0007: its node tree's name in an export
+  double scale = 1;  // its size, the model's = 1
+  glm::mat4 body_to_world{1.0f};
+  glm::mat4 left_wing_to_world{1.0f};
+  glm::mat4 right_wing_to_world{1.0f};
+  anim::Pose pose;
+};
+
 struct FrameSidecar {
   std::int64_t frame = 0;
   std::string image;             // file name of the frame's PNG
@@ -26,6 +36,9 @@ struct FrameSidecar {
   glm::mat4 left_wing_to_world{1.0f};
   glm::mat4 right_wing_to_world{1.0f};
   anim::Pose pose;
+  // A flock: every butterfly, listed as "butterflies" instead of the one
+  // butterfly's transforms and physics (pose then only gives the time).
+  std::vector<SidecarButterfly> flock;
 };
 
 nlohmann::ordered_json sidecar_json(const FrameSidecar& s);
