@@ -13,12 +13,12 @@
 namespace papilio::cli {
 namespace {
 
-// One butterfly's commands, until flocks are drawn, exported and planned.
+// One butterfly's commands, until flocks are exported and planned.
 void refuse_flock(const io::SceneConfig& scene) {
   if (scene.flock.count > 0)
     throw InputError("flock.count = " + std::to_string(scene.flock.count) +
-                     ": only `papilio simulate` flies a flock so far; render, export and plan "
-                     "take one butterfly (set flock.count = 0)");
+                     ": `papilio simulate` and `render` fly a flock; export and plan take one "
+                     "butterfly so far (set flock.count = 0)");
 }
 
 }  // namespace

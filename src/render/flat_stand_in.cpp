@@ -180,9 +180,9 @@ std::optional<scene::Mesh> flat_stand_in(const scene::Mesh& mesh, const scene::M
   const glm::dmat2 from_uv = glm::inverse(to_uv);
   const glm::dvec2 uv_offset(coefficients[0].z, coefficients[1].z);
   glm::dvec2 uv_lo(1e300), uv_hi(-1e300);
-  for (const scene::Vertex& v : mesh.vertices) {
-    uv_lo = glm::min(uv_lo, glm::dvec2(v.uv));
-    uv_hi = glm::max(uv_hi, glm::dvec2(v.uv));
+  for (std::uint32_t i : mesh.indices) {  // the drawn vertices only
+    uv_lo = glm::min(uv_lo, glm::dvec2(mesh.vertices[i].uv));
+    uv_hi = glm::max(uv_hi, glm::dvec2(mesh.vertices[i].uv));
   }
   scene::Mesh quad;
   quad.name = mesh.name + " (far)";

@@ -1,5 +1,7 @@
 // --sidecar: the camera and body transforms it records locate the butterfly in
 // the rendered PNG, per frame or in one clip file.
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -60,6 +62,51 @@ TEST(SidecarGLTest, PerFrameJsonLocatesTheBodyInTheImage) {
   // And the empty corner is transparent, so the check can fail.
   EXPECT_EQ(px[3], 0);
   EXPECT_GT(opaque_near, 0) << "projected body origin at (" << u << ", " << v << ")";
+}
+
+// A flock's sidecar lists every butterfly: each one's body projects onto
+// its own opaque pixels, and they are all in different places.
+TEST(SidecarGLTest, AFlocksSidecarLocatesEveryButterfly) {
+  const fs::path dir = fresh_folder("flock");
+  const CommandResult r = run_papilio(
+      "render --frames 120 --size 320x180 --transparent --quiet --sidecar --set flock.count=12 "
+      "--set flock.scatter_m=[0.6,0.2,0.3] --output " +
+      (dir / "f_####.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = read_json(dir / "f_0120.json");
+  ASSERT_TRUE(j.contains("butterflies"));
+  EXPECT_FALSE(j.contains("body_to_world"));
+  ASSERT_EQ(j["butterflies"].size(), 12u);
+  const papilio::Image image = io::read_image_file(dir / "f_0120.png");
+  const auto& k = j["camera"]["intrinsics"];
+  std::vector<std::array<double, 4>> bodies;
+  int located = 0;
+  for (std::size_t b = 0; b < 12; ++b) {
+    const nlohmann::json& one = j["butterflies"][b];
+    char name[16];
+    std::snprintf(name, sizeof name, "flock_%04zu", b);
+    EXPECT_EQ(one["name"], name);
+    EXPECT_GE(one["scale"].get<double>(), 0.9);
+    EXPECT_LE(one["scale"].get<double>(), 1.1);
+    const auto world = apply(one["body_to_world"], {0, 0, 0, 1});
+    EXPECT_NEAR(world[2], one["physics"]["z_m"].get<double>(), 1e-5);
+    for (const auto& other : bodies)
+      EXPECT_GT(std::hypot(world[0] - other[0], world[1] - other[1], world[2] - other[2]), 1e-3);
+    bodies.push_back(world);
+    const auto cam = apply(j["camera"]["extrinsics"]["world_to_camera"], world);
+    if (cam[2] >= 0) continue;
+    const double u = k["cx_px"].get<double>() + k["fx_px"].get<double>() * cam[0] / -cam[2];
+    const double v = k["cy_px"].get<double>() - k["fy_px"].get<double>() * cam[1] / -cam[2];
+    int opaque = 0;
+    for (int y = static_cast<int>(v) - 1; y <= static_cast<int>(v) + 1; ++y)
+      for (int x = static_cast<int>(u) - 1; x <= static_cast<int>(u) + 1; ++x)
+        if (x >= 0 && y >= 0 && x < image.width && y < image.height &&
+            image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4 + 3] > 128)
+          ++opaque;
+    if (opaque > 0) ++located;
+  }
+  // Every butterfly in view sits on its own pixels (one may hide behind another's wing).
+  EXPECT_GE(located, 11);
 }
 
 TEST(SidecarGLTest, ClipModeWritesOneFileWithEveryFrame) {

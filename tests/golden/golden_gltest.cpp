@@ -84,6 +84,12 @@ const std::vector<GoldenCase>& golden_cases() {
        "user scene file: [path] a 270° left turn of radius 1.2 m at 2 m/s, planned; heading "
        "about 180°, bank 18.5°, seen from behind; --camera follow --transparent",
        {"camera.mode=\"follow\"", "render.transparent=true"}},
+      {"flock_cruise",
+       kUpstrokeFrame,
+       "default scene, [flock] count 40 (seed 1: sizes 0.9-1.1, frequencies +-5 %, phases and "
+       "tints of their own), each trimmed level; --camera follow on the flock's mean, "
+       "--transparent",
+       {"flock.count=40", "camera.mode=\"follow\"", "render.transparent=true"}},
   };
   return cases;
 }
@@ -190,6 +196,9 @@ TEST(GoldenGLTest, FollowCameraMidUpstroke) { check_golden("follow_upstroke"); }
 TEST(GoldenGLTest, SideCameraWithTrailMidUpstroke) { check_golden("side_upstroke"); }
 
 TEST(GoldenGLTest, FixedCameraMidUpstroke) { check_golden("fixed_upstroke"); }
+
+// Many butterflies, instanced, culled, tinted, far ones as their stand-ins.
+TEST(GoldenGLTest, AFlockCruising) { check_golden("flock_cruise"); }
 
 TEST(GoldenGLTest, MeadowBackLitFromTheOrbitCamera) { check_golden("meadow_backlit"); }
 

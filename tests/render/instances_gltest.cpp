@@ -1,0 +1,90 @@
+// Instanced drawing (render/instances.h): a crowd's items become one group per
+// mesh (and winding and stand-in), the items outside a view are left out,
+// and what is left out changes no pixel.
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/gl_context.h"
+#include "render/gpu_model.h"
+#include "render/instances.h"
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+namespace papilio::render {
+namespace {
+
+using testing::square_model;
+
+// 100 squares in a 10 x 10 grid 3 m below a top-down camera, and 100 more behind it.
+scene::FrameDrawList crowd(bool with_hidden) {
+  scene::FrameDrawList f;
+  f.camera = testing::top_down_camera(3.0f, glm::perspective(0.8f, 1.0f, 0.1f, 50.0f));
+  f.environment.style = scene::EnvironmentStyle::checker;
+  f.environment.ground_height_m = -0.5f;
+  for (int k = 0; k < 100; ++k) {
+    const glm::vec3 at(0.25f * static_cast<float>(k % 10 - 5), 0.0f,
+                       0.25f * static_cast<float>(k / 10 - 5));
+    scene::DrawItem item;
+    item.mesh = 0;
+    item.model_to_world = glm::translate(glm::mat4(1.0f), at);
+    item.tint = glm::vec3(0.5f + 0.005f * static_cast<float>(k), 1.0f, 1.0f);
+    item.butterfly = k;
+    f.items.push_back(item);
+    if (with_hidden) {
+      item.model_to_world = glm::translate(glm::mat4(1.0f), at + glm::vec3(0, 30.0f, 0));
+      f.items.push_back(item);  // above the camera, looking down: never seen
+    }
+  }
+  return f;
+}
+
+TEST(InstancesGLTest, ACrowdIsOneDrawPerMeshAndLeavesOutWhatTheViewCannotSee) {
+  const auto context = create_gl_context(GlBackend::osmesa);
+  context->make_current();
+  const scene::Model model = square_model(0.1f, glm::vec4(0.8f, 0.2f, 0.2f, 1.0f));
+  detail::GpuModel gpu(model, 4096);
+  detail::InstanceBuffer instances;
+  const scene::FrameDrawList f = crowd(true);
+  const glm::mat4 world_to_clip = f.camera.projection * f.camera.view;
+  const auto groups = instances.fill(gpu, f, world_to_clip, 256);
+  ASSERT_EQ(groups.size(), 1u);  // one mesh, one winding: one instanced draw
+  EXPECT_EQ(groups[0].count, 100);  // the 100 above the camera are culled
+  EXPECT_EQ(groups[0].first, 0);
+  // A mirrored instance is its own draw (its winding flips).
+  scene::FrameDrawList mirrored = f;
+  mirrored.items[0].model_to_world =
+      glm::scale(mirrored.items[0].model_to_world, glm::vec3(-1.0f, 1.0f, 1.0f));
+  const auto two = instances.fill(gpu, mirrored, world_to_clip, 256);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].count + two[1].count, 100);
+  EXPECT_TRUE(two[0].mirrored != two[1].mirrored);
+}
+
+TEST(InstancesGLTest, CulledItemsChangeNoPixelAndEachKeepsItsTint) {
+  const auto context = create_gl_context(GlBackend::osmesa);
+  const scene::Model model = square_model(0.1f, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  Renderer renderer(*context, model, {192, 192, 4});
+  const Image seen = renderer.render(crowd(false));
+  const Image with_hidden = renderer.render(crowd(true));
+  EXPECT_EQ(seen.rgba, with_hidden.rgba);
+  // Lit flat, each square shows its colour times its own tint: red 0.8 x (0.5 + 0.005 k).
+  scene::FrameDrawList flat = crowd(false);
+  testing::make_lighting_flat(flat);
+  flat.environment.shadows = false;
+  const Image image = renderer.render(flat);
+  const glm::mat4 world_to_clip = flat.camera.projection * flat.camera.view;
+  for (int k : {0, 37, 99}) {
+    const glm::vec4 c = world_to_clip * flat.items[static_cast<std::size_t>(k)].model_to_world[3];
+    const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 192.0f);
+    const int y = static_cast<int>((0.5f - c.y / c.w * 0.5f) * 192.0f);  // rows top first
+    const std::uint8_t* p = testing::pixel(image, x, y);
+    EXPECT_NEAR(p[0], testing::srgb_byte(0.8f * (0.5f + 0.005f * static_cast<float>(k))), 1)
+        << "square " << k;
+    EXPECT_NEAR(p[1], testing::srgb_byte(0.8f), 1) << "square " << k;
+  }
+}
+
+}  // namespace
+}  // namespace papilio::render
