@@ -4,7 +4,8 @@
 // never run by ctest.
 //
 // Targets (2-core machine, Mesa llvmpipe): >= 20 fps at 1280x720 msaa 4,
-// >= 10 fps at 1920x1080 msaa 4, peak memory < 200 MB whatever the clip length.
+// >= 10 fps at 1920x1080 msaa 4, peak memory < 200 MB whatever the clip length;
+// flocks at 1280x720 msaa 4, physics included: 200 >= 15 fps, 1000 >= 5 fps.
 //
 // Each run happens in a fresh child process (fork before any GL or thread is
 // made), so its peak resident memory (VmHWM, /proc/self/status) is that run's
@@ -48,6 +49,8 @@ struct Case {
   std::string frames = "0-239";
   std::string output = "frame_####.png";  // clip.mp4: one H.264 video
   bool all_passes = false;  // EXR: beauty, depth, motion and cryptomatte
+  int flock = 0;            // [flock] count: the physics of every member is in the time
+  double duration_s = 20;   // simulation.duration_s (a flock's physics runs all of it)
 };
 
 struct Figures {
@@ -90,6 +93,8 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.scene.render.msaa = c.msaa;
   job.scene.render.output = (dir / c.output).string();
   if (c.all_passes) job.scene.render.passes = papilio::io::RenderPasses{.beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
+  job.scene.flock.count = c.flock;
+  job.scene.flight.simulation.duration_s = c.duration_s;
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;
@@ -201,6 +206,7 @@ int main(int argc, char** argv) {
   std::string gl = "osmesa";
   unsigned encode_threads = 0;
   bool run_long = true;
+  bool run_flocks = true, flocks_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -217,9 +223,11 @@ int main(int argc, char** argv) {
     else if (a == "--encode-threads")
       encode_threads = static_cast<unsigned>(std::atoi(value().c_str()));
     else if (a == "--no-long") run_long = false;
+    else if (a == "--flocks-only") flocks_only = true;
+    else if (a == "--no-flocks") run_flocks = false;
     else {
       std::cerr << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
-                   "[--gl osmesa|egl] [--encode-threads N] [--no-long]\n";
+                   "[--gl osmesa|egl] [--encode-threads N] [--no-long] [--no-flocks|--flocks-only]\n";
       return 2;
     }
   }
@@ -232,6 +240,21 @@ int main(int argc, char** argv) {
               sysconf(_SC_NPROCESSORS_ONLN), reps);
   std::fflush(stdout);
   try {
+    if (run_flocks) {
+      // Issue 12's flocks, end to end: make and trim every member, fly and
+      // bake them (20 s of physics for a 1201-frame clip is what a user
+      // waits for), draw instanced, encode PNGs. A 10 s clip, all 601 frames.
+      Case flock200{1280, 720, 4, "0-600"};
+      flock200.flock = 200;
+      flock200.duration_s = 10;
+      print_row("720p flock 200", flock200, reps, measure(flock200, reps, gl, encode_threads), 15.0,
+                1000.0);
+      Case flock1000 = flock200;
+      flock1000.flock = 1000;
+      print_row("720p flock 1000", flock1000, reps,
+                measure(flock1000, reps, gl, encode_threads), 5.0, 2000.0);
+    }
+    if (flocks_only) return 0;
     const Case hd{1280, 720, 4, frames};
     print_row("720p", hd, reps, measure(hd, reps, gl, encode_threads), 20.0);
     // One H.264 video: the encoder on the second core while GL draws.

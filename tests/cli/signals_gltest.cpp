@@ -155,6 +155,26 @@ TEST(SignalsGLTest, AFlockStopsOnEveryThreadWithinASecond) {
   EXPECT_LT(s.seconds_to_exit, 1.0) << "each thread checks every 4096 steps (~0.3 ms)";
 }
 
+// A flock's render, stopped while its members are baked and then while its
+// frames are drawn: exit 143, and only whole frames on disk.
+TEST(SignalsGLTest, AFlocksRenderStopsWhileBakingAndWhileDrawing) {
+  const fs::path dir = fresh_folder("signals", "flock_render");
+  // Baking 300 members over 4 s takes about 1.5 s; then 241 frames to draw.
+  for (const int delay_ms : {500, 4000}) {
+    const Stopped s = run_and_signal(dir,
+                                     {"render", "--set", "flock.count=300", "--set",
+                                      "simulation.duration_s=4", "--size", "320x180", "--output",
+                                      "f_#.png"},
+                                     SIGTERM, std::chrono::milliseconds(delay_ms));
+    EXPECT_EQ(s.exit_code, 143) << delay_ms << " ms";
+    EXPECT_LT(s.seconds_to_exit, 1.0) << delay_ms << " ms";
+    for (const std::string& name : names_in(dir)) {
+      EXPECT_EQ(name.rfind("f_", 0), 0u) << name << ": a temporary file was left";
+      EXPECT_TRUE(io::read_image_file(dir / name).width == 320) << name;
+    }
+  }
+}
+
 TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
   const fs::path dir = fresh_folder("signals", "export");
   // The largest export allowed, 200,000 keys (about a second and a half in all), stopped at
