@@ -1,4 +1,5 @@
 // papilio export: the flight as animation files for DCC tools.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -6,6 +7,7 @@
 
 #include "anim/bake.h"
 #include "base/input_error.h"
+#include "cli/cast_setup.h"
 #include "cli/clip_setup.h"
 #include "cli/commands.h"
 #include "cli/flight_setup.h"
@@ -67,12 +69,21 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
     throw InputError("--out " + out.string() + " is an existing folder; give a file name in it");
   const io::SceneConfig sc = load_scene(o.scene);
   const io::RenderConfig& rc = sc.render;
-  const physics::FlightModel flight = flight_for(sc, o.controls);
+  const physics::FlightModel flight = clip_flight(sc, o.controls);
   const std::optional<std::string> frames_text = o.frames;
   const FrameRange range = clip_frame_range(sc, flight, frames_text);
   // assimp's export cannot be stopped midway: at 200,000 keys it takes about
   // half a second, so Ctrl-C still ends an export within a second.
   constexpr std::size_t kMaxExportKeys = 200000;
+  const std::size_t butterflies = static_cast<std::size_t>(std::max(1, sc.flock.count));
+  if (butterflies > 1 && range.count() * butterflies > kMaxExportKeys) {
+    throw InputError("a flock's export holds at most " + std::to_string(kMaxExportKeys) +
+                     " keys per node channel in all; flock.count " + std::to_string(butterflies) +
+                     " x frames " + std::to_string(range.first) + "-" +
+                     std::to_string(range.last) + " are " +
+                     std::to_string(range.count() * butterflies) +
+                     ": export a part with --frames, lower --fps or flock.count");
+  }
   if (range.count() > kMaxExportKeys) {
     throw InputError("an export holds at most " + std::to_string(kMaxExportKeys) +
                      " keys per node; frames " + std::to_string(range.first) + "-" +
@@ -83,7 +94,8 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);
   bake.motion_blur_samples = 0;
-  const anim::Track track = anim::bake_track(flight, bake);
+  const scene::Cast cast = bake_cast(sc, flight, bake);
+  const anim::Track& track = cast.camera();
   // The camera exactly as `papilio render` sets it up.
   const scene::FrameSettings frame = frame_settings(sc, bound);
   scene::check_camera_views(frame.camera, track, frame.stroke_period_s);
@@ -97,7 +109,9 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   io::AnimationExportInput in;
   in.model = &bound.model;
   in.binding = bound.binding;
-  in.track = &track;
+  in.track = &cast.camera();
+  if (cast.flock)
+    for (const scene::CastMember& m : cast.members) in.flock.push_back({m.name, &m.track, m.scale});
   in.camera = frame.camera;
   in.aspect_ratio = frame.aspect_ratio;
   in.stroke_period_s = frame.stroke_period_s;
@@ -114,7 +128,10 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
     }
     case ExportFormat::chan: {
       const io::ChanPaths paths = io::write_chan_files(in, out);
-      written = paths.camera.string() + " and " + paths.body.string();
+      written = paths.camera.string() + " and " +
+                (paths.flock.empty() ? paths.body.string()
+                                     : std::to_string(paths.flock.size()) + " bodies' files (" +
+                                           paths.flock.front().string() + ", ...)");
       break;
     }
   }

@@ -13,11 +13,11 @@
 namespace papilio::cli {
 namespace {
 
-// One butterfly's commands, until flocks are exported and planned.
+// The planner flies one butterfly, until it keeps a flock apart.
 void refuse_flock(const io::SceneConfig& scene) {
   if (scene.flock.count > 0)
     throw InputError("flock.count = " + std::to_string(scene.flock.count) +
-                     ": `papilio simulate` and `render` fly a flock; export and plan take one "
+                     ": `papilio simulate`, `render` and `export` fly a flock; plan takes one "
                      "butterfly so far (set flock.count = 0)");
 }
 

@@ -44,6 +44,29 @@ io::VideoWriterOptions video_options(const io::RenderConfig& rc) {
   return v;
 }
 
+// A flock's frames: every member's items are drawn (bounded per frame), and
+// a clip sidecar holds every member on every frame in one JSON document.
+void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std::size_t frames,
+                        bool clip_sidecar) {
+  if (sc.flock.count == 0) return;
+  constexpr double kMaxDrawItems = 2e6;       // ~0.4 GB of items and instances a frame
+  constexpr double kMaxClipSidecarRows = 2e5;  // ~0.3 GB of JSON
+  std::size_t meshes = 0;
+  for (const scene::ModelNode& n : bound.model.nodes) meshes += n.meshes.size();
+  const double items = static_cast<double>(sc.flock.count) * static_cast<double>(meshes);
+  if (items > kMaxDrawItems)
+    throw InputError("flock.count " + std::to_string(sc.flock.count) + " x the model's " +
+                     std::to_string(meshes) + " meshes = " + std::to_string(items) +
+                     " draws a frame; at most 2e6 (lower flock.count or use a model of fewer "
+                     "meshes)");
+  const double rows = static_cast<double>(sc.flock.count) * static_cast<double>(frames);
+  if (clip_sidecar && rows > kMaxClipSidecarRows)
+    throw InputError("--sidecar clip with flock.count " + std::to_string(sc.flock.count) + " x " +
+                     std::to_string(frames) + " frames holds " + std::to_string(rows) +
+                     " butterfly rows; at most 2e5 in one file (use --sidecar frame, or fewer "
+                     "--frames)");
+}
+
 // Everything a user can get wrong, checked before the first frame.
 struct CheckedJob {
   physics::FlightModel flight;
@@ -79,6 +102,7 @@ CheckedJob check_job(const RenderJobOptions& o) {
     pattern.check_frame_count(frames.size());
   }
   BoundModel bound = load_bound_model(sc);
+  check_flock_frames(sc, bound, frames.size(), o.sidecar == SidecarMode::clip);
   // Motion vectors look one frame ahead, Blender's Vector also one back:
   // bake those too, where the clip has them.
   const bool motion = exr && (sc.render.passes.motion || sc.render.passes.vector);
@@ -90,7 +114,7 @@ CheckedJob check_job(const RenderJobOptions& o) {
       exr && sc.render.passes.vector && frames.front() > 0 ? frames.front() - 1 : frames.front();
   scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last));
   const scene::FrameSettings settings = frame_settings(sc, bound);
-  scene::check_camera_views(settings.camera, cast.camera, settings.stroke_period_s);
+  scene::check_camera_views(settings.camera, cast.camera(), settings.stroke_period_s);
   return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
           std::move(bound), std::move(cast)};
 }
@@ -164,7 +188,7 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
   };
   if (cast.flock) {
     for (const scene::CastMember& m : cast.members) s.flock.push_back(placed(m));
-    s.pose = cast.camera.poses[index];
+    s.pose = cast.camera().poses[index];
     return s;
   }
   const io::SidecarButterfly one = placed(cast.members.front());
@@ -183,7 +207,7 @@ template <typename Each>
 bool for_each_view(const BoundModel& bound, const scene::Cast& cast, std::size_t index,
                    const scene::FrameDrawList& draw, const scene::FrameSettings& frame,
                    Each&& each) {
-  const anim::Track& track = cast.camera;
+  const anim::Track& track = cast.camera();
   const anim::Pose& pose = track.poses[index];
   const double radius = scene::aperture_radius_m(frame.camera.lens, draw.camera.vertical_fov_rad);
   const bool blur = !track.shutter_samples.empty();
@@ -293,7 +317,7 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
     auto at = [&](std::size_t i) {
       return scene::build_cast_frame(job.bound.model, job.bound.binding, job.cast, i, -1, frame);
     };
-    const scene::FrameDrawList next = at(std::min(index + 1, job.cast.camera.poses.size() - 1));
+    const scene::FrameDrawList next = at(std::min(index + 1, job.cast.camera().poses.size() - 1));
     const scene::FrameDrawList previous = at(index == 0 ? 0 : index - 1);
     if (!data->data) data->data.emplace();
     render::DataPassInput input = data_pass_input(previous, draw, next, data->mattes);
@@ -314,7 +338,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   // Stage 1: check every input, and the GL limits (size, samples, memory)
   // by building the renderer; only then make the output folder.
   const CheckedJob job = check_job(o);
-  const anim::Track& track = job.cast.camera;
+  const anim::Track& track = job.cast.camera();
   scene::FrameSettings frame = frame_settings(o.scene, job.bound);
   // EXR holds scene-linear light: the exposure applies, the tone curve is the compositor's.
   if (job.exr) frame.environment.filmic = false;
@@ -325,8 +349,9 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       : rc.passes.cryptomatte
           ? std::max(1, rc.msaa)
           : (rc.passes.depth || rc.passes.motion || rc.passes.vector ? 1 : 0);
-  render::Renderer renderer(*context, job.bound.model,
-                            {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples});
+  render::Renderer renderer(
+      *context, job.bound.model,
+      {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples, job.cast.flock});
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool

@@ -16,8 +16,10 @@ std::optional<scene::Mesh> clustered_stand_in(const scene::Mesh& mesh, int cells
   if (mesh.indices.size() < 3 || mesh.vertices.empty() || cells < 1) return std::nullopt;
   glm::dvec3 lo(1e300), hi(-1e300);
   for (std::uint32_t i : mesh.indices) {
-    lo = glm::min(lo, glm::dvec3(mesh.vertices[i].position));
-    hi = glm::max(hi, glm::dvec3(mesh.vertices[i].position));
+    const glm::dvec3 p(mesh.vertices[i].position);
+    if (!std::isfinite(p.x + p.y + p.z)) return std::nullopt;  // min/max would skip a NaN
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
   const double side = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (!(side > 0) || !std::isfinite(side) || !std::isfinite(glm::dot(lo, lo))) return std::nullopt;
@@ -67,7 +69,8 @@ std::optional<scene::Mesh> clustered_stand_in(const scene::Mesh& mesh, int cells
     const std::uint32_t a = remap[mesh.indices[t]], b = remap[mesh.indices[t + 1]],
                         c = remap[mesh.indices[t + 2]];
     if (a == b || b == c || c == a) continue;
-    // The same three cells in either winding: one triangle.
+    // The same three cells in the same winding: one triangle (the reverse is
+    // the other face, which a single-sided material needs).
     std::array<std::uint32_t, 3> key{a, b, c};
     std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
     if (!seen.insert(key).second) continue;

@@ -14,6 +14,7 @@ constexpr double kUvTolerance = 1e-3;    // in UV units
 constexpr double kNormalTolerance = 1e-2;
 constexpr double kOutlineSlackTexels = 1.5;
 constexpr int kMaxMaskSide = 4096;       // texels a side checked at most
+constexpr double kMaxMaskWork = 3e7;     // texel tests at most (~0.1 s)
 
 // The plane's frame: origin, two in-plane axes along the outline's spread, normal.
 struct PlaneFrame {
@@ -61,8 +62,10 @@ glm::dvec3 fit(const std::vector<glm::dvec2>& ab, const std::vector<double>& val
   glm::dvec3 rhs(0.0);
   for (std::size_t i = 0; i < ab.size(); ++i) rhs += value[i] * glm::dvec3(ab[i], 1.0);
   const glm::dvec3 c = inverse_normal * rhs;
-  for (std::size_t i = 0; i < ab.size(); ++i)
-    residual = std::max(residual, std::abs(glm::dot(c, glm::dvec3(ab[i], 1.0)) - value[i]));
+  for (std::size_t i = 0; i < ab.size(); ++i) {
+    const double r = std::abs(glm::dot(c, glm::dvec3(ab[i], 1.0)) - value[i]);
+    if (!(r <= residual)) residual = std::isfinite(r) ? r : INFINITY;  // NaN: never a fit
+  }
   return c;
 }
 
@@ -86,10 +89,23 @@ bool alpha_cuts_to_outline(const scene::Mesh& mesh, const scene::Material& mater
   const glm::dvec2 hi = glm::max(glm::max(p0, p0 + ds), glm::max(p0 + dt, p0 + ds + dt));
   const double det = ds.x * dt.y - ds.y * dt.x;
   if (!(std::abs(det) > 0)) return false;
+  // Checked in double before any cast: the quad stays within a texture or two.
+  if (!(lo.x >= -2.0 * w && lo.y >= -2.0 * h && hi.x <= 3.0 * w && hi.y <= 3.0 * h)) return false;
   // The box over the quad's texels, as a mask of "inside some triangle (with slack)".
   const int x0 = static_cast<int>(std::floor(lo.x)) - 2, y0 = static_cast<int>(std::floor(lo.y)) - 2;
   const int bw = static_cast<int>(std::ceil(hi.x)) + 2 - x0, bh = static_cast<int>(std::ceil(hi.y)) + 2 - y0;
-  if (bw <= 0 || bh <= 0 || bw > 4 * kMaxMaskSide || bh > 4 * kMaxMaskSide) return false;
+  if (bw <= 0 || bh <= 0 || bw > kMaxMaskSide + 4 || bh > kMaxMaskSide + 4) return false;
+  // The triangles' boxes are scanned: slivers over a large texture could cost
+  // billions of tests, so past a budget there is no stand-in.
+  double work = 0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const glm::dvec2 a = to_texel(mesh.vertices[mesh.indices[t]].uv);
+    const glm::dvec2 b = to_texel(mesh.vertices[mesh.indices[t + 1]].uv);
+    const glm::dvec2 c = to_texel(mesh.vertices[mesh.indices[t + 2]].uv);
+    const glm::dvec2 box = glm::max(glm::max(a, b), c) - glm::min(glm::min(a, b), c) + 4.0;
+    work += box.x * box.y;
+    if (!(work <= kMaxMaskWork)) return false;
+  }
   std::vector<unsigned char> inside(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), 0);
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     glm::dvec2 a = to_texel(mesh.vertices[mesh.indices[t]].uv);
@@ -98,8 +114,11 @@ bool alpha_cuts_to_outline(const scene::Mesh& mesh, const scene::Material& mater
     if (edge(a, b, c) < 0) std::swap(a, b);
     const double ab = glm::length(b - a), bc = glm::length(c - b), ca = glm::length(a - c);
     if (!(ab > 0 && bc > 0 && ca > 0)) continue;
-    const glm::dvec2 tlo = glm::min(glm::min(a, b), c) - kOutlineSlackTexels;
-    const glm::dvec2 thi = glm::max(glm::max(a, b), c) + kOutlineSlackTexels;
+    // Within the mask (the quad is the UVs' box, so this clamps nothing real).
+    const glm::dvec2 tlo = glm::clamp(glm::min(glm::min(a, b), c) - kOutlineSlackTexels,
+                                      glm::dvec2(x0, y0), glm::dvec2(x0 + bw, y0 + bh));
+    const glm::dvec2 thi = glm::clamp(glm::max(glm::max(a, b), c) + kOutlineSlackTexels,
+                                      glm::dvec2(x0, y0), glm::dvec2(x0 + bw, y0 + bh));
     for (int y = std::max(0, static_cast<int>(std::floor(tlo.y)) - y0);
          y < std::min(bh, static_cast<int>(std::ceil(thi.y)) - y0 + 1); ++y)
       for (int x = std::max(0, static_cast<int>(std::floor(tlo.x)) - x0);
@@ -138,6 +157,10 @@ std::optional<scene::Mesh> flat_stand_in(const scene::Mesh& mesh, const scene::M
     return std::nullopt;
   const std::optional<PlaneFrame> plane = plane_of(mesh);
   if (!plane) return std::nullopt;
+  for (const scene::Vertex& v : mesh.vertices)
+    if (!std::isfinite(v.position.x + v.position.y + v.position.z + v.uv.x + v.uv.y + v.normal.x +
+                       v.normal.y + v.normal.z))
+      return std::nullopt;
   std::vector<glm::dvec2> ab;
   ab.reserve(mesh.vertices.size());
   glm::dvec2 lo(1e300), hi(-1e300);
@@ -201,10 +224,13 @@ std::optional<scene::Mesh> flat_stand_in(const scene::Mesh& mesh, const scene::M
   }
   const glm::dvec2 parallelogram[3] = {uv_corner[0], uv_corner[1], uv_corner[2]};
   if (!alpha_cuts_to_outline(mesh, material, *texture, parallelogram)) return std::nullopt;
-  // Wound as the mesh's first triangle, for a single-sided material.
-  const glm::dvec3 first = glm::cross(
-      glm::dvec3(mesh.vertices[mesh.indices[1]].position - mesh.vertices[mesh.indices[0]].position),
-      glm::dvec3(mesh.vertices[mesh.indices[2]].position - mesh.vertices[mesh.indices[0]].position));
+  // Wound as the mesh's first triangle with an area, for a single-sided material.
+  glm::dvec3 first(0.0);
+  for (std::size_t t = 0; t + 2 < mesh.indices.size() && !(glm::length(first) > 0); t += 3) {
+    const glm::dvec3 a = mesh.vertices[mesh.indices[t]].position;
+    first = glm::cross(glm::dvec3(mesh.vertices[mesh.indices[t + 1]].position) - a,
+                       glm::dvec3(mesh.vertices[mesh.indices[t + 2]].position) - a);
+  }
   const glm::dvec3 quad_normal =
       glm::cross(glm::dvec3(quad.vertices[1].position - quad.vertices[0].position),
                  glm::dvec3(quad.vertices[2].position - quad.vertices[0].position));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "render/clustered_stand_in.h"
 #include "render/flat_stand_in.h"
 #include "render/gl_check.h"
@@ -121,12 +122,14 @@ GpuMesh upload_mesh(const scene::Mesh& mesh) {
 
 }  // namespace
 
-GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px)
+GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px, bool far_stand_ins)
     : materials_(model.materials) {
   validate(model, max_texture_size_px);
   for (const Image& tex : model.textures) textures_.push_back(upload_texture(tex));
   for (const scene::Mesh& mesh : model.meshes) {
     meshes_.push_back(upload_mesh(mesh));
+    if (!far_stand_ins) continue;
+    throw_if_stop_requested();  // a stand-in checks the texture: up to ~0.1 s a mesh
     const scene::Material& material = materials_[static_cast<std::size_t>(mesh.material)];
     const Image* texture =
         material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)] : nullptr;

@@ -26,7 +26,8 @@ struct GpuMesh {
 
 class GpuModel {
  public:
-  GpuModel(const scene::Model& model, GLint max_texture_size_px);
+  // `far_stand_ins`: also make each mesh's far stand-in where it has one.
+  GpuModel(const scene::Model& model, GLint max_texture_size_px, bool far_stand_ins = false);
 
   int mesh_count() const { return static_cast<int>(meshes_.size()); }
   const GpuMesh& mesh(int index) const { return meshes_[static_cast<std::size_t>(index)]; }

@@ -34,7 +34,7 @@ struct Renderer::Impl {
   Impl(const scene::Model& model, const RenderSettings& settings)
       : targets(settings.width, settings.height, settings.msaa, settings.linear_output,
                 settings.data_pass_samples),
-        gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE)),
+        gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE), settings.far_stand_ins),
         shadow_map(kShadowMapSizePx),
         self_shadow_map(kSelfShadowMapSizePx) {
     detail::check_gl("building the renderer");
@@ -164,9 +164,10 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the shadow pass");
   }
-  // The model's shadow on itself: wanted with or without a ground.
+  // The model's shadow on itself: wanted with or without a ground. Not for a
+  // crowd: one map over a whole flock would give each wing a texel or two.
   std::optional<detail::SelfShadowMap> self_shadow;
-  if (frame.environment.shadows && !bounds.layer.empty()) {
+  if (frame.environment.shadows && !frame.far_stand_ins && !bounds.layer.empty()) {
     if (const auto view = detail::fit_self_shadow(drawn, constants.sun_dir, kSelfShadowMapSizePx)) {
       glDisable(GL_FRAMEBUFFER_SRGB);
       r.self_shadow_map.begin(0, 0, kSelfShadowMapSizePx, kSelfShadowMapSizePx);

@@ -30,6 +30,9 @@ struct RenderSettings {
   // mattes, msaa with them; 0: never): its targets count in the start-up
   // checks (render/gl_memory.h), so a size too large fails there, not mid-run.
   int data_pass_samples = 0;
+  // Frames will show a crowd (FrameDrawList::far_stand_ins): make the meshes'
+  // far stand-ins at start-up (render/instances.h). Off, none is made.
+  bool far_stand_ins = false;
 };
 
 // The EXR passes beside the beauty, one sample per pixel except the mattes.

@@ -10,19 +10,14 @@ std::optional<SelfShadowView> fit_self_shadow(std::span<const PlacedBox> meshes,
                                               const glm::vec3& sun_dir, int map_size_px) {
   if (meshes.empty() || map_size_px <= 0) return std::nullopt;
   glm::vec3 lo{INFINITY}, hi{-INFINITY};
-  float largest_half_diagonal_m = 0.0f;
   for (const PlacedBox& box : meshes) {
-    glm::vec3 box_lo{INFINITY}, box_hi{-INFINITY};
     for (const glm::vec4& corner : box_corners(box)) {
       const glm::vec3 world(box.model_to_world * corner);
       // min/max would skip a NaN silently.
       if (!std::isfinite(world.x + world.y + world.z)) return std::nullopt;
-      box_lo = glm::min(box_lo, world);
-      box_hi = glm::max(box_hi, world);
+      lo = glm::min(lo, world);
+      hi = glm::max(hi, world);
     }
-    lo = glm::min(lo, box_lo);
-    hi = glm::max(hi, box_hi);
-    largest_half_diagonal_m = std::fmax(largest_half_diagonal_m, 0.5f * glm::length(box_hi - box_lo));
   }
   const glm::vec3 centre = 0.5f * (lo + hi);
   const float half_diagonal = 0.5f * glm::length(hi - lo);
@@ -41,7 +36,6 @@ std::optional<SelfShadowView> fit_self_shadow(std::span<const PlacedBox> meshes,
   // Rotation-only view, as the ground map's: world points map to fixed texels.
   const glm::mat4 view = glm::lookAt(sun_dir, glm::vec3(0.0f), up);
   const float texel_m = 2.0f * radius_m / static_cast<float>(map_size_px);
-  if (texel_m > largest_half_diagonal_m / kMinSelfShadowTexelsPerMesh) return std::nullopt;
   const glm::vec4 c = view * glm::vec4(centre, 1.0f);
   const float cx = std::round(c.x / texel_m) * texel_m;
   const float cy = std::round(c.y / texel_m) * texel_m;

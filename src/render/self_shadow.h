@@ -20,12 +20,7 @@ struct SelfShadowView {
   float texel_m = 0.0f;         // one texel's side in metres
 };
 
-// A map over a spread-out flock would give each wing a texel or two: below
-// this many texels across its largest mesh's half diagonal there is no map.
-inline constexpr float kMinSelfShadowTexelsPerMesh = 32.0f;
-
-// Nothing when there are no meshes, their boxes are not finite, or the map
-// would be too coarse for them (above). The view is
+// Nothing when there are no meshes or their boxes are not finite. The view is
 // a function of this frame's boxes alone; its radius is rounded up to a step
 // of 2^(1/4) and its centre to whole texels, so the texels stay put while the
 // wings sweep the bounds frame to frame.

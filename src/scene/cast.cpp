@@ -32,7 +32,6 @@ anim::Pose mean_pose(const std::vector<CastMember>& members, std::size_t index, 
 
 Cast single_cast(anim::Track track) {
   Cast cast;
-  cast.camera = track;
   cast.members.push_back({"butterfly", std::move(track), 1.0, glm::vec3(1.0f)});
   return cast;
 }
@@ -46,7 +45,7 @@ Cast flock_cast(std::vector<CastMember> members) {
       throw std::invalid_argument("flock_cast: the members' tracks cover different frames");
   Cast cast;
   cast.flock = true;
-  anim::Track& camera = cast.camera;
+  anim::Track& camera = cast.flock_mean;
   camera.fps = first.fps;
   camera.time_scale = first.time_scale;
   camera.first_frame = first.first_frame;
@@ -74,7 +73,7 @@ glm::vec3 flock_tint(std::uint64_t seed, std::size_t member, double variation) {
 
 FrameDrawList build_cast_frame(const Model& model, const ModelBinding& binding, const Cast& cast,
                                std::size_t index, int sub, const FrameSettings& settings) {
-  const anim::Pose& camera_pose = cast.camera.poses[index];
+  const anim::Pose& camera_pose = cast.camera().poses[index];
   if (!cast.flock) {
     const CastMember& only = cast.members.front();
     return build_frame(model, binding, only.track, pose_of(only.track, index, sub), camera_pose,
@@ -82,7 +81,7 @@ FrameDrawList build_cast_frame(const Model& model, const ModelBinding& binding, 
   }
   // The camera, lights and shadow focus of the mean; then every member.
   FrameDrawList f =
-      build_frame(model, binding, cast.camera, pose_of(cast.camera, index, sub), camera_pose,
+      build_frame(model, binding, cast.flock_mean, pose_of(cast.flock_mean, index, sub), camera_pose,
                   settings);
   const std::size_t per_butterfly = f.items.size();
   f.items.clear();

@@ -26,8 +26,10 @@ struct CastMember {
 
 struct Cast {
   std::vector<CastMember> members;
-  anim::Track camera;  // what the cameras frame and follow
-  bool flock = false;  // members came from [flock] (named, sized and tinted each)
+  anim::Track flock_mean;  // a flock's: what its cameras follow (empty for one butterfly)
+  bool flock = false;      // members came from [flock] (named, sized and tinted each)
+  // What the cameras frame and follow: the flock's mean, or the one butterfly's own.
+  const anim::Track& camera() const { return flock ? flock_mean : members.front().track; }
 };
 
 // One butterfly: the camera follows its own track.

@@ -19,11 +19,10 @@ struct FrameSettings {
   double trail_length_s = 4.0;  // how much of the past path to draw
   double aspect_ratio = 16.0 / 9.0;
   double stroke_period_s = 0.1;  // 1 / stroke frequency
-  float shadow_radius_m = 3.0f;  // the ground shadow map's reach about the focus (a flock's is wider)
+  // The ground shadow map's reach about its focus (a flock's is wider).
+  float shadow_radius_m = 3.0f;
 };
 
-// Draw list for one pose; the camera follows `camera_pose` (a frame's own pose,
-// also for its motion-blur sub-samples, so the blur is the butterfly's).
 // Every node's world transform for a butterfly at `pose`, `scale` times the
 // model's size about its body (pose_transforms.h's, resized).
 std::vector<glm::mat4> butterfly_node_transforms(const Model& model, const ModelBinding& binding,
@@ -34,6 +33,8 @@ std::vector<glm::mat4> butterfly_node_transforms(const Model& model, const Model
 void append_butterfly(FrameDrawList& frame, const Model& model, const ModelBinding& binding,
                       const anim::Pose& pose, double scale, const glm::vec3& tint, int butterfly);
 
+// Draw list for one pose; the camera follows `camera_pose` (a frame's own pose,
+// also for its motion-blur sub-samples, so the blur is the butterfly's).
 FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const anim::Track& track,
                           const anim::Pose& pose, const anim::Pose& camera_pose,
                           const FrameSettings& settings);

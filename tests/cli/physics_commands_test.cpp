@@ -158,7 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --set flock.phase_range=[0,2]", "flock.phase_range"},
         BadInput{"simulate --set flock.scatter_m=[-1,0,0]", "flock.scatter_m"},
         BadInput{"simulate --set flock.count=3 --out x.csv", "fly one butterfly so far"},
-        BadInput{"export --set flock.count=3 --format glb --out x.glb", "export and plan take one"},
+        BadInput{"export --set flock.count=400 --format glb --out x.glb",
+                 "a flock's export holds at most 200000 keys"},
         BadInput{"simulate --set flock.count=10000 --set simulation.duration_s=1000",
                  "at most 1e10 steps in all"},
         BadInput{"simulate --set flock.count=2 --set flock.frequency_range_hz=[2,2.1]",
@@ -273,7 +274,7 @@ TEST(PlanCommand, AFlockIsRefusedNamingFlockCount) {
   const CommandResult r = run_papilio("plan --scene " + scene.string() + " --out " +
                                       (scene.parent_path() / "c.csv").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("flock.count = 3: `papilio simulate` and `render` fly a flock; export and plan take one"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("flock.count = 3: `papilio simulate`, `render` and `export` fly a flock; plan takes one"), std::string::npos) << r.err;
 }
 
 // README "Wind"'s worked scene flies, its series found beside it.

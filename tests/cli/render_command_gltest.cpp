@@ -183,7 +183,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadRender{"--set flock.count=3 --set flock.tint_variation=0.9 --output {}/f_#.png",
                   "key 'flock.tint_variation' must be a number in [0, 0.5]"},
         BadRender{"--set flock.count=10000 --fps 600 --output {}/f_#.png",
-                  "a flock keeps at most 4 GB of poses"}));
+                  "a flock keeps at most 4 GB of poses"},
+        BadRender{"--set flock.count=1000 --sidecar clip --output {}/f_#.png",
+                  "--sidecar clip with flock.count 1000 x 1201 frames"}));
 
 }  // namespace
 }  // namespace papilio::testing

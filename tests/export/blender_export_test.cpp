@@ -121,5 +121,30 @@ TEST(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
   std::filesystem::remove_all(dir);
 }
 
+// A flock's FBX: Blender re-imports every butterfly's body with all its keys.
+TEST(BlenderExport, AFlocksFbxKeepsEveryButterfly) {
+  const auto blender = blender_or_skip_notice();
+  if (!blender) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
+  const auto dir = fresh_folder("fbx_flock");
+  const auto fbx = dir / "flock.fbx";
+  const CommandResult e = run_papilio("export --format fbx --fps 60 --out " + fbx.string() +
+                                      " --set simulation.duration_s=1 --set flock.count=3");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NE(e.err.find("61 of 61 keys"), std::string::npos) << e.err;
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFile(fbx.string(), 0);
+  ASSERT_NE(s, nullptr) << importer.GetErrorString();
+  ASSERT_GE(s->mNumAnimations, 1u);
+  const aiAnimation& a = *s->mAnimations[0];
+  for (const std::string member : {"flock_0000", "flock_0001", "flock_0002"}) {
+    unsigned keys = 0;
+    for (unsigned i = 0; i < a.mNumChannels; ++i)
+      if (std::string(a.mChannels[i]->mNodeName.C_Str()).rfind(member + "_body", 0) == 0)
+        keys = std::max(keys, a.mChannels[i]->mNumPositionKeys);
+    EXPECT_EQ(keys, 61u) << member;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace papilio::testing

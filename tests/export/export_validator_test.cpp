@@ -21,7 +21,7 @@ const std::filesystem::path kScript =
 
 CommandResult run(const std::string& command) { return run_command(command, true); }
 
-void validate(const std::string& format) {
+void validate(const std::string& format, const std::string& extra = "") {
   const auto node = io::find_program_on_path("node");
   ASSERT_TRUE(node) << "node is not on PATH; `bash cmake/setup.sh test` installs nodejs";
   ASSERT_TRUE(
@@ -35,7 +35,7 @@ void validate(const std::string& format) {
   std::filesystem::create_directories(dir);
   const auto file = dir / ("flight." + format);
   const CommandResult e = run_papilio("export --format " + format + " --out " + file.string() +
-                                      " --set simulation.duration_s=2");
+                                      " --set simulation.duration_s=2" + extra);
   ASSERT_EQ(e.exit_code, 0) << e.err;
   const CommandResult v = run(node->string() + " " + kScript.string() + " " + kNpmPrefix.string() +
                               " " + file.string());
@@ -48,6 +48,8 @@ void validate(const std::string& format) {
 
 TEST(ExportValidator, GltfHasNoErrors) { validate("gltf"); }
 TEST(ExportValidator, GlbHasNoErrors) { validate("glb"); }
+// A flock: a node tree per butterfly, sharing the meshes, with scale keys.
+TEST(ExportValidator, AFlocksGlbHasNoErrors) { validate("glb", " --set flock.count=5"); }
 
 }  // namespace
 }  // namespace papilio::testing

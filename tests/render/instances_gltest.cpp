@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/gl_context.h"
@@ -52,6 +54,19 @@ TEST(InstancesGLTest, ACrowdIsOneDrawPerMeshAndLeavesOutWhatTheViewCannotSee) {
   ASSERT_EQ(groups.size(), 1u);  // one mesh, one winding: one instanced draw
   EXPECT_EQ(groups[0].count, 100);  // the 100 above the camera are culled
   EXPECT_EQ(groups[0].first, 0);
+  // Squares whose centres lie just outside the view's edge but whose boxes
+  // reach into it are drawn; those wholly outside are not.
+  const float edge_m = 3.0f * std::tan(0.4f);  // the view's half width on the ground
+  scene::FrameDrawList edges;
+  edges.camera = f.camera;
+  for (const float x : {edge_m + 0.03f, edge_m + 0.08f, -edge_m - 0.03f, -edge_m - 0.08f}) {
+    scene::DrawItem item;
+    item.model_to_world = glm::translate(glm::mat4(1.0f), glm::vec3(x, 0.0f, 0.0f));
+    edges.items.push_back(item);
+  }
+  const auto edge_groups = instances.fill(gpu, edges, world_to_clip, 256);
+  ASSERT_EQ(edge_groups.size(), 1u);
+  EXPECT_EQ(edge_groups[0].count, 2);  // the two within 5 cm (half the square's side)
   // A mirrored instance is its own draw (its winding flips).
   scene::FrameDrawList mirrored = f;
   mirrored.items[0].model_to_world =

@@ -184,7 +184,9 @@ TEST(Instances, ProjectedRadiusIsTheSpheresOnScreen) {
   const glm::mat4 big = glm::scale(at4, glm::vec3(2.0f));
   EXPECT_NEAR(projected_radius_px(lo, hi, big, camera, 720),
               2 * projected_radius_px(lo, hi, at4, camera, 720), 1e-3);
-  EXPECT_TRUE(std::isinf(projected_radius_px(lo, hi, glm::mat4(1.0f), camera, 720)));
+  EXPECT_TRUE(std::isinf(projected_radius_px(lo, hi, glm::mat4(1.0f), camera, 720)));  // at it
+  const glm::mat4 behind = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 4));
+  EXPECT_TRUE(std::isinf(projected_radius_px(lo, hi, behind, camera, 720)));
   // An orthographic sun view 6 m across on a 1024 map: 5 cm is 8.53 texels.
   const glm::mat4 sun = glm::ortho(-3.0f, 3.0f, -3.0f, 3.0f, -10.0f, 10.0f);
   EXPECT_NEAR(projected_radius_px(lo, hi, glm::mat4(1.0f), sun, 1024), 0.05 / 3.0 * 512, 1e-3);

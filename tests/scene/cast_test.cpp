@@ -48,7 +48,7 @@ TEST(Cast, AFlockIsEveryMemberSizedAndTintedWithTheCameraOnTheirMean) {
   members.push_back({"flock_0001", straight_track({1, 0.5, 0}, 3.0, 5), 2.0, glm::vec3(0.8f)});
   const Cast cast = flock_cast(members);
   // The mean: x 0, y 0.25, z the mean of 1 and 3 m/s times t.
-  const anim::Pose& mean = cast.camera.poses[4];
+  const anim::Pose& mean = cast.camera().poses[4];
   EXPECT_DOUBLE_EQ(mean.body_position_m.x, 0.0);
   EXPECT_DOUBLE_EQ(mean.body_position_m.y, 0.25);
   EXPECT_DOUBLE_EQ(mean.body_position_m.z, 2.0 * 0.4);

@@ -38,6 +38,7 @@ struct NodeKeys {
   std::string node;
   std::vector<glm::dvec3> translations;
   std::vector<glm::dquat> rotations;
+  std::vector<glm::dvec3> scales;
 };
 
 // Consecutive quaternions on the same hemisphere, so LINEAR (slerp) takes the short way.
@@ -70,6 +71,17 @@ aiNodeAnim* to_node_anim(const NodeKeys& keys, const std::vector<std::int64_t>& 
           aiQuatKey(static_cast<double>(frames[i]),
                     aiQuaternion(static_cast<ai_real>(q.w), static_cast<ai_real>(q.x),
                                  static_cast<ai_real>(q.y), static_cast<ai_real>(q.z)));
+    }
+  }
+  if (!keys.scales.empty()) {
+    out->mNumScalingKeys = static_cast<unsigned>(frames.size());
+    out->mScalingKeys = new aiVectorKey[frames.size()];
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const glm::dvec3& v = keys.scales[i];
+      out->mScalingKeys[i] =
+          aiVectorKey(static_cast<double>(frames[i]),
+                      aiVector3D(static_cast<ai_real>(v.x), static_cast<ai_real>(v.y),
+                                 static_cast<ai_real>(v.z)));
     }
   }
   return out;
@@ -119,11 +131,20 @@ glm::dmat4 body_world_transform(const scene::Model& model, const scene::ModelBin
 }
 
 glm::dmat4 body_local_transform(const scene::Model& model, const scene::ModelBinding& binding,
-                                const anim::Pose& pose) {
+                                const anim::Pose& pose, double scale) {
   const int parent =
       binding.body >= 0 ? model.nodes[static_cast<std::size_t>(binding.body)].parent : -1;
-  return glm::inverse(scene::rest_world_transform(model, parent)) *
-         body_world_transform(model, binding, pose);
+  glm::dmat4 world = body_world_transform(model, binding, pose);
+  if (scale != 1.0)  // about the body's place, as scene::butterfly_node_transforms
+    world = glm::translate(glm::dmat4(1.0), pose.body_position_m) *
+            glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
+            glm::translate(glm::dmat4(1.0), -pose.body_position_m) * world;
+  return glm::inverse(scene::rest_world_transform(model, parent)) * world;
+}
+
+std::string exported_body_name(const AnimationExportInput& in) {
+  const std::string& body = in.model->nodes[static_cast<std::size_t>(in.binding.body)].name;
+  return in.flock.empty() ? body : in.flock.front().name + "_" + body;
 }
 
 glm::dmat4 wing_local_transform(const scene::Model& model, int wing_node, double signed_theta_rad) {
@@ -156,21 +177,24 @@ Trs decompose(const glm::dmat4& m) {
 
 namespace {
 
-// Stage 1: one key per frame for the body, each wing and the camera.
-std::vector<NodeKeys> collect_keys(const AnimationExportInput& in) {
+// Stage 1: one key per frame for the body and each wing of every butterfly
+// (the one, or each flock member's copy, prefixed), and the camera.
+void collect_butterfly_keys(const AnimationExportInput& in, const anim::Track& track,
+                            const std::string& prefix, double scale,
+                            std::vector<NodeKeys>& channels) {
   const scene::Model& model = *in.model;
-  auto name_of = [&model](int node) {
-    return node >= 0 ? model.nodes[static_cast<std::size_t>(node)].name : std::string();
+  auto name_of = [&](int node) {
+    return node >= 0 ? prefix + model.nodes[static_cast<std::size_t>(node)].name : std::string();
   };
-  NodeKeys body{name_of(in.binding.body), {}, {}};
-  NodeKeys left{name_of(in.binding.left_wing), {}, {}};
-  NodeKeys right{name_of(in.binding.right_wing), {}, {}};
-  NodeKeys camera{kCameraNodeName, {}, {}};
-  for (std::size_t n = 0; const anim::Pose& pose : in.track->poses) {
+  NodeKeys body{name_of(in.binding.body), {}, {}, {}};
+  NodeKeys left{name_of(in.binding.left_wing), {}, {}, {}};
+  NodeKeys right{name_of(in.binding.right_wing), {}, {}, {}};
+  for (std::size_t n = 0; const anim::Pose& pose : track.poses) {
     if ((n++ & 0xFFF) == 0) throw_if_stop_requested();
-    const Trs b = decompose(body_local_transform(model, in.binding, pose));
+    const Trs b = decompose(body_local_transform(model, in.binding, pose, scale));
     body.translations.push_back(b.translation);
     body.rotations.push_back(b.rotation);
+    if (scale != 1.0) body.scales.push_back(b.scale);
     if (in.binding.left_wing >= 0)
       left.rotations.push_back(
           decompose(wing_local_transform(model, in.binding.left_wing, pose.wing_theta_rad))
@@ -179,16 +203,36 @@ std::vector<NodeKeys> collect_keys(const AnimationExportInput& in) {
       right.rotations.push_back(
           decompose(wing_local_transform(model, in.binding.right_wing, -pose.wing_theta_rad))
               .rotation);
-    const Trs c = decompose(camera_world_transform(in, pose));
-    camera.translations.push_back(c.translation);
-    camera.rotations.push_back(c.rotation);
   }
-  std::vector<NodeKeys> channels;
-  for (NodeKeys* k : {&body, &left, &right, &camera}) {
+  for (NodeKeys* k : {&body, &left, &right}) {
     if (k->node.empty()) continue;
     make_continuous(k->rotations);
     channels.push_back(std::move(*k));
   }
+}
+
+std::vector<NodeKeys> collect_keys(const AnimationExportInput& in) {
+  std::vector<NodeKeys> channels;
+  if (in.flock.empty()) {
+    collect_butterfly_keys(in, *in.track, "", 1.0, channels);
+  } else {
+    for (const ExportedButterfly& b : in.flock) {
+      if (b.track == nullptr || b.track->poses.size() != in.track->poses.size() ||
+          b.track->first_frame != in.track->first_frame)
+        throw std::invalid_argument("write_animated_gltf: flock member " + b.name +
+                                    "'s track covers other frames than the camera's");
+      collect_butterfly_keys(in, *b.track, b.name + "_", b.scale, channels);
+    }
+  }
+  NodeKeys camera{kCameraNodeName, {}, {}, {}};
+  for (std::size_t n = 0; const anim::Pose& pose : in.track->poses) {
+    if ((n++ & 0xFFF) == 0) throw_if_stop_requested();
+    const Trs c = decompose(camera_world_transform(in, pose));
+    camera.translations.push_back(c.translation);
+    camera.rotations.push_back(c.rotation);
+  }
+  make_continuous(camera.rotations);
+  channels.push_back(std::move(camera));
   return channels;
 }
 
@@ -246,7 +290,9 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
   if (in.model == nullptr || in.track == nullptr || in.track->poses.empty())
     throw std::invalid_argument("write_animated_gltf: a model and a non-empty track are required");
   const std::vector<NodeKeys> channels = collect_keys(in);
-  detail::AiScenePtr scene = detail::build_ai_scene(*in.model);
+  std::vector<std::string> copies;
+  for (const ExportedButterfly& b : in.flock) copies.push_back(b.name);
+  detail::AiScenePtr scene = detail::build_ai_scene(*in.model, copies);
   add_camera_to_scene(*scene, in);
   add_animation_to_scene(*scene, in, channels);
   throw_if_stop_requested();

@@ -38,10 +38,21 @@ namespace papilio::io {
 inline constexpr const char* kCameraNodeName = "render_camera";
 inline constexpr const char* kAnimationName = "flight";
 
+// One of a flock's butterflies (README "Flocks"): its own copy of the
+// model's node tree, every node named NAME_node, under a group node NAME.
+struct ExportedButterfly {
+  std::string name;                    // flock_0007
+  const anim::Track* track = nullptr;  // the same frames as AnimationExportInput::track
+  double scale = 1;                    // keyed on its body node (the wings inherit it)
+};
+
 struct AnimationExportInput {
   const scene::Model* model = nullptr;
   scene::ModelBinding binding;
-  const anim::Track* track = nullptr;   // poses[i] is frame track->first_frame + i
+  // The one butterfly's poses, or with a flock the cameras' (the flock's
+  // mean); poses[i] is frame track->first_frame + i.
+  const anim::Track* track = nullptr;
+  std::vector<ExportedButterfly> flock;  // empty: the one butterfly of `track`
   scene::CameraSettings camera;         // the scene's [camera], as render uses it
   double aspect_ratio = 16.0 / 9.0;     // render width / height
   double stroke_period_s = 0.1;         // 1 / stroke frequency (camera smoothing)
@@ -55,9 +66,15 @@ inline double key_time_s(std::int64_t frame, double fps) {
 // World transform of the body node for a pose, exactly as the renderer places it.
 glm::dmat4 body_world_transform(const scene::Model& model, const scene::ModelBinding& binding,
                                 const anim::Pose& pose);
-// The body node's animated local transform (relative to its parent's rest world transform).
+// The body node's animated local transform (relative to its parent's rest
+// world transform); `scale` times the model's size about the body, as a
+// flock's member is drawn.
 glm::dmat4 body_local_transform(const scene::Model& model, const scene::ModelBinding& binding,
-                                const anim::Pose& pose);
+                                const anim::Pose& pose, double scale = 1.0);
+
+// The exported name of the butterfly's body node: the model's, or the first
+// flock member's copy of it.
+std::string exported_body_name(const AnimationExportInput& in);
 // A wing node's animated local transform (rest local, then ±θ about local +Z).
 glm::dmat4 wing_local_transform(const scene::Model& model, int wing_node, double signed_theta_rad);
 

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <span>
 #include <sstream>
+#include <utility>
 
 #include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "io/file/atomic_file.h"
 
 namespace papilio::io {
@@ -105,11 +107,16 @@ std::vector<ChanRow> parse_chan(std::string_view text) {
   return rows;
 }
 
-ChanPaths chan_paths_for(const std::filesystem::path& out) {
+ChanPaths chan_paths_for(const std::filesystem::path& out,
+                         const std::vector<ExportedButterfly>& flock) {
   std::filesystem::path base = out;
   if (base.extension() == ".chan") base.replace_extension();
   const std::string stem = base.filename().string();
-  return {base.parent_path() / (stem + "_camera.chan"), base.parent_path() / (stem + "_body.chan")};
+  ChanPaths paths{base.parent_path() / (stem + "_camera.chan"),
+                  base.parent_path() / (stem + "_body.chan"), {}};
+  for (const ExportedButterfly& b : flock)
+    paths.flock.push_back(base.parent_path() / (stem + "_" + b.name + ".chan"));
+  return paths;
 }
 
 std::vector<ChanRow> camera_chan_rows(const AnimationExportInput& in) {
@@ -123,24 +130,36 @@ std::vector<ChanRow> camera_chan_rows(const AnimationExportInput& in) {
   return rows;
 }
 
-std::vector<ChanRow> body_chan_rows(const AnimationExportInput& in) {
+std::vector<ChanRow> body_chan_rows(const AnimationExportInput& in, int member) {
+  const anim::Track& track =
+      member < 0 ? *in.track : *in.flock[static_cast<std::size_t>(member)].track;
   std::vector<ChanRow> rows;
-  for (std::size_t i = 0; i < in.track->poses.size(); ++i)
-    rows.push_back(row_for(in.track->first_frame + static_cast<std::int64_t>(i),
-                           body_world_transform(*in.model, in.binding, in.track->poses[i])));
+  for (std::size_t i = 0; i < track.poses.size(); ++i)
+    rows.push_back(row_for(track.first_frame + static_cast<std::int64_t>(i),
+                           body_world_transform(*in.model, in.binding, track.poses[i])));
   return rows;
 }
 
 ChanPaths write_chan_files(const AnimationExportInput& in, const std::filesystem::path& out) {
-  const ChanPaths paths = chan_paths_for(out);
-  const std::string camera = format_chan(camera_chan_rows(in));
-  const std::string body = format_chan(body_chan_rows(in));
-  write_file_atomically(paths.camera, camera);
+  const ChanPaths paths = chan_paths_for(out, in.flock);
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  files.emplace_back(paths.camera, format_chan(camera_chan_rows(in)));
+  if (in.flock.empty())
+    files.emplace_back(paths.body, format_chan(body_chan_rows(in)));
+  for (std::size_t m = 0; m < in.flock.size(); ++m) {
+    throw_if_stop_requested();
+    files.emplace_back(paths.flock[m], format_chan(body_chan_rows(in, static_cast<int>(m))));
+  }
+  std::size_t written = 0;
   try {
-    write_file_atomically(paths.body, body);
+    for (const auto& [path, text] : files) {
+      throw_if_stop_requested();
+      write_file_atomically(path, text);
+      ++written;
+    }
   } catch (...) {
     std::error_code error;
-    std::filesystem::remove(paths.camera, error);
+    for (std::size_t k = 0; k < written; ++k) std::filesystem::remove(files[k].first, error);
     throw;
   }
   return paths;

@@ -42,16 +42,22 @@ std::vector<ChanRow> parse_chan(std::string_view text);
 
 struct ChanPaths {
   std::filesystem::path camera;
-  std::filesystem::path body;
+  std::filesystem::path body;               // the one butterfly's (not written for a flock)
+  std::vector<std::filesystem::path> flock;  // a flock's: NAME_flock_0007.chan each
 };
-// NAME.chan (or NAME) -> NAME_camera.chan, NAME_body.chan.
-ChanPaths chan_paths_for(const std::filesystem::path& out);
+// NAME.chan (or NAME) -> NAME_camera.chan, NAME_body.chan, and for a flock
+// NAME_<member>.chan for each of `in.flock`.
+ChanPaths chan_paths_for(const std::filesystem::path& out,
+                         const std::vector<ExportedButterfly>& flock = {});
 
 std::vector<ChanRow> camera_chan_rows(const AnimationExportInput& in);
-std::vector<ChanRow> body_chan_rows(const AnimationExportInput& in);
+// The one butterfly's body, or flock member `member`'s. A .chan has no
+// scale: a member's is in the glTF/FBX export and the render's sidecar.
+std::vector<ChanRow> body_chan_rows(const AnimationExportInput& in, int member = -1);
 
-// Writes both files, each atomically; when the second cannot be written the
-// first is removed again. InputError for a missing or unwritable folder.
+// Writes the camera's and every body's file, each atomically; when one
+// cannot be written those already written are removed again. InputError for
+// a missing or unwritable folder.
 ChanPaths write_chan_files(const AnimationExportInput& in, const std::filesystem::path& out);
 
 }  // namespace papilio::io

@@ -116,9 +116,9 @@ aiTexture* build_texture(const Image& in, std::size_t index) {
 }
 
 aiNode* build_node(const scene::Model& model, const std::vector<std::vector<int>>& children,
-                   int index) {
+                   int index, const std::string& prefix) {
   const scene::ModelNode& in = model.nodes[static_cast<std::size_t>(index)];
-  auto* out = new aiNode(in.name);
+  auto* out = new aiNode(prefix + in.name);
   out->mTransformation = to_assimp(in.local_transform);
   std::vector<unsigned> meshes;
   for (const int mesh : in.meshes) {
@@ -130,16 +130,25 @@ aiNode* build_node(const scene::Model& model, const std::vector<std::vector<int>
   std::copy(meshes.begin(), meshes.end(), out->mMeshes);
   std::vector<aiNode*> kids;
   for (const int child : children[static_cast<std::size_t>(index)])
-    kids.push_back(build_node(model, children, child));
+    kids.push_back(build_node(model, children, child, prefix));
   if (!kids.empty()) out->addChildren(static_cast<unsigned>(kids.size()), kids.data());
   return out;
+}
+
+// The model's roots under `parent`, their names prefixed.
+void add_roots(aiNode& parent, const scene::Model& model,
+               const std::vector<std::vector<int>>& children, const std::vector<int>& roots,
+               const std::string& prefix) {
+  std::vector<aiNode*> kids;
+  for (const int root : roots) kids.push_back(build_node(model, children, root, prefix));
+  if (!kids.empty()) parent.addChildren(static_cast<unsigned>(kids.size()), kids.data());
 }
 
 }  // namespace
 
 void AiSceneDeleter::operator()(aiScene* scene) const { delete scene; }
 
-AiScenePtr build_ai_scene(const scene::Model& model) {
+AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<std::string>& copies) {
   AiScenePtr scene(new aiScene());
   // Indices share vertices; tell the exporter's preprocessing so.
   scene->mFlags |= AI_SCENE_FLAGS_NON_VERBOSE_FORMAT;
@@ -177,14 +186,19 @@ AiScenePtr build_ai_scene(const scene::Model& model) {
     (parent < 0 ? roots : children[static_cast<std::size_t>(parent)])
         .push_back(static_cast<int>(i));
   }
-  if (roots.size() == 1) {
-    scene->mRootNode = build_node(model, children, roots.front());
+  if (!copies.empty()) {
+    scene->mRootNode = new aiNode("flock");
+    std::vector<aiNode*> groups;
+    for (const std::string& name : copies) {
+      groups.push_back(new aiNode(name));
+      add_roots(*groups.back(), model, children, roots, name + "_");
+    }
+    scene->mRootNode->addChildren(static_cast<unsigned>(groups.size()), groups.data());
+  } else if (roots.size() == 1) {
+    scene->mRootNode = build_node(model, children, roots.front(), "");
   } else {
     scene->mRootNode = new aiNode("root");
-    std::vector<aiNode*> kids;
-    for (const int root : roots) kids.push_back(build_node(model, children, root));
-    if (!kids.empty())
-      scene->mRootNode->addChildren(static_cast<unsigned>(kids.size()), kids.data());
+    add_roots(*scene->mRootNode, model, children, roots, "");
   }
   return scene;
 }

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +26,11 @@ using AiScenePtr = std::unique_ptr<aiScene, AiSceneDeleter>;
 // Node names and hierarchy are kept; a model with several roots gets a
 // synthetic root named "root". Mesh i of the model is aiScene mesh i, node i
 // is reachable by name (aiNode::FindNode).
-AiScenePtr build_ai_scene(const scene::Model& model);
+//
+// `copies` given (a flock): the root "flock" holds one group node per name,
+// each a whole copy of the model's node tree with every node renamed
+// NAME_node (the meshes, materials and textures are shared).
+AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<std::string>& copies = {});
 
 // Exports through Assimp::Exporter ("glb2" / "gltf2") into one staging folder
 // beside `path` (or, for OutputFolder::private_staging, straight into path's
