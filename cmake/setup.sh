@@ -33,6 +33,8 @@ packages=(
   parallel slurm-wlm munge
   # fuzzing: clang's libFuzzer (its runtime is in libclang-rt)
   clang libclang-rt-14-dev
+  # --plot figures: gnuplot, driven as a program (io/plot/gnuplot_writer.h)
+  gnuplot-nox
 )
 # npm ships inside some nodejs builds (NodeSource); Debian's own is a separate
 # package that conflicts with those, so it is added only where it fits.

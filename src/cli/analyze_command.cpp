@@ -1,4 +1,4 @@
-// papilio analyze shapes|forces|max-speed: the paper's §3-4 analyses.
+// papilio analyze shapes|forces|planform|max-speed: the paper's §3-4 analyses.
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -10,13 +10,16 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
+#include "cli/figures.h"
 #include "cli/flight_setup.h"
 #include "cli/scene_options.h"
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "io/plot/gnuplot_writer.h"
 #include "physics/analysis.h"
 #include "physics/max_speed.h"
+#include "physics/wing_shape.h"
 
 namespace papilio::cli {
 namespace {
@@ -27,6 +30,7 @@ struct AnalyzeOptions {
   std::string vz_m_s = "0,2,4";  // --vz, checked item by item
   double phi_step_deg = 1.0;
   std::string out;
+  std::string plot;  // --plot FILE.png|svg
 };
 
 // The paper's coefficient, or null for a measured planform (it has none).
@@ -123,11 +127,17 @@ std::vector<double> parse_speeds(const std::string& text) {
 int analyze_forces(const AnalyzeOptions& o) {
   if (!(o.phi_step_deg > 0 && o.phi_step_deg <= 90))
     throw InputError("--phi-step-deg must be in (0, 90], got " + std::to_string(o.phi_step_deg));
+  if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const io::SceneConfig c = load_scene(o.scene);
   const auto points =
       physics::force_curves(physics::make_flight_model(scene_flight_params(c)),
                             parse_speeds(o.vz_m_s),
                             physics::deg_to_rad(o.phi_step_deg));
+  if (!o.plot.empty()) {
+    io::prepare_output_folder(io::folder_of(o.plot));
+    io::write_plot(forces_figure(points), o.plot);
+    if (o.out.empty() && !o.json) return 0;  // the figure was asked for, not the table
+  }
   std::ostringstream text;
   text << std::setprecision(17);
   if (o.json) {
@@ -151,6 +161,40 @@ int analyze_forces(const AnalyzeOptions& o) {
   } else {
     io::prepare_output_folder(io::folder_of(o.out));
     io::write_file_atomically(o.out, text.str());
+  }
+  return 0;
+}
+
+// c(x_s) of the scene's wing: its shape's, or the model's own for wing_shape = "mesh".
+int analyze_planform(const AnalyzeOptions& o) {
+  if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
+  const io::SceneConfig c = load_scene(o.scene);
+  const physics::ButterflyParams butterfly = scene_flight_params(c).butterfly;
+  if (!o.plot.empty()) {
+    io::prepare_output_folder(io::folder_of(o.plot));
+    io::write_plot(planform_figure(butterfly), o.plot);
+    if (!o.json) return 0;
+  }
+  const physics::ChordFunction chord = physics::chord_function(butterfly);
+  const double length_m = butterfly.wing_shape == physics::WingShape::mesh
+                              ? butterfly.planform.span_m
+                              : butterfly.wing_length_m;
+  constexpr int kSamples = 200;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["wing_shape"] = physics::wing_shape_name(butterfly.wing_shape);
+    j["span_m"] = length_m;
+    for (int i = 0; i <= kSamples; ++i) {
+      const double x = length_m * i / kSamples;
+      j["chord"].push_back({{"x_s_m", x}, {"chord_m", chord(x)}});
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << std::setprecision(9) << "x_s_m,chord_m\n";
+  for (int i = 0; i <= kSamples; ++i) {
+    const double x = length_m * i / kSamples;
+    std::cout << x << ',' << chord(x) << "\n";
   }
   return 0;
 }
@@ -184,7 +228,7 @@ int analyze_max_speed(const AnalyzeOptions& o) {
 
 void register_analyze(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<AnalyzeOptions>();
-  CLI::App* c = app.add_subcommand("analyze", "The paper's analyses: shapes, forces, max-speed");
+  CLI::App* c = app.add_subcommand("analyze", "The paper's analyses: shapes, forces, planform, max-speed");
   c->require_subcommand(1);
   auto add = [&](const char* name, const char* help, int (*run)(const AnalyzeOptions&)) {
     CLI::App* s = c->add_subcommand(name, help);
@@ -200,6 +244,12 @@ void register_analyze(CLI::App& app, CommandAction& action) {
   forces->add_option("--vz", o->vz_m_s, "Forward speeds in m/s, comma-separated (default 0,2,4)");
   forces->add_option("--phi-step-deg", o->phi_step_deg, "Step in phi (default 1)");
   forces->add_option("--out", o->out, "Write to a file instead of stdout");
+  forces->add_option("--plot", o->plot, "Draw the paper's Fig. 3 into a .png or .svg");
+  CLI::App* planform = add("planform",
+                           "The wing's chord c(x_s) from the hinge (CSV or JSON, or --plot)",
+                           analyze_planform);
+  planform->add_option("--plot", o->plot,
+                       "Draw c(x_s) beside the paper's three shapes into a .png or .svg");
   add("max-speed", "Largest forward speed (section 4): 1 cm/s sweep and closed form",
       analyze_max_speed);
 }

@@ -6,12 +6,14 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
+#include "cli/figures.h"
 #include "cli/flight_setup.h"
 #include "cli/scene_options.h"
 #include "io/controls/control_file.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "io/plot/gnuplot_writer.h"
 #include "plan/plan_report.h"
 
 namespace papilio::cli {
@@ -21,6 +23,7 @@ struct PlanCommandOptions {
   SceneOptions scene;
   std::string out;
   std::string trajectory;  // optional: the replayed flight, as simulate --out writes it
+  std::string plot;        // optional: --plot FILE.png|svg
   bool json = false;
 };
 
@@ -59,15 +62,25 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
         "plan: the scene has no [path]; add [[path.waypoint]] tables "
         "(README \"Direct the flight\")");
   if (!o.trajectory.empty()) io::trajectory_format_for(o.trajectory);
+  if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const PlannedFlight planned = plan_scene_flight(config);
   const physics::FlightModel replay =
       physics::make_flight_model(planned.flight, planned.plan.schedule);
   const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
   io::prepare_output_folder(io::folder_of(o.out));
   io::write_control_schedule(o.out, planned.plan.schedule, config.flight.stroke);
-  if (!o.trajectory.empty()) {
-    io::prepare_output_folder(io::folder_of(o.trajectory));
-    io::write_trajectory(o.trajectory, physics::record_flight(replay));
+  if (!o.trajectory.empty() || !o.plot.empty()) {
+    const std::vector<physics::TrajectorySample> flown = physics::record_flight(replay);
+    if (!o.trajectory.empty()) {
+      io::prepare_output_folder(io::folder_of(o.trajectory));
+      io::write_trajectory(o.trajectory, flown);
+    }
+    if (!o.plot.empty()) {
+      io::prepare_output_folder(io::folder_of(o.plot));
+      io::write_plot(plan_figure(planned.path, planned.plan.reference, flown,
+                                 1.0 / planned.flight.stroke.frequency_hz),
+                     o.plot);
+    }
   }
   const nlohmann::ordered_json j = report_json(planned.path, planned, report);
   if (o.json) {
@@ -97,6 +110,8 @@ void register_plan(CLI::App& app, CommandAction& action) {
   c->add_option("--trajectory", o->trajectory,
                 "Also write the planned flight's trajectory (.csv or .json, as simulate --out)");
   c->add_flag("--json", o->json, "Print the report as JSON to stdout");
+  c->add_option("--plot", o->plot,
+                "Draw the path, waypoints, flown trajectory and bank over time (.png or .svg)");
   c->callback(
       [o, &action] { action = [o](const CommonOptions& common) { return run_plan(*o, common); }; });
 }

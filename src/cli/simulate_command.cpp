@@ -7,12 +7,14 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
+#include "cli/figures.h"
 #include "cli/flight_setup.h"
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "io/plot/gnuplot_writer.h"
 #include "cli/cast_setup.h"
 #include "physics/flock.h"
 
@@ -28,14 +30,26 @@ struct SimulateOptions {
   std::string out;
   bool summary = false;
   std::int64_t stride = 1;
+  std::string plot;  // --plot FILE.png|svg: Fig. 4
 };
+
+// The paper's Fig. 4 of this flight: about 20,000 samples at most, evenly spaced.
+void plot_flight(const physics::FlightModel& model, const std::string& plot) {
+  constexpr std::int64_t kMaxPlotSamples = 20000;
+  const std::int64_t steps = physics::step_count(model.params.simulation);
+  const std::int64_t stride = std::max<std::int64_t>(1, (steps + kMaxPlotSamples - 1) / kMaxPlotSamples);
+  io::prepare_output_folder(io::folder_of(plot));
+  io::write_plot(trajectory_figure(physics::record_flight(model, stride),
+                                   1.0 / model.params.stroke.frequency_hz),
+                 plot);
+}
 
 // [flock]: every member made, trimmed for level flight and flown (physics/flock.h).
 int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
-  if (!o.controls.empty() || !o.out.empty() || config.path)
+  if (!o.controls.empty() || !o.out.empty() || !o.plot.empty() || config.path)
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
-                     ": simulate reports the flock; --controls, --out and a [path] fly one "
-                     "butterfly so far (set flock.count = 0)");
+                     ": simulate reports the flock; --controls, --out, --plot and a [path] fly "
+                     "one butterfly so far (set flock.count = 0)");
   check_flock_size(config, 0);
   std::vector<physics::FlockMember> members =
       physics::make_flock(scene_flight_params(config), config.flock);
@@ -80,7 +94,9 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
   if (config.flock.count > 0) return run_flock(config, o);
+  if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const physics::FlightModel model = flight_for(config, o.controls);
+  if (!o.plot.empty()) plot_flight(model, o.plot);
   physics::FlightSummary s;
   if (!o.out.empty()) {
     io::trajectory_format_for(o.out);  // reject a bad extension before the run
@@ -124,6 +140,7 @@ void register_simulate(CLI::App& app, CommandAction& action) {
   add_controls_option(*c, o->controls);
   c->add_option("--out", o->out, "Write the trajectory to a .csv or .json file");
   c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
+  c->add_option("--plot", o->plot, "Draw the paper's Fig. 4 (y against z) into a .png or .svg");
   c->add_option("--stride", o->stride, "Write every Nth RK4 step to --out (default 1: all)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
   c->callback([o, &action] {

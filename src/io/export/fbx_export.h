@@ -15,11 +15,9 @@
 #include <string>
 
 #include "io/export/animation_export.h"
+#include "io/file/child_process.h"  // find_program_on_path
 
 namespace papilio::io {
-
-// First executable `name` on $PATH.
-std::optional<std::filesystem::path> find_program_on_path(const std::string& name);
 
 struct FbxReport {
   std::size_t frames_expected = 0;
