@@ -12,6 +12,11 @@
 
 namespace papilio::cli {
 
+// How many butterflies the scene places: its [[butterfly_instance]] tables,
+// or flock.count; 0 for the one butterfly. cast_text names them for messages.
+int cast_count(const io::SceneConfig& scene);
+std::string cast_text(const io::SceneConfig& scene);
+
 // The flight the clip's frames are counted on: the one butterfly's, or a
 // flock's base (every member flies the scene's duration). A flock cruises:
 // InputError for --controls or a [path] with one.

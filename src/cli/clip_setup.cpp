@@ -96,7 +96,22 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
   frame.trail = sc.trail.value_or(frame.camera.mode == scene::CameraMode::side);
   frame.aspect_ratio = static_cast<double>(sc.render.width_px) / sc.render.height_px;
   frame.stroke_period_s = 1.0 / sc.flight.stroke.frequency_hz;
-  if (sc.flock.count > 0) {
+  if (!sc.instances.empty()) {
+    // The cameras frame the instances' starts and their largest wingspan.
+    glm::dvec3 lo(1e300), hi(-1e300);
+    double largest = 1;
+    for (const io::ButterflyInstance& b : sc.instances) {
+      lo = glm::min(lo, b.start_m);
+      hi = glm::max(hi, b.start_m);
+      if (b.wing_length_m)
+        largest = std::max(largest, *b.wing_length_m / sc.flight.butterfly.wing_length_m);
+    }
+    const double extent_m =
+        frame.camera.subject_span_m * largest + std::max(hi.x - lo.x, hi.z - lo.z);
+    frame.camera.subject_span_m = extent_m;
+    frame.shadow_radius_m = static_cast<float>(std::max(3.0, extent_m));
+    frame.trail = false;
+  } else if (sc.flock.count > 0) {
     // The cameras frame the flock's start (its scatter and its largest
     // member), the sun's map reaches over it, and no trail: whose would it be?
     const physics::FlockParams& f = sc.flock;

@@ -75,11 +75,11 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   // assimp's export cannot be stopped midway: at 200,000 keys it takes about
   // half a second, so Ctrl-C still ends an export within a second.
   constexpr std::size_t kMaxExportKeys = 200000;
-  const std::size_t butterflies = static_cast<std::size_t>(std::max(1, sc.flock.count));
+  const std::size_t butterflies = static_cast<std::size_t>(std::max(1, cast_count(sc)));
   if (butterflies > 1 && range.count() * butterflies > kMaxExportKeys) {
     throw InputError("a flock's export holds at most " + std::to_string(kMaxExportKeys) +
-                     " keys per node channel in all; flock.count " + std::to_string(butterflies) +
-                     " x frames " + std::to_string(range.first) + "-" +
+                     " keys per node channel in all; " + cast_text(sc) + " x frames " +
+                     std::to_string(range.first) + "-" +
                      std::to_string(range.last) + " are " +
                      std::to_string(range.count() * butterflies) +
                      ": export a part with --frames, lower --fps or flock.count");

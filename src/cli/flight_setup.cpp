@@ -15,6 +15,10 @@ namespace {
 
 // The planner flies one butterfly, until it keeps a flock apart.
 void refuse_flock(const io::SceneConfig& scene) {
+  if (!scene.instances.empty())
+    throw InputError(std::to_string(scene.instances.size()) +
+                     " [[butterfly_instance]] tables: `papilio render` and `export` fly them; "
+                     "simulate and plan take one butterfly or a [flock] so far");
   if (scene.flock.count > 0)
     throw InputError("flock.count = " + std::to_string(scene.flock.count) +
                      ": `papilio simulate`, `render` and `export` fly a flock; plan takes one "

@@ -48,20 +48,21 @@ io::VideoWriterOptions video_options(const io::RenderConfig& rc) {
 // a clip sidecar holds every member on every frame in one JSON document.
 void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std::size_t frames,
                         bool clip_sidecar) {
-  if (sc.flock.count == 0) return;
+  const int count = cast_count(sc);
+  if (count == 0) return;
   constexpr double kMaxDrawItems = 2e6;       // ~0.4 GB of items and instances a frame
   constexpr double kMaxClipSidecarRows = 2e5;  // ~0.3 GB of JSON
   std::size_t meshes = 0;
   for (const scene::ModelNode& n : bound.model.nodes) meshes += n.meshes.size();
-  const double items = static_cast<double>(sc.flock.count) * static_cast<double>(meshes);
+  const double items = static_cast<double>(count) * static_cast<double>(meshes);
   if (items > kMaxDrawItems)
-    throw InputError("flock.count " + std::to_string(sc.flock.count) + " x the model's " +
+    throw InputError(cast_text(sc) + " x the model's " +
                      std::to_string(meshes) + " meshes = " + std::to_string(items) +
                      " draws a frame; at most 2e6 (lower flock.count or use a model of fewer "
                      "meshes)");
-  const double rows = static_cast<double>(sc.flock.count) * static_cast<double>(frames);
+  const double rows = static_cast<double>(count) * static_cast<double>(frames);
   if (clip_sidecar && rows > kMaxClipSidecarRows)
-    throw InputError("--sidecar clip with flock.count " + std::to_string(sc.flock.count) + " x " +
+    throw InputError("--sidecar clip with " + cast_text(sc) + " x " +
                      std::to_string(frames) + " frames holds " + std::to_string(rows) +
                      " butterfly rows; at most 2e5 in one file (use --sidecar frame, or fewer "
                      "--frames)");

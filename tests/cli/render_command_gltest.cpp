@@ -185,7 +185,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadRender{"--set flock.count=10000 --fps 600 --output {}/f_#.png",
                   "a flock keeps at most 4 GB of poses"},
         BadRender{"--set flock.count=1000 --sidecar clip --output {}/f_#.png",
-                  "--sidecar clip with flock.count 1000 x 1201 frames"}));
+                  "--sidecar clip with flock.count 1000 x 1201 frames"},
+        BadRender{"--scene " PAPILIO_SOURCE_DIR "/docs/scenes/instances.toml --set flock.count=3 "
+                  "--output {}/f_#.png",
+                  "a scene has a [flock] or instances, not both"}));
 
 }  // namespace
 }  // namespace papilio::testing

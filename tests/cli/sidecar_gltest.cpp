@@ -109,6 +109,39 @@ TEST(SidecarGLTest, AFlocksSidecarLocatesEveryButterfly) {
   EXPECT_GE(located, 11);
 }
 
+// [[butterfly_instance]]: each starts where its table says, flies its own
+// heading, and is sized by its own wing length.
+TEST(SidecarGLTest, ButterflyInstancesStartWhereTheySayAndFlyTheirHeading) {
+  const fs::path dir = fresh_folder("instances");
+  std::ofstream(dir / "scene.toml")
+      << "[[butterfly_instance]]\nname = \"lead\"\n"
+         "[[butterfly_instance]]\nname = \"east\"\nstart_m = [0.5, 0.2, -0.5]\nheading_deg = 90\n"
+         "[[butterfly_instance]]\nstart_m = [-0.5, 0, -0.5]\nwing_length_m = 0.066\nphase = 0.5\n";
+  const CommandResult r = run_papilio("render --scene " + (dir / "scene.toml").string() +
+                                      " --frames 0,240 --size 320x180 --quiet --sidecar --output " +
+                                      (dir / "f_####.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json start = read_json(dir / "f_0000.json");
+  const nlohmann::json later = read_json(dir / "f_0240.json");
+  ASSERT_EQ(start["butterflies"].size(), 3u);
+  EXPECT_EQ(start["butterflies"][0]["name"], "lead");
+  EXPECT_EQ(start["butterflies"][1]["name"], "east");
+  EXPECT_EQ(start["butterflies"][2]["name"], "butterfly_03");
+  const std::array<std::array<double, 3>, 3> starts{{{0, 0, 0}, {0.5, 0.2, -0.5}, {-0.5, 0, -0.5}}};
+  for (std::size_t b = 0; b < 3; ++b) {
+    const auto at = apply(start["butterflies"][b]["body_to_world"], {0, 0, 0, 1});
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(at[c], starts[b][c], 1e-6) << b << " axis " << c;
+  }
+  // East (heading 90°) has flown along +x; the lead along +z.
+  const auto east = apply(later["butterflies"][1]["body_to_world"], {0, 0, 0, 1});
+  EXPECT_GT(east[0] - 0.5, 5.0);
+  EXPECT_NEAR(east[2], -0.5, 0.3);
+  const auto lead = apply(later["butterflies"][0]["body_to_world"], {0, 0, 0, 1});
+  EXPECT_GT(lead[2], 5.0);
+  EXPECT_NEAR(lead[0], 0.0, 0.3);
+  EXPECT_NEAR(start["butterflies"][2]["scale"].get<double>(), 0.066 / 0.055, 1e-9);
+}
+
 TEST(SidecarGLTest, ClipModeWritesOneFileWithEveryFrame) {
   const fs::path dir = fresh_folder("clip");
   const CommandResult r =

@@ -116,6 +116,28 @@ TEST(ExportFlock, ChanWritesTheCameraAndEveryBody) {
   std::filesystem::remove_all(dir);
 }
 
+// [[butterfly_instance]] tables export under their own names.
+TEST(ExportFlock, InstancesAreNodeTreesNamedAfterTheirTables) {
+  const auto dir = fresh_folder("export", "instances");
+  std::ofstream(dir / "scene.toml") << "[simulation]\nduration_s = 1\n"
+                                       "[[butterfly_instance]]\nname = \"lead\"\n"
+                                       "[[butterfly_instance]]\nname = \"wing-man\"\n"
+                                       "start_m = [0.4, 0, -0.3]\n";
+  const CommandResult r = run_papilio("export --scene " + (dir / "scene.toml").string() +
+                                      " --format glb --out " + (dir / "i.glb").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFile((dir / "i.glb").string(), 0);
+  ASSERT_NE(s, nullptr) << importer.GetErrorString();
+  for (const char* node : {"lead", "lead_body", "wing-man", "wing-man_wing_left"})
+    EXPECT_NE(s->mRootNode->FindNode(node), nullptr) << node;
+  const aiNodeAnim* ch = channel_for(*s->mAnimations[0], "wing-man_body");
+  ASSERT_NE(ch, nullptr);
+  EXPECT_NEAR(ch->mPositionKeys[0].mValue.x, 0.4, kTol);  // at its start
+  EXPECT_NEAR(ch->mPositionKeys[0].mValue.z, -0.3, kTol);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ExportFlock, TooManyKeysInAllIsExitTwoAndWritesNothing) {
   const auto dir = fresh_folder("export", "flock_big");
   const CommandResult r = run_papilio("export --format glb --set flock.count=400 --out " +

@@ -3,6 +3,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "physics/flock.h"
 #include "physics/params.h"
@@ -10,6 +13,16 @@
 #include "scene/frame_builder.h"
 
 namespace papilio::io {
+
+// One [[butterfly_instance]] (README "Flocks"): the scene's butterfly with
+// its own name, start, heading, stroke phase and, where given, parameters.
+struct ButterflyInstance {
+  std::string name;
+  glm::dvec3 start_m{0.0};
+  double heading_deg = 0;  // ψ: 0 flies along +z, 90 along +x
+  double phase = 0;        // of a stroke period
+  std::optional<double> mass_kg, wing_length_m, wing_width_m, frequency_hz;
+};
 
 // [render]: how frames are made (command-line options override these).
 // render.passes: the layers of an EXR frame (README "Compositing").
@@ -63,6 +76,8 @@ struct SceneConfig {
   physics::FlockParams flock;
   // flock.tint_variation: each member's colour within 1 ± this (scene/cast.h).
   double flock_tint_variation = 0.15;
+  // [[butterfly_instance]]: butterflies placed one by one (io/scene/scene_instances.h).
+  std::vector<ButterflyInstance> instances;
   std::string source_dir;         // folder of the scene file, for relative paths
 };
 

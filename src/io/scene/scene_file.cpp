@@ -10,6 +10,7 @@
 #include "base/input_error.h"
 #include "io/file/text_file.h"
 #include "io/scene/scene_keys.h"
+#include "io/scene/scene_instances.h"
 #include "io/scene/scene_path.h"
 
 namespace papilio::io {
@@ -74,6 +75,14 @@ void apply_table(const toml::table& root, std::string_view source, SceneConfig& 
     const toml::table* t = node.as_table();
     if (t && section_name == "path") {
       apply_path_section(*t, source, config);
+      continue;
+    }
+    if (section_name == "butterfly_instance") {
+      const toml::array* a = node.as_array();
+      if (!a)
+        throw InputError(toml_location(source, node) +
+                         ": 'butterfly_instance' must be tables, written [[butterfly_instance]]");
+      apply_instances(*a, source, config);
       continue;
     }
     if (!t)

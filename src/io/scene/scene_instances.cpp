@@ -1,0 +1,102 @@
+#include "io/scene/scene_instances.h"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "base/input_error.h"
+#include "io/scene/scene_path.h"
+
+namespace papilio::io {
+namespace {
+
+constexpr double kMaxCoordinateM = 1e4;
+constexpr std::size_t kMaxNameBytes = 64;
+
+double number(const toml::node& n, const std::string& key, double lo, double hi, bool lo_open,
+              std::string_view source) {
+  const std::optional<double> v = n.value<double>();
+  if (!v || !std::isfinite(*v) || (lo_open ? *v <= lo : *v < lo) || *v > hi) {
+    std::ostringstream s;
+    s << toml_location(source, n) << ": key '" << key << "' must be a number in "
+      << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+    throw InputError(s.str());
+  }
+  return *v;
+}
+
+// Names become node names in exports and matte names in EXR: plain ASCII.
+bool plain_name(const std::string& name) {
+  if (name.empty() || name.size() > kMaxNameBytes) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::string_view source) {
+  ButterflyInstance b;
+  char default_name[32];
+  std::snprintf(default_name, sizeof default_name, "butterfly_%02zu", index + 1);
+  b.name = default_name;
+  const std::string table = "butterfly_instance[" + std::to_string(index + 1) + "]";
+  for (const auto& [key, value] : t) {
+    const std::string k(key.str());
+    const std::string full = table + "." + k;
+    if (k == "name") {
+      const std::optional<std::string> text = value.value<std::string>();
+      if (!text || !plain_name(*text))
+        throw InputError(toml_location(source, value) + ": key '" + full +
+                         "' must be 1 to 64 letters, digits, '_' or '-'");
+      b.name = *text;
+    } else if (k == "start_m") {
+      const toml::array* a = value.as_array();
+      if (!a || a->size() != 3)
+        throw InputError(toml_location(source, value) + ": key '" + full +
+                         "' must be an array of 3 numbers [x, y, z] in metres");
+      for (std::size_t c = 0; c < 3; ++c)
+        b.start_m[static_cast<int>(c)] =
+            number(*a->get(c), full, -kMaxCoordinateM, kMaxCoordinateM, false, source);
+    } else if (k == "heading_deg") {
+      b.heading_deg = number(value, full, -360, 360, false, source);
+    } else if (k == "phase") {
+      b.phase = number(value, full, 0, 1, false, source);
+    } else if (k == "mass_kg") {
+      b.mass_kg = number(value, full, 0, 1, true, source);
+    } else if (k == "wing_length_m") {
+      b.wing_length_m = number(value, full, 0, 1, true, source);
+    } else if (k == "wing_width_m") {
+      b.wing_width_m = number(value, full, 0, 1, true, source);
+    } else if (k == "frequency_hz") {
+      b.frequency_hz = number(value, full, 0.1, 1000, false, source);
+    } else {
+      throw InputError(toml_location(source, value) + ": unknown key '" + full +
+                       "' (an instance has name, start_m, heading_deg, phase, mass_kg, "
+                       "wing_length_m, wing_width_m and frequency_hz)");
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+void apply_instances(const toml::array& tables, std::string_view source, SceneConfig& config) {
+  if (!tables.is_array_of_tables())
+    throw InputError(toml_location(source, tables) +
+                     ": 'butterfly_instance' must be tables, written [[butterfly_instance]]");
+  if (tables.size() > kMaxButterflyInstances)
+    throw InputError(toml_location(source, tables) + ": " + std::to_string(tables.size()) +
+                     " butterfly instances; at most " + std::to_string(kMaxButterflyInstances));
+  config.instances.clear();
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const toml::table& t = *tables.get(i)->as_table();
+    ButterflyInstance b = read_instance(t, i, source);
+    if (!names.insert(b.name).second)
+      throw InputError(toml_location(source, t) + ": butterfly_instance[" + std::to_string(i + 1) +
+                       "] is named '" + b.name + "' as an earlier one; names are unique");
+    config.instances.push_back(std::move(b));
+  }
+}
+
+}  // namespace papilio::io

@@ -1,0 +1,67 @@
+// [[butterfly_instance]] tables (io/scene/scene_instances.h).
+#include <gtest/gtest.h>
+
+#include "base/input_error.h"
+#include "io/scene/scene_file.h"
+
+namespace papilio::io {
+namespace {
+
+std::string error_of(const std::string& toml) {
+  try {
+    parse_scene(toml, "s.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(SceneInstances, EachTableIsOneButterflyWithItsOwnKeys) {
+  const SceneConfig c = parse_scene(
+      "[[butterfly_instance]]\nname = \"lead\"\nstart_m = [1, 2, 3]\nheading_deg = 90\n"
+      "phase = 0.25\nmass_kg = 4e-4\nwing_length_m = 0.06\nwing_width_m = 0.03\n"
+      "frequency_hz = 9\n[[butterfly_instance]]\n[[butterfly_instance]]\nname = \"b-3\"\n",
+      "s.toml");
+  ASSERT_EQ(c.instances.size(), 3u);
+  const ButterflyInstance& a = c.instances[0];
+  EXPECT_EQ(a.name, "lead");
+  EXPECT_EQ(a.start_m, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(a.heading_deg, 90);
+  EXPECT_EQ(a.phase, 0.25);
+  EXPECT_EQ(a.mass_kg, 4e-4);
+  EXPECT_EQ(a.wing_length_m, 0.06);
+  EXPECT_EQ(a.wing_width_m, 0.03);
+  EXPECT_EQ(a.frequency_hz, 9);
+  // Unset: the scene's butterfly at the origin, named by its place.
+  EXPECT_EQ(c.instances[1].name, "butterfly_02");
+  EXPECT_EQ(c.instances[1].start_m, glm::dvec3(0.0));
+  EXPECT_FALSE(c.instances[1].mass_kg.has_value());
+  EXPECT_EQ(c.instances[2].name, "b-3");
+}
+
+TEST(SceneInstances, BadTablesNameTheTableKeyAndWhatIsAllowed) {
+  EXPECT_NE(error_of("[[butterfly_instance]]\nstart_m = [1, 2]\n")
+                .find("s.toml:2:11: key 'butterfly_instance[1].start_m' must be an array of 3"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\n[[butterfly_instance]]\nphase = 1.5\n")
+                .find("key 'butterfly_instance[2].phase' must be a number in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\nmass = 1\n")
+                .find("unknown key 'butterfly_instance[1].mass' (an instance has name,"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"a b\"\n")
+                .find("must be 1 to 64 letters, digits, '_' or '-'"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"x\"\n[[butterfly_instance]]\nname = \"x\"\n")
+                .find("butterfly_instance[2] is named 'x' as an earlier one"),
+            std::string::npos);
+  EXPECT_NE(error_of("butterfly_instance = 3\n").find("must be tables, written [[butterfly_instance]]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\nstart_m = [0, 1e300, 0]\n").find("[-10000, 10000]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\nfrequency_hz = 0\n").find("[0.1, 1000]"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace papilio::io
