@@ -125,19 +125,16 @@ std::vector<double> parse_speeds(const std::string& text) {
 }
 
 int analyze_forces(const AnalyzeOptions& o) {
-  if (!(o.phi_step_deg > 0 && o.phi_step_deg <= 90))
-    throw InputError("--phi-step-deg must be in (0, 90], got " + std::to_string(o.phi_step_deg));
+  // 0.001° gives 180,001 points a curve: the bound on the table's size.
+  if (!(o.phi_step_deg >= 0.001 && o.phi_step_deg <= 90))
+    throw InputError("--phi-step-deg must be in [0.001, 90], got " +
+                     std::to_string(o.phi_step_deg));
   if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const io::SceneConfig c = load_scene(o.scene);
   const auto points =
       physics::force_curves(physics::make_flight_model(scene_flight_params(c)),
                             parse_speeds(o.vz_m_s),
                             physics::deg_to_rad(o.phi_step_deg));
-  if (!o.plot.empty()) {
-    io::prepare_output_folder(io::folder_of(o.plot));
-    io::write_plot(forces_figure(points), o.plot);
-    if (o.out.empty() && !o.json) return 0;  // the figure was asked for, not the table
-  }
   std::ostringstream text;
   text << std::setprecision(17);
   if (o.json) {
@@ -156,11 +153,16 @@ int analyze_forces(const AnalyzeOptions& o) {
       text << p.vz_m_s << ',' << (p.upstroke ? "up" : "down") << ','
            << physics::rad_to_deg(p.phi_rad) << ',' << p.fy_n << ',' << p.fz_n << "\n";
   }
-  if (o.out.empty()) {
+  // With --plot alone the figure was asked for, not the table on stdout.
+  if (o.out.empty() && (o.plot.empty() || o.json)) {
     std::cout << text.str();
-  } else {
+  } else if (!o.out.empty()) {
     io::prepare_output_folder(io::folder_of(o.out));
     io::write_file_atomically(o.out, text.str());
+  }
+  if (!o.plot.empty()) {  // last: the table is written by now
+    io::prepare_output_folder(io::folder_of(o.plot));
+    io::write_plot(forces_figure(points), o.plot);
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "cli/cast_setup.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -34,11 +35,15 @@ std::string cast_text(const io::SceneConfig& scene) {
              : std::to_string(scene.instances.size()) + " [[butterfly_instance]] tables";
 }
 
-physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file) {
+void check_cast_choice(const io::SceneConfig& scene) {
   if (scene.flock.count > 0 && !scene.instances.empty())
     throw InputError("flock.count = " + std::to_string(scene.flock.count) + " and " +
                      std::to_string(scene.instances.size()) +
                      " [[butterfly_instance]] tables: a scene has a [flock] or instances, not both");
+}
+
+physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file) {
+  check_cast_choice(scene);
   if (cast_count(scene) == 0) return flight_for(scene, controls_file);
   if (!controls_file.empty() || scene.path)
     throw InputError(cast_text(scene) +
@@ -49,9 +54,16 @@ physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string
 
 void check_flock_size(const io::SceneConfig& scene, double poses_per_member) {
   const double count = cast_count(scene);
-  const double steps = count * static_cast<double>(physics::step_count(scene.flight.simulation));
+  // A flock's members share 9 trims and take 2 coarse runs each; an
+  // instance's own trim flies up to ~50 runs (a 1° scan over 0-45°, then the
+  // bracket's few steps), counted here as 50.
+  const double runs_each = scene.instances.empty() ? 1.0 : 51.0;
+  const double steps =
+      count * runs_each * static_cast<double>(physics::step_count(scene.flight.simulation));
   if (steps > kMaxFlockSteps)
-    throw InputError(cast_text(scene) + " x the run's RK4 steps = " + std::to_string(steps) +
+    throw InputError(cast_text(scene) + " x the run's RK4 steps" +
+                     (scene.instances.empty() ? "" : " x 51 (each instance's trim)") + " = " +
+                     std::to_string(steps) +
                      "; a flock runs at most 1e10 steps in all (lower flock.count or "
                      "simulation.duration_s)");
   const double bytes = count * poses_per_member * static_cast<double>(sizeof(anim::Pose));
@@ -89,12 +101,26 @@ scene::CastMember bake_instance(const io::ButterflyInstance& b, const physics::F
   if (!trim.found)
     throw InputError("butterfly_instance '" + b.name + "' has no level flight (" + trim.message +
                      "); change its mass_kg, wing_length_m, wing_width_m or frequency_hz");
-  p.stroke.phi_up_rad = physics::deg_to_rad(trim.phi_up_deg);
   physics::State start;
   start.x_m = b.start_m.x;
   start.y_m = b.start_m.y;
   start.z_m = b.start_m.z;
   start.heading_rad = physics::deg_to_rad(b.heading_deg);
+  double phi_deg = trim.phi_up_deg;
+  if (physics::make_flight_model(p).moving_air) {
+    // The trim flew from the origin along +z; moving air differs from place
+    // to place and by heading, so one secant step on its own run, as a
+    // flock's member gets (physics/flock.h).
+    auto climb = [&](double deg) {
+      physics::FlightParams q = p;
+      q.stroke.phi_up_rad = physics::deg_to_rad(deg);
+      return physics::summarize_flight(physics::make_flight_model(q), start).mean_climb_rate_m_s;
+    };
+    constexpr double kDeltaDeg = 0.25;
+    const double r0 = climb(phi_deg), r1 = climb(phi_deg + kDeltaDeg);
+    if (r1 != r0) phi_deg = std::clamp(phi_deg - r0 * kDeltaDeg / (r1 - r0), -90.0, 90.0);
+  }
+  p.stroke.phi_up_rad = physics::deg_to_rad(phi_deg);
   scene::CastMember m;
   m.name = b.name;
   m.track = anim::bake_track(physics::make_flight_model(p), options, start);

@@ -17,6 +17,9 @@ namespace papilio::cli {
 int cast_count(const io::SceneConfig& scene);
 std::string cast_text(const io::SceneConfig& scene);
 
+// InputError when the scene has both a [flock] and [[butterfly_instance]] tables.
+void check_cast_choice(const io::SceneConfig& scene);
+
 // The flight the clip's frames are counted on: the one butterfly's, or a
 // flock's base (every member flies the scene's duration). A flock cruises:
 // InputError for --controls or a [path] with one.

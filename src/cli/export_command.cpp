@@ -82,7 +82,7 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
                      std::to_string(range.first) + "-" +
                      std::to_string(range.last) + " are " +
                      std::to_string(range.count() * butterflies) +
-                     ": export a part with --frames, lower --fps or flock.count");
+                     ": export a part with --frames, lower --fps or export fewer butterflies");
   }
   if (range.count() > kMaxExportKeys) {
     throw InputError("an export holds at most " + std::to_string(kMaxExportKeys) +
@@ -91,6 +91,14 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
                      ": export a part with --frames, or lower --fps");
   }
   const BoundModel bound = load_bound_model(sc);
+  // Each butterfly is a copy of the model's node tree.
+  constexpr double kMaxExportNodes = 1e6;
+  if (butterflies > 1 &&
+      static_cast<double>(butterflies) * static_cast<double>(bound.model.nodes.size()) >
+          kMaxExportNodes)
+    throw InputError(cast_text(sc) + " x the model's " + std::to_string(bound.model.nodes.size()) +
+                     " nodes: an export holds at most 1e6 nodes in all (export fewer butterflies "
+                     "or use a model of fewer nodes)");
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);
   bake.motion_blur_samples = 0;

@@ -1,4 +1,5 @@
 // papilio plan: choose the controls that fly the scene's [path] (MODEL.md §8).
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -69,18 +70,21 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
   io::prepare_output_folder(io::folder_of(o.out));
   io::write_control_schedule(o.out, planned.plan.schedule, config.flight.stroke);
-  if (!o.trajectory.empty() || !o.plot.empty()) {
-    const std::vector<physics::TrajectorySample> flown = physics::record_flight(replay);
-    if (!o.trajectory.empty()) {
-      io::prepare_output_folder(io::folder_of(o.trajectory));
-      io::write_trajectory(o.trajectory, flown);
-    }
-    if (!o.plot.empty()) {
-      io::prepare_output_folder(io::folder_of(o.plot));
-      io::write_plot(plan_figure(planned.path, planned.plan.reference, flown,
-                                 1.0 / planned.flight.stroke.frequency_hz),
-                     o.plot);
-    }
+  if (!o.trajectory.empty()) {
+    io::prepare_output_folder(io::folder_of(o.trajectory));
+    io::write_trajectory(o.trajectory, physics::record_flight(replay));
+  }
+  if (!o.plot.empty()) {
+    // About 20,000 samples at most, evenly spaced: a path may last an hour.
+    constexpr std::int64_t kMaxPlotSamples = 20000;
+    const std::int64_t steps = physics::step_count(replay.params.simulation);
+    const std::int64_t stride =
+        std::max<std::int64_t>(1, (steps + kMaxPlotSamples - 1) / kMaxPlotSamples);
+    io::prepare_output_folder(io::folder_of(o.plot));
+    io::write_plot(plan_figure(planned.path, planned.plan.reference,
+                               physics::record_flight(replay, stride),
+                               1.0 / planned.flight.stroke.frequency_hz),
+                   o.plot);
   }
   const nlohmann::ordered_json j = report_json(planned.path, planned, report);
   if (o.json) {

@@ -93,10 +93,10 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
 
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
+  check_cast_choice(config);
   if (config.flock.count > 0) return run_flock(config, o);
   if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const physics::FlightModel model = flight_for(config, o.controls);
-  if (!o.plot.empty()) plot_flight(model, o.plot);
   physics::FlightSummary s;
   if (!o.out.empty()) {
     io::trajectory_format_for(o.out);  // reject a bad extension before the run
@@ -118,6 +118,8 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   } else {
     s = physics::summarize_flight(model);
   }
+  // Last: every other output is checked and written by now.
+  if (!o.plot.empty()) plot_flight(model, o.plot);
   if (o.summary) {
     std::cout << summary_json(s).dump(2) << "\n";
   } else if (o.out.empty()) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -283,6 +284,24 @@ void add_animation_to_scene(aiScene& scene, const AnimationExportInput& in,
   scene.mAnimations = new aiAnimation*[1]{animation};
 }
 
+// assimp finds nodes by name: a flock's copies (group NAME, nodes NAME_node)
+// must not meet each other, the camera, the root or the animation.
+void check_exported_names(const AnimationExportInput& in) {
+  if (in.flock.empty()) return;
+  std::set<std::string> names{kCameraNodeName, "flock", kAnimationName,
+                              std::string("papilio_") + kAnimationName};
+  for (const ExportedButterfly& b : in.flock) {
+    auto add = [&](const std::string& name) {
+      if (!names.insert(name).second)
+        throw InputError("butterfly '" + b.name + "': its exported node '" + name +
+                         "' has the name of another node, the camera or the animation; rename "
+                         "the butterfly (its nodes are named " + b.name + "_<model node>)");
+    };
+    add(b.name);
+    for (const scene::ModelNode& node : in.model->nodes) add(b.name + "_" + node.name);
+  }
+}
+
 }  // namespace
 
 void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::path& path,
@@ -292,6 +311,7 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
   const std::vector<NodeKeys> channels = collect_keys(in);
   std::vector<std::string> copies;
   for (const ExportedButterfly& b : in.flock) copies.push_back(b.name);
+  check_exported_names(in);
   detail::AiScenePtr scene = detail::build_ai_scene(*in.model, copies);
   add_camera_to_scene(*scene, in);
   add_animation_to_scene(*scene, in, channels);

@@ -59,12 +59,11 @@ FbxReport write_fbx(const AnimationExportInput& in, const std::filesystem::path&
       std::to_string(first),
       "--frame-end",
       std::to_string(last),
-      "--body",
-      exported_body_name(in),
+      "--body=" + exported_body_name(in),
       "--report",
       report_file.string()};
   {
-    const int status = run_program(args, log);
+    const int status = run_program(args, log, work.path());  // its scratch files in there too
     if (status != 0 || !std::filesystem::is_regular_file(report_file, error)) {
       throw std::runtime_error("Blender could not convert the .glb to FBX (exit " +
                                std::to_string(status) + "); the end of its output:\n" +

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include <fcntl.h>
@@ -37,19 +38,43 @@ std::optional<std::filesystem::path> find_program_on_path(const std::string& nam
   return std::nullopt;
 }
 
-int run_program(const std::vector<std::string>& args, const std::filesystem::path& log) {
+int run_program(const std::vector<std::string>& args, const std::filesystem::path& log,
+                const std::optional<std::filesystem::path>& temp_dir) {
   if (args.empty()) throw std::invalid_argument("run_program: no program");
+  // The environment, with the temporary folder the child's scratch files go to.
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string_view entry(*e);
+    if (temp_dir && (entry.starts_with("TMPDIR=") || entry.starts_with("TMP=") ||
+                     entry.starts_with("TEMP=")))
+      continue;
+    env_text.emplace_back(entry);
+  }
+  if (temp_dir)
+    for (const char* name : {"TMPDIR=", "TMP=", "TEMP="})
+      env_text.push_back(name + temp_dir->string());
+  std::vector<char*> envp;
+  for (std::string& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  // Its own group: a stop reaches whatever it starts in turn.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int spawned = ::posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
+  const int spawned =
+      ::posix_spawn(&pid, args[0].c_str(), &actions, &attributes, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   if (spawned != 0)
     throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(spawned));
   int status = 0;
@@ -59,7 +84,11 @@ int run_program(const std::vector<std::string>& args, const std::filesystem::pat
     if (done < 0 && errno != EINTR)
       throw std::runtime_error("waiting for " + args[0] + ": " + std::strerror(errno));
     if (stop_requested()) {
-      ::kill(pid, SIGKILL);
+      ::kill(-pid, SIGTERM);  // a chance to remove its own scratch files
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+      while (::waitpid(pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      ::kill(-pid, SIGKILL);  // the group: the child, if still there, and its own
       while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
       }
       throw Interrupted();

@@ -74,6 +74,13 @@ void check_plot_path(const std::filesystem::path& out, const std::string& option
   const std::string ext = lowercase_extension(out);
   if (ext != ".png" && ext != ".svg")
     throw InputError(option + " " + out.string() + ": a plot is written as .png or .svg");
+  // The path goes into gnuplot's script as a quoted string: no line breaks.
+  for (char c : out.string())
+    if (static_cast<unsigned char>(c) < 0x20)
+      throw InputError(option + ": the file name holds a control character");
+  if (!find_program_on_path("gnuplot"))
+    throw InputError(option + " needs gnuplot, and `gnuplot` is not on PATH; install Debian's "
+                     "package: apt-get install gnuplot-nox");
 }
 
 std::string gnuplot_script(const PlotFigure& figure, const std::filesystem::path& picture,
@@ -121,15 +128,17 @@ void write_plot(const PlotFigure& figure, const std::filesystem::path& out) {
     throw InputError("a plot needs gnuplot, and `gnuplot` is not on PATH; install Debian's "
                      "package: apt-get install gnuplot-nox");
   const StagingFolder work(out);
-  const std::filesystem::path picture = work.path() / ("plot" + lowercase_extension(out));
+  // Absolute, so no name in the script starts with '|' or '<' (gnuplot's pipes).
+  const std::filesystem::path folder = std::filesystem::absolute(work.path());
+  const std::filesystem::path picture = folder / ("plot" + lowercase_extension(out));
   for (std::size_t p = 0; p < figure.panels.size(); ++p)
     for (std::size_t s = 0; s < figure.panels[p].series.size(); ++s)
-      write_file_atomically(data_file(work.path(), p, s), series_data(figure.panels[p].series[s]));
-  const std::filesystem::path script = work.path() / "figure.gp";
-  write_file_atomically(script, gnuplot_script(figure, picture, work.path()));
+      write_file_atomically(data_file(folder, p, s), series_data(figure.panels[p].series[s]));
+  const std::filesystem::path script = folder / "figure.gp";
+  write_file_atomically(script, gnuplot_script(figure, picture, folder));
   throw_if_stop_requested();
-  const std::filesystem::path log = work.path() / "gnuplot.log";
-  const int status = run_program({gnuplot->string(), script.string()}, log);
+  const std::filesystem::path log = folder / "gnuplot.log";
+  const int status = run_program({gnuplot->string(), script.string()}, log, folder);
   std::error_code error;
   if (status != 0 || !std::filesystem::is_regular_file(picture, error) ||
       std::filesystem::file_size(picture, error) == 0)

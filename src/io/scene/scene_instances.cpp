@@ -12,7 +12,8 @@ namespace papilio::io {
 namespace {
 
 constexpr double kMaxCoordinateM = 1e4;
-constexpr std::size_t kMaxNameBytes = 64;
+// Short enough that NAME_node stays within Blender's 63-byte object names.
+constexpr std::size_t kMaxNameBytes = 32;
 
 double number(const toml::node& n, const std::string& key, double lo, double hi, bool lo_open,
               std::string_view source) {
@@ -26,12 +27,22 @@ double number(const toml::node& n, const std::string& key, double lo, double hi,
   return *v;
 }
 
-// Names become node names in exports and matte names in EXR: plain ASCII.
+// Names become node names in exports, .chan file names and EXR matte names:
+// plain ASCII, starting with a letter or digit (a command line's option
+// otherwise), and none an export's own name.
 bool plain_name(const std::string& name) {
-  if (name.empty() || name.size() > kMaxNameBytes) return false;
+  if (name.empty() || name.size() > kMaxNameBytes ||
+      !std::isalnum(static_cast<unsigned char>(name.front())))
+    return false;
   for (char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
   return true;
+}
+
+bool reserved_name(const std::string& name) {
+  for (const char* r : {"camera", "flock", "flight", "papilio_flight", "render_camera", "root"})
+    if (name == r) return true;
+  return false;
 }
 
 ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::string_view source) {
@@ -45,9 +56,11 @@ ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::st
     const std::string full = table + "." + k;
     if (k == "name") {
       const std::optional<std::string> text = value.value<std::string>();
-      if (!text || !plain_name(*text))
+      if (!text || !plain_name(*text) || reserved_name(*text))
         throw InputError(toml_location(source, value) + ": key '" + full +
-                         "' must be 1 to 64 letters, digits, '_' or '-'");
+                         "' must be 1 to 32 letters, digits, '_' or '-', starting with a letter "
+                         "or digit, and none of camera, flock, flight, papilio_flight, "
+                         "render_camera, root (an export's own names)");
       b.name = *text;
     } else if (k == "start_m") {
       const toml::array* a = value.as_array();

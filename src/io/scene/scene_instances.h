@@ -2,7 +2,7 @@
 // [[butterfly_instance]] tables (README "Flocks"): butterflies placed one by
 // one, each the scene's butterfly with its own
 //   [[butterfly_instance]]
-//   name = "lead"                  # optional; unique; its nodes' and mattes' prefix
+//   name = "lead"                  # optional; unique, 1-32 of [A-Za-z0-9_-]; its nodes' prefix
 //   start_m = [0.0, 0.0, 0.0]      # where it starts, at rest
 //   heading_deg = 0                # 0 flies along +z, 90 along +x
 //   phase = 0.25                   # its stroke runs ahead by this share of a period

@@ -101,6 +101,14 @@ TEST(GnuplotWriter, BadNamesAndAMissingGnuplotAreInputErrors) {
   }
   ::setenv("PATH", path.c_str(), 1);
   EXPECT_TRUE(fs::is_empty(dir));
+  EXPECT_THROW(check_plot_path(dir / "a\nb.png", "--plot"), InputError);
+  // A relative name that looks like one of gnuplot's pipes is still a file.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  write_plot(sine_figure(), "|touch pwned.png");
+  fs::current_path(cwd);
+  EXPECT_TRUE(fs::exists(dir / "|touch pwned.png"));
+  EXPECT_FALSE(fs::exists(dir / "pwned.png"));
   fs::remove_all(dir);
 }
 

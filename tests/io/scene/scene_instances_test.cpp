@@ -49,9 +49,12 @@ TEST(SceneInstances, BadTablesNameTheTableKeyAndWhatIsAllowed) {
   EXPECT_NE(error_of("[[butterfly_instance]]\nmass = 1\n")
                 .find("unknown key 'butterfly_instance[1].mass' (an instance has name,"),
             std::string::npos);
-  EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"a b\"\n")
-                .find("must be 1 to 64 letters, digits, '_' or '-'"),
-            std::string::npos);
+  for (const char* bad : {"a b", "-x", "camera", "render_camera", "flight",
+                          "a_name_of_thirty-three_bytes_xyz1"})
+    EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"" + std::string(bad) + "\"\n")
+                  .find("must be 1 to 32 letters, digits, '_' or '-', starting with"),
+              std::string::npos)
+        << bad;
   EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"x\"\n[[butterfly_instance]]\nname = \"x\"\n")
                 .find("butterfly_instance[2] is named 'x' as an earlier one"),
             std::string::npos);
