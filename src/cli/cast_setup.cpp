@@ -19,7 +19,7 @@ constexpr double kMaxFlockSteps = 1e10;
 constexpr double kMaxFlockPoseBytes = 4e9;
 
 std::string member_name(std::size_t k) {
-  char name[16];
+  char name[48];
   std::snprintf(name, sizeof name, "flock_%04zu", k);
   return name;
 }

@@ -83,7 +83,7 @@ TEST(SidecarGLTest, AFlocksSidecarLocatesEveryButterfly) {
   int located = 0;
   for (std::size_t b = 0; b < 12; ++b) {
     const nlohmann::json& one = j["butterflies"][b];
-    char name[16];
+    char name[48];
     std::snprintf(name, sizeof name, "flock_%04zu", b);
     EXPECT_EQ(one["name"], name);
     EXPECT_GE(one["scale"].get<double>(), 0.9);

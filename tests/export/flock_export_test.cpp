@@ -43,7 +43,7 @@ struct ExpectedFlock {
 };
 
 std::string member(int k) {
-  char name[16];
+  char name[48];
   std::snprintf(name, sizeof name, "flock_%04d", k);
   return name;
 }

@@ -47,7 +47,7 @@ bool reserved_name(const std::string& name) {
 
 ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::string_view source) {
   ButterflyInstance b;
-  char default_name[32];
+  char default_name[48];
   std::snprintf(default_name, sizeof default_name, "butterfly_%02zu", index + 1);
   b.name = default_name;
   const std::string table = "butterfly_instance[" + std::to_string(index + 1) + "]";
