@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
-#include <sstream>
 
 #include "base/input_error.h"
 #include "io/scene/scene_path.h"
@@ -17,14 +16,7 @@ constexpr std::size_t kMaxNameBytes = 32;
 
 double number(const toml::node& n, const std::string& key, double lo, double hi, bool lo_open,
               std::string_view source) {
-  const std::optional<double> v = n.value<double>();
-  if (!v || !std::isfinite(*v) || (lo_open ? *v <= lo : *v < lo) || *v > hi) {
-    std::ostringstream s;
-    s << toml_location(source, n) << ": key '" << key << "' must be a number in "
-      << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-    throw InputError(s.str());
-  }
-  return *v;
+  return toml_number(n, key, lo, hi, source, lo_open);
 }
 
 // Names become node names in exports, .chan file names and EXR matte names:

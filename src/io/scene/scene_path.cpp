@@ -12,8 +12,10 @@ namespace {
 constexpr double kMaxCoordinateM = 1e4;
 constexpr std::size_t kMaxNameBytes = 4096;
 
-double number(const toml::node& n, std::string_view key, double lo, double hi,
-              std::string_view source, bool lo_open) {
+}  // namespace
+
+double toml_number(const toml::node& n, std::string_view key, double lo, double hi,
+                   std::string_view source, bool lo_open) {
   const std::optional<double> v = n.value<double>();
   if (!v || !std::isfinite(*v) || (lo_open ? *v <= lo : *v < lo) || *v > hi) {
     std::ostringstream s;
@@ -22,6 +24,13 @@ double number(const toml::node& n, std::string_view key, double lo, double hi,
     throw InputError(s.str());
   }
   return *v;
+}
+
+namespace {
+
+double number(const toml::node& n, std::string_view key, double lo, double hi,
+              std::string_view source, bool lo_open) {
+  return toml_number(n, key, lo, hi, source, lo_open);
 }
 
 plan::Waypoint read_waypoint(const toml::table& t, std::size_t index, std::string_view source) {

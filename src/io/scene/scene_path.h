@@ -24,6 +24,11 @@ namespace papilio::io {
 // "source:line:column" of a TOML node, for messages (just source when it has no position).
 std::string toml_location(std::string_view source, const toml::node& n);
 
+// A number in [lo, hi] (or (lo, hi] when lo_open); InputError naming
+// source:line:column and the key otherwise.
+double toml_number(const toml::node& n, std::string_view key, double lo, double hi,
+                   std::string_view source, bool lo_open);
+
 // InputError naming source:line:column, the key and what is allowed.
 void apply_path_section(const toml::table& section, std::string_view source, SceneConfig& config);
 
