@@ -3,10 +3,12 @@
 namespace papilio::physics {
 
 std::int64_t half_stroke_count(const StrokeParams& s, double duration_s) {
-  // Half-stroke k ends at (2k+1)/(4f); the last one needed is the first ending at or after
-  // the duration (a reversal a rounding past the end does not open another).
-  const double k = (4.0 * s.frequency_hz * duration_s - 1.0) / 2.0;
-  return static_cast<std::int64_t>(std::ceil(k - 1e-9)) + 1;
+  // Half-stroke k ends at (2k+1)/(4f) on the paper's clock; the last one needed is
+  // the first ending at or after the duration (a reversal a rounding past the
+  // end does not open another).
+  const double paper_end_s = s.phase_rad == 0.0 ? duration_s : duration_s + stroke_lead_s(s);
+  const double k = (4.0 * s.frequency_hz * paper_end_s - 1.0) / 2.0;
+  return static_cast<std::int64_t>(std::ceil(k - 1e-9)) + 1 - first_paper_half_stroke(s);
 }
 
 ControlSchedule constant_schedule(const StrokeParams& s, double phi_up_deg, double phi_down_deg,

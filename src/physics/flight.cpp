@@ -33,9 +33,6 @@ FlightModel make_flight_model(const FlightParams& p) {
 }
 
 FlightModel make_flight_model(const FlightParams& p, const ControlSchedule& schedule) {
-  if (p.stroke.phase_rad != 0.0)
-    throw std::invalid_argument(
-        "make_flight_model: a control schedule is timed from the paper's stroke (phase 0)");
   FlightModel m = model_without_controls(p);
   m.params.simulation.duration_s = schedule.end_s;
   m.scheduled = true;

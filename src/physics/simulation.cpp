@@ -60,7 +60,8 @@ class SummaryBuilder {
 
 }  // namespace
 
-RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t stride) {
+RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t stride,
+                                           const State& start) {
   const std::int64_t n = step_count(m.params.simulation);
   RecordedFlight r;
   r.samples.reserve(static_cast<std::size_t>(n / stride + 2));
@@ -68,13 +69,14 @@ RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t st
   const State end = run_flight(m, [&](std::int64_t i, double t, const State& x) {
     summary.observe(i, t, x);
     if (i % stride == 0 || i == n) r.samples.push_back({t, x, forces_at(m, t, x)});
-  });
+  }, start);
   r.summary = summary.finish(end);
   return r;
 }
 
-std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t stride) {
-  return record_and_summarize_flight(m, stride).samples;
+std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t stride,
+                                            const State& start) {
+  return record_and_summarize_flight(m, stride, start).samples;
 }
 
 FlightSummary summarize_flight(const FlightModel& m, const State& start) {

@@ -67,7 +67,8 @@ struct TrajectorySample {
 };
 
 // Every stride-th step of the run (and always the last), with the forces at each.
-std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t stride = 1);
+std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t stride = 1,
+                                            const State& start = State{});
 
 struct FlightSummary {
   double mean_forward_speed_m_s = 0;  // over the second half of the run
@@ -87,6 +88,7 @@ struct RecordedFlight {
   std::vector<TrajectorySample> samples;
   FlightSummary summary;
 };
-RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t stride = 1);
+RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t stride = 1,
+                                           const State& start = State{});
 
 }  // namespace papilio::physics

@@ -95,10 +95,10 @@ std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::Traje
 }
 
 PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
-                         const ReferencePath& reference) {
+                         const ReferencePath& reference, const physics::State& start) {
   const double h = replay.params.simulation.time_step_s;
   const auto stride = std::max<std::int64_t>(1, std::llround(1e-3 / h));  // every ~1 ms
-  const std::vector<physics::TrajectorySample> s = physics::record_flight(replay, stride);
+  const std::vector<physics::TrajectorySample> s = physics::record_flight(replay, stride, start);
   const double interval = static_cast<double>(stride) * h;
   const double period = 1.0 / replay.params.stroke.frequency_hz;
   const std::vector<glm::dvec3> mean = beat_averaged_positions(s, period);

@@ -32,7 +32,7 @@ struct PlanReport {
 };
 
 PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
-                         const ReferencePath& reference);
+                         const ReferencePath& reference, const physics::State& start = {});
 
 // The body centre averaged over one stroke period centred on each recorded sample
 // (samples at a constant interval); near the ends the window is cut to fit.

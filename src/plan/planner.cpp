@@ -62,8 +62,8 @@ double hover_delta_deg(const FlightModel& m) {
 class Planner {
  public:
   Planner(const physics::FlightParams& params, const ReferencePath& reference,
-          const PlanOptions& options, bool planar)
-      : reference_(reference), options_(options), planar_(planar) {
+          const PlanOptions& options, bool planar, const State& start)
+      : reference_(reference), options_(options), planar_(planar), state_(start) {
     trial_ = physics::make_flight_model(params, physics::ControlSchedule{{}, 0.0});
     trial_.controls.clear();
     stroke_ = params.stroke;
@@ -135,6 +135,7 @@ class Planner {
         const std::int64_t k = 2 * (j + b) + half;
         const double a = physics::half_stroke_start_s(stroke_, k);
         const double e = physics::half_stroke_end_s(stroke_, k);
+        if (e <= a) continue;  // half-stroke 0 of a stroke that starts in its downstroke
         const int n =
             std::max(4, static_cast<int>(std::lround(options_.coarse_steps_per_half_stroke *
                                                      (e - a) / (0.5 / stroke_.frequency_hz))));
@@ -397,23 +398,32 @@ class Planner {
 
 }  // namespace
 
+bool planar_path(const physics::FlightParams& params, const PathSpec& path, const State& start) {
+  bool planar = start.heading_rad == 0.0;
+  for (const Waypoint& w : path.waypoints) planar = planar && w.position_m.x == start.x_m;
+  for (const GuideKey& k : path.guide) planar = planar && k.position_m.x == start.x_m;
+  // Moving air can blow a flight out of the plane: then the bank must steer.
+  return planar && params.air.wind.still();
+}
+
+void plan_along_reference(const physics::FlightParams& params, bool planar,
+                          const PlanOptions& options, const State& start, Plan& plan) {
+  // Past the last waypoint (and its hover), a few beats to settle.
+  const double end_s = std::max(plan.reference.end_s + 0.3, options.end_s);
+  Planner planner(params, plan.reference, options, planar, start);
+  plan.half_strokes_simulated = 0;
+  plan.schedule = planner.run(end_s, plan.half_strokes_simulated);
+}
+
 Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
-                 const PlanOptions& options) {
+                 const PlanOptions& options, const State& start) {
   Plan plan;
   const FlightModel model = physics::make_flight_model(params);
   plan.limits = flight_limits(model);
-  plan.reference = build_reference(path, glm::dvec3(0.0), plan.limits, params.air.gravity_m_s2);
-  check_wind_against_reference(params.air.wind, plan.reference, plan.limits,
-                               path.source);
-  // Past the last waypoint (and its hover), a few beats to settle.
-  const double end_s = plan.reference.end_s + 0.3;
-  bool planar = true;
-  for (const Waypoint& w : path.waypoints) planar = planar && w.position_m.x == 0.0;
-  for (const GuideKey& k : path.guide) planar = planar && k.position_m.x == 0.0;
-  // Moving air can blow a flight out of the plane: then the bank must steer.
-  planar = planar && params.air.wind.still();
-  Planner planner(params, plan.reference, options, planar);
-  plan.schedule = planner.run(end_s, plan.half_strokes_simulated);
+  plan.reference = build_reference(path, body_position_m(start), plan.limits,
+                                   params.air.gravity_m_s2);
+  check_wind_against_reference(params.air.wind, plan.reference, plan.limits, path.source);
+  plan_along_reference(params, planar_path(params, path, start), options, start, plan);
   return plan;
 }
 

@@ -28,6 +28,7 @@ namespace papilio::plan {
 struct PlanOptions {
   int coarse_steps_per_half_stroke = 40;
   int max_iterations = 8;
+  double end_s = 0;  // fly at least this long (a group's common end); else the path's end + 0.3 s
 };
 
 struct Plan {
@@ -37,9 +38,19 @@ struct Plan {
   std::int64_t half_strokes_simulated = 0;  // by the search, coarse and fine
 };
 
-// InputError when the path asks for more than the model can fly (naming the
-// waypoint and the limit).
+// From `start` (at rest; by default the origin) through the path's waypoints,
+// which are where to be in the world. InputError when the path asks for more
+// than the model can fly (naming the waypoint and the limit).
 Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
-                 const PlanOptions& options = {});
+                 const PlanOptions& options = {}, const physics::State& start = {});
+
+// The same search along `plan.reference` as it stands (a group's, bent away
+// from its neighbours, plan/group_planner.h): sets plan.schedule.
+void plan_along_reference(const physics::FlightParams& params, bool planar,
+                          const PlanOptions& options, const physics::State& start, Plan& plan);
+
+// A path flown without bank stays exactly in its start's y-z plane.
+bool planar_path(const physics::FlightParams& params, const PathSpec& path,
+                 const physics::State& start);
 
 }  // namespace papilio::plan

@@ -1,0 +1,52 @@
+#pragma once
+// Planning a group (MODEL.md §8 "group flight", README "Flocks"): every member
+// with a path is planned as plan_flight plans one butterfly; members without
+// one fly their own cruise. Then they are kept apart, in order: member k is
+// checked against every member before it, and where it comes closer than the
+// separation its reference is bent away from theirs (plan/separation.h) and it
+// is planned again, with a larger margin each time it still falls short. A
+// member with no path cannot be bent: two such that meet are an InputError.
+// Members ahead in the order keep their paths; the later ones give way, as
+// priority planning does.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/flight.h"
+#include "plan/planner.h"
+
+namespace papilio::plan {
+
+struct GroupMember {
+  std::string name;                // for messages
+  physics::FlightParams params;    // without a path: its cruise, φ already trimmed
+  physics::State start;            // at rest
+  std::optional<PathSpec> path;    // waypoints where to be in the world
+};
+
+struct GroupPlanOptions {
+  double separation_m = 0;  // 0: no check, every member on its own
+  std::string separation_key = "flock.separation_m";  // for messages
+  PlanOptions plan;
+  unsigned threads = 0;     // 0: one per core; the result is the same for any count
+};
+
+struct GroupPlan {
+  std::vector<physics::FlightModel> flights;  // member k's flight, every one end_s long
+  double end_s = 0;
+  // The closest two body centres came, sampled every ~1 ms, when under the
+  // separation + 1 m (+inf otherwise; NaN when not checked).
+  double closest_m = 0;
+  int bent = 0;          // members whose reference was bent to keep apart
+};
+
+// The common end: the latest path's end plus 0.3 s of settling, on a time
+// step; `fallback_s` (the scene's duration) when no member has a path.
+double group_end_s(const std::vector<GroupMember>& members, double fallback_s);
+
+// InputError naming the members, the time and the distance when they cannot be
+// kept apart, or a member's path asks too much.
+GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOptions& options);
+
+}  // namespace papilio::plan
