@@ -11,6 +11,8 @@
 #include "physics/parallel_for.h"
 #include "physics/simulation.h"
 #include "physics/trim.h"
+#include "plan/body_position.h"
+#include "plan/group_planner.h"
 
 namespace papilio::cli {
 namespace {
@@ -45,11 +47,14 @@ void check_cast_choice(const io::SceneConfig& scene) {
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file) {
   check_cast_choice(scene);
   if (cast_count(scene) == 0) return flight_for(scene, controls_file);
-  if (!controls_file.empty() || scene.path)
+  if (!controls_file.empty())
     throw InputError(cast_text(scene) +
-                     ": a flock cruises the paper's flight; --controls and a [path] fly one "
-                     "butterfly so far");
-  return physics::make_flight_model(scene_flight_params(scene));
+                     ": --controls replays one butterfly's schedule; a flock is planned from "
+                     "its [path] or cruises");
+  physics::FlightParams p = scene_flight_params(scene);
+  // Every member flies until the latest path's end (each planned flight settles after it).
+  p.simulation.duration_s = plan::group_end_s(cast_members(scene, p), p.simulation.duration_s);
+  return physics::make_flight_model(p);
 }
 
 void check_flock_size(const io::SceneConfig& scene, double poses_per_member) {
@@ -78,13 +83,29 @@ void check_flock_size(const io::SceneConfig& scene, double poses_per_member) {
 
 namespace {
 
-// [[butterfly_instance]] k: the scene's butterfly with its own parameters and
-// phase, trimmed level for them, at its start and heading.
-scene::CastMember bake_instance(const io::ButterflyInstance& b, const physics::FlightParams& base,
-                                const anim::BakeOptions& options) {
+// The scene's [path] moved by `by` (a flock member's or instance's start).
+plan::PathSpec shifted(plan::PathSpec path, const glm::dvec3& by) {
+  for (plan::Waypoint& w : path.waypoints) w.position_m += by;
+  for (plan::GuideKey& k : path.guide) k.position_m += by;
+  return path;
+}
+
+physics::State start_at(const glm::dvec3& p, double heading_deg) {
+  physics::State start;
+  start.x_m = p.x;
+  start.y_m = p.y;
+  start.z_m = p.z;
+  start.heading_rad = physics::deg_to_rad(heading_deg);
+  return start;
+}
+
+// [[butterfly_instance]] b's parameters: the scene's butterfly with its own
+// size, mass, frequency and phase (φ_up still the scene's).
+physics::FlightParams instance_params(const io::ButterflyInstance& b,
+                                      const physics::FlightParams& base, double& scale) {
   physics::FlightParams p = base;
   physics::ButterflyParams& butterfly = p.butterfly;
-  double scale = 1;
+  scale = 1;
   if (b.wing_length_m) {
     scale = *b.wing_length_m / butterfly.wing_length_m;
     butterfly.wing_length_m = *b.wing_length_m;
@@ -97,15 +118,16 @@ scene::CastMember bake_instance(const io::ButterflyInstance& b, const physics::F
   if (b.mass_kg) butterfly.mass_kg = *b.mass_kg;
   if (b.frequency_hz) p.stroke.frequency_hz = *b.frequency_hz;
   p.stroke.phase_rad = 2.0 * std::numbers::pi * b.phase;
+  return p;
+}
+
+// A cruising instance's φ_up for level flight from its own start and heading.
+void trim_instance(const std::string& name, const physics::State& start,
+                   physics::FlightParams& p) {
   const physics::TrimResult trim = physics::trim_phi_up(p);
   if (!trim.found)
-    throw InputError("butterfly_instance '" + b.name + "' has no level flight (" + trim.message +
+    throw InputError("butterfly_instance '" + name + "' has no level flight (" + trim.message +
                      "); change its mass_kg, wing_length_m, wing_width_m or frequency_hz");
-  physics::State start;
-  start.x_m = b.start_m.x;
-  start.y_m = b.start_m.y;
-  start.z_m = b.start_m.z;
-  start.heading_rad = physics::deg_to_rad(b.heading_deg);
   double phi_deg = trim.phi_up_deg;
   if (physics::make_flight_model(p).moving_air) {
     // The trim flew from the origin along +z; moving air differs from place
@@ -121,15 +143,89 @@ scene::CastMember bake_instance(const io::ButterflyInstance& b, const physics::F
     if (r1 != r0) phi_deg = std::clamp(phi_deg - r0 * kDeltaDeg / (r1 - r0), -90.0, 90.0);
   }
   p.stroke.phi_up_rad = physics::deg_to_rad(phi_deg);
-  scene::CastMember m;
-  m.name = b.name;
-  m.track = anim::bake_track(physics::make_flight_model(p), options, start);
-  m.track.path_m = {};
-  m.scale = scale;
-  return m;
+}
+
+bool any_path(const std::vector<plan::GroupMember>& members) {
+  for (const plan::GroupMember& m : members)
+    if (m.path) return true;
+  return false;
 }
 
 }  // namespace
+
+std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
+                                            const physics::FlightParams& base,
+                                            std::vector<double>* scales) {
+  std::vector<plan::GroupMember> members;
+  std::optional<plan::PathSpec> shared;
+  if (scene.path) shared = scene_path_spec(scene);
+  if (!scene.instances.empty()) {
+    bool shared_flown = false;
+    for (const io::ButterflyInstance& b : scene.instances) {
+      plan::GroupMember m;
+      m.name = b.name;
+      double scale = 1;
+      m.params = instance_params(b, base, scale);
+      m.start = start_at(b.start_m, b.heading_deg);
+      if (b.scene_path) {
+        if (!shared)
+          throw InputError("butterfly_instance '" + b.name +
+                           "' has path = \"scene\", and the scene has no [path]");
+        m.path = shifted(*shared, b.start_m);
+        shared_flown = true;
+      } else if (b.own_path) {
+        m.path = b.own_path;
+      }
+      if (scales) scales->push_back(scale);
+      members.push_back(std::move(m));
+    }
+    if (shared && !shared_flown)
+      throw InputError("the scene's [path] is flown by none of its " +
+                       std::to_string(scene.instances.size()) +
+                       " [[butterfly_instance]] tables; set path = \"scene\" on those that "
+                       "fly it");
+    return members;
+  }
+  for (physics::FlockMember& f : physics::make_flock(base, scene.flock)) {
+    plan::GroupMember m;
+    m.name = member_name(members.size());
+    m.params = f.params;
+    m.start = f.start;
+    if (shared) m.path = shifted(*shared, plan::body_position_m(f.start));
+    if (scales) scales->push_back(f.size);
+    members.push_back(std::move(m));
+  }
+  return members;
+}
+
+CastFlights fly_cast(const io::SceneConfig& scene) {
+  CastFlights cast;
+  const physics::FlightParams base = scene_flight_params(scene);
+  cast.members = cast_members(scene, base, &cast.scales);
+  std::vector<plan::GroupMember>& members = cast.members;
+  // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
+  if (!scene.instances.empty()) {
+    physics::parallel_for(members.size(), 0, [&](std::size_t k) {
+      if (!members[k].path) trim_instance(members[k].name, members[k].start, members[k].params);
+    });
+  } else if (!scene.path) {
+    std::vector<physics::FlockMember> flock = physics::make_flock(base, scene.flock);
+    physics::trim_flock(flock, scene.flock);
+    for (std::size_t k = 0; k < flock.size(); ++k) members[k].params = flock[k].params;
+  }
+  if (any_path(members) || scene.flock.separation_m > 0) {
+    plan::GroupPlanOptions group;
+    group.separation_m = scene.flock.separation_m;
+    plan::GroupPlan planned = plan::plan_group(members, group);
+    cast.flights = std::move(planned.flights);
+    cast.closest_m = planned.closest_m;
+    cast.bent = planned.bent;
+  } else {
+    for (const plan::GroupMember& m : members)
+      cast.flights.push_back(physics::make_flight_model(m.params));
+  }
+  return cast;
+}
 
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,
                       const anim::BakeOptions& options) {
@@ -139,27 +235,18 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
                               : options.last_frame + 1) -
       options.first_frame);
   check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)));
-  if (!scene.instances.empty()) {
-    const physics::FlightParams base = scene_flight_params(scene);
-    std::vector<scene::CastMember> members(scene.instances.size());
-    physics::parallel_for(members.size(), 0, [&](std::size_t k) {
-      members[k] = bake_instance(scene.instances[k], base, options);
-    });
-    return scene::flock_cast(std::move(members));
-  }
-  std::vector<physics::FlockMember> flock =
-      physics::make_flock(scene_flight_params(scene), scene.flock);
-  physics::trim_flock(flock, scene.flock);
-  std::vector<scene::CastMember> members(flock.size());
-  physics::parallel_for(flock.size(), 0, [&](std::size_t k) {
-    scene::CastMember& m = members[k];
-    m.name = member_name(k);
-    m.track = anim::bake_track(physics::make_flight_model(flock[k].params), options, flock[k].start);
+  const CastFlights flown = fly_cast(scene);
+  std::vector<scene::CastMember> cast(flown.members.size());
+  physics::parallel_for(cast.size(), 0, [&](std::size_t k) {
+    scene::CastMember& m = cast[k];
+    m.name = flown.members[k].name;
+    m.track = anim::bake_track(flown.flights[k], options, flown.members[k].start);
     m.track.path_m = {};  // a flock draws no trail
-    m.scale = flock[k].size;
-    m.tint = scene::flock_tint(scene.flock.seed, k, scene.flock_tint_variation);
+    m.scale = flown.scales[k];
+    if (scene.instances.empty())
+      m.tint = scene::flock_tint(scene.flock.seed, k, scene.flock_tint_variation);
   });
-  return scene::flock_cast(std::move(members));
+  return scene::flock_cast(std::move(cast));
 }
 
 }  // namespace papilio::cli

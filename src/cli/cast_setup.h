@@ -3,11 +3,14 @@
 // flight_for() says, or its [flock], each member made, trimmed for level
 // flight and baked on every core (physics/flock.h, scene/cast.h).
 
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "anim/bake.h"
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
+#include "plan/group_planner.h"
 #include "scene/cast.h"
 
 namespace papilio::cli {
@@ -21,13 +24,33 @@ std::string cast_text(const io::SceneConfig& scene);
 void check_cast_choice(const io::SceneConfig& scene);
 
 // The flight the clip's frames are counted on: the one butterfly's, or a
-// flock's base (every member flies the scene's duration). A flock cruises:
-// InputError for --controls or a [path] with one.
+// flock's base, flying the scene's duration or until the latest member's path
+// ends (plan/group_planner.h). InputError for --controls with a flock.
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file);
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
 // more than about 4 GB of baked poses (`poses_per_member` each).
 void check_flock_size(const io::SceneConfig& scene, double poses_per_member);
+
+// Every butterfly the scene places, not yet trimmed or planned: a flock's
+// members (each on the scene's [path] shifted by its start, when it has one),
+// or the instances (on the shifted [path] with path = "scene", their own, or
+// none). `scales` (when given) gets each one's size. InputError when an
+// instance asks for a [path] the scene lacks, or the scene's is flown by none.
+std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
+                                            const physics::FlightParams& base,
+                                            std::vector<double>* scales = nullptr);
+
+// Every member's flight: cruisers trimmed level; members on a path, or all
+// when flock.separation_m > 0, planned as a group kept apart.
+struct CastFlights {
+  std::vector<plan::GroupMember> members;
+  std::vector<double> scales;
+  std::vector<physics::FlightModel> flights;
+  double closest_m = std::numeric_limits<double>::quiet_NaN();  // plan::GroupPlan's
+  int bent = 0;
+};
+CastFlights fly_cast(const io::SceneConfig& scene);
 
 // The cast over `options`' frames; `flight` is clip_flight()'s.
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,

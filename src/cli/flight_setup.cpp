@@ -43,18 +43,23 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
   return p;
 }
 
+plan::PathSpec scene_path_spec(const io::SceneConfig& scene) {
+  plan::PathSpec path = scene.path.value();
+  if (!scene.path_guide_file.empty()) {
+    std::filesystem::path file = scene.path_guide_file;
+    if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;
+    path.guide = io::read_guide(file, scene.path_guide_node);
+    path.source = file.string();
+    if (!scene.path_guide_node.empty()) path.source += " node '" + scene.path_guide_node + "'";
+  }
+  return path;
+}
+
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
   refuse_flock(scene);
   PlannedFlight p;
   p.flight = scene_flight_params(scene);
-  p.path = scene.path.value();
-  if (!scene.path_guide_file.empty()) {
-    std::filesystem::path file = scene.path_guide_file;
-    if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;
-    p.path.guide = io::read_guide(file, scene.path_guide_node);
-    p.path.source = file.string();
-    if (!scene.path_guide_node.empty()) p.path.source += " node '" + scene.path_guide_node + "'";
-  }
+  p.path = scene_path_spec(scene);
   const auto start = std::chrono::steady_clock::now();
   p.plan = plan::plan_flight(p.flight, p.path);
   p.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -29,6 +29,10 @@ struct PlannedFlight {
   double planning_s = 0;  // wall-clock time of the search
 };
 
+// The scene's [path] with its guide file's keys read in (InputError naming the
+// file when it is bad).
+plan::PathSpec scene_path_spec(const io::SceneConfig& scene);
+
 // Plans the scene's [path], reading its guide file first if it names one
 // (InputError when it has none, or asks too much, or the guide is bad).
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene);

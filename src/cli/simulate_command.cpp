@@ -17,6 +17,7 @@
 #include "io/plot/gnuplot_writer.h"
 #include "cli/cast_setup.h"
 #include "physics/flock.h"
+#include "physics/parallel_for.h"
 
 namespace papilio::cli {
 namespace {
@@ -46,9 +47,9 @@ void plot_flight(const physics::FlightModel& model, const std::string& plot) {
 
 // [flock]: every member made, trimmed for level flight and flown (physics/flock.h).
 int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
-  if (!o.controls.empty() || !o.out.empty() || !o.plot.empty() || config.path)
+  if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
-                     ": simulate reports the flock; --controls, --out, --plot and a [path] fly "
+                     ": simulate reports the flock; --controls, --out and --plot fly "
                      "one butterfly so far (set flock.count = 0)");
   check_flock_size(config, 0);
   std::vector<physics::FlockMember> members =
@@ -91,9 +92,69 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
   return 0;
 }
 
+// Instances, or a flock on a [path] or kept apart: every member trimmed or
+// planned (cli/cast_setup.h) and flown.
+int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
+  if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
+    throw InputError(cast_text(config) +
+                     ": simulate reports the group; --controls, --out and --plot fly one "
+                     "butterfly so far");
+  check_flock_size(config, 0);
+  const CastFlights cast = fly_cast(config);
+  std::vector<physics::FlightSummary> runs(cast.flights.size());
+  physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
+    runs[k] = physics::summarize_flight(cast.flights[k], cast.members[k].start);
+  });
+  const bool checked = !std::isnan(cast.closest_m);
+  if (o.summary) {
+    nlohmann::ordered_json j;
+    j["count"] = runs.size();
+    j["duration_s"] = runs.front().final_t_s;
+    j["members"] = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const plan::GroupMember& m = cast.members[k];
+      const physics::State& end = runs[k].final_state;
+      j["members"].push_back(
+          {{"name", m.name},
+           {"scale", cast.scales[k]},
+           {"frequency_hz", m.params.stroke.frequency_hz},
+           {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
+           {"planned", m.path.has_value() || checked},
+           {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
+           {"end_m", {end.x_m, end.y_m, end.z_m}},
+           {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
+           {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
+    }
+    if (checked) {
+      j["separation_m"] = config.flock.separation_m;
+      // +inf (no pair within separation + 1 m) is written as null.
+      j["closest_m"] = std::isfinite(cast.closest_m) ? nlohmann::ordered_json(cast.closest_m)
+                                                      : nlohmann::ordered_json();
+      j["bent"] = cast.bent;
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "flew " << runs.size() << " butterflies for " << runs.front().final_t_s << " s\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const physics::State& end = runs[k].final_state;
+    std::cout << "  " << cast.members[k].name << ": " << (cast.members[k].path ? "planned" : "cruised")
+              << ", ends at (" << end.x_m << ", " << end.y_m << ", " << end.z_m << ") m\n";
+  }
+  if (checked) {
+    std::cout << "kept at least " << config.flock.separation_m << " m apart";
+    if (std::isfinite(cast.closest_m)) std::cout << " (closest " << cast.closest_m << " m)";
+    std::cout << "; " << cast.bent << " gave way\n";
+  }
+  return 0;
+}
+
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
   check_cast_choice(config);
+  if (!config.instances.empty() ||
+      (config.flock.count > 0 && (config.path || config.flock.separation_m > 0)))
+    return run_group(config, o);
   if (config.flock.count > 0) return run_flock(config, o);
   if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const physics::FlightModel model = flight_for(config, o.controls);

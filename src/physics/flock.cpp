@@ -55,6 +55,19 @@ std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
   return {f.frequency_min_hz, f.frequency_max_hz};
 }
 
+namespace {
+constexpr int kStartDraws = 1000;
+
+bool clear_of(const std::vector<FlockMember>& placed, const State& start, double separation_m) {
+  for (const FlockMember& o : placed) {
+    const double dx = o.start.x_m - start.x_m, dy = o.start.y_m - start.y_m,
+                 dz = o.start.z_m - start.z_m;
+    if (dx * dx + dy * dy + dz * dz < separation_m * separation_m) return false;
+  }
+  return true;
+}
+}  // namespace
+
 std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams& f) {
   const auto [f_lo, f_hi] = flock_frequency_range_hz(base, f);
   std::vector<FlockMember> members;
@@ -65,9 +78,19 @@ std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams&
     m.size = r.uniform(f.size_min, f.size_max);
     m.params = scaled(base, m.size, r.uniform(f_lo, f_hi));
     m.params.stroke.phase_rad = 2.0 * std::numbers::pi * r.uniform(f.phase_min, f.phase_max);
-    m.start.x_m = r.uniform(-f.scatter_x_m, f.scatter_x_m);
-    m.start.y_m = r.uniform(-f.scatter_y_m, f.scatter_y_m);
-    m.start.z_m = r.uniform(-f.scatter_z_m, f.scatter_z_m);
+    bool placed = false;
+    for (int draw = 0; draw < kStartDraws && !placed; ++draw) {
+      m.start.x_m = r.uniform(-f.scatter_x_m, f.scatter_x_m);
+      m.start.y_m = r.uniform(-f.scatter_y_m, f.scatter_y_m);
+      m.start.z_m = r.uniform(-f.scatter_z_m, f.scatter_z_m);
+      placed = f.separation_m <= 0 || clear_of(members, m.start, f.separation_m);
+    }
+    if (!placed)
+      throw InputError("flock.count = " + std::to_string(f.count) + ": no room for member " +
+                       std::to_string(k) + " at flock.separation_m = " +
+                       std::to_string(f.separation_m) +
+                       " m from the others inside flock.scatter_m; widen the scatter or lower "
+                       "the count or the separation");
     members.push_back(m);
   }
   return members;

@@ -26,6 +26,9 @@ struct FlockParams {
   double frequency_max_hz = std::numeric_limits<double>::quiet_NaN();
   double phase_min = 0.0, phase_max = 1.0;  // of a stroke period
   double scatter_x_m = 1.0, scatter_y_m = 0.3, scatter_z_m = 1.0;  // start within ± these
+  // > 0: starts at least this far apart, and the planner keeps every flight
+  // that far apart on a [path] (plan/group_planner.h). Also the instances'.
+  double separation_m = 0;
 };
 
 struct FlockMember {
@@ -35,7 +38,10 @@ struct FlockMember {
 };
 
 // Member k draws from its own stream of the seed, so it is the same butterfly
-// whatever the count. φ_up is the base's until trim_flock sets it.
+// whatever the count. φ_up is the base's until trim_flock sets it. With a
+// separation, a start closer than it to an earlier member's is drawn again
+// from the member's stream (InputError naming flock.scatter_m when 1000 draws
+// find no room).
 std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams& flock);
 
 // The frequency range the flock draws from: its own, or the base's ± 5 %.

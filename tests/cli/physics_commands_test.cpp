@@ -277,6 +277,30 @@ TEST(PlanCommand, AFlockIsRefusedNamingFlockCount) {
   EXPECT_NE(r.err.find("flock.count = 3: `papilio simulate`, `render` and `export` fly a flock; plan takes one"), std::string::npos) << r.err;
 }
 
+// simulate reports a group: instances cruising or planned, and how close they came.
+TEST(SimulateCommand, AGroupOnPathsReportsEachMemberAndTheClosestPair) {
+  const fs::path scene = scratch("group_simulate/scene.toml");
+  fs::create_directories(scene.parent_path());
+  std::ofstream(scene) << "[flock]\nseparation_m = 0.25\n"
+                          "[[path.waypoint]]\nposition_m = [0, 0.2, 4]\n"
+                          "[[butterfly_instance]]\nname = \"a\"\npath = \"scene\"\n"
+                          "[[butterfly_instance]]\nname = \"b\"\nstart_m = [0.4, 0, 0]\n"
+                          "path = \"scene\"\n"
+                          "[[butterfly_instance]]\nname = \"c\"\nstart_m = [-3, 0, 0]\n";
+  const CommandResult r = run_papilio("simulate --summary --scene " + scene.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["members"].size(), 3u);
+  EXPECT_EQ(j["members"][1]["name"], "b");
+  // b flies the path shifted by its start: it ends past (0.4, 0.2, 4).
+  EXPECT_NEAR(j["members"][1]["end_m"][0].get<double>(), 0.4, 0.05);
+  EXPECT_GT(j["members"][1]["end_m"][2].get<double>(), 4.0);
+  EXPECT_EQ(j["separation_m"], 0.25);
+  EXPECT_GE(j["closest_m"].get<double>(), 0.25);  // a and b fly 0.4 m apart
+  EXPECT_LE(j["closest_m"].get<double>(), 0.45);
+  EXPECT_EQ(j["bent"], 0);
+}
+
 // README "Wind"'s worked scene flies, its series found beside it.
 TEST(SimulateCommand, TheWorkedWindySceneFlies) {
   const CommandResult windy = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR

@@ -179,7 +179,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "--camera top: key 'camera.mode' must be one of"},
         BadRender{"--gl vulkan --output {}/f_#.png", "GL backend 'vulkan'"},
         BadRender{"--set flock.count=3 --controls x.csv --output {}/f_#.png",
-                  "a flock cruises the paper's flight; --controls and a [path]"},
+                  "--controls replays one butterfly's schedule; a flock is planned"},
         BadRender{"--set flock.count=3 --set flock.tint_variation=0.9 --output {}/f_#.png",
                   "key 'flock.tint_variation' must be a number in [0, 0.5]"},
         BadRender{"--set flock.count=10000 --fps 600 --output {}/f_#.png",

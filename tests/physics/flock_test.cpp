@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
+
 namespace papilio::physics {
 namespace {
 
@@ -62,6 +64,32 @@ TEST(Flock, ASeedMakesTheSameMembersWhateverTheCount) {
     hi = std::max(hi, m.params.stroke.phase_rad);
   }
   EXPECT_GT(hi - lo, 4.0);
+}
+
+TEST(Flock, WithASeparationEveryStartKeepsItsDistance) {
+  FlockParams f = varied(60);
+  const auto loose = make_flock(paper_defaults(), f);
+  auto closest = [](const std::vector<FlockMember>& m) {
+    double d = 1e9;
+    for (std::size_t a = 0; a < m.size(); ++a)
+      for (std::size_t b = a + 1; b < m.size(); ++b)
+        d = std::min(d, std::hypot(m[a].start.x_m - m[b].start.x_m, m[a].start.y_m - m[b].start.y_m,
+                                   m[a].start.z_m - m[b].start.z_m));
+    return d;
+  };
+  EXPECT_LT(closest(loose), 0.2);  // scattered at random, some start close
+  f.separation_m = 0.2;
+  const auto apart = make_flock(paper_defaults(), f);
+  EXPECT_GE(closest(apart), 0.2);
+  // Still the seed's members, by their own streams: sizes unchanged.
+  for (std::size_t k = 0; k < apart.size(); ++k) EXPECT_EQ(apart[k].size, loose[k].size);
+  f.separation_m = 2.0;  // 60 members 2 m apart in a 2 x 0.6 x 2 m box: no room
+  try {
+    make_flock(paper_defaults(), f);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("flock.scatter_m"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Flock, EveryMemberIsTrimmedToLevelFlightForItsOwnSize) {

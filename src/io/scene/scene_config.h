@@ -22,6 +22,10 @@ struct ButterflyInstance {
   double heading_deg = 0;  // ψ: 0 flies along +z, 90 along +x
   double phase = 0;        // of a stroke period
   std::optional<double> mass_kg, wing_length_m, wing_width_m, frequency_hz;
+  // path = "scene": the scene's [path] shifted by start_m; or its own
+  // [butterfly_instance.path], waypoints where to be in the world. Neither: it cruises.
+  bool scene_path = false;
+  std::optional<plan::PathSpec> own_path;
 };
 
 // [render]: how frames are made (command-line options override these).

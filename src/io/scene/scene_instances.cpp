@@ -74,10 +74,20 @@ ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::st
       b.wing_width_m = number(value, full, 0, 1, true, source);
     } else if (k == "frequency_hz") {
       b.frequency_hz = number(value, full, 0.1, 1000, false, source);
+    } else if (k == "path") {
+      if (const toml::table* own = value.as_table()) {
+        b.own_path = read_waypoint_path(*own, table + ".path", source);
+      } else if (value.value<std::string>() == "scene") {
+        b.scene_path = true;
+      } else {
+        throw InputError(toml_location(source, value) + ": key '" + full +
+                         "' must be \"scene\" (the scene's [path] shifted by start_m) or a "
+                         "table of its own waypoints, written [butterfly_instance.path]");
+      }
     } else {
       throw InputError(toml_location(source, value) + ": unknown key '" + full +
                        "' (an instance has name, start_m, heading_deg, phase, mass_kg, "
-                       "wing_length_m, wing_width_m and frequency_hz)");
+                       "wing_length_m, wing_width_m, frequency_hz and path)");
     }
   }
   return b;

@@ -366,6 +366,10 @@ void add_flock_keys(std::vector<SceneKey>& k) {
                          c.flock.scatter_y_m = v.y;
                          c.flock.scatter_z_m = v.z;
                        }));
+  k.push_back(number_key("flock.separation_m",
+                         "a number in [0, 100] (m; 0: members may pass through each other)",
+                         [](double v) { return v >= 0 && v <= 100; },
+                         [](SceneConfig& c, double v) { c.flock.separation_m = v; }));
   k.push_back(number_key("flock.tint_variation", "a number in [0, 0.5] (0: every member alike)",
                          [](double v) { return v >= 0 && v <= 0.5; },
                          [](SceneConfig& c, double v) { c.flock_tint_variation = v; }));

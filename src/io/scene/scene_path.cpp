@@ -33,10 +33,11 @@ double number(const toml::node& n, std::string_view key, double lo, double hi,
   return toml_number(n, key, lo, hi, source, lo_open);
 }
 
-plan::Waypoint read_waypoint(const toml::table& t, std::size_t index, std::string_view source) {
+plan::Waypoint read_waypoint(const toml::table& t, const std::string& table, std::size_t index,
+                             std::string_view source) {
   plan::Waypoint w;
   bool have_position = false;
-  const std::string name = "path.waypoint[" + std::to_string(index + 1) + "]";
+  const std::string name = table + ".waypoint[" + std::to_string(index + 1) + "]";
   for (const auto& [key, value] : t) {
     const std::string k(key.str());
     const std::string full = name + "." + k;
@@ -67,6 +68,43 @@ plan::Waypoint read_waypoint(const toml::table& t, std::size_t index, std::strin
 
 }  // namespace
 
+std::vector<plan::Waypoint> read_waypoints(const toml::node& value, const std::string& table,
+                                           std::string_view source) {
+  const toml::array* a = value.as_array();
+  if (!a || !a->is_array_of_tables())
+    throw InputError(toml_location(source, value) + ": '" + table +
+                     ".waypoint' must be tables, written [[" + table + ".waypoint]]");
+  if (a->size() > plan::kMaxWaypoints)
+    throw InputError(toml_location(source, value) + ": " + std::to_string(a->size()) +
+                     " waypoints; at most " + std::to_string(plan::kMaxWaypoints));
+  std::vector<plan::Waypoint> waypoints;
+  for (std::size_t i = 0; i < a->size(); ++i)
+    waypoints.push_back(read_waypoint(*a->get(i)->as_table(), table, i, source));
+  return waypoints;
+}
+
+plan::PathSpec read_waypoint_path(const toml::table& section, const std::string& table,
+                                  std::string_view source) {
+  plan::PathSpec path;
+  path.source = std::string(source) + " [" + table + "]";
+  for (const auto& [key, value] : section) {
+    const std::string k(key.str());
+    if (k == "cruise_speed_m_s") {
+      path.cruise_speed_m_s = number(value, table + ".cruise_speed_m_s", 0, 100, source, true);
+    } else if (k == "waypoint") {
+      path.waypoints = read_waypoints(value, table, source);
+    } else {
+      throw InputError(toml_location(source, value) + ": unknown key '" + table + "." + k +
+                       "' (an instance's own path has cruise_speed_m_s and [[" + table +
+                       ".waypoint]])");
+    }
+  }
+  if (path.waypoints.empty())
+    throw InputError(toml_location(source, section) + ": [" + table +
+                     "] needs at least one [[" + table + ".waypoint]]");
+  return path;
+}
+
 std::string toml_location(std::string_view source, const toml::node& n) {
   std::ostringstream s;
   s << source;
@@ -94,16 +132,7 @@ void apply_path_section(const toml::table& section, std::string_view source, Sce
       (k == "file" ? config.path_guide_file : config.path_guide_node) = *text;
       if (k == "file") has_file = true;
     } else if (k == "waypoint") {
-      const toml::array* a = value.as_array();
-      if (!a || !a->is_array_of_tables())
-        throw InputError(toml_location(source, value) +
-                         ": 'path.waypoint' must be tables, written [[path.waypoint]]");
-      if (a->size() > plan::kMaxWaypoints)
-        throw InputError(toml_location(source, value) + ": " + std::to_string(a->size()) +
-                         " waypoints; at most " + std::to_string(plan::kMaxWaypoints));
-      path.waypoints.clear();
-      for (std::size_t i = 0; i < a->size(); ++i)
-        path.waypoints.push_back(read_waypoint(*a->get(i)->as_table(), i, source));
+      path.waypoints = read_waypoints(value, "path", source);
     } else {
       throw InputError(toml_location(source, value) + ": unknown key 'path." + k +
                        "' ([path] has cruise_speed_m_s and [[path.waypoint]], or file and node)");

@@ -14,6 +14,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -28,6 +29,15 @@ std::string toml_location(std::string_view source, const toml::node& n);
 // source:line:column and the key otherwise.
 double toml_number(const toml::node& n, std::string_view key, double lo, double hi,
                    std::string_view source, bool lo_open);
+
+// [[TABLE.waypoint]] tables (`table` as the file spells it, for messages).
+std::vector<plan::Waypoint> read_waypoints(const toml::node& value, const std::string& table,
+                                           std::string_view source);
+
+// A path of waypoints only (an instance's own, README "Flocks"): cruise_speed_m_s
+// and [[TABLE.waypoint]].
+plan::PathSpec read_waypoint_path(const toml::table& section, const std::string& table,
+                                  std::string_view source);
 
 // InputError naming source:line:column, the key and what is allowed.
 void apply_path_section(const toml::table& section, std::string_view source, SceneConfig& config);

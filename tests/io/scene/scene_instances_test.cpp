@@ -66,5 +66,46 @@ TEST(SceneInstances, BadTablesNameTheTableKeyAndWhatIsAllowed) {
             std::string::npos);
 }
 
+TEST(SceneInstances, APathIsTheScenesShiftedOrItsOwnWaypoints) {
+  const SceneConfig c = parse_scene(
+      "[[butterfly_instance]]\npath = \"scene\"\n"
+      "[[butterfly_instance]]\nstart_m = [1, 0, 0]\n[butterfly_instance.path]\n"
+      "cruise_speed_m_s = 1.5\n"
+      "[[butterfly_instance.path.waypoint]]\nposition_m = [1, 0.5, 4]\nhover_s = 1\n"
+      "[[butterfly_instance.path.waypoint]]\nposition_m = [2, 0.5, 6]\n"
+      "[[butterfly_instance]]\n",
+      "s.toml");
+  ASSERT_EQ(c.instances.size(), 3u);
+  EXPECT_TRUE(c.instances[0].scene_path);
+  EXPECT_FALSE(c.instances[0].own_path.has_value());
+  ASSERT_TRUE(c.instances[1].own_path.has_value());
+  EXPECT_FALSE(c.instances[1].scene_path);
+  const plan::PathSpec& own = *c.instances[1].own_path;
+  EXPECT_EQ(own.cruise_speed_m_s, 1.5);
+  ASSERT_EQ(own.waypoints.size(), 2u);
+  EXPECT_EQ(own.waypoints[0].position_m, glm::dvec3(1, 0.5, 4));
+  EXPECT_EQ(own.waypoints[0].hover_s, 1.0);
+  EXPECT_NE(own.source.find("butterfly_instance[2].path"), std::string::npos);
+  EXPECT_FALSE(c.instances[2].scene_path || c.instances[2].own_path);  // it cruises
+}
+
+TEST(SceneInstances, BadPathsNameTheKey) {
+  EXPECT_NE(error_of("[[butterfly_instance]]\npath = \"mine\"\n")
+                .find("key 'butterfly_instance[1].path' must be \"scene\""),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\n[butterfly_instance.path]\ncruise_speed_m_s = 2\n")
+                .find("[butterfly_instance[1].path] needs at least one"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\n[butterfly_instance.path]\nfile = \"g.csv\"\n")
+                .find("unknown key 'butterfly_instance[1].path.file'"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\n[[butterfly_instance.path.waypoint]]\n"
+                     "position_m = [0, 0, 1e9]\n")
+                .find("key 'butterfly_instance[1].path.waypoint[1].position_m' must be a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("[flock]\nseparation_m = -1\n").find("flock.separation_m"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace papilio::io

@@ -1,0 +1,139 @@
+// A group on paths keeps apart on every rendered frame (README "Flocks"):
+// measured on the --sidecar's body transforms, the frames the render shows.
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/command_line.h"
+
+namespace papilio::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Centre = std::array<double, 3>;
+
+// Every frame's body centre of every butterfly, from a --sidecar clip file.
+std::vector<std::vector<Centre>> render_centres(const fs::path& dir, const std::string& scene) {
+  std::ofstream(dir / "scene.toml") << scene;
+  const CommandResult r = run_papilio("render --scene " + (dir / "scene.toml").string() +
+                                      " --size 64x36 --quiet --sidecar clip --output " +
+                                      (dir / "f_####.png").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "f_clip.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::vector<std::vector<Centre>> frames;
+  for (const auto& frame : j["frames"]) {
+    std::vector<Centre> centres;
+    for (const auto& b : frame["butterflies"]) {
+      const auto& m = b["body_to_world"];  // rows: the translation is column 3
+      centres.push_back({m[0][3].get<double>(), m[1][3].get<double>(), m[2][3].get<double>()});
+    }
+    frames.push_back(std::move(centres));
+  }
+  return frames;
+}
+
+double distance(const Centre& a, const Centre& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+double closest_pair(const std::vector<std::vector<Centre>>& frames) {
+  double closest = std::numeric_limits<double>::infinity();
+  for (const auto& f : frames)
+    for (std::size_t a = 0; a < f.size(); ++a)
+      for (std::size_t b = a + 1; b < f.size(); ++b) closest = std::min(closest, distance(f[a], f[b]));
+  return closest;
+}
+
+double closest_to(const std::vector<std::vector<Centre>>& frames, std::size_t member,
+                  const Centre& point) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& f : frames) d = std::min(d, distance(f[member], point));
+  return d;
+}
+
+TEST(GroupFlightGLTest, AFlockOnTheScenesPathKeepsApartOnEveryFrame) {
+  const fs::path dir = fresh_folder("group_flight", "flock");
+  const auto frames = render_centres(dir,
+                                     "[flock]\ncount = 8\nseparation_m = 0.3\n"
+                                     "scatter_m = [0.8, 0.2, 0.8]\n"
+                                     "[[path.waypoint]]\nposition_m = [0.0, 0.3, 4.0]\n"
+                                     "[[path.waypoint]]\nposition_m = [2.0, 0.3, 7.0]\n");
+  ASSERT_GT(frames.size(), 200u);
+  ASSERT_EQ(frames[0].size(), 8u);
+  EXPECT_GE(closest_pair(frames), 0.3);
+  // Each flies the path shifted by its own start: through its last waypoint
+  // within the planner's 5 cm (at 60 fps a frame is ~3 cm of flight).
+  for (std::size_t m = 0; m < 8; ++m) {
+    const Centre& s = frames[0][m];
+    EXPECT_LT(closest_to(frames, m, {s[0] + 2.0, s[1] + 0.3, s[2] + 7.0}), 0.05 + 0.02) << m;
+  }
+}
+
+constexpr const char* kCrossing = R"(
+[[butterfly_instance]]
+name = "north"
+[butterfly_instance.path]
+[[butterfly_instance.path.waypoint]]
+position_m = [0.0, 0.0, 4.0]
+[[butterfly_instance.path.waypoint]]
+position_m = [0.0, 0.0, 8.0]
+[[butterfly_instance]]
+name = "west"
+start_m = [4.0, 0.0, 4.0]
+heading_deg = -90
+[butterfly_instance.path]
+[[butterfly_instance.path.waypoint]]
+position_m = [0.0, 0.0, 4.0]
+[[butterfly_instance.path.waypoint]]
+position_m = [-4.0, 0.0, 4.0]
+)";
+
+TEST(GroupFlightGLTest, InstancesOnCrossingPathsMeetWithoutASeparation) {
+  const auto frames = render_centres(fresh_folder("group_flight", "crossing_free"), kCrossing);
+  EXPECT_LT(closest_pair(frames), 0.1);  // so the test below can fail
+}
+
+TEST(GroupFlightGLTest, InstancesOnCrossingPathsGiveWayAndStillReachTheirEnds) {
+  const auto frames = render_centres(fresh_folder("group_flight", "crossing"),
+                                     std::string("[flock]\nseparation_m = 0.25\n") + kCrossing);
+  EXPECT_GE(closest_pair(frames), 0.25);
+  EXPECT_LT(closest_to(frames, 0, {0, 0, 8}), 0.07);
+  EXPECT_LT(closest_to(frames, 1, {-4, 0, 4}), 0.07);
+}
+
+// Exit 2 with the message, and no frame written.
+void expect_refused(const std::string& name, const std::string& scene, const std::string& message) {
+  const fs::path dir = fresh_folder("group_flight", name);
+  std::ofstream(dir / "scene.toml") << scene;
+  const CommandResult r = run_papilio("render --scene " + (dir / "scene.toml").string() +
+                                      " --frames 0-1 --size 64x36 --quiet --output " +
+                                      (dir / "out" / "f_####.png").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "f_0000.png"));
+}
+
+TEST(GroupFlightGLTest, BadGroupsAreRefusedNamingWhatIsWrong) {
+  expect_refused("no_scene_path", "[[butterfly_instance]]\nname = \"a\"\npath = \"scene\"\n",
+                 "butterfly_instance 'a' has path = \"scene\", and the scene has no [path]");
+  expect_refused("path_unflown",
+                 "[[path.waypoint]]\nposition_m = [0, 0, 4]\n[[butterfly_instance]]\n",
+                 "the scene's [path] is flown by none of its 1 [[butterfly_instance]] tables");
+  expect_refused("close_starts",
+                 "[flock]\nseparation_m = 0.3\n[[butterfly_instance]]\nname = \"a\"\n"
+                 "path = \"scene\"\n[[butterfly_instance]]\nname = \"b\"\n"
+                 "start_m = [0.1, 0, 0]\npath = \"scene\"\n"
+                 "[[path.waypoint]]\nposition_m = [0, 0, 4]\n",
+                 "'a' and 'b' come within 0.1 m at t = 0 s (flock.separation_m = 0.3 m): they "
+                 "start that close");
+  expect_refused("crowded_flock", "[flock]\ncount = 50\nseparation_m = 1\n",
+                 "no room for member");
+}
+
+}  // namespace
+}  // namespace papilio::testing
