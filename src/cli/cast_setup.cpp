@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "cli/flight_setup.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
@@ -145,6 +146,23 @@ void trim_instance(const std::string& name, const physics::State& start,
   p.stroke.phi_up_rad = physics::deg_to_rad(phi_deg);
 }
 
+// Members on the scene's shared path fly it on one clock: its reference is
+// timed by what all of them can fly, so each keeps its offset from the others.
+void share_clock(std::vector<plan::GroupMember>& members, const std::vector<bool>& shared) {
+  std::vector<plan::FlightLimits> each(members.size());
+  physics::parallel_for(members.size(), 0, [&](std::size_t k) {
+    throw_if_stop_requested();  // ~20 ms each
+    if (shared[k]) each[k] = plan::flight_limits(physics::make_flight_model(members[k].params));
+  });
+  std::vector<plan::FlightLimits> sharing;
+  for (std::size_t k = 0; k < members.size(); ++k)
+    if (shared[k]) sharing.push_back(std::move(each[k]));
+  if (sharing.empty()) return;
+  const plan::FlightLimits common = plan::common_limits(sharing);
+  for (std::size_t k = 0; k < members.size(); ++k)
+    if (shared[k]) members[k].limits = common;
+}
+
 bool any_path(const std::vector<plan::GroupMember>& members) {
   for (const plan::GroupMember& m : members)
     if (m.path) return true;
@@ -159,6 +177,7 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
   std::vector<plan::GroupMember> members;
   std::optional<plan::PathSpec> shared;
   if (scene.path) shared = scene_path_spec(scene);
+  std::vector<bool> on_shared;
   if (!scene.instances.empty()) {
     bool shared_flown = false;
     for (const io::ButterflyInstance& b : scene.instances) {
@@ -176,6 +195,7 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
       } else if (b.own_path) {
         m.path = b.own_path;
       }
+      on_shared.push_back(b.scene_path);
       if (scales) scales->push_back(scale);
       members.push_back(std::move(m));
     }
@@ -195,6 +215,7 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
     if (scales) scales->push_back(f.size);
     members.push_back(std::move(m));
   }
+  if (shared) share_clock(members, std::vector<bool>(members.size(), true));
   return members;
 }
 

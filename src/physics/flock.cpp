@@ -57,6 +57,10 @@ std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
 
 namespace {
 constexpr int kStartDraws = 1000;
+// Starts keep this much more than the separation: from rest, two members
+// beating out of phase sway up to a few centimetres towards each other in
+// their first beats, before a planner could steer either.
+constexpr double kStartSwayM = 0.1;
 
 bool clear_of(const std::vector<FlockMember>& placed, const State& start, double separation_m) {
   for (const FlockMember& o : placed) {
@@ -83,13 +87,14 @@ std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams&
       m.start.x_m = r.uniform(-f.scatter_x_m, f.scatter_x_m);
       m.start.y_m = r.uniform(-f.scatter_y_m, f.scatter_y_m);
       m.start.z_m = r.uniform(-f.scatter_z_m, f.scatter_z_m);
-      placed = f.separation_m <= 0 || clear_of(members, m.start, f.separation_m);
+      placed = f.separation_m <= 0 || clear_of(members, m.start, f.separation_m + kStartSwayM);
     }
     if (!placed)
       throw InputError("flock.count = " + std::to_string(f.count) + ": no room for member " +
                        std::to_string(k) + " at flock.separation_m = " +
                        std::to_string(f.separation_m) +
-                       " m from the others inside flock.scatter_m; widen the scatter or lower "
+                       " m (+ 10 cm for the first beats' sway) from the others inside "
+                       "flock.scatter_m; widen the scatter or lower "
                        "the count or the separation");
     members.push_back(m);
   }

@@ -95,4 +95,29 @@ FlightLimits flight_limits(const physics::FlightModel& m) {
   return l;
 }
 
+FlightLimits common_limits(const std::vector<FlightLimits>& each) {
+  FlightLimits c = each.at(0);
+  auto least = [](SpeedLimits& a, const SpeedLimits& b) {
+    a.max_up_force_n = std::min(a.max_up_force_n, b.max_up_force_n);
+    a.max_bank_rad = std::min(a.max_bank_rad, b.max_bank_rad);
+    a.max_lateral_accel_m_s2 = std::min(a.max_lateral_accel_m_s2, b.max_lateral_accel_m_s2);
+    a.max_climb_m_s = std::min(a.max_climb_m_s, b.max_climb_m_s);
+    a.max_forward_accel_m_s2 = std::min(a.max_forward_accel_m_s2, b.max_forward_accel_m_s2);
+  };
+  for (const FlightLimits& l : each) {
+    c.max_speed_m_s = std::min(c.max_speed_m_s, l.max_speed_m_s);
+    c.stroke_period_s = std::max(c.stroke_period_s, l.stroke_period_s);
+  }
+  // The table again over [0, the least max speed], each row the least of all.
+  const std::size_t rows = c.table.size();
+  c.table_step_m_s = c.max_speed_m_s / static_cast<double>(rows - 1);
+  for (std::size_t i = 0; i < rows; ++i) {
+    const double v = static_cast<double>(i) * c.table_step_m_s;
+    c.table[i] = each.front().at(v);
+    for (const FlightLimits& l : each) least(c.table[i], l.at(v));
+  }
+  c.hover = c.table.front();
+  return c;
+}
+
 }  // namespace papilio::plan

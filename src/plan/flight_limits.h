@@ -4,6 +4,8 @@
 // climb rate and bank. The planner shapes its reference with these, and a path
 // that asks for more is refused naming the limit.
 
+#include <vector>
+
 #include "physics/flight.h"
 
 namespace papilio::plan {
@@ -39,5 +41,9 @@ struct FlightLimits {
   double table_step_m_s = 0;
 };
 FlightLimits flight_limits(const physics::FlightModel& m);
+
+// What every one of `each` can fly (the least of each limit, the longest
+// period): a group flying one path on one clock (plan/group_planner.h).
+FlightLimits common_limits(const std::vector<FlightLimits>& each);
 
 }  // namespace papilio::plan

@@ -19,10 +19,9 @@ namespace {
 
 constexpr double kSampleS = 1e-3;
 constexpr double kSettleS = 0.3;  // as plan_flight flies past a path's end
-// The flown centre strays from the reference by a few centimetres (the beat's
-// own sway is ~3 cm each way): the first bend aims this much wider, and each
-// retry adds what the last one still lacked and this again.
-constexpr double kMarginM = 0.03;
+// A bend aims this much wider than the separation: the flight follows a bend
+// to within a centimetre or two, and a retry bends again by what is left.
+constexpr double kMarginM = 0.02;
 constexpr int kAttempts = 6;
 
 struct MemberWork {
@@ -45,9 +44,13 @@ std::string seconds(double v) {
   return s.str();
 }
 
-Plan reference_for(const GroupMember& m) {
+FlightLimits limits_of(const GroupMember& m) {
+  return m.limits ? *m.limits : flight_limits(physics::make_flight_model(m.params));
+}
+
+Plan reference_for(const GroupMember& m, const FlightLimits& limits) {
   Plan plan;
-  plan.limits = flight_limits(physics::make_flight_model(m.params));
+  plan.limits = limits;
   plan.reference = build_reference(*m.path, body_position_m(m.start), plan.limits,
                                    m.params.air.gravity_m_s2);
   return plan;
@@ -62,16 +65,35 @@ physics::FlightModel planned_flight(const GroupMember& m, Plan& plan, double end
 
 }  // namespace
 
-double group_end_s(const std::vector<GroupMember>& members, double fallback_s) {
+namespace {
+
+double end_of(const std::vector<GroupMember>& members, const std::vector<FlightLimits>& limits,
+              double fallback_s) {
   double end = -1;
   double h = 0;
-  for (const GroupMember& m : members) {
-    if (!m.path) continue;
-    end = std::max(end, reference_for(m).reference.end_s + kSettleS);
-    h = m.params.simulation.time_step_s;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    if (!members[k].path) continue;
+    end = std::max(end, reference_for(members[k], limits[k]).reference.end_s + kSettleS);
+    h = members[k].params.simulation.time_step_s;
   }
   if (end < 0) return fallback_s;
   return std::ceil(end / h - 1e-9) * h;
+}
+
+// Each member's limits (those with a path), on all cores.
+std::vector<FlightLimits> all_limits(const std::vector<GroupMember>& members, unsigned threads) {
+  std::vector<FlightLimits> limits(members.size());
+  physics::parallel_for(members.size(), threads, [&](std::size_t k) {
+    throw_if_stop_requested();  // ~20 ms each
+    if (members[k].path) limits[k] = limits_of(members[k]);
+  });
+  return limits;
+}
+
+}  // namespace
+
+double group_end_s(const std::vector<GroupMember>& members, double fallback_s) {
+  return end_of(members, all_limits(members, 0), fallback_s);
 }
 
 GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOptions& options) {
@@ -81,7 +103,8 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
   for (const GroupMember& m : members)
     if (m.params.simulation.time_step_s != h)
       throw std::invalid_argument("plan_group: members must share one time step");
-  group.end_s = group_end_s(members, members.front().params.simulation.duration_s);
+  const std::vector<FlightLimits> limits = all_limits(members, options.threads);
+  group.end_s = end_of(members, limits, members.front().params.simulation.duration_s);
   PlanOptions plan_options = options.plan;
   plan_options.end_s = group.end_s;
   const bool keep_apart = options.separation_m > 0;
@@ -92,7 +115,7 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
     const GroupMember& m = members[k];
     MemberWork& w = work[k];
     if (m.path) {
-      w.plan = reference_for(m);
+      w.plan = reference_for(m, limits[k]);
       check_wind_against_reference(m.params.air.wind, w.plan->reference, w.plan->limits,
                                    m.path->source);
       w.planar = planar_path(m.params, *m.path, m.start);
@@ -148,25 +171,25 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
           throw InputError(message(j, k, c,
                                    "neither flies a path the planner could bend; give one a "
                                    "path or start them further apart"));
-        double keep = sep + kMarginM;
+        const double keep = sep + kMarginM;
         // Those its flight passes near, on its own path or on any bend so far.
         std::vector<const SampledFlight*> near;
+        Plan plan = *work[k].plan;
         for (int attempt = 0; attempt < kAttempts && !found.empty(); ++attempt) {
-          Plan plan = reference_for(members[k]);
           for (std::size_t j2 : done) {
             const SampledFlight* other = &work[j2].samples;
             if (std::find(near.begin(), near.end(), other) == near.end() &&
                 closest_approach(work[k].samples, *other, keep + 0.5).distance_m < keep + 0.5)
               near.push_back(other);
           }
-          bend_away(plan.reference, near, keep);
+          // Each bend adds to the last, measured on the flight it gave.
+          bend_away(plan.reference, work[k].samples, near, keep);
           plan_along_reference(members[k].params, false, plan_options, members[k].start, plan);
           work[k].flight = planned_flight(members[k], plan, group.end_s);
-          work[k].plan = std::move(plan);
           work[k].samples = sample_flight(work[k].flight, members[k].start, kSampleS);
           found = conflicts(sep);
-          if (!found.empty()) keep += sep - found.front().first.distance_m + kMarginM;
         }
+        work[k].plan = std::move(plan);
         if (!found.empty())
           throw InputError(message(found.front().second, k, found.front().first,
                                    "the planner could not bend '" + members[k].name +

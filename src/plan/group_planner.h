@@ -23,6 +23,9 @@ struct GroupMember {
   physics::FlightParams params;    // without a path: its cruise, φ already trimmed
   physics::State start;            // at rest
   std::optional<PathSpec> path;    // waypoints where to be in the world
+  // Set: the reference is timed by these, not the member's own (a shared path's
+  // common limits, so every member flies it on one clock and keeps its offset).
+  std::optional<FlightLimits> limits;
 };
 
 struct GroupPlanOptions {

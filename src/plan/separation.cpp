@@ -21,7 +21,7 @@ double point_box_distance_m(const glm::dvec3& p, const SampledFlight::Box& b) {
 
 constexpr double kHoldS = 0.3;     // a push is held this long either side of its need ...
 constexpr double kSmoothS = 0.1;   // ... then smoothed with this σ (3σ = the hold)
-constexpr double kFadeInS = 0.3;   // and fades in from the start, where the flight is at rest
+constexpr double kFadeInS = 0.15;  // and fades in from the start, where the flight is at rest
 constexpr double kVelocityWindowS = 0.1;  // a neighbour's velocity: over one beat, not its sway
 constexpr double kSlowM_S = 0.05;  // relative motion below this: push straight away
 
@@ -76,20 +76,19 @@ CloseApproach closest_approach(const SampledFlight& a, const SampledFlight& b, d
   return c;
 }
 
-double bend_away(ReferencePath& reference, const std::vector<const SampledFlight*>& neighbours,
-                 double keep_m) {
+double bend_away(ReferencePath& reference, const SampledFlight& flown,
+                 const std::vector<const SampledFlight*>& neighbours, double keep_m) {
   const std::size_t n = reference.position_m.size();
   const double dt = reference.dt_s;
   std::vector<glm::dvec3> push(n, glm::dvec3(0.0));
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * dt;
-    const glm::dvec3 r = reference.position_m[i];
+    const glm::dvec3 r = flown.at(t);
     for (const SampledFlight* other : neighbours) {
       const auto w = std::min(static_cast<std::size_t>(t / other->dt_s) /
                                   SampledFlight::kWindowSamples,
                               other->windows.size() - 1);
-      // The flight strays from its reference by centimetres; look a metre round.
-      if (point_box_distance_m(r, other->windows[w]) > keep_m + 1.0) continue;
+      if (point_box_distance_m(r, other->windows[w]) > keep_m) continue;
       const glm::dvec3 q = other->at(t);
       const glm::dvec3 qv = (other->at(t + 0.5 * kVelocityWindowS) -
                              other->at(t - 0.5 * kVelocityWindowS)) / kVelocityWindowS;

@@ -41,14 +41,17 @@ struct CloseApproach {
 // sample (they are sampled alike); distance_m = +inf otherwise.
 CloseApproach closest_approach(const SampledFlight& a, const SampledFlight& b, double distance_m);
 
-// Bends `reference` so that it keeps at least keep_m from every neighbour at
-// every time: at each time the reference moves sideways to the motion relative
-// to a neighbour that comes too close (round it, not through it, so the bend
-// keeps one side through a crossing; straight over it when they meet head on),
-// by what it lacks. The push is held 0.3 s either side and smoothed over 0.1 s,
-// so the reference bends smoothly and early, and it fades in over the first
-// 0.3 s (every flight starts at rest where it is). Returns the largest push.
-double bend_away(ReferencePath& reference, const std::vector<const SampledFlight*>& neighbours,
-                 double keep_m);
+// Bends `reference` so that `flown` (the flight that followed it) would keep
+// at least keep_m from every neighbour: at each time the reference moves by
+// what the flight lacks, sideways to the motion relative to a neighbour that
+// comes too close (round it, not through it, so the bend keeps one side
+// through a crossing; straight over it when they meet head on). The push is
+// held 0.3 s either side and smoothed over 0.1 s, so the reference bends
+// smoothly and early, and it fades in over the first 0.15 s (every flight
+// starts at rest where it is). Measured on the flight, not the reference, a
+// second bend of the bent reference closes what the first left. Returns the
+// largest push.
+double bend_away(ReferencePath& reference, const SampledFlight& flown,
+                 const std::vector<const SampledFlight*>& neighbours, double keep_m);
 
 }  // namespace papilio::plan

@@ -301,6 +301,17 @@ TEST(SimulateCommand, AGroupOnPathsReportsEachMemberAndTheClosestPair) {
   EXPECT_EQ(j["bent"], 0);
 }
 
+// README "Flocks"' worked group scenes fly and keep apart.
+TEST(SimulateCommand, TheWorkedGroupScenesKeepApart) {
+  for (const std::string scene : {"flock_path.toml", "crossing.toml"}) {
+    const CommandResult r =
+        run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR "/docs/scenes/" + scene);
+    ASSERT_EQ(r.exit_code, 0) << scene << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_GE(j["closest_m"].get<double>(), j["separation_m"].get<double>()) << scene;
+  }
+}
+
 // README "Wind"'s worked scene flies, its series found beside it.
 TEST(SimulateCommand, TheWorkedWindySceneFlies) {
   const CommandResult windy = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR

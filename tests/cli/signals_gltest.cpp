@@ -175,6 +175,23 @@ TEST(SignalsGLTest, AFlocksRenderStopsWhileBakingAndWhileDrawing) {
   }
 }
 
+// A flock planned on a path and kept apart (~10 s of planning on two cores),
+// stopped while the members plan on their own and while they give way.
+TEST(SignalsGLTest, AGroupPlanStopsWithinASecond) {
+  const fs::path dir = fresh_folder("signals", "group_plan");
+  for (const int delay_ms : {700, 5000}) {
+    const Stopped s = run_and_signal(
+        dir,
+        {"render", "--scene", PAPILIO_SOURCE_DIR "/docs/scenes/flock_path.toml", "--set",
+         "flock.count=200", "--set", "flock.separation_m=0.12", "--set",
+         "flock.scatter_m=[1.5, 0.4, 1.5]", "--size", "64x36", "--output", "f_#.png"},
+        SIGTERM, std::chrono::milliseconds(delay_ms));
+    EXPECT_EQ(s.exit_code, 143) << delay_ms << " ms";
+    EXPECT_LT(s.seconds_to_exit, 1.0) << delay_ms << " ms";
+    EXPECT_TRUE(names_in(dir).empty()) << delay_ms << " ms: " << names_in(dir).front();
+  }
+}
+
 TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
   const fs::path dir = fresh_folder("signals", "export");
   // The largest export allowed, 200,000 keys (about a second and a half in all), stopped at
