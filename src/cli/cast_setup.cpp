@@ -224,6 +224,11 @@ CastFlights fly_cast(const io::SceneConfig& scene) {
   const physics::FlightParams base = scene_flight_params(scene);
   cast.members = cast_members(scene, base, &cast.scales);
   std::vector<plan::GroupMember>& members = cast.members;
+  plan::GroupPlanOptions group;
+  group.separation_m = scene.flock.separation_m;
+  // Before any trim: bound what keeping them apart would hold.
+  plan::check_group_size(members.size(),
+                         plan::group_end_s(members, base.simulation.duration_s), group);
   // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
   if (!scene.instances.empty()) {
     physics::parallel_for(members.size(), 0, [&](std::size_t k) {
@@ -235,8 +240,6 @@ CastFlights fly_cast(const io::SceneConfig& scene) {
     for (std::size_t k = 0; k < flock.size(); ++k) members[k].params = flock[k].params;
   }
   if (any_path(members) || scene.flock.separation_m > 0) {
-    plan::GroupPlanOptions group;
-    group.separation_m = scene.flock.separation_m;
     plan::GroupPlan planned = plan::plan_group(members, group);
     cast.flights = std::move(planned.flights);
     cast.closest_m = planned.closest_m;

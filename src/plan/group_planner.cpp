@@ -23,6 +23,7 @@ constexpr double kSettleS = 0.3;  // as plan_flight flies past a path's end
 // to within a centimetre or two, and a retry bends again by what is left.
 constexpr double kMarginM = 0.02;
 constexpr int kAttempts = 6;
+constexpr double kMaxSamples = 5e7;  // 24 bytes each
 
 struct MemberWork {
   std::optional<Plan> plan;
@@ -96,6 +97,20 @@ double group_end_s(const std::vector<GroupMember>& members, double fallback_s) {
   return end_of(members, all_limits(members, 0), fallback_s);
 }
 
+void check_group_size(std::size_t count, double end_s, const GroupPlanOptions& options) {
+  if (options.separation_m <= 0) return;
+  // Every member's flight is held sampled while the group is kept apart.
+  const double samples = static_cast<double>(count) * (end_s / kSampleS + 1);
+  if (samples > kMaxSamples) {
+    std::ostringstream m;
+    m << count << " butterflies flying " << end_s << " s, kept apart (" << options.separation_m
+      << " m), hold " << samples
+      << " samples of 1 ms; at most 5e7 (about 1.2 GB): lower the count, shorten the path, "
+      << "or set " << options.separation_key << " = 0";
+    throw InputError(m.str());
+  }
+}
+
 GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOptions& options) {
   GroupPlan group;
   if (members.empty()) return group;
@@ -103,11 +118,12 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
   for (const GroupMember& m : members)
     if (m.params.simulation.time_step_s != h)
       throw std::invalid_argument("plan_group: members must share one time step");
+  const bool keep_apart = options.separation_m > 0;
   const std::vector<FlightLimits> limits = all_limits(members, options.threads);
   group.end_s = end_of(members, limits, members.front().params.simulation.duration_s);
+  check_group_size(members.size(), group.end_s, options);
   PlanOptions plan_options = options.plan;
   plan_options.end_s = group.end_s;
-  const bool keep_apart = options.separation_m > 0;
 
   // Each on its own, in parallel.
   std::vector<MemberWork> work(members.size());

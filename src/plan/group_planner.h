@@ -48,6 +48,10 @@ struct GroupPlan {
 // step; `fallback_s` (the scene's duration) when no member has a path.
 double group_end_s(const std::vector<GroupMember>& members, double fallback_s);
 
+// InputError when keeping `count` members apart over end_s would hold more
+// than 5e7 samples (1.2 GB); plan_group checks it too.
+void check_group_size(std::size_t count, double end_s, const GroupPlanOptions& options);
+
 // InputError naming the members, the time and the distance when they cannot be
 // kept apart, or a member's path asks too much.
 GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOptions& options);

@@ -182,6 +182,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "--controls replays one butterfly's schedule; a flock is planned"},
         BadRender{"--set flock.count=3 --set flock.tint_variation=0.9 --output {}/f_#.png",
                   "key 'flock.tint_variation' must be a number in [0, 0.5]"},
+        BadRender{"--set flock.count=10000 --set flock.separation_m=0.01 --set "
+                  "flock.scatter_m=[100,100,100] --output {}/f_#.png",
+                  "samples of 1 ms; at most 5e7 (about 1.2 GB)"},
         BadRender{"--set flock.count=10000 --fps 600 --output {}/f_#.png",
                   "a flock keeps at most 4 GB of poses"},
         BadRender{"--set flock.count=1000 --sidecar clip --output {}/f_#.png",
