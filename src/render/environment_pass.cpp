@@ -77,10 +77,14 @@ void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
   glEnable(GL_DEPTH_TEST);
 }
 
-void EnvironmentPass::draw_ground_shadow(const scene::FrameDrawList& frame,
-                                         const FrameConstants& constants, const FrameBounds& bounds,
-                                         const ShadowMap& shadow_map) const {
-  if (!bounds.shadow || bounds.shadow_screen.empty()) return;
+void EnvironmentPass::draw_background_with_shadow(const scene::FrameDrawList& frame,
+                                                  const FrameConstants& constants,
+                                                  const FrameBounds& bounds,
+                                                  const ShadowMap& shadow_map) const {
+  if (!bounds.shadow || bounds.shadow_screen.empty()) {
+    draw_background(frame, constants);
+    return;
+  }
   shadowed_.use();
   shadowed_uniforms_.set(frame, constants);
   set_uniform(world_to_shadow_uv_, constants.world_to_shadow_uv);
@@ -90,12 +94,8 @@ void EnvironmentPass::draw_ground_shadow(const scene::FrameDrawList& frame,
   glBindTexture(GL_TEXTURE_2D, shadow_map.depth_texture());
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glEnable(GL_SCISSOR_TEST);
-  const PixelBox& s = bounds.shadow_screen;
-  glScissor(s.x0, s.y0, s.width(), s.height());
   glBindVertexArray(empty_vertex_array_.id());
   draw_fullscreen_triangle();
-  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glBindTexture(GL_TEXTURE_2D, 0);
 }

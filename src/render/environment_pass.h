@@ -17,9 +17,11 @@ class EnvironmentPass {
   // Ground (unshadowed) or sky on every pixel of the bound target, one
   // full-screen pass ray cast per pixel; no depth buffer needed.
   void draw_background(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
-  // The ground again with PCF shadow taps, only over bounds.shadow_screen and
-  // only where the ground lies in bounds.shadow_region_uv.
-  void draw_ground_shadow(const scene::FrameDrawList& frame, const FrameConstants& constants,
+  // The same, with PCF shadow taps where the ground lies in
+  // bounds.shadow_region_uv: one pass, so the ground's noise is computed once
+  // a pixel (a second pass over the shadowed region cost the meadow ~10 ms a
+  // frame at 720p). Draws draw_background's when nothing casts a shadow.
+  void draw_background_with_shadow(const scene::FrameDrawList& frame, const FrameConstants& constants,
                           const FrameBounds& bounds, const ShadowMap& shadow_map) const;
   // Blends the model layer (premultiplied) over what is drawn, inside `box`.
   // `samples` > 0: the layer is a GL_TEXTURE_2D_MULTISAMPLE averaged here.
