@@ -58,20 +58,30 @@ physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string
   return physics::make_flight_model(p);
 }
 
-void check_flock_size(const io::SceneConfig& scene, double poses_per_member) {
+void check_flock_size(const io::SceneConfig& scene, double poses_per_member, double duration_s) {
   const double count = cast_count(scene);
   // A flock's members share 9 trims and take 2 coarse runs each; an
   // instance's own trim flies up to ~50 runs (a 1° scan over 0-45°, then the
-  // bracket's few steps), counted here as 50.
-  const double runs_each = scene.instances.empty() ? 1.0 : 51.0;
-  const double steps =
-      count * runs_each * static_cast<double>(physics::step_count(scene.flight.simulation));
+  // bracket's few steps), counted here as 50. Planning a path costs about 4
+  // runs (measured: a 7 s path planned in 65 ms, its replay in 17 ms), counted as 8.
+  double runs_each = scene.path ? 8.0 : 1.0;
+  if (!scene.instances.empty()) {
+    runs_each = 8.0;
+    for (const io::ButterflyInstance& b : scene.instances)
+      if (!b.scene_path && !b.own_path) runs_each = 51.0;
+  }
+  const double steps = count * runs_each *
+                       std::ceil(duration_s / scene.flight.simulation.time_step_s);
   if (steps > kMaxFlockSteps)
-    throw InputError(cast_text(scene) + " x the run's RK4 steps" +
-                     (scene.instances.empty() ? "" : " x 51 (each instance's trim)") + " = " +
+    throw InputError(cast_text(scene) + " x the flight's RK4 steps (" +
+                     std::to_string(duration_s) + " s)" +
+                     (runs_each > 1 ? " x " + std::to_string(static_cast<int>(runs_each)) +
+                                          " (each one's trim or plan)"
+                                    : "") +
+                     " = " +
                      std::to_string(steps) +
-                     "; a flock runs at most 1e10 steps in all (lower flock.count or "
-                     "simulation.duration_s)");
+                     "; a flock runs at most 1e10 steps in all (lower flock.count, "
+                     "simulation.duration_s or the path's length)");
   const double bytes = count * poses_per_member * static_cast<double>(sizeof(anim::Pose));
   if (bytes > kMaxFlockPoseBytes) {
     std::ostringstream m;
@@ -147,20 +157,22 @@ void trim_instance(const std::string& name, const physics::State& start,
 }
 
 // Members on the scene's shared path fly it on one clock: its reference is
-// timed by what all of them can fly, so each keeps its offset from the others.
-void share_clock(std::vector<plan::GroupMember>& members, const std::vector<bool>& shared) {
-  std::vector<plan::FlightLimits> each(members.size());
-  physics::parallel_for(members.size(), 0, [&](std::size_t k) {
-    throw_if_stop_requested();  // ~20 ms each
-    if (shared[k]) each[k] = plan::flight_limits(physics::make_flight_model(members[k].params));
+// timed by what all of `timing` can fly (~20 ms each), so each keeps its
+// offset from the others.
+void share_clock(std::vector<plan::GroupMember>& members, const std::vector<bool>& shared,
+                 const std::vector<physics::FlightParams>& timing) {
+  if (timing.empty()) return;
+  std::vector<plan::FlightLimits> each(timing.size());
+  physics::parallel_for(timing.size(), 0, [&](std::size_t k) {
+    throw_if_stop_requested();
+    each[k] = plan::flight_limits(physics::make_flight_model(timing[k]));
   });
-  std::vector<plan::FlightLimits> sharing;
+  const plan::FlightLimits common = plan::common_limits(each);
   for (std::size_t k = 0; k < members.size(); ++k)
-    if (shared[k]) sharing.push_back(std::move(each[k]));
-  if (sharing.empty()) return;
-  const plan::FlightLimits common = plan::common_limits(sharing);
-  for (std::size_t k = 0; k < members.size(); ++k)
-    if (shared[k]) members[k].limits = common;
+    if (shared[k]) {
+      members[k].limits = common;
+      members[k].clock = 0;
+    }
 }
 
 bool any_path(const std::vector<plan::GroupMember>& members) {
@@ -204,6 +216,10 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
                        std::to_string(scene.instances.size()) +
                        " [[butterfly_instance]] tables; set path = \"scene\" on those that "
                        "fly it");
+    std::vector<physics::FlightParams> timing;
+    for (std::size_t k = 0; k < members.size(); ++k)
+      if (on_shared[k]) timing.push_back(members[k].params);
+    share_clock(members, on_shared, timing);
     return members;
   }
   for (physics::FlockMember& f : physics::make_flock(base, scene.flock)) {
@@ -215,7 +231,10 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
     if (scales) scales->push_back(f.size);
     members.push_back(std::move(m));
   }
-  if (shared) share_clock(members, std::vector<bool>(members.size(), true));
+  // A flock's members are timed by its ranges' grid: nine butterflies, not every member.
+  if (shared)
+    share_clock(members, std::vector<bool>(members.size(), true),
+                physics::flock_grid_params(base, scene.flock));
   return members;
 }
 
@@ -227,8 +246,8 @@ CastFlights fly_cast(const io::SceneConfig& scene) {
   plan::GroupPlanOptions group;
   group.separation_m = scene.flock.separation_m;
   // Before any trim: bound what keeping them apart would hold.
-  plan::check_group_size(members.size(),
-                         plan::group_end_s(members, base.simulation.duration_s), group);
+  plan::check_group_size(members.size(), plan::group_end_s(members, base.simulation.duration_s),
+                         base.simulation.time_step_s, group);
   // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
   if (!scene.instances.empty()) {
     physics::parallel_for(members.size(), 0, [&](std::size_t k) {
@@ -258,7 +277,8 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
       (options.last_frame < 0 ? anim::frame_count(flight, options.fps, options.time_scale)
                               : options.last_frame + 1) -
       options.first_frame);
-  check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)));
+  check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)),
+                   flight.params.simulation.duration_s);
   const CastFlights flown = fly_cast(scene);
   std::vector<scene::CastMember> cast(flown.members.size());
   physics::parallel_for(cast.size(), 0, [&](std::size_t k) {

@@ -30,7 +30,7 @@ physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
 // more than about 4 GB of baked poses (`poses_per_member` each).
-void check_flock_size(const io::SceneConfig& scene, double poses_per_member);
+void check_flock_size(const io::SceneConfig& scene, double poses_per_member, double duration_s);
 
 // Every butterfly the scene places, not yet trimmed or planned: a flock's
 // members (each on the scene's [path] shifted by its start, when it has one),

@@ -51,7 +51,7 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
                      ": simulate reports the flock; --controls, --out and --plot fly "
                      "one butterfly so far (set flock.count = 0)");
-  check_flock_size(config, 0);
+  check_flock_size(config, 0, config.flight.simulation.duration_s);
   std::vector<physics::FlockMember> members =
       physics::make_flock(scene_flight_params(config), config.flock);
   const physics::FlockTrim trim = physics::trim_flock(members, config.flock);
@@ -99,7 +99,7 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
     throw InputError(cast_text(config) +
                      ": simulate reports the group; --controls, --out and --plot fly one "
                      "butterfly so far");
-  check_flock_size(config, 0);
+  check_flock_size(config, 0, clip_flight(config, "").params.simulation.duration_s);
   const CastFlights cast = fly_cast(config);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
@@ -119,7 +119,7 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
            {"scale", cast.scales[k]},
            {"frequency_hz", m.params.stroke.frequency_hz},
            {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
-           {"planned", m.path.has_value() || checked},
+           {"planned", m.path.has_value()},
            {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
            {"end_m", {end.x_m, end.y_m, end.z_m}},
            {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},

@@ -44,7 +44,7 @@ inline std::int64_t first_paper_half_stroke(const StrokeParams& s) {
   if (s.phase_rad == 0.0) return 0;
   const auto k = static_cast<std::int64_t>(
       std::floor((4.0 * s.frequency_hz * stroke_lead_s(s) + 1.0) / 2.0));
-  return k - (k % 2);
+  return k - ((k % 2 + 2) % 2);  // even, at or below k (also for a negative phase)
 }
 
 // Start and end time of half-stroke k at stroke frequency f.

@@ -48,6 +48,17 @@ std::pair<std::size_t, double> cell_of(const std::vector<double>& n, double x) {
 
 }  // namespace
 
+std::vector<FlightParams> flock_grid_params(const FlightParams& base, const FlockParams& f) {
+  const auto [f_lo, f_hi] = flock_frequency_range_hz(base, f);
+  std::vector<FlightParams> grid;
+  for (double size : nodes(f.size_min, f.size_max))
+    for (double frequency : nodes(f_lo, f_hi)) {
+      grid.push_back(scaled(base, size, frequency));
+      grid.back().stroke.phase_rad = 0.0;
+    }
+  return grid;
+}
+
 std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
                                                    const FlockParams& f) {
   if (std::isnan(f.frequency_min_hz) || std::isnan(f.frequency_max_hz))

@@ -44,6 +44,11 @@ struct FlockMember {
 // find no room).
 std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams& flock);
 
+// The butterflies at the nodes of a 3 x 3 grid over the flock's size and
+// frequency ranges (one node along a range that is a point), phase 0: the
+// trims' grid, and what a flock on one path is timed by (cli/cast_setup.h).
+std::vector<FlightParams> flock_grid_params(const FlightParams& base, const FlockParams& flock);
+
 // The frequency range the flock draws from: its own, or the base's ± 5 %.
 std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
                                                    const FlockParams& flock);

@@ -26,8 +26,6 @@ constexpr int kAttempts = 6;
 constexpr double kMaxSamples = 5e7;  // 24 bytes each
 
 struct MemberWork {
-  std::optional<Plan> plan;
-  bool planar = false;
   physics::FlightModel flight;
   SampledFlight samples;
 };
@@ -72,8 +70,15 @@ double end_of(const std::vector<GroupMember>& members, const std::vector<FlightL
               double fallback_s) {
   double end = -1;
   double h = 0;
+  std::vector<int> clocks_done;
   for (std::size_t k = 0; k < members.size(); ++k) {
     if (!members[k].path) continue;
+    const int clock = members[k].clock;
+    if (clock >= 0) {
+      if (std::find(clocks_done.begin(), clocks_done.end(), clock) != clocks_done.end()) continue;
+      clocks_done.push_back(clock);
+    }
+    throw_if_stop_requested();
     end = std::max(end, reference_for(members[k], limits[k]).reference.end_s + kSettleS);
     h = members[k].params.simulation.time_step_s;
   }
@@ -97,10 +102,12 @@ double group_end_s(const std::vector<GroupMember>& members, double fallback_s) {
   return end_of(members, all_limits(members, 0), fallback_s);
 }
 
-void check_group_size(std::size_t count, double end_s, const GroupPlanOptions& options) {
+void check_group_size(std::size_t count, double end_s, double time_step_s,
+                      const GroupPlanOptions& options) {
   if (options.separation_m <= 0) return;
   // Every member's flight is held sampled while the group is kept apart.
-  const double samples = static_cast<double>(count) * (end_s / kSampleS + 1);
+  const double every_s = std::max(1.0, std::round(kSampleS / time_step_s)) * time_step_s;
+  const double samples = static_cast<double>(count) * (end_s / every_s + 1);
   if (samples > kMaxSamples) {
     std::ostringstream m;
     m << count << " butterflies flying " << end_s << " s, kept apart (" << options.separation_m
@@ -121,7 +128,7 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
   const bool keep_apart = options.separation_m > 0;
   const std::vector<FlightLimits> limits = all_limits(members, options.threads);
   group.end_s = end_of(members, limits, members.front().params.simulation.duration_s);
-  check_group_size(members.size(), group.end_s, options);
+  check_group_size(members.size(), group.end_s, h, options);
   PlanOptions plan_options = options.plan;
   plan_options.end_s = group.end_s;
 
@@ -131,12 +138,12 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
     const GroupMember& m = members[k];
     MemberWork& w = work[k];
     if (m.path) {
-      w.plan = reference_for(m, limits[k]);
-      check_wind_against_reference(m.params.air.wind, w.plan->reference, w.plan->limits,
+      Plan plan = reference_for(m, limits[k]);
+      check_wind_against_reference(m.params.air.wind, plan.reference, plan.limits,
                                    m.path->source);
-      w.planar = planar_path(m.params, *m.path, m.start);
-      plan_along_reference(m.params, w.planar, plan_options, m.start, *w.plan);
-      w.flight = planned_flight(m, *w.plan, group.end_s);
+      plan_along_reference(m.params, planar_path(m.params, *m.path, m.start), plan_options,
+                           m.start, plan);
+      w.flight = planned_flight(m, plan, group.end_s);
     } else {
       physics::FlightParams p = m.params;
       p.simulation.duration_s = group.end_s;
@@ -190,7 +197,7 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
         const double keep = sep + kMarginM;
         // Those its flight passes near, on its own path or on any bend so far.
         std::vector<const SampledFlight*> near;
-        Plan plan = *work[k].plan;
+        Plan plan = reference_for(members[k], limits[k]);
         for (int attempt = 0; attempt < kAttempts && !found.empty(); ++attempt) {
           for (std::size_t j2 : done) {
             const SampledFlight* other = &work[j2].samples;
@@ -200,12 +207,13 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
           }
           // Each bend adds to the last, measured on the flight it gave.
           bend_away(plan.reference, work[k].samples, near, keep);
+          check_wind_against_reference(members[k].params.air.wind, plan.reference, plan.limits,
+                                       members[k].path->source);
           plan_along_reference(members[k].params, false, plan_options, members[k].start, plan);
           work[k].flight = planned_flight(members[k], plan, group.end_s);
           work[k].samples = sample_flight(work[k].flight, members[k].start, kSampleS);
           found = conflicts(sep);
         }
-        work[k].plan = std::move(plan);
         if (!found.empty())
           throw InputError(message(found.front().second, k, found.front().first,
                                    "the planner could not bend '" + members[k].name +
@@ -214,12 +222,16 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
       }
       done.push_back(k);
     }
+    // The closest pair, each pair compared only where it beats the closest so far.
     group.closest_m = std::numeric_limits<double>::infinity();
-    for (std::size_t a = 0; a < members.size(); ++a)
+    for (std::size_t a = 0; a < members.size(); ++a) {
+      throw_if_stop_requested();
       for (std::size_t b = a + 1; b < members.size(); ++b)
         group.closest_m = std::min(
             group.closest_m,
-            closest_approach(work[a].samples, work[b].samples, sep + 1.0).distance_m);
+            closest_approach(work[a].samples, work[b].samples, std::min(sep + 1.0, group.closest_m))
+                .distance_m);
+    }
   } else {
     group.closest_m = std::numeric_limits<double>::quiet_NaN();
   }

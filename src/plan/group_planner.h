@@ -4,7 +4,7 @@
 // one fly their own cruise. Then they are kept apart, in order: member k is
 // checked against every member before it, and where it comes closer than the
 // separation its reference is bent away from theirs (plan/separation.h) and it
-// is planned again, with a larger margin each time it still falls short. A
+// is planned again, bent again by what the flight still lacks, up to 6 times. A
 // member with no path cannot be bent: two such that meet are an InputError.
 // Members ahead in the order keep their paths; the later ones give way, as
 // priority planning does.
@@ -26,6 +26,9 @@ struct GroupMember {
   // Set: the reference is timed by these, not the member's own (a shared path's
   // common limits, so every member flies it on one clock and keeps its offset).
   std::optional<FlightLimits> limits;
+  // Members with the same clock (>= 0) fly one path shifted, timed by the same
+  // limits: their paths end at the same time, found once.
+  int clock = -1;
 };
 
 struct GroupPlanOptions {
@@ -50,7 +53,8 @@ double group_end_s(const std::vector<GroupMember>& members, double fallback_s);
 
 // InputError when keeping `count` members apart over end_s would hold more
 // than 5e7 samples (1.2 GB); plan_group checks it too.
-void check_group_size(std::size_t count, double end_s, const GroupPlanOptions& options);
+void check_group_size(std::size_t count, double end_s, double time_step_s,
+                      const GroupPlanOptions& options);
 
 // InputError naming the members, the time and the distance when they cannot be
 // kept apart, or a member's path asks too much.

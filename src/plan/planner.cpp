@@ -373,11 +373,14 @@ class Planner {
     }
     const double t_stop = static_cast<double>(step_index_) * h_;
     const double span = t_stop - t_start;
+    simulated_half_strokes_ += 2;
+    // A stroke whose phase leaves beat 0 shorter than one step commits no step:
+    // the errors stand as they were.
+    if (span <= 0.0) return;
     last_mid_s = 0.5 * (t_start + t_stop);
     last_error_m = integral / span - reference_.position_at(last_mid_s);
     last_velocity_error_m_s =
         (body_position_m(state_) - start) / span - reference_.velocity_at(last_mid_s);
-    simulated_half_strokes_ += 2;
   }
 
   const ReferencePath& reference_;
@@ -410,6 +413,8 @@ void plan_along_reference(const physics::FlightParams& params, bool planar,
                           const PlanOptions& options, const State& start, Plan& plan) {
   // Past the last waypoint (and its hover), a few beats to settle.
   const double end_s = std::max(plan.reference.end_s + 0.3, options.end_s);
+  // The search looks two beats ahead of the last one.
+  extend_reference(plan.reference, end_s + 3.0 / params.stroke.frequency_hz);
   Planner planner(params, plan.reference, options, planar, start);
   plan.half_strokes_simulated = 0;
   plan.schedule = planner.run(end_s, plan.half_strokes_simulated);

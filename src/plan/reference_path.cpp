@@ -255,6 +255,17 @@ glm::dvec3 ReferencePath::velocity_at(double t) const {
   return velocity_m_s[i] + (velocity_m_s[i + 1] - velocity_m_s[i]) * f;
 }
 
+void extend_reference(ReferencePath& r, double until_s) {
+  if (r.position_m.empty()) return;
+  // Level: a climb's last direction held for seconds would carry it away.
+  const glm::dvec3 v(r.velocity_m_s.back().x, 0.0, r.velocity_m_s.back().z);
+  const auto wanted = static_cast<std::size_t>(std::ceil(until_s / r.dt_s)) + 2;
+  while (r.position_m.size() < wanted) {
+    r.position_m.push_back(r.position_m.back() + v * r.dt_s);
+    r.velocity_m_s.push_back(v);
+  }
+}
+
 ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
                               const FlightLimits& limits, double gravity) {
   if (!path.guide.empty()) {

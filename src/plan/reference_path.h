@@ -26,6 +26,11 @@ struct ReferencePath {
   glm::dvec3 velocity_at(double t_s) const;
 };
 
+// Samples past the last, on level at its last velocity's horizontal part (held
+// where it ends at rest), until `until_s`: a group flies every member until
+// the latest path's end.
+void extend_reference(ReferencePath& reference, double until_s);
+
 ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start_m,
                               const FlightLimits& limits, double gravity_m_s2);
 

@@ -74,6 +74,28 @@ TEST(GroupFlightGLTest, AFlockOnTheScenesPathKeepsApartOnEveryFrame) {
   }
 }
 
+TEST(GroupFlightGLTest, InstancesOnTheScenesPathFlyItOnOneClock) {
+  // b beats at 6 Hz: timed by its own limits it would fly the path slower
+  // than a, and fall behind for good (measured 0.42 m, still 0.36 m at the
+  // end). On the shared clock it lags while speeding up (its lift to spare is
+  // small: 0.21 m measured), then draws level, 0.5 m to a's side.
+  const auto frames = render_centres(
+      fresh_folder("group_flight", "one_clock"),
+      "[path]\ncruise_speed_m_s = 2.5\n[[path.waypoint]]\nposition_m = [0, 0, 8]\n"
+      "[[butterfly_instance]]\nname = \"a\"\npath = \"scene\"\n"
+      "[[butterfly_instance]]\nname = \"b\"\nstart_m = [0.5, 0, 0]\nfrequency_hz = 6\n"
+      "path = \"scene\"\n");
+  ASSERT_GT(frames.size(), 200u);
+  double worst = 0, worst_last_second = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const double behind = std::abs(frames[i][1][2] - frames[i][0][2]);
+    worst = std::max(worst, behind);
+    if (i + 60 >= frames.size()) worst_last_second = std::max(worst_last_second, behind);
+  }
+  EXPECT_LT(worst, 0.3);
+  EXPECT_LT(worst_last_second, 0.03);  // the beats' own sway and tracking
+}
+
 constexpr const char* kCrossing = R"(
 [[butterfly_instance]]
 name = "north"
@@ -133,6 +155,11 @@ TEST(GroupFlightGLTest, BadGroupsAreRefusedNamingWhatIsWrong) {
                  "start that close");
   expect_refused("crowded_flock", "[flock]\ncount = 50\nseparation_m = 1\n",
                  "no room for member");
+  // 2000 planned over a 1500 s path: refused at once, before any plan.
+  expect_refused("long_path",
+                 "[flock]\ncount = 2000\nscatter_m = [20, 2, 20]\n"
+                 "[[path.waypoint]]\nposition_m = [0, 0, 3000]\n",
+                 "x 8 (each one's trim or plan) = ");
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 constexpr double kTwoPi = 2 * 3.141592653589793;
 
 TEST(Controls, PhasedHalfStrokesEndAtTheStrokesOwnReversals) {
-  for (double share : {0.0, 0.1, 0.3, 0.5, 0.6, 0.9, 1.0}) {
+  for (double share : {0.0, 0.1, 0.2499, 0.3, 0.5, 0.6, 0.7499, 0.74999, 0.9, 1.0}) {
     StrokeParams s = paper_defaults().stroke;
     s.phase_rad = kTwoPi * share;
     int empty = 0;

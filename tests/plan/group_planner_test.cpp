@@ -98,11 +98,15 @@ TEST(GroupPlanner, KeepsCrossingPathsApartAtEveryStepAndEachStillFollowsItsPath)
   // Both still reach their last waypoints within the planner's tolerance.
   EXPECT_LT(closest_to(r.positions[0], {0, 0, 8}), kPassM);
   EXPECT_LT(closest_to(r.positions[1], {-4, 0, 4}), kPassM);
-  // a flew as it would alone.
+  // a flew exactly as it would alone.
   const Plan alone = plan_flight(members[0].params, *members[0].path, {.end_s = g.end_s},
                                  members[0].start);
-  EXPECT_EQ(g.flights[0].controls.size(),
-            physics::make_flight_model(members[0].params, alone.schedule).controls.size());
+  const auto own = physics::make_flight_model(members[0].params, alone.schedule).controls;
+  ASSERT_EQ(g.flights[0].controls.size(), own.size());
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    ASSERT_EQ(g.flights[0].controls[i].phi_rad, own[i].phi_rad) << i;
+    ASSERT_EQ(g.flights[0].controls[i].bank_rad, own[i].bank_rad) << i;
+  }
 }
 
 TEST(GroupPlanner, LineAbreastOnOneShiftedPathNeedsNoBend) {
@@ -171,16 +175,37 @@ TEST(GroupPlanner, RefusesTwoCruisersThatMeet) {
 }
 
 TEST(Planner, FliesAPathWithAStrokePhase) {
-  physics::FlightParams p = physics::paper_defaults();
-  p.stroke.phase_rad = 0.37 * 2 * 3.141592653589793;
-  PathSpec path;
-  path.waypoints = {at(0, 0.5, 4), at(0, 0.5, 8)};
-  const Plan plan = plan_flight(p, path);
-  const auto samples = physics::record_flight(physics::make_flight_model(p, plan.schedule), 12);
-  std::vector<glm::dvec3> flown;
-  for (const auto& s : samples) flown.push_back(body_position_m(s.state));
-  EXPECT_LT(closest_to(flown, {0, 0.5, 4}), kPassM);
-  EXPECT_LT(closest_to(flown, {0, 0.5, 8}), kPassM);
+  // Among them phases whose first downstroke is shorter than a time step
+  // (0.7499) or whose first upstroke is (0.2499).
+  for (double share : {0.37, 0.2499, 0.7499, 0.74999}) {
+    physics::FlightParams p = physics::paper_defaults();
+    p.stroke.phase_rad = share * 2 * 3.141592653589793;
+    PathSpec path;
+    path.waypoints = {at(0.5, 0.5, 4), at(0.5, 0.5, 8)};  // not planar: the bank steers too
+    const Plan plan = plan_flight(p, path);
+    const auto samples = physics::record_flight(physics::make_flight_model(p, plan.schedule), 12);
+    std::vector<glm::dvec3> flown;
+    for (const auto& s : samples) flown.push_back(body_position_m(s.state));
+    EXPECT_LT(closest_to(flown, {0.5, 0.5, 4}), kPassM) << share;
+    EXPECT_LT(closest_to(flown, {0.5, 0.5, 8}), kPassM) << share;
+  }
+}
+
+TEST(GroupPlanner, AMemberWhosePathEndsFirstFliesOnAlongIt) {
+  // a's path ends at z = 2 while b's goes on to z = 12: past its path (and
+  // the second it flies through its end) a flies on level along its heading
+  // until the group's end, not towards a frozen point.
+  std::vector<GroupMember> members = {member("a", {0, 0, 0}, 0, {at(0, 0.5, 2)}),
+                                      member("b", {1, 0, 0}, 0, {at(1, 0, 12)})};
+  const GroupPlan g = plan_group(members, {});
+  const Replayed r = replay(members, g);
+  ASSERT_GT(g.end_s, 5.0);
+  const std::size_t steps_2s = static_cast<std::size_t>(2.0 * 12000);
+  const glm::dvec3 end = r.positions[0].back();
+  const glm::dvec3 before = r.positions[0][r.positions[0].size() - 1 - steps_2s];
+  EXPECT_LT(std::abs(end.y - before.y), 0.05);   // level
+  EXPECT_GT(end.z - before.z, 2.0);              // and moving on, about its speed
+  EXPECT_LT(std::abs(end.x), 0.05);
 }
 
 }  // namespace
