@@ -7,6 +7,7 @@
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
+#include "cli/clip_setup.h"
 #include "cli/flight_setup.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
@@ -14,6 +15,7 @@
 #include "physics/trim.h"
 #include "plan/body_position.h"
 #include "plan/group_planner.h"
+#include "scene/wing_planform.h"
 
 namespace papilio::cli {
 namespace {
@@ -112,11 +114,17 @@ physics::State start_at(const glm::dvec3& p, double heading_deg) {
 
 // [[butterfly_instance]] b's parameters: the scene's butterfly with its own
 // size, mass, frequency and phase (φ_up still the scene's).
-physics::FlightParams instance_params(const io::ButterflyInstance& b,
+physics::FlightParams instance_params(const io::SceneConfig& scene, const io::ButterflyInstance& b,
                                       const physics::FlightParams& base, double& scale) {
   physics::FlightParams p = base;
   physics::ButterflyParams& butterfly = p.butterfly;
   scale = 1;
+  if (butterfly.wing_shape == physics::WingShape::mesh && !b.model_file.empty()) {
+    // Its own wings (MODEL.md §8 "Planform"), as scene_flight_params measures the scene's.
+    const BoundModel own = load_model_file(scene, instance_model_path(scene, b));
+    butterfly.planform = scene::measure_wing_planforms(own.model, own.binding).mean;
+    butterfly.wing_length_m = butterfly.planform.span_m;
+  }
   if (b.wing_length_m) {
     scale = *b.wing_length_m / butterfly.wing_length_m;
     butterfly.wing_length_m = *b.wing_length_m;
@@ -196,7 +204,7 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
       plan::GroupMember m;
       m.name = b.name;
       double scale = 1;
-      m.params = instance_params(b, base, scale);
+      m.params = instance_params(scene, b, base, scale);
       m.start = start_at(b.start_m, b.heading_deg);
       if (b.scene_path) {
         if (!shared)

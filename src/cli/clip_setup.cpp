@@ -8,6 +8,7 @@
 #include "io/model/model_binding.h"
 #include "io/model/model_import.h"
 #include "io/scene/scene_file.h"
+#include "scene/model_merge.h"
 #include "scene/model_span.h"
 
 namespace papilio::cli {
@@ -19,24 +20,60 @@ std::filesystem::path model_path(const io::SceneConfig& scene) {
   return p;
 }
 
-BoundModel load_bound_model(const io::SceneConfig& scene) {
+std::filesystem::path instance_model_path(const io::SceneConfig& scene,
+                                          const io::ButterflyInstance& instance) {
+  std::filesystem::path p = instance.model_file;
+  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
+  return p;
+}
+
+BoundModel load_model_file(const io::SceneConfig& scene, const std::filesystem::path& file) {
   BoundModel b;
-  b.file = model_path(scene);
+  b.file = file;
   b.model = io::load_model(b.file);
   b.binding = io::bind_model_nodes(b.model, scene.model.body_node, scene.model.left_wing_node,
                                    scene.model.right_wing_node, b.file.string());
   return b;
 }
 
+BoundModel load_bound_model(const io::SceneConfig& scene) {
+  BoundModel b = load_model_file(scene, model_path(scene));
+  // Each instance's own model file, once, its nodes after the scene's: the
+  // scene's butterflies draw only the scene model's.
+  b.binding.node_end = static_cast<int>(b.model.nodes.size());
+  for (const io::ButterflyInstance& instance : scene.instances) {
+    if (instance.model_file.empty()) continue;
+    const std::filesystem::path file = instance_model_path(scene, instance);
+    if (b.own_binding(file)) continue;
+    const BoundModel own = load_model_file(scene, file);
+    b.own_models.push_back({file, scene::append_model(b.model, own.model, own.binding)});
+  }
+  return b;
+}
+
+const scene::ModelBinding* BoundModel::own_binding(const std::filesystem::path& other) const {
+  for (const auto& [file, binding] : own_models)
+    if (file == other) return &binding;
+  return nullptr;
+}
+
+void bind_own_models(const io::SceneConfig& scene, const BoundModel& bound, scene::Cast& cast) {
+  for (std::size_t k = 0; k < scene.instances.size() && k < cast.members.size(); ++k)
+    if (!scene.instances[k].model_file.empty())
+      cast.members[k].binding = *bound.own_binding(instance_model_path(scene, scene.instances[k]));
+}
+
 namespace {
 
 // The clip's frame count, bounded in double before it becomes an integer.
 std::int64_t clip_frame_count(const io::SceneConfig& scene, const physics::FlightModel& flight) {
+  // The flight's own duration: a planned flight or group lasts as its path does.
   const double frames =
-      scene.flight.simulation.duration_s * scene.render.fps * scene.render.time_scale;
+      flight.params.simulation.duration_s * scene.render.fps * scene.render.time_scale;
   if (!(frames <= io::kMaxClipFrames)) {
     std::ostringstream m;
-    m << "simulation.duration_s x render.fps x render.time_scale = " << frames
+    m << "the flight's duration (" << flight.params.simulation.duration_s
+      << " s) x render.fps x render.time_scale = " << frames
       << " frames; a clip has at most " << io::kMaxClipFrames << " (lower --fps or --time-scale)";
     throw InputError(m.str());
   }

@@ -102,7 +102,8 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);
   bake.motion_blur_samples = 0;
-  const scene::Cast cast = bake_cast(sc, flight, bake);
+  scene::Cast cast = bake_cast(sc, flight, bake);
+  bind_own_models(sc, bound, cast);
   const anim::Track& track = cast.camera();
   // The camera exactly as `papilio render` sets it up.
   const scene::FrameSettings frame = frame_settings(sc, bound);
@@ -119,7 +120,7 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   in.binding = bound.binding;
   in.track = &cast.camera();
   if (cast.flock)
-    for (const scene::CastMember& m : cast.members) in.flock.push_back({m.name, &m.track, m.scale});
+    for (const scene::CastMember& m : cast.members) in.flock.push_back({m.name, &m.track, m.scale, m.binding});
   in.camera = frame.camera;
   in.aspect_ratio = frame.aspect_ratio;
   in.stroke_period_s = frame.stroke_period_s;

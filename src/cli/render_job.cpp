@@ -114,6 +114,7 @@ CheckedJob check_job(const RenderJobOptions& o) {
   const std::int64_t first =
       exr && sc.render.passes.vector && frames.front() > 0 ? frames.front() - 1 : frames.front();
   scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last));
+  bind_own_models(sc, bound, cast);
   const scene::FrameSettings settings = frame_settings(sc, bound);
   scene::check_camera_views(settings.camera, cast.camera(), settings.stroke_period_s);
   return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
@@ -172,8 +173,8 @@ io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& i
   s.width_px = rc.width_px;
   s.height_px = rc.height_px;
   s.camera = draw.camera;
-  const scene::ModelBinding& binding = bound.binding;
   auto placed = [&](const scene::CastMember& m) {
+    const scene::ModelBinding& binding = m.binding_or(bound.binding);
     io::SidecarButterfly b;
     b.name = m.name;
     b.scale = m.scale;

@@ -32,7 +32,7 @@ anim::Pose mean_pose(const std::vector<CastMember>& members, std::size_t index, 
 
 Cast single_cast(anim::Track track) {
   Cast cast;
-  cast.members.push_back({"butterfly", std::move(track), 1.0, glm::vec3(1.0f)});
+  cast.members.push_back({"butterfly", std::move(track), 1.0, glm::vec3(1.0f), std::nullopt});
   return cast;
 }
 
@@ -89,8 +89,8 @@ FrameDrawList build_cast_frame(const Model& model, const ModelBinding& binding, 
   f.far_stand_ins = true;
   for (std::size_t m = 0; m < cast.members.size(); ++m) {
     const CastMember& member = cast.members[m];
-    append_butterfly(f, model, binding, pose_of(member.track, index, sub), member.scale,
-                     member.tint, static_cast<int>(m));
+    append_butterfly(f, model, member.binding_or(binding), pose_of(member.track, index, sub),
+                     member.scale, member.tint, static_cast<int>(m));
   }
   return f;
 }

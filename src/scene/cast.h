@@ -12,6 +12,8 @@
 
 #include "anim/track.h"
 #include "scene/draw_list.h"
+#include <optional>
+
 #include "scene/frame_builder.h"
 #include "scene/model.h"
 
@@ -22,6 +24,12 @@ struct CastMember {
   anim::Track track;
   double scale = 1;  // geometric size, the model's = 1
   glm::vec3 tint{1.0f};
+  // Its own model's nodes, in a model holding several (model_merge.h); unset:
+  // the scene's binding.
+  std::optional<ModelBinding> binding;
+  const ModelBinding& binding_or(const ModelBinding& scene_binding) const {
+    return binding ? *binding : scene_binding;
+  }
 };
 
 struct Cast {

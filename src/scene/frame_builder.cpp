@@ -44,7 +44,8 @@ std::vector<glm::mat4> butterfly_node_transforms(const Model& model, const Model
 void append_butterfly(FrameDrawList& f, const Model& model, const ModelBinding& binding,
                       const anim::Pose& pose, double scale, const glm::vec3& tint, int butterfly) {
   const std::vector<glm::mat4> world = butterfly_node_transforms(model, binding, pose, scale);
-  for (std::size_t n = 0; n < model.nodes.size(); ++n)
+  const auto end = static_cast<std::size_t>(node_end_of(model, binding));
+  for (auto n = static_cast<std::size_t>(binding.first_node); n < end; ++n)
     for (int mesh : model.nodes[n].meshes) {
       DrawItem item{mesh, world[n],
                     surface_of(model, binding, static_cast<int>(n)),

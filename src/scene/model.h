@@ -54,11 +54,19 @@ inline bool is_under(const Model& model, int node, int ancestor) {
   return false;
 }
 
-// Which nodes the animation drives ([model] section of the scene).
+// Which nodes the animation drives ([model] section of the scene), and which
+// nodes are this butterfly's: all of them, or, in a model that holds several
+// butterflies' models one after another (model_merge.h), its own range.
 struct ModelBinding {
   int body = -1;
   int left_wing = -1;
   int right_wing = -1;
+  int first_node = 0;
+  int node_end = -1;  // one past its last node; -1: to the model's end
 };
+
+inline int node_end_of(const Model& model, const ModelBinding& binding) {
+  return binding.node_end < 0 ? static_cast<int>(model.nodes.size()) : binding.node_end;
+}
 
 }  // namespace papilio::scene

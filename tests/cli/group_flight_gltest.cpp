@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/export/gltf_writer.h"
+#include "io/image/image_decode.h"
+#include "io/model/model_import.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -128,6 +131,62 @@ TEST(GroupFlightGLTest, InstancesOnCrossingPathsGiveWayAndStillReachTheirEnds) {
   EXPECT_LT(closest_to(frames, 1, {-4, 0, 4}), 0.07);
 }
 
+// The bundled butterfly with every material red (the texture times red):
+// another model file with the same node names.
+fs::path red_butterfly(const fs::path& dir) {
+  scene::Model m = io::load_model(PAPILIO_SOURCE_DIR "/assets/butterfly.glb");
+  for (scene::Material& material : m.materials) material.base_color = {1.0f, 0.0f, 0.0f, 1.0f};
+  const fs::path file = dir / "red.glb";
+  io::write_gltf(m, file, io::GltfFormat::glb);
+  return file;
+}
+
+// Pixels that are clearly red (the bundled butterfly has none: yellow, black, blue).
+int red_pixels(const fs::path& png) {
+  const papilio::Image image = io::read_image_file(png);
+  int red = 0;
+  for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
+    const int r = image.rgba[i], g = image.rgba[i + 1], b = image.rgba[i + 2];
+    if (image.rgba[i + 3] > 200 && r > 60 && g * 4 < r && b * 4 < r) ++red;
+  }
+  return red;
+}
+
+TEST(GroupFlightGLTest, AnInstanceDrawsItsOwnModelFile) {
+  const fs::path dir = fresh_folder("group_flight", "own_model");
+  red_butterfly(dir);
+  const std::string pair =
+      "[[butterfly_instance]]\nname = \"a\"\nstart_m = [-0.25, 0, 0]\n"
+      "[[butterfly_instance]]\nname = \"b\"\nstart_m = [0.25, 0, 0]\n";
+  auto render = [&](const std::string& name, const std::string& scene) {
+    std::ofstream(dir / (name + ".toml")) << scene;
+    const CommandResult r =
+        run_papilio("render --scene " + (dir / (name + ".toml")).string() +
+                    " --frames 30 --size 320x180 --transparent --quiet --output " +
+                    (dir / (name + "_####.png")).string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return red_pixels(dir / (name + "_0030.png"));
+  };
+  EXPECT_EQ(render("same", pair), 0);  // both the bundled model: no red
+  const int red = render("own", pair + "model_file = \"red.glb\"\n");
+  EXPECT_GT(red, 20);  // b in red (46 px measured at 320x180)
+  // b's own copy in an export: its nodes, its meshes.
+  const CommandResult e = run_papilio("export --scene " + (dir / "own.toml").string() +
+                                      " --frames 0-10 --format gltf --out " +
+                                      (dir / "own.gltf").string());
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  std::ifstream in(dir / "own.gltf");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  int a_wing_mesh = -1, b_wing_mesh = -1;
+  for (const auto& n : j["nodes"]) {
+    if (n.value("name", "") == "a_wing_left") a_wing_mesh = n.value("mesh", -1);
+    if (n.value("name", "") == "b_wing_left") b_wing_mesh = n.value("mesh", -1);
+  }
+  EXPECT_GE(a_wing_mesh, 0);
+  EXPECT_GE(b_wing_mesh, 0);
+  EXPECT_NE(a_wing_mesh, b_wing_mesh);
+}
+
 // Exit 2 with the message, and no frame written.
 void expect_refused(const std::string& name, const std::string& scene, const std::string& message) {
   const fs::path dir = fresh_folder("group_flight", name);
@@ -155,6 +214,8 @@ TEST(GroupFlightGLTest, BadGroupsAreRefusedNamingWhatIsWrong) {
                  "start that close");
   expect_refused("crowded_flock", "[flock]\ncount = 50\nseparation_m = 1\n",
                  "no room for member");
+  expect_refused("missing_model",
+                 "[[butterfly_instance]]\nmodel_file = \"missing.glb\"\n", "missing.glb");
   // 2000 planned over a 1500 s path: refused at once, before any plan.
   expect_refused("long_path",
                  "[flock]\ncount = 2000\nscatter_m = [20, 2, 20]\n"

@@ -44,8 +44,8 @@ TEST(Cast, OneButterflyDrawsAsBuildFrameDoes) {
 
 TEST(Cast, AFlockIsEveryMemberSizedAndTintedWithTheCameraOnTheirMean) {
   std::vector<CastMember> members;
-  members.push_back({"flock_0000", straight_track({-1, 0, 0}, 1.0, 5), 1.0, glm::vec3(1.0f)});
-  members.push_back({"flock_0001", straight_track({1, 0.5, 0}, 3.0, 5), 2.0, glm::vec3(0.8f)});
+  members.push_back({"flock_0000", straight_track({-1, 0, 0}, 1.0, 5), 1.0, glm::vec3(1.0f), std::nullopt});
+  members.push_back({"flock_0001", straight_track({1, 0.5, 0}, 3.0, 5), 2.0, glm::vec3(0.8f), std::nullopt});
   const Cast cast = flock_cast(members);
   // The mean: x 0, y 0.25, z the mean of 1 and 3 m/s times t.
   const anim::Pose& mean = cast.camera().poses[4];

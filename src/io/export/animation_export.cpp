@@ -144,8 +144,10 @@ glm::dmat4 body_local_transform(const scene::Model& model, const scene::ModelBin
 }
 
 std::string exported_body_name(const AnimationExportInput& in) {
-  const std::string& body = in.model->nodes[static_cast<std::size_t>(in.binding.body)].name;
-  return in.flock.empty() ? body : in.flock.front().name + "_" + body;
+  if (in.flock.empty()) return in.model->nodes[static_cast<std::size_t>(in.binding.body)].name;
+  const ExportedButterfly& first = in.flock.front();
+  const int body = (first.binding ? *first.binding : in.binding).body;
+  return first.name + "_" + in.model->nodes[static_cast<std::size_t>(body)].name;
 }
 
 glm::dmat4 wing_local_transform(const scene::Model& model, int wing_node, double signed_theta_rad) {
@@ -180,29 +182,29 @@ namespace {
 
 // Stage 1: one key per frame for the body and each wing of every butterfly
 // (the one, or each flock member's copy, prefixed), and the camera.
-void collect_butterfly_keys(const AnimationExportInput& in, const anim::Track& track,
-                            const std::string& prefix, double scale,
+void collect_butterfly_keys(const AnimationExportInput& in, const scene::ModelBinding& binding,
+                            const anim::Track& track, const std::string& prefix, double scale,
                             std::vector<NodeKeys>& channels) {
   const scene::Model& model = *in.model;
   auto name_of = [&](int node) {
     return node >= 0 ? prefix + model.nodes[static_cast<std::size_t>(node)].name : std::string();
   };
-  NodeKeys body{name_of(in.binding.body), {}, {}, {}};
-  NodeKeys left{name_of(in.binding.left_wing), {}, {}, {}};
-  NodeKeys right{name_of(in.binding.right_wing), {}, {}, {}};
+  NodeKeys body{name_of(binding.body), {}, {}, {}};
+  NodeKeys left{name_of(binding.left_wing), {}, {}, {}};
+  NodeKeys right{name_of(binding.right_wing), {}, {}, {}};
   for (std::size_t n = 0; const anim::Pose& pose : track.poses) {
     if ((n++ & 0xFFF) == 0) throw_if_stop_requested();
-    const Trs b = decompose(body_local_transform(model, in.binding, pose, scale));
+    const Trs b = decompose(body_local_transform(model, binding, pose, scale));
     body.translations.push_back(b.translation);
     body.rotations.push_back(b.rotation);
     if (scale != 1.0) body.scales.push_back(b.scale);
-    if (in.binding.left_wing >= 0)
+    if (binding.left_wing >= 0)
       left.rotations.push_back(
-          decompose(wing_local_transform(model, in.binding.left_wing, pose.wing_theta_rad))
+          decompose(wing_local_transform(model, binding.left_wing, pose.wing_theta_rad))
               .rotation);
-    if (in.binding.right_wing >= 0)
+    if (binding.right_wing >= 0)
       right.rotations.push_back(
-          decompose(wing_local_transform(model, in.binding.right_wing, -pose.wing_theta_rad))
+          decompose(wing_local_transform(model, binding.right_wing, -pose.wing_theta_rad))
               .rotation);
   }
   for (NodeKeys* k : {&body, &left, &right}) {
@@ -215,14 +217,15 @@ void collect_butterfly_keys(const AnimationExportInput& in, const anim::Track& t
 std::vector<NodeKeys> collect_keys(const AnimationExportInput& in) {
   std::vector<NodeKeys> channels;
   if (in.flock.empty()) {
-    collect_butterfly_keys(in, *in.track, "", 1.0, channels);
+    collect_butterfly_keys(in, in.binding, *in.track, "", 1.0, channels);
   } else {
     for (const ExportedButterfly& b : in.flock) {
       if (b.track == nullptr || b.track->poses.size() != in.track->poses.size() ||
           b.track->first_frame != in.track->first_frame)
         throw std::invalid_argument("write_animated_gltf: flock member " + b.name +
                                     "'s track covers other frames than the camera's");
-      collect_butterfly_keys(in, *b.track, b.name + "_", b.scale, channels);
+      collect_butterfly_keys(in, b.binding ? *b.binding : in.binding, *b.track, b.name + "_",
+                             b.scale, channels);
     }
   }
   NodeKeys camera{kCameraNodeName, {}, {}, {}};
@@ -298,7 +301,9 @@ void check_exported_names(const AnimationExportInput& in) {
                          "the butterfly (its nodes are named " + b.name + "_<model node>)");
     };
     add(b.name);
-    for (const scene::ModelNode& node : in.model->nodes) add(b.name + "_" + node.name);
+    const scene::ModelBinding& own = b.binding ? *b.binding : in.binding;
+    for (int n = own.first_node; n < scene::node_end_of(*in.model, own); ++n)
+      add(b.name + "_" + in.model->nodes[static_cast<std::size_t>(n)].name);
   }
 }
 
@@ -309,8 +314,11 @@ void write_animated_gltf(const AnimationExportInput& in, const std::filesystem::
   if (in.model == nullptr || in.track == nullptr || in.track->poses.empty())
     throw std::invalid_argument("write_animated_gltf: a model and a non-empty track are required");
   const std::vector<NodeKeys> channels = collect_keys(in);
-  std::vector<std::string> copies;
-  for (const ExportedButterfly& b : in.flock) copies.push_back(b.name);
+  std::vector<detail::NodeCopy> copies;
+  for (const ExportedButterfly& b : in.flock) {
+    const scene::ModelBinding& own = b.binding ? *b.binding : in.binding;
+    copies.push_back({b.name, own.first_node, scene::node_end_of(*in.model, own)});
+  }
   check_exported_names(in);
   detail::AiScenePtr scene = detail::build_ai_scene(*in.model, copies);
   add_camera_to_scene(*scene, in);

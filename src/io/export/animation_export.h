@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct ExportedButterfly {
   std::string name;                    // flock_0007
   const anim::Track* track = nullptr;  // the same frames as AnimationExportInput::track
   double scale = 1;                    // keyed on its body node (the wings inherit it)
+  // Its own model's nodes, when the model holds several (scene/model_merge.h);
+  // unset: AnimationExportInput::binding. Only its nodes are copied.
+  std::optional<scene::ModelBinding> binding;
 };
 
 struct AnimationExportInput {

@@ -148,7 +148,7 @@ void add_roots(aiNode& parent, const scene::Model& model,
 
 void AiSceneDeleter::operator()(aiScene* scene) const { delete scene; }
 
-AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<std::string>& copies) {
+AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<NodeCopy>& copies) {
   AiScenePtr scene(new aiScene());
   // Indices share vertices; tell the exporter's preprocessing so.
   scene->mFlags |= AI_SCENE_FLAGS_NON_VERBOSE_FORMAT;
@@ -189,9 +189,12 @@ AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<std::stri
   if (!copies.empty()) {
     scene->mRootNode = new aiNode("flock");
     std::vector<aiNode*> groups;
-    for (const std::string& name : copies) {
-      groups.push_back(new aiNode(name));
-      add_roots(*groups.back(), model, children, roots, name + "_");
+    for (const NodeCopy& copy : copies) {
+      groups.push_back(new aiNode(copy.name));
+      std::vector<int> own;
+      for (const int root : roots)
+        if (root >= copy.first_node && root < copy.node_end) own.push_back(root);
+      add_roots(*groups.back(), model, children, own, copy.name + "_");
     }
     scene->mRootNode->addChildren(static_cast<unsigned>(groups.size()), groups.data());
   } else if (roots.size() == 1) {

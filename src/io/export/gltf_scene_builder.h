@@ -27,10 +27,15 @@ using AiScenePtr = std::unique_ptr<aiScene, AiSceneDeleter>;
 // synthetic root named "root". Mesh i of the model is aiScene mesh i, node i
 // is reachable by name (aiNode::FindNode).
 //
-// `copies` given (a flock): the root "flock" holds one group node per name,
-// each a whole copy of the model's node tree with every node renamed
-// NAME_node (the meshes, materials and textures are shared).
-AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<std::string>& copies = {});
+// `copies` given (a flock): the root "flock" holds one group node per copy,
+// each a copy of the model's roots within the copy's node range, with every
+// node renamed NAME_node (the meshes, materials and textures are shared). A
+// model holding several butterflies' models gives each copy its own range.
+struct NodeCopy {
+  std::string name;
+  int first_node = 0, node_end = 0;
+};
+AiScenePtr build_ai_scene(const scene::Model& model, const std::vector<NodeCopy>& copies = {});
 
 // Exports through Assimp::Exporter ("glb2" / "gltf2") into one staging folder
 // beside `path` (or, for OutputFolder::private_staging, straight into path's

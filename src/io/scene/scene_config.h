@@ -26,6 +26,7 @@ struct ButterflyInstance {
   // [butterfly_instance.path], waypoints where to be in the world. Neither: it cruises.
   bool scene_path = false;
   std::optional<plan::PathSpec> own_path;
+  std::string model_file;  // its own model (relative to the scene's folder); empty: the scene's
 };
 
 // [render]: how frames are made (command-line options override these).

@@ -74,6 +74,13 @@ ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::st
       b.wing_width_m = number(value, full, 0, 1, true, source);
     } else if (k == "frequency_hz") {
       b.frequency_hz = number(value, full, 0.1, 1000, false, source);
+    } else if (k == "model_file") {
+      const std::optional<std::string> text = value.value<std::string>();
+      if (!text || text->empty() || text->size() > 4096)
+        throw InputError(toml_location(source, value) + ": key '" + full +
+                         "' must be a non-empty string of at most 4096 bytes (a .glb, .gltf "
+                         "or .fbx with the scene's [model] node names)");
+      b.model_file = *text;
     } else if (k == "path") {
       if (const toml::table* own = value.as_table()) {
         b.own_path = read_waypoint_path(*own, table + ".path", source);
@@ -87,7 +94,7 @@ ButterflyInstance read_instance(const toml::table& t, std::size_t index, std::st
     } else {
       throw InputError(toml_location(source, value) + ": unknown key '" + full +
                        "' (an instance has name, start_m, heading_deg, phase, mass_kg, "
-                       "wing_length_m, wing_width_m, frequency_hz and path)");
+                       "wing_length_m, wing_width_m, frequency_hz, model_file and path)");
     }
   }
   return b;

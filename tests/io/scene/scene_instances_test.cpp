@@ -89,6 +89,15 @@ TEST(SceneInstances, APathIsTheScenesShiftedOrItsOwnWaypoints) {
   EXPECT_FALSE(c.instances[2].scene_path || c.instances[2].own_path);  // it cruises
 }
 
+TEST(SceneInstances, AModelFileIsItsOwn) {
+  const SceneConfig c =
+      parse_scene("[[butterfly_instance]]\nmodel_file = \"models/red.glb\"\n", "s.toml");
+  EXPECT_EQ(c.instances[0].model_file, "models/red.glb");
+  EXPECT_NE(error_of("[[butterfly_instance]]\nmodel_file = \"\"\n")
+                .find("key 'butterfly_instance[1].model_file' must be a non-empty string"),
+            std::string::npos);
+}
+
 TEST(SceneInstances, BadPathsNameTheKey) {
   EXPECT_NE(error_of("[[butterfly_instance]]\npath = \"mine\"\n")
                 .find("key 'butterfly_instance[1].path' must be \"scene\""),
