@@ -134,10 +134,13 @@ GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px, bool fa
     const Image* texture =
         material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)] : nullptr;
     std::optional<scene::Mesh> far = flat_stand_in(mesh, material, texture);
-    if (!far) far = clustered_stand_in(mesh, kFarClusterCells);
+    // A small part that 8 cells do not halve (a head, a thorax): fewer cells.
+    for (int cells = kFarClusterCells; !far && cells >= 2; cells /= 2)
+      far = clustered_stand_in(mesh, cells);
     if (far) {
       meshes_.back().far = static_cast<int>(far_.size());
       far_.push_back(upload_mesh(*far));
+      far_sources_.push_back(std::move(*far));
     }
   }
   check_gl("uploading the model (meshes and textures)");

@@ -33,6 +33,10 @@ class GpuModel {
   const GpuMesh& mesh(int index) const { return meshes_[static_cast<std::size_t>(index)]; }
   // The stand-in drawn where the mesh is small on screen (GpuMesh::far).
   const GpuMesh& far_mesh(int index) const { return far_[static_cast<std::size_t>(index)]; }
+  // Its vertices and indices, for a batch placed on the CPU (instances.h).
+  const scene::Mesh& far_source(int index) const {
+    return far_sources_[static_cast<std::size_t>(index)];
+  }
   const scene::Material& material(int index) const {
     return materials_[static_cast<std::size_t>(index)];
   }
@@ -44,6 +48,7 @@ class GpuModel {
  private:
   std::vector<GpuMesh> meshes_;
   std::vector<GpuMesh> far_;
+  std::vector<scene::Mesh> far_sources_;
   std::vector<scene::Material> materials_;
   std::vector<GlObject> textures_;
 };

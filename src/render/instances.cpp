@@ -49,7 +49,36 @@ float projected_radius_px(const glm::vec3& min_m, const glm::vec3& max_m,
   return radius_m * y_per_m / centre.w * 0.5f * static_cast<float>(height_px);
 }
 
-InstanceBuffer::InstanceBuffer() : buffer_(GlKind::buffer) {}
+InstanceBuffer::InstanceBuffer()
+    : buffer_(GlKind::buffer),
+      batch_array_(GlKind::vertex_array),
+      batch_vertices_(GlKind::buffer),
+      batch_indices_(GlKind::buffer) {
+  glBindVertexArray(batch_array_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, batch_vertices_.id());
+  constexpr GLsizei stride = sizeof(BatchVertex);
+  auto attribute = [](GLuint location, GLint size, std::size_t offset) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offset));
+  };
+  attribute(0, 3, offsetof(BatchVertex, position_m));
+  attribute(1, 3, offsetof(BatchVertex, normal));
+  attribute(2, 2, offsetof(BatchVertex, uv));
+  attribute(kTintLocation, 3, offsetof(BatchVertex, tint));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, batch_indices_.id());
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void InstanceBuffer::add_to_batch(const scene::Mesh& mesh, const scene::DrawItem& item) {
+  const auto base = static_cast<std::uint32_t>(batch_vertex_data_.size());
+  const glm::mat3 normal_to_world = glm::inverseTranspose(glm::mat3(item.model_to_world));
+  for (const scene::Vertex& v : mesh.vertices)
+    batch_vertex_data_.push_back({glm::vec3(item.model_to_world * glm::vec4(v.position, 1.0f)),
+                                  normal_to_world * v.normal, v.uv, item.tint});
+  for (std::uint32_t index : mesh.indices) batch_index_data_.push_back(base + index);
+}
 
 const GpuMesh& InstanceBuffer::mesh_of(const GpuModel& model, const InstanceGroup& group) {
   const GpuMesh& mesh = model.mesh(group.mesh);
@@ -101,7 +130,50 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
   }
   upload_dynamic(buffer_, instances_.data(), instances_.size() * sizeof(Instance),
                  capacity_bytes_);
+  // Far groups: their stand-ins placed in world space, one batch each.
+  batch_vertex_data_.clear();
+  batch_index_data_.clear();
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    InstanceGroup& group = groups_[g];
+    if (!group.far) continue;
+    group.first_index = static_cast<GLsizei>(batch_index_data_.size());
+    const scene::Mesh& source = model.far_source(model.mesh(group.mesh).far);
+    for (std::size_t i = 0; i < frame.items.size(); ++i)
+      if (group_of_item_[i] == static_cast<int>(g)) add_to_batch(source, frame.items[i]);
+    group.index_count = static_cast<GLsizei>(batch_index_data_.size()) - group.first_index;
+  }
+  if (!batch_index_data_.empty()) {
+    glBindVertexArray(0);
+    upload_dynamic(batch_vertices_, batch_vertex_data_.data(),
+                   batch_vertex_data_.size() * sizeof(BatchVertex), batch_vertex_capacity_);
+    upload_dynamic(batch_indices_, batch_index_data_.data(),
+                   batch_index_data_.size() * sizeof(std::uint32_t), batch_index_capacity_);
+  }
   return groups_;
+}
+
+void InstanceBuffer::bind_batch() const {
+  glBindVertexArray(batch_array_.id());
+  // Locations 3..9 have no array here: their current values are used.
+  for (GLuint c = 0; c < 4; ++c)
+    glVertexAttrib4f(kModelToWorldLocation + c, c == 0 ? 1.0f : 0.0f, c == 1 ? 1.0f : 0.0f,
+                     c == 2 ? 1.0f : 0.0f, c == 3 ? 1.0f : 0.0f);
+  for (GLuint c = 0; c < 3; ++c)
+    glVertexAttrib3f(kNormalToWorldLocation + c, c == 0 ? 1.0f : 0.0f, c == 1 ? 1.0f : 0.0f,
+                     c == 2 ? 1.0f : 0.0f);
+}
+
+void InstanceBuffer::draw(const GpuModel& model, const InstanceGroup& group) const {
+  if (group.far) {
+    bind_batch();
+    glDrawElements(GL_TRIANGLES, group.index_count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::size_t>(group.first_index) *
+                                                 sizeof(std::uint32_t)));
+    return;
+  }
+  const GpuMesh& mesh = mesh_of(model, group);
+  bind(mesh, group);
+  glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, group.count);
 }
 
 void InstanceBuffer::bind(const GpuMesh& mesh, const InstanceGroup& group) const {

@@ -16,14 +16,19 @@
 
 namespace papilio::render::detail {
 
-// One instanced draw: `count` instances from `first` in the buffer.
+// One instanced draw: `count` instances from `first` in the buffer. A far
+// group is a batch instead: its stand-ins placed in world space on the CPU,
+// one plain draw of `index_count` indices from `first_index` (llvmpipe pays
+// some 10 µs per instance of an instanced draw, however small the mesh:
+// measured 22 ms of a 200-butterfly frame's lit pass against 8.5 ms for 20).
 struct InstanceGroup {
   int mesh = 0;
   scene::Surface surface = scene::Surface::plain;
   bool mirrored = false;  // the transform reflects: front faces turn clockwise
-  bool far = false;       // drawn as the mesh's far stand-in (GpuModel::far_mesh)
+  bool far = false;       // drawn as the mesh's far stand-in (GpuModel::far_mesh), batched
   GLint first = 0;
   GLsizei count = 0;
+  GLsizei first_index = 0, index_count = 0;  // a far group's batch
 };
 
 // Whether a box placed by `model_to_world` can reach `world_to_clip`'s view
@@ -58,6 +63,11 @@ class InstanceBuffer {
   static const GpuMesh& mesh_of(const GpuModel& model, const InstanceGroup& group);
   // Points `mesh`'s vertex array at the group's instances (binds the array).
   void bind(const GpuMesh& mesh, const InstanceGroup& group) const;
+  // Binds the batch's vertex array, the per-instance locations held at the
+  // identity and the tint per vertex: for a far group's glDrawElements.
+  void bind_batch() const;
+  // The group's draw: instanced, or its batch.
+  void draw(const GpuModel& model, const InstanceGroup& group) const;
 
  private:
   struct Instance {
@@ -65,8 +75,19 @@ class InstanceBuffer {
     glm::mat3 normal_to_world;
     glm::vec3 tint;
   };
+  struct BatchVertex {
+    glm::vec3 position_m;  // world
+    glm::vec3 normal;      // world
+    glm::vec2 uv;
+    glm::vec3 tint;
+  };
+  void add_to_batch(const scene::Mesh& mesh, const scene::DrawItem& item);
   GlObject buffer_;
   std::size_t capacity_bytes_ = 0;
+  GlObject batch_array_, batch_vertices_, batch_indices_;
+  std::size_t batch_vertex_capacity_ = 0, batch_index_capacity_ = 0;
+  std::vector<BatchVertex> batch_vertex_data_;
+  std::vector<std::uint32_t> batch_index_data_;
   std::vector<Instance> instances_;
   std::vector<InstanceGroup> groups_;
   std::vector<int> group_of_item_;

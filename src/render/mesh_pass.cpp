@@ -83,8 +83,7 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
     set_uniform(shadow_use_texture_, material.texture >= 0 ? 1 : 0);
     set_uniform(shadow_alpha_cutoff_, material.alpha_cutoff);
     bind_albedo(model, material);
-    instances_.bind(mesh, group);
-    glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, group.count);
+    instances_.draw(model, group);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -124,8 +123,7 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     set_uniform(sheen_, look.sheen);
     set_uniform(fuzz_, look.fuzz);
     bind_albedo(model, material);
-    instances_.bind(mesh, group);
-    glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, group.count);
+    instances_.draw(model, group);
   }
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);

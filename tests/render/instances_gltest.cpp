@@ -101,5 +101,66 @@ TEST(InstancesGLTest, CulledItemsChangeNoPixelAndEachKeepsItsTint) {
   }
 }
 
+// A square of side 0.1 m as n x n quads: clustering gives it a far stand-in.
+scene::Model grid_square_model(int n, glm::vec4 color_linear) {
+  scene::Model model = square_model(0.1f, color_linear);
+  scene::Mesh& mesh = model.meshes[0];
+  mesh.vertices.clear();
+  mesh.indices.clear();
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      scene::Vertex v;
+      v.position = {0.1f * (static_cast<float>(i) / static_cast<float>(n) - 0.5f), 0.0f,
+                    0.1f * (static_cast<float>(j) / static_cast<float>(n) - 0.5f)};
+      v.normal = {0.0f, 1.0f, 0.0f};
+      mesh.vertices.push_back(v);
+    }
+  const auto at = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      for (std::uint32_t k : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
+                              at(i, j + 1)})
+        mesh.indices.push_back(k);
+  return model;
+}
+
+TEST(InstancesGLTest, AFarCrowdIsOneBatchAndEachKeepsItsTint) {
+  const auto context = create_gl_context(GlBackend::osmesa);
+  context->make_current();
+  const scene::Model model = grid_square_model(8, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  detail::GpuModel gpu(model, 4096, true);
+  ASSERT_GE(gpu.mesh(0).far, 0);  // clustered
+  const std::size_t source_indices = gpu.far_source(gpu.mesh(0).far).indices.size();
+  ASSERT_LT(source_indices, model.meshes[0].indices.size() / 2);
+  detail::InstanceBuffer instances;
+  scene::FrameDrawList f = crowd(true);
+  f.far_stand_ins = true;
+  const glm::mat4 world_to_clip = f.camera.projection * f.camera.view;
+  const auto groups = instances.fill(gpu, f, world_to_clip, 192);  // each ~5 px in radius: far
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_TRUE(groups[0].far);
+  EXPECT_EQ(groups[0].count, 100);
+  EXPECT_EQ(groups[0].first_index, 0);
+  EXPECT_EQ(static_cast<std::size_t>(groups[0].index_count), 100 * source_indices);
+  // Drawn as one batch, each square still shows its own tint at its centre.
+  RenderSettings settings{192, 192, 4};
+  settings.far_stand_ins = true;
+  Renderer renderer(*context, model, settings);
+  scene::FrameDrawList flat = crowd(false);
+  flat.far_stand_ins = true;
+  testing::make_lighting_flat(flat);
+  flat.environment.shadows = false;
+  const Image image = renderer.render(flat);
+  for (int k : {0, 37, 99}) {
+    const glm::vec4 c = world_to_clip * flat.items[static_cast<std::size_t>(k)].model_to_world[3];
+    const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 192.0f);
+    const int y = static_cast<int>((0.5f - c.y / c.w * 0.5f) * 192.0f);
+    const std::uint8_t* p = testing::pixel(image, x, y);
+    EXPECT_NEAR(p[0], testing::srgb_byte(0.8f * (0.5f + 0.005f * static_cast<float>(k))), 1)
+        << "square " << k;
+    EXPECT_NEAR(p[1], testing::srgb_byte(0.8f), 1) << "square " << k;
+  }
+}
+
 }  // namespace
 }  // namespace papilio::render
