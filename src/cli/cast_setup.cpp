@@ -1,6 +1,8 @@
 #include "cli/cast_setup.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <map>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -114,15 +116,26 @@ physics::State start_at(const glm::dvec3& p, double heading_deg) {
 
 // [[butterfly_instance]] b's parameters: the scene's butterfly with its own
 // size, mass, frequency and phase (φ_up still the scene's).
+// Each model file's own planform, measured once (~0.1 s each).
+using PlanformCache = std::map<std::filesystem::path, physics::Planform>;
+
 physics::FlightParams instance_params(const io::SceneConfig& scene, const io::ButterflyInstance& b,
-                                      const physics::FlightParams& base, double& scale) {
+                                      const physics::FlightParams& base, double& scale,
+                                      PlanformCache& planforms) {
   physics::FlightParams p = base;
   physics::ButterflyParams& butterfly = p.butterfly;
   scale = 1;
   if (butterfly.wing_shape == physics::WingShape::mesh && !b.model_file.empty()) {
     // Its own wings (MODEL.md §8 "Planform"), as scene_flight_params measures the scene's.
-    const BoundModel own = load_model_file(scene, instance_model_path(scene, b));
-    butterfly.planform = scene::measure_wing_planforms(own.model, own.binding).mean;
+    const std::filesystem::path file = instance_model_path(scene, b);
+    auto found = planforms.find(file);
+    if (found == planforms.end()) {
+      throw_if_stop_requested();
+      const BoundModel own = load_model_file(scene, file);
+      found = planforms.emplace(file, scene::measure_wing_planforms(own.model, own.binding).mean)
+                  .first;
+    }
+    butterfly.planform = found->second;
     butterfly.wing_length_m = butterfly.planform.span_m;
   }
   if (b.wing_length_m) {
@@ -198,13 +211,14 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
   std::optional<plan::PathSpec> shared;
   if (scene.path) shared = scene_path_spec(scene);
   std::vector<bool> on_shared;
+  PlanformCache planforms;
   if (!scene.instances.empty()) {
     bool shared_flown = false;
     for (const io::ButterflyInstance& b : scene.instances) {
       plan::GroupMember m;
       m.name = b.name;
       double scale = 1;
-      m.params = instance_params(scene, b, base, scale);
+      m.params = instance_params(scene, b, base, scale, planforms);
       m.start = start_at(b.start_m, b.heading_deg);
       if (b.scene_path) {
         if (!shared)

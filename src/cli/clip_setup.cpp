@@ -12,6 +12,11 @@
 #include "scene/model_span.h"
 
 namespace papilio::cli {
+namespace {
+// Each is loaded, uploaded and given its stand-ins once; 64 distinct files
+// (each at most 1 GiB, io/model/model_import.h) bound the merged model.
+constexpr std::size_t kMaxInstanceModelFiles = 64;
+}  // namespace
 
 std::filesystem::path model_path(const io::SceneConfig& scene) {
   if (scene.model.file.empty()) return PAPILIO_DEFAULT_MODEL;
@@ -24,7 +29,10 @@ std::filesystem::path instance_model_path(const io::SceneConfig& scene,
                                           const io::ButterflyInstance& instance) {
   std::filesystem::path p = instance.model_file;
   if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  return p;
+  // One spelling per file: ./a.glb, a.glb and an absolute path are one model.
+  std::error_code ignored;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(p, ignored);
+  return canonical.empty() ? p : canonical;
 }
 
 BoundModel load_model_file(const io::SceneConfig& scene, const std::filesystem::path& file) {
@@ -41,10 +49,21 @@ BoundModel load_bound_model(const io::SceneConfig& scene) {
   // Each instance's own model file, once, its nodes after the scene's: the
   // scene's butterflies draw only the scene model's.
   b.binding.node_end = static_cast<int>(b.model.nodes.size());
+  std::error_code ignored;
+  const std::filesystem::path scene_file = std::filesystem::weakly_canonical(b.file, ignored);
   for (const io::ButterflyInstance& instance : scene.instances) {
     if (instance.model_file.empty()) continue;
     const std::filesystem::path file = instance_model_path(scene, instance);
     if (b.own_binding(file)) continue;
+    if (file == scene_file) {  // the scene's own model, named again
+      b.own_models.push_back({file, b.binding});
+      continue;
+    }
+    if (b.own_models.size() >= kMaxInstanceModelFiles)
+      throw InputError("butterfly_instance '" + instance.name + "': model_file '" +
+                       instance.model_file + "' would be model file " +
+                       std::to_string(kMaxInstanceModelFiles + 1) + "; a scene's instances bring " +
+                       "at most " + std::to_string(kMaxInstanceModelFiles) + " model files");
     const BoundModel own = load_model_file(scene, file);
     b.own_models.push_back({file, scene::append_model(b.model, own.model, own.binding)});
   }
@@ -55,6 +74,27 @@ const scene::ModelBinding* BoundModel::own_binding(const std::filesystem::path& 
   for (const auto& [file, binding] : own_models)
     if (file == other) return &binding;
   return nullptr;
+}
+
+CastParts cast_parts(const io::SceneConfig& scene, const BoundModel& bound, int count) {
+  auto add = [&](const scene::ModelBinding& b, double times, CastParts& parts) {
+    for (int n = b.first_node; n < scene::node_end_of(bound.model, b); ++n) {
+      parts.nodes += times;
+      parts.meshes += times * static_cast<double>(
+                                  bound.model.nodes[static_cast<std::size_t>(n)].meshes.size());
+    }
+  };
+  CastParts parts;
+  if (scene.instances.empty()) {
+    add(bound.binding, count, parts);
+    return parts;
+  }
+  for (const io::ButterflyInstance& b : scene.instances) {
+    const scene::ModelBinding* own =
+        b.model_file.empty() ? nullptr : bound.own_binding(instance_model_path(scene, b));
+    add(own ? *own : bound.binding, 1.0, parts);
+  }
+  return parts;
 }
 
 void bind_own_models(const io::SceneConfig& scene, const BoundModel& bound, scene::Cast& cast) {
@@ -137,11 +177,16 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
     // The cameras frame the instances' starts and their largest wingspan.
     glm::dvec3 lo(1e300), hi(-1e300);
     double largest = 1;
+    const double scene_span_m = frame.camera.subject_span_m;
     for (const io::ButterflyInstance& b : sc.instances) {
       lo = glm::min(lo, b.start_m);
       hi = glm::max(hi, b.start_m);
-      if (b.wing_length_m)
-        largest = std::max(largest, *b.wing_length_m / sc.flight.butterfly.wing_length_m);
+      double size = b.wing_length_m ? *b.wing_length_m / sc.flight.butterfly.wing_length_m : 1.0;
+      // Its own model is its own size.
+      if (!b.model_file.empty() && scene_span_m > 0)
+        if (const scene::ModelBinding* own = model.own_binding(instance_model_path(sc, b)))
+          size *= scene::wingspan_m(model.model, *own) / scene_span_m;
+      largest = std::max(largest, size);
     }
     const double extent_m =
         frame.camera.subject_span_m * largest + std::max(hi.x - lo.x, hi.z - lo.z);

@@ -42,6 +42,13 @@ BoundModel load_model_file(const io::SceneConfig& scene, const std::filesystem::
 std::filesystem::path instance_model_path(const io::SceneConfig& scene,
                                           const io::ButterflyInstance& instance);
 
+// Every butterfly's own meshes and nodes summed (each instance's model, or
+// the scene's): what a frame draws and an export copies.
+struct CastParts {
+  double meshes = 0, nodes = 0;
+};
+CastParts cast_parts(const io::SceneConfig& scene, const BoundModel& bound, int count);
+
 // Instances with their own model file draw its nodes (CastMember::binding).
 void bind_own_models(const io::SceneConfig& scene, const BoundModel& bound, scene::Cast& cast);
 

@@ -93,11 +93,10 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   const BoundModel bound = load_bound_model(sc);
   // Each butterfly is a copy of the model's node tree.
   constexpr double kMaxExportNodes = 1e6;
-  if (butterflies > 1 &&
-      static_cast<double>(butterflies) * static_cast<double>(bound.model.nodes.size()) >
-          kMaxExportNodes)
-    throw InputError(cast_text(sc) + " x the model's " + std::to_string(bound.model.nodes.size()) +
-                     " nodes: an export holds at most 1e6 nodes in all (export fewer butterflies "
+  if (butterflies > 1 && cast_parts(sc, bound, butterflies).nodes > kMaxExportNodes)
+    throw InputError(cast_text(sc) + " x their models' nodes = " +
+                     std::to_string(cast_parts(sc, bound, butterflies).nodes) +
+                     ": an export holds at most 1e6 nodes in all (export fewer butterflies "
                      "or use a model of fewer nodes)");
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);

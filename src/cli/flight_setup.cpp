@@ -31,7 +31,7 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
   physics::FlightParams p = scene.flight;
   if (p.butterfly.wing_shape == physics::WingShape::mesh) {
     // The model's own wings (MODEL.md §8 "Planform"): their span is the wing length.
-    const BoundModel bound = load_bound_model(scene);
+    const BoundModel bound = load_model_file(scene, model_path(scene));
     p.butterfly.planform = scene::measure_wing_planforms(bound.model, bound.binding).mean;
     p.butterfly.wing_length_m = p.butterfly.planform.span_m;
   }

@@ -52,12 +52,9 @@ void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std:
   if (count == 0) return;
   constexpr double kMaxDrawItems = 2e6;       // ~0.4 GB of items and instances a frame
   constexpr double kMaxClipSidecarRows = 2e5;  // ~0.3 GB of JSON
-  std::size_t meshes = 0;
-  for (const scene::ModelNode& n : bound.model.nodes) meshes += n.meshes.size();
-  const double items = static_cast<double>(count) * static_cast<double>(meshes);
+  const double items = cast_parts(sc, bound, count).meshes;
   if (items > kMaxDrawItems)
-    throw InputError(cast_text(sc) + " x the model's " +
-                     std::to_string(meshes) + " meshes = " + std::to_string(items) +
+    throw InputError(cast_text(sc) + " x their models' meshes = " + std::to_string(items) +
                      " draws a frame; at most 2e6 (lower flock.count or use a model of fewer "
                      "meshes)");
   const double rows = static_cast<double>(count) * static_cast<double>(frames);

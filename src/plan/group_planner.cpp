@@ -198,6 +198,10 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
         // Those its flight passes near, on its own path or on any bend so far.
         std::vector<const SampledFlight*> near;
         Plan plan = reference_for(members[k], limits[k]);
+        // Bent where it flies on past its own path too.
+        if (group.end_s > plan.reference.end_s + kSettleS)
+          extend_reference(plan.reference,
+                           group.end_s + 3.0 / members[k].params.stroke.frequency_hz);
         for (int attempt = 0; attempt < kAttempts && !found.empty(); ++attempt) {
           for (std::size_t j2 : done) {
             const SampledFlight* other = &work[j2].samples;

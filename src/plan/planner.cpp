@@ -413,8 +413,10 @@ void plan_along_reference(const physics::FlightParams& params, bool planar,
                           const PlanOptions& options, const State& start, Plan& plan) {
   // Past the last waypoint (and its hover), a few beats to settle.
   const double end_s = std::max(plan.reference.end_s + 0.3, options.end_s);
-  // The search looks two beats ahead of the last one.
-  extend_reference(plan.reference, end_s + 3.0 / params.stroke.frequency_hz);
+  // In a group, flown past its own path's end (the search looks two beats
+  // ahead of the last one); alone, the path's own run-out is left as it is.
+  if (options.end_s > plan.reference.end_s + 0.3)
+    extend_reference(plan.reference, end_s + 3.0 / params.stroke.frequency_hz);
   Planner planner(params, plan.reference, options, planar, start);
   plan.half_strokes_simulated = 0;
   plan.schedule = planner.run(end_s, plan.half_strokes_simulated);

@@ -1,5 +1,8 @@
 #include "scene/pose_transforms.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace papilio::scene {
@@ -7,8 +10,12 @@ namespace {
 
 // Parents come before children in assimp's and our own order, but do not rely
 // on it: resolve each node recursively with memoisation.
-std::vector<glm::dmat4> evaluate(const Model& model, const std::vector<glm::dmat4>& local) {
-  std::vector<glm::dmat4> world(model.nodes.size());
+// Nodes [first, end) (a butterfly's own in a merged model: their parents are
+// among them); the others stay the identity.
+std::vector<glm::dmat4> evaluate(const Model& model, const std::vector<glm::dmat4>& local,
+                                 std::size_t first = 0, std::size_t end = SIZE_MAX) {
+  end = std::min(end, model.nodes.size());
+  std::vector<glm::dmat4> world(model.nodes.size(), glm::dmat4(1.0));
   std::vector<bool> done(model.nodes.size(), false);
   auto resolve = [&](auto&& self, std::size_t i) -> const glm::dmat4& {
     if (!done[i]) {
@@ -18,14 +25,15 @@ std::vector<glm::dmat4> evaluate(const Model& model, const std::vector<glm::dmat
     }
     return world[i];
   };
-  for (std::size_t i = 0; i < model.nodes.size(); ++i) resolve(resolve, i);
+  for (std::size_t i = first; i < end; ++i) resolve(resolve, i);
   return world;
 }
 
-std::vector<glm::dmat4> rest_locals(const Model& model) {
-  std::vector<glm::dmat4> local;
-  local.reserve(model.nodes.size());
-  for (const ModelNode& n : model.nodes) local.emplace_back(n.local_transform);
+std::vector<glm::dmat4> rest_locals(const Model& model, std::size_t first = 0,
+                                    std::size_t end = SIZE_MAX) {
+  end = std::min(end, model.nodes.size());
+  std::vector<glm::dmat4> local(model.nodes.size(), glm::dmat4(1.0));
+  for (std::size_t i = first; i < end; ++i) local[i] = glm::dmat4(model.nodes[i].local_transform);
   return local;
 }
 
@@ -66,7 +74,9 @@ glm::dmat4 body_motion(const Model& model, const ModelBinding& binding, const an
 
 std::vector<glm::mat4> node_world_transforms(const Model& model, const ModelBinding& binding,
                                              const anim::Pose& pose) {
-  std::vector<glm::dmat4> local = rest_locals(model);
+  const auto first = static_cast<std::size_t>(binding.first_node);
+  const auto end = static_cast<std::size_t>(node_end_of(model, binding));
+  std::vector<glm::dmat4> local = rest_locals(model, first, end);
   const glm::dvec3 long_axis(0, 0, 1);
   if (binding.left_wing >= 0)
     local[static_cast<std::size_t>(binding.left_wing)] *=
@@ -77,7 +87,7 @@ std::vector<glm::mat4> node_world_transforms(const Model& model, const ModelBind
   const glm::dmat4 motion = body_motion(model, binding, pose);
   std::vector<glm::mat4> out;
   out.reserve(model.nodes.size());
-  for (const glm::dmat4& w : evaluate(model, local)) out.emplace_back(motion * w);
+  for (const glm::dmat4& w : evaluate(model, local, first, end)) out.emplace_back(motion * w);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "io/export/gltf_writer.h"
@@ -131,25 +132,47 @@ TEST(GroupFlightGLTest, InstancesOnCrossingPathsGiveWayAndStillReachTheirEnds) {
   EXPECT_LT(closest_to(frames, 1, {-4, 0, 4}), 0.07);
 }
 
-// The bundled butterfly with every material red (the texture times red):
-// another model file with the same node names.
+// The bundled butterfly with every material red (the texture times red) and
+// its root turned 90° about +y: another model file with the same node names.
 fs::path red_butterfly(const fs::path& dir) {
   scene::Model m = io::load_model(PAPILIO_SOURCE_DIR "/assets/butterfly.glb");
   for (scene::Material& material : m.materials) material.base_color = {1.0f, 0.0f, 0.0f, 1.0f};
+  for (scene::ModelNode& node : m.nodes)
+    if (node.parent < 0)
+      node.local_transform =
+          glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0)) *
+          node.local_transform;
   const fs::path file = dir / "red.glb";
   io::write_gltf(m, file, io::GltfFormat::glb);
   return file;
 }
 
-// Pixels that are clearly red (the bundled butterfly has none: yellow, black, blue).
-int red_pixels(const fs::path& png) {
+// Opaque and clearly red pixels (the bundled butterfly has no red: yellow,
+// black, blue) in the image's left and right halves.
+struct Halves {
+  int opaque[2] = {0, 0};
+  int red[2] = {0, 0};
+};
+Halves red_pixels(const fs::path& png) {
   const papilio::Image image = io::read_image_file(png);
-  int red = 0;
-  for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
-    const int r = image.rgba[i], g = image.rgba[i + 1], b = image.rgba[i + 2];
-    if (image.rgba[i + 3] > 200 && r > 60 && g * 4 < r && b * 4 < r) ++red;
-  }
-  return red;
+  Halves h;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = &image.rgba[4 * (static_cast<std::size_t>(y) * image.width + x)];
+      if (p[3] < 200) continue;
+      const int side = x < image.width / 2 ? 0 : 1;
+      ++h.opaque[side];
+      if (p[0] > 60 && p[1] * 4 < p[0] && p[2] * 4 < p[0]) ++h.red[side];
+    }
+  return h;
+}
+
+// The first row's yaw (ry, degrees) of a .chan file.
+double chan_yaw_deg(const fs::path& chan) {
+  std::ifstream in(chan);
+  double frame = 0, tx = 0, ty = 0, tz = 0, rx = 0, ry = 0;
+  in >> frame >> tx >> ty >> tz >> rx >> ry;
+  return ry;
 }
 
 TEST(GroupFlightGLTest, AnInstanceDrawsItsOwnModelFile) {
@@ -167,9 +190,22 @@ TEST(GroupFlightGLTest, AnInstanceDrawsItsOwnModelFile) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return red_pixels(dir / (name + "_0030.png"));
   };
-  EXPECT_EQ(render("same", pair), 0);  // both the bundled model: no red
-  const int red = render("own", pair + "model_file = \"red.glb\"\n");
-  EXPECT_GT(red, 20);  // b in red (46 px measured at 320x180)
+  const Halves same = render("same", pair);  // both the bundled model: no red
+  EXPECT_EQ(same.red[0] + same.red[1], 0);
+  // b in red on its side; a, on the other, drawn and not red (a butterfly
+  // drawing every model's nodes would be red on both).
+  const Halves own = render("own", pair + "model_file = \"red.glb\"\n");
+  const int b_side = own.red[0] > own.red[1] ? 0 : 1;
+  EXPECT_GT(own.red[b_side], 20);  // 46 px measured at 320x180
+  EXPECT_EQ(own.red[1 - b_side], 0);
+  EXPECT_GT(own.opaque[1 - b_side], 20);
+  // Nuke's .chan: b's body is its own model's, turned 90° from a's.
+  const CommandResult chan = run_papilio("export --scene " + (dir / "own.toml").string() +
+                                         " --frames 0-1 --format chan --out " +
+                                         (dir / "o.chan").string());
+  ASSERT_EQ(chan.exit_code, 0) << chan.err;
+  const double turn = chan_yaw_deg(dir / "o_b.chan") - chan_yaw_deg(dir / "o_a.chan");
+  EXPECT_NEAR(std::abs(std::remainder(turn, 360.0)), 90.0, 1e-3) << turn;
   // b's own copy in an export: its nodes, its meshes.
   const CommandResult e = run_papilio("export --scene " + (dir / "own.toml").string() +
                                       " --frames 0-10 --format gltf --out " +

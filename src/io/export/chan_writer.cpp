@@ -133,10 +133,14 @@ std::vector<ChanRow> camera_chan_rows(const AnimationExportInput& in) {
 std::vector<ChanRow> body_chan_rows(const AnimationExportInput& in, int member) {
   const anim::Track& track =
       member < 0 ? *in.track : *in.flock[static_cast<std::size_t>(member)].track;
+  // A butterfly with its own model file: its own body node.
+  const scene::ModelBinding& binding =
+      member < 0 ? in.binding
+                 : in.flock[static_cast<std::size_t>(member)].binding.value_or(in.binding);
   std::vector<ChanRow> rows;
   for (std::size_t i = 0; i < track.poses.size(); ++i)
     rows.push_back(row_for(track.first_frame + static_cast<std::int64_t>(i),
-                           body_world_transform(*in.model, in.binding, track.poses[i])));
+                           body_world_transform(*in.model, binding, track.poses[i])));
   return rows;
 }
 
