@@ -9,6 +9,7 @@
 #include "render/clustered_stand_in.h"
 #include "render/flat_stand_in.h"
 #include "render/gl_check.h"
+#include "render/instances.h"
 
 namespace papilio::render::detail {
 namespace {
@@ -134,11 +135,17 @@ GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px, bool fa
     const Image* texture =
         material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)] : nullptr;
     std::optional<scene::Mesh> far = flat_stand_in(mesh, material, texture);
-    // A small part that 8 cells do not halve (a head, a thorax): fewer cells.
-    for (int cells = kFarClusterCells; !far && cells >= 2; cells /= 2)
+    float far_radius_px = kFarRadiusPx;
+    // A small part that 8 cells do not halve (a head, a thorax): fewer cells,
+    // switched to where each cell is as small on screen (under 3 px).
+    for (int cells = kFarClusterCells; !far && cells >= 2; cells /= 2) {
+      throw_if_stop_requested();
       far = clustered_stand_in(mesh, cells);
+      far_radius_px = kFarRadiusPx * static_cast<float>(cells) / kFarClusterCells;
+    }
     if (far) {
       meshes_.back().far = static_cast<int>(far_.size());
+      meshes_.back().far_radius_px = far_radius_px;
       far_.push_back(upload_mesh(*far));
       far_sources_.push_back(std::move(*far));
     }

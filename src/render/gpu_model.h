@@ -22,6 +22,7 @@ struct GpuMesh {
   glm::vec3 bounds_min_m{0.0f};
   glm::vec3 bounds_max_m{0.0f};
   int far = -1;  // GpuModel::far_mesh index of its far stand-in (flat_stand_in.h), -1: none
+  float far_radius_px = 0;  // drawn as the stand-in under this radius on screen (instances.h)
 };
 
 class GpuModel {

@@ -14,6 +14,10 @@ namespace {
 constexpr GLuint kModelToWorldLocation = 3;    // 4 columns: 3..6
 constexpr GLuint kNormalToWorldLocation = 7;   // 3 columns: 7..9
 constexpr GLuint kTintLocation = 10;
+// A frame's batch: 4M vertices (176 MB) and 16M indices (64 MB) at most, well
+// inside GLsizei; a crowd's far parts are a few dozen vertices each.
+constexpr std::size_t kMaxBatchVertices = std::size_t{1} << 22;
+constexpr std::size_t kMaxBatchIndices = std::size_t{1} << 24;
 }  // namespace
 
 bool box_in_view(const glm::vec3& min_m, const glm::vec3& max_m, const glm::mat4& model_to_world,
@@ -99,9 +103,9 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
         !box_in_view(mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world, world_to_clip))
       continue;
     const bool mirrored = glm::determinant(glm::mat3(item.model_to_world)) < 0.0f;
-    const bool far = frame.far_stand_ins && mesh.far >= 0 && projected_radius_px(mesh.bounds_min_m, mesh.bounds_max_m,
-                                                          item.model_to_world, world_to_clip,
-                                                          height_px) < kFarRadiusPx;
+    const bool far = frame.far_stand_ins && mesh.far >= 0 &&
+                     projected_radius_px(mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world,
+                                         world_to_clip, height_px) < mesh.far_radius_px;
     int g = 0;
     const int groups = static_cast<int>(groups_.size());
     auto same = [&](const InstanceGroup& o) {
@@ -136,8 +140,14 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     InstanceGroup& group = groups_[g];
     if (!group.far) continue;
-    group.first_index = static_cast<GLsizei>(batch_index_data_.size());
     const scene::Mesh& source = model.far_source(model.mesh(group.mesh).far);
+    // Past the batch's bound the group stays instanced (its stand-in is uploaded too).
+    const std::size_t count = static_cast<std::size_t>(group.count);
+    if (batch_vertex_data_.size() + count * source.vertices.size() > kMaxBatchVertices ||
+        batch_index_data_.size() + count * source.indices.size() > kMaxBatchIndices)
+      continue;
+    group.batched = true;
+    group.first_index = static_cast<GLsizei>(batch_index_data_.size());
     for (std::size_t i = 0; i < frame.items.size(); ++i)
       if (group_of_item_[i] == static_cast<int>(g)) add_to_batch(source, frame.items[i]);
     group.index_count = static_cast<GLsizei>(batch_index_data_.size()) - group.first_index;
@@ -164,7 +174,7 @@ void InstanceBuffer::bind_batch() const {
 }
 
 void InstanceBuffer::draw(const GpuModel& model, const InstanceGroup& group) const {
-  if (group.far) {
+  if (group.batched) {
     bind_batch();
     glDrawElements(GL_TRIANGLES, group.index_count, GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(static_cast<std::size_t>(group.first_index) *

@@ -25,7 +25,8 @@ struct InstanceGroup {
   int mesh = 0;
   scene::Surface surface = scene::Surface::plain;
   bool mirrored = false;  // the transform reflects: front faces turn clockwise
-  bool far = false;       // drawn as the mesh's far stand-in (GpuModel::far_mesh), batched
+  bool far = false;       // drawn as the mesh's far stand-in (GpuModel::far_mesh)
+  bool batched = false;   // far, and in the frame's batch (bounded; else instanced)
   GLint first = 0;
   GLsizei count = 0;
   GLsizei first_index = 0, index_count = 0;  // a far group's batch
@@ -38,7 +39,9 @@ bool box_in_view(const glm::vec3& min_m, const glm::vec3& max_m, const glm::mat4
 
 // Under this radius on screen a flat wing's ~200 slivers and its quad
 // (flat_stand_in.h) cover the same few pixels; above it the mesh's edges
-// keep their multisampled antialiasing, which an alpha cut lacks.
+// keep their multisampled antialiasing, which an alpha cut lacks. A clustered
+// stand-in of 8 cells switches here too (a cell under 3 px); one of fewer
+// cells at as much less (GpuMesh::far_radius_px).
 inline constexpr float kFarRadiusPx = 12.0f;
 
 // The radius in pixels of a box's bounding sphere placed by `model_to_world`

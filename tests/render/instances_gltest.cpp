@@ -142,15 +142,35 @@ TEST(InstancesGLTest, AFarCrowdIsOneBatchAndEachKeepsItsTint) {
   EXPECT_EQ(groups[0].count, 100);
   EXPECT_EQ(groups[0].first_index, 0);
   EXPECT_EQ(static_cast<std::size_t>(groups[0].index_count), 100 * source_indices);
-  // Drawn as one batch, each square still shows its own tint at its centre.
+  EXPECT_TRUE(groups[0].batched);
+  // Drawn as one batch, each square still shows its own tint at its centre,
+  // turned, stretched and mirrored ones too, and covers what the instanced
+  // full meshes cover.
   RenderSettings settings{192, 192, 4};
   settings.far_stand_ins = true;
   Renderer renderer(*context, model, settings);
   scene::FrameDrawList flat = crowd(false);
-  flat.far_stand_ins = true;
+  flat.items[37].model_to_world =
+      glm::scale(glm::rotate(flat.items[37].model_to_world, 0.5f, glm::vec3(0, 1, 0)),
+                 glm::vec3(1.5f, 1.0f, 0.7f));
+  flat.items[99].model_to_world =
+      glm::scale(flat.items[99].model_to_world, glm::vec3(-1.0f, 1.0f, 1.0f));
   testing::make_lighting_flat(flat);
   flat.environment.shadows = false;
+  flat.environment.transparent = true;
+  const Image full = renderer.render(flat);  // far_stand_ins off: every mesh whole, instanced
+  flat.far_stand_ins = true;
   const Image image = renderer.render(flat);
+  auto covered = [](const Image& im) {
+    int n = 0;
+    for (std::size_t i = 3; i < im.rgba.size(); i += 4) n += im.rgba[i] > 127 ? 1 : 0;
+    return n;
+  };
+  EXPECT_GT(covered(full), 1000);
+  // Clustering pulls the outline in by up to half a cell (4 cells here):
+  // measured 13 % less; a batch misplaced, turned or scaled wrongly is off far more.
+  EXPECT_NEAR(covered(image), covered(full), 0.2 * covered(full));
+  EXPECT_LT(covered(image), covered(full));
   for (int k : {0, 37, 99}) {
     const glm::vec4 c = world_to_clip * flat.items[static_cast<std::size_t>(k)].model_to_world[3];
     const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 192.0f);
