@@ -76,14 +76,14 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
   // Both faces cast: wings are thin and seen by the sun from either side.
   glDisable(GL_CULL_FACE);
   for (const InstanceGroup& group :
-       instances_.fill(model, frame, world_to_light_clip, map_size_px)) {
+       shadow_instances_.fill(model, frame, world_to_light_clip, map_size_px)) {
     const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     set_uniform(shadow_base_alpha_, material.base_color.a);
     set_uniform(shadow_use_texture_, material.texture >= 0 ? 1 : 0);
     set_uniform(shadow_alpha_cutoff_, material.alpha_cutoff);
     bind_albedo(model, material);
-    instances_.draw(model, group);
+    shadow_instances_.draw(model, group);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -104,7 +104,7 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(camera_, frame.camera.position_m);
   for (const InstanceGroup& group :
-       instances_.fill(model, frame, constants.world_to_clip, target_height_px)) {
+       lit_instances_.fill(model, frame, constants.world_to_clip, target_height_px)) {
     const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     if (material.double_sided) {
@@ -123,7 +123,7 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     set_uniform(sheen_, look.sheen);
     set_uniform(fuzz_, look.fuzz);
     bind_albedo(model, material);
-    instances_.draw(model, group);
+    lit_instances_.draw(model, group);
   }
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);

@@ -36,7 +36,9 @@ class MeshPass {
  private:
   ShaderProgram lit_;
   LightingUniforms lighting_;
-  InstanceBuffer instances_;
+  // One per pass: refilling the buffer a queued pass still reads would make
+  // llvmpipe finish that pass first.
+  InstanceBuffer shadow_instances_, lit_instances_;
   GLint world_to_clip_, base_color_, use_texture_, alpha_cutoff_,
       camera_, translucency_, sheen_, fuzz_, self_shadow_, world_to_self_uv_, self_texel_uv_,
       self_offset_m_;
