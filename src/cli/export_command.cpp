@@ -93,9 +93,9 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   const BoundModel bound = load_bound_model(sc);
   // Each butterfly is a copy of the model's node tree.
   constexpr double kMaxExportNodes = 1e6;
-  if (butterflies > 1 && cast_parts(sc, bound, butterflies).nodes > kMaxExportNodes)
-    throw InputError(cast_text(sc) + " x their models' nodes = " +
-                     std::to_string(cast_parts(sc, bound, butterflies).nodes) +
+  const double copied_nodes = cast_parts(sc, bound, butterflies).nodes;
+  if (butterflies > 1 && copied_nodes > kMaxExportNodes)
+    throw InputError(cast_text(sc) + " x their models' nodes = " + std::to_string(copied_nodes) +
                      ": an export holds at most 1e6 nodes in all (export fewer butterflies "
                      "or use a model of fewer nodes)");
   // Keys are the frames' own poses: no motion-blur sub-samples.
