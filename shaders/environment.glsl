@@ -2,9 +2,13 @@
 // pixel's view segment runs from the near plane to the far plane; where it
 // meets the plane y = ground height the pixel shows the ground (a checker,
 // box-filtered so it does not shimmer, fading into the horizon colour with
-// distance so it meets the sky), elsewhere the sky gradient. One pass, no
-// depth buffer, no overdraw: the same pixels a ground quad clipped to the
-// view frustum plus a far-plane sky would give.
+// distance so it meets the sky), elsewhere the sky gradient. No depth buffer,
+// no overdraw: the same pixels a ground quad clipped to the view frustum plus
+// a far-plane sky would give.
+//
+// STYLE (environment.style: 0 checker, 1 meadow, 2 studio) is a #define, one
+// program a style: llvmpipe runs both sides of every branch under a mask, so
+// a uniform's branches would cost every style's code on every pixel.
 noperspective in vec4 v_near_h;  // environment.vert
 noperspective in vec4 v_far_h;
 uniform float u_ground_y_m;
@@ -15,14 +19,15 @@ uniform vec3 u_ground_b;
 uniform vec3 u_camera_m;
 uniform float u_fade_start_m;
 uniform float u_fade_end_m;
-uniform int u_style;             // environment.style: 0 checker, 1 meadow, 2 studio
 
 // The world point where this pixel's view segment meets the ground (clamped
 // to the segment when it misses, so derivatives stay finite), the segment's
 // direction, and whether it hits.
+vec3 view_near_m() { return v_near_h.xyz / v_near_h.w; }
+vec3 view_segment() { return v_far_h.xyz / v_far_h.w - view_near_m(); }
 bool ground_hit(out vec3 p_m, out vec3 dir) {
-  vec3 near_m = v_near_h.xyz / v_near_h.w;
-  dir = v_far_h.xyz / v_far_h.w - near_m;
+  vec3 near_m = view_near_m();
+  dir = view_segment();
   float s = (u_ground_y_m - near_m.y) / dir.y;
   p_m = near_m + clamp(s, 0.0, 1.0) * dir;
   return s >= 0.0 && s <= 1.0 &&
@@ -63,14 +68,16 @@ float grass(vec2 p_m) {
 
 // Call from uniform control flow (fwidth).
 vec3 ground_albedo(vec3 p_m) {
-  if (u_style == 1) {
-    float g = grass(p_m.xz);
-    // Dark clumps to sunlit tips, with a little straw in the lightest.
-    vec3 albedo = mix(vec3(0.05, 0.13, 0.03), vec3(0.17, 0.32, 0.07), g);
-    return mix(albedo, vec3(0.33, 0.31, 0.12), smoothstep(0.72, 0.95, g) * 0.5);
-  }
-  if (u_style == 2) return vec3(0.55);  // the studio's seamless floor
+#if STYLE == 1
+  float g = grass(p_m.xz);
+  // Dark clumps to sunlit tips, with a little straw in the lightest.
+  vec3 albedo = mix(vec3(0.05, 0.13, 0.03), vec3(0.17, 0.32, 0.07), g);
+  return mix(albedo, vec3(0.33, 0.31, 0.12), smoothstep(0.72, 0.95, g) * 0.5);
+#elif STYLE == 2
+  return vec3(0.55);  // the studio's seamless floor
+#else
   return mix(u_ground_a, u_ground_b, filtered_checker(p_m.xz / u_tile_m));
+#endif
 }
 
 // The studio's floor, lit, as it meets the backdrop: the two are one colour
@@ -80,10 +87,13 @@ vec3 studio_wall() { return shade(vec3(0.55), vec3(0.0, 1.0, 0.0), 1.0); }
 // Aerial perspective: the air between camera and ground scatters the sky's
 // colour in (exponential in distance); the checker keeps its old linear fade.
 vec3 with_air(vec3 color, float distance_m) {
-  if (u_style == 0)
-    return mix(color, u_sky_horizon, smoothstep(u_fade_start_m, u_fade_end_m, distance_m));
-  if (u_style == 2) return mix(color, studio_wall(), 1.0 - exp(-distance_m / 25.0));
+#if STYLE == 0
+  return mix(color, u_sky_horizon, smoothstep(u_fade_start_m, u_fade_end_m, distance_m));
+#elif STYLE == 2
+  return mix(color, studio_wall(), 1.0 - exp(-distance_m / 25.0));
+#else
   return mix(color, u_sky_horizon, 1.0 - exp(-distance_m / 60.0));
+#endif
 }
 
 vec3 ground_color(vec3 p_m, float sun_visibility) {
@@ -94,11 +104,14 @@ vec3 ground_color(vec3 p_m, float sun_visibility) {
 // The sky along a view direction: the gradient, with a sun disk and its glow
 // (meadow), or the studio's backdrop.
 vec3 background(vec3 dir) {
-  if (u_style == 2) return studio_wall() * mix(1.0, 0.3, clamp(1.5 * dir.y, 0.0, 1.0));
+#if STYLE == 2
+  return studio_wall() * mix(1.0, 0.3, clamp(1.5 * dir.y, 0.0, 1.0));
+#else
   vec3 sky = sky_color(dir);
-  if (u_style == 1) {
-    float c = dot(dir, u_sun_dir);
-    sky += u_sun_radiance * (0.02 * pow(max(c, 0.0), 64.0) + 8.0 * smoothstep(0.99985, 0.99995, c));
-  }
+#if STYLE == 1
+  float c = dot(dir, u_sun_dir);
+  sky += u_sun_radiance * (0.02 * pow(max(c, 0.0), 64.0) + 8.0 * smoothstep(0.99985, 0.99995, c));
+#endif
   return sky;
+#endif
 }

@@ -1,5 +1,9 @@
 #include "render/environment_pass.h"
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 namespace papilio::render::detail {
 namespace {
 constexpr int kShadowUnit = 1;
@@ -18,8 +22,7 @@ EnvironmentPass::GroundUniforms::GroundUniforms(const ShaderProgram& program)
       ground_b(program.uniform("u_ground_b")),
       camera(program.uniform("u_camera_m")),
       fade_start(program.uniform("u_fade_start_m")),
-      fade_end(program.uniform("u_fade_end_m")),
-      style(program.uniform("u_style")) {}
+      fade_end(program.uniform("u_fade_end_m")) {}
 
 void EnvironmentPass::GroundUniforms::set(const scene::FrameDrawList& frame,
                                           const FrameConstants& constants) const {
@@ -36,29 +39,41 @@ void EnvironmentPass::GroundUniforms::set(const scene::FrameDrawList& frame,
   set_uniform(camera, frame.camera.position_m);
   set_uniform(fade_start, 0.2f * far_m);
   set_uniform(fade_end, 0.95f * far_m);
-  set_uniform(style, static_cast<int>(env.style));
+}
+
+namespace {
+ShaderProgram environment_program(const char* label, scene::EnvironmentStyle style,
+                                  std::string_view fragment_file) {
+  const std::string defines = "#define STYLE " + std::to_string(static_cast<int>(style)) + "\n";
+  return ShaderProgram(label, {{GL_VERTEX_SHADER, {"environment.vert"}},
+                               {GL_FRAGMENT_SHADER,
+                                {"lighting.glsl", "environment.glsl", fragment_file},
+                                defines}});
+}
+}  // namespace
+
+EnvironmentPass::StylePrograms::StylePrograms(scene::EnvironmentStyle style)
+    : sky(environment_program("sky", style, "sky.frag")),
+      sky_uniforms(sky),
+      ground(environment_program("environment", style, "environment.frag")),
+      ground_uniforms(ground),
+      shadowed(environment_program("ground shadow", style, "ground_shadow.frag")),
+      shadowed_uniforms(shadowed),
+      world_to_shadow_uv(shadowed.uniform("u_world_to_shadow_uv")),
+      shadow_texel(shadowed.uniform("u_shadow_texel")),
+      region_uv(shadowed.uniform("u_region_uv")) {
+  shadowed.use();
+  set_uniform(shadowed.uniform("u_shadow_map"), kShadowUnit);
+  glUseProgram(0);
 }
 
 EnvironmentPass::EnvironmentPass()
     : empty_vertex_array_(GlKind::vertex_array),
-      background_("environment", {{GL_VERTEX_SHADER, {"environment.vert"}},
-                                  {GL_FRAGMENT_SHADER,
-                                   {"lighting.glsl", "environment.glsl", "environment.frag"}}}),
-      background_uniforms_(background_),
-      shadowed_("ground shadow", {{GL_VERTEX_SHADER, {"environment.vert"}},
-                                  {GL_FRAGMENT_SHADER,
-                                   {"lighting.glsl", "environment.glsl", "ground_shadow.frag"}}}),
-      shadowed_uniforms_(shadowed_),
-      world_to_shadow_uv_(shadowed_.uniform("u_world_to_shadow_uv")),
-      shadow_texel_(shadowed_.uniform("u_shadow_texel")),
-      region_uv_(shadowed_.uniform("u_region_uv")),
       composite_("composite", {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
                                {GL_FRAGMENT_SHADER, {"composite.frag"}}}),
       composite_ms_("composite (multisampled)", {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
                                                  {GL_FRAGMENT_SHADER, {"composite_ms.frag"}}}),
       composite_ms_samples_(composite_ms_.uniform("u_samples")) {
-  shadowed_.use();
-  set_uniform(shadowed_.uniform("u_shadow_map"), kShadowUnit);
   composite_.use();
   set_uniform(composite_.uniform("u_layer"), kLayerUnit);
   composite_ms_.use();
@@ -66,38 +81,58 @@ EnvironmentPass::EnvironmentPass()
   glUseProgram(0);
 }
 
-void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
-                                      const FrameConstants& constants) const {
-  background_.use();
-  background_uniforms_.set(frame, constants);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
-  glBindVertexArray(empty_vertex_array_.id());
-  draw_fullscreen_triangle();
-  glEnable(GL_DEPTH_TEST);
+const EnvironmentPass::StylePrograms& EnvironmentPass::programs(
+    scene::EnvironmentStyle style) const {
+  const auto index = static_cast<std::size_t>(style);
+  if (index >= styles_.size()) throw std::logic_error("unknown environment style");
+  if (!styles_[index]) styles_[index] = std::make_unique<StylePrograms>(style);
+  return *styles_[index];
 }
 
-void EnvironmentPass::draw_background_with_shadow(const scene::FrameDrawList& frame,
-                                                  const FrameConstants& constants,
-                                                  const FrameBounds& bounds,
-                                                  const ShadowMap& shadow_map) const {
-  if (!bounds.shadow || bounds.shadow_screen.empty()) {
-    draw_background(frame, constants);
-    return;
-  }
-  shadowed_.use();
-  shadowed_uniforms_.set(frame, constants);
-  set_uniform(world_to_shadow_uv_, constants.world_to_shadow_uv);
-  set_uniform(shadow_texel_, glm::vec2(1.0f / static_cast<float>(shadow_map.size_px())));
-  set_uniform(region_uv_, bounds.shadow_region_uv);
-  glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-  glBindTexture(GL_TEXTURE_2D, shadow_map.depth_texture());
+void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
+                                      const FrameConstants& constants, const FrameBounds& bounds,
+                                      const ShadowMap* shadow_map) const {
+  const StylePrograms& p = programs(frame.environment.style);
+  const auto draw_in = [this](const std::vector<PixelBox>& boxes) {
+    glBindVertexArray(empty_vertex_array_.id());
+    for (const PixelBox& box : boxes) {
+      glScissor(box.x0, box.y0, box.width(), box.height());
+      draw_fullscreen_triangle();
+    }
+  };
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glBindVertexArray(empty_vertex_array_.id());
-  draw_fullscreen_triangle();
+  glEnable(GL_SCISSOR_TEST);
+  const std::vector<PixelBox> sky_boxes = box_minus(bounds.screen, bounds.ground);
+  if (!sky_boxes.empty()) {
+    p.sky.use();
+    p.sky_uniforms.set(frame, constants);
+    draw_in(sky_boxes);
+  }
+  const bool shadowed = shadow_map != nullptr && bounds.shadow && !bounds.shadow_screen.empty();
+  const PixelBox shadow_box = shadowed ? bounds.shadow_screen : PixelBox{};
+  const std::vector<PixelBox> ground_boxes = box_minus(bounds.ground, shadow_box);
+  if (!ground_boxes.empty()) {
+    p.ground.use();
+    p.ground_uniforms.set(frame, constants);
+    draw_in(ground_boxes);
+  }
+  if (shadowed) {
+    const PixelBox both = box_intersection(bounds.ground, shadow_box);
+    if (!both.empty()) {
+      p.shadowed.use();
+      p.shadowed_uniforms.set(frame, constants);
+      set_uniform(p.world_to_shadow_uv, constants.world_to_shadow_uv);
+      set_uniform(p.shadow_texel, glm::vec2(1.0f / static_cast<float>(shadow_map->size_px())));
+      set_uniform(p.region_uv, bounds.shadow_region_uv);
+      glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+      glBindTexture(GL_TEXTURE_2D, shadow_map->depth_texture());
+      draw_in({both});
+      glBindTexture(GL_TEXTURE_2D, 0);
+    }
+  }
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
-  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void EnvironmentPass::composite_layer(GLuint layer_texture, int samples,

@@ -3,6 +3,9 @@
 // shadow, sky), and the composite of the model layer over what is drawn.
 // Ground and sky are not drawn in transparent mode; the composite always is.
 
+#include <array>
+#include <memory>
+
 #include "render/frame_bounds.h"
 #include "render/frame_constants.h"
 #include "render/shader_program.h"
@@ -14,15 +17,19 @@ class EnvironmentPass {
  public:
   EnvironmentPass();
 
-  // Ground (unshadowed) or sky on every pixel of the bound target, one
-  // full-screen pass ray cast per pixel; no depth buffer needed.
-  void draw_background(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
-  // The same, with PCF shadow taps where the ground lies in
-  // bounds.shadow_region_uv: one pass, so the ground's noise is computed once
-  // a pixel (a second pass over the shadowed region cost the meadow ~10 ms a
-  // frame at 720p). Draws draw_background's when nothing casts a shadow.
-  void draw_background_with_shadow(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                          const FrameBounds& bounds, const ShadowMap& shadow_map) const;
+  // Ground or sky on every pixel of the bound target, ray cast per pixel (no
+  // depth buffer). The work is split by screen boxes, because llvmpipe runs
+  // every branch of a shader under a mask and would pay for the ground's
+  // noise on the sky and for the shadow taps on unshadowed ground:
+  //  - outside bounds.ground, the sky alone;
+  //  - inside bounds.ground and bounds.shadow_screen, the ground with PCF
+  //    shadow taps where it lies in bounds.shadow_region_uv (one pass, so
+  //    the noise is computed once a pixel), when `shadow_map` is given and
+  //    something casts a shadow;
+  //  - elsewhere in bounds.ground, the unshadowed ground.
+  // Each pixel gets what the one-pass shader gave: the boxes are conservative.
+  void draw_background(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                       const FrameBounds& bounds, const ShadowMap* shadow_map) const;
   // Blends the model layer (premultiplied) over what is drawn, inside `box`.
   // `samples` > 0: the layer is a GL_TEXTURE_2D_MULTISAMPLE averaged here.
   void composite_layer(GLuint layer_texture, int samples, const PixelBox& box) const;
@@ -33,17 +40,24 @@ class EnvironmentPass {
     void set(const scene::FrameDrawList& frame, const FrameConstants& constants) const;
     LightingUniforms lighting;
     GLint clip_to_world, ground_y, half_extent, tile, ground_a, ground_b, camera, fade_start,
-        fade_end, style;
+        fade_end;
   };
+  // One style's programs: environment.glsl is specialised by STYLE.
+  struct StylePrograms {
+    explicit StylePrograms(scene::EnvironmentStyle style);
+    ShaderProgram sky;
+    GroundUniforms sky_uniforms;
+    ShaderProgram ground;
+    GroundUniforms ground_uniforms;
+    ShaderProgram shadowed;
+    GroundUniforms shadowed_uniforms;
+    GLint world_to_shadow_uv, shadow_texel, region_uv;
+  };
+  // Compiled on first use: a renderer draws one style, mostly.
+  const StylePrograms& programs(scene::EnvironmentStyle style) const;
 
   GlObject empty_vertex_array_;  // core profile needs a VAO bound even without attributes
-
-  ShaderProgram background_;
-  GroundUniforms background_uniforms_;
-
-  ShaderProgram shadowed_;
-  GroundUniforms shadowed_uniforms_;
-  GLint world_to_shadow_uv_, shadow_texel_, region_uv_;
+  mutable std::array<std::unique_ptr<StylePrograms>, 3> styles_;
 
   ShaderProgram composite_;
   ShaderProgram composite_ms_;

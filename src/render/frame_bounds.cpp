@@ -41,6 +41,23 @@ class ScreenBox {
     add_point(b);
   }
   void set_whole() { whole_ = true; }
+  // A point in clip space already in front of the near plane.
+  void add_point(const glm::vec4& clip) {
+    // On or in front of the near plane w > 0 for any sane projection; guard anyway.
+    if (!(clip.w > 1e-12f)) {
+      whole_ = true;
+      return;
+    }
+    const float x = (clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(width_);
+    const float y = (clip.y / clip.w * 0.5f + 0.5f) * static_cast<float>(height_);
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      whole_ = true;
+      return;
+    }
+    lo_ = glm::min(lo_, glm::vec2(x, y));
+    hi_ = glm::max(hi_, glm::vec2(x, y));
+    any_ = true;
+  }
   void grow(float px) { margin_ = std::max(margin_, px); }
 
   PixelBox box() const {
@@ -59,22 +76,6 @@ class ScreenBox {
   static bool finite(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
   }
-  void add_point(const glm::vec4& clip) {
-    // On or in front of the near plane w > 0 for any sane projection; guard anyway.
-    if (!(clip.w > 1e-12f)) {
-      whole_ = true;
-      return;
-    }
-    const float x = (clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(width_);
-    const float y = (clip.y / clip.w * 0.5f + 0.5f) * static_cast<float>(height_);
-    if (!std::isfinite(x) || !std::isfinite(y)) {
-      whole_ = true;
-      return;
-    }
-    lo_ = glm::min(lo_, glm::vec2(x, y));
-    hi_ = glm::max(hi_, glm::vec2(x, y));
-    any_ = true;
-  }
 
   int width_, height_;
   glm::vec2 lo_{INFINITY}, hi_{-INFINITY};
@@ -85,6 +86,46 @@ class ScreenBox {
 PixelBox grow_clamped(const PixelBox& b, int margin, int size) {
   return {std::max(0, b.x0 - margin), std::max(0, b.y0 - margin), std::min(size, b.x1 + margin),
           std::min(size, b.y1 + margin)};
+}
+
+// The screen box of the ground plane y = g inside the view frustum. In
+// normalized device coordinates the frustum is the cube [-1, 1]^3 and, with
+// world = clip_to_world * (x, y, z, 1), the plane is the zero set of the
+// linear f = world.y - g world.w. A pixel's segment (its x, y; z from -1 to
+// 1) meets the plane where f changes sign along it, so the lit part of the
+// plane is the cube's section by f = 0: a convex polygon whose corners lie on
+// the cube's 12 edges, and whose x, y bound every such pixel. (The ground's
+// square extent only removes pixels.)
+PixelBox ground_view_box(float ground_height_m, const FrameConstants& constants, int width_px,
+                         int height_px) {
+  const glm::mat4& m = constants.clip_to_world;  // m[column][row]
+  const auto f = [&](const glm::vec4& ndc) {
+    const glm::vec4 world = m * ndc;
+    return static_cast<double>(world.y) - static_cast<double>(ground_height_m) * world.w;
+  };
+  std::array<glm::vec4, 8> corner;
+  std::array<double, 8> value;
+  ScreenBox ground(width_px, height_px);
+  for (std::size_t i = 0; i < 8; ++i) {
+    corner[i] = glm::vec4(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f, 1.0f);
+    value[i] = f(corner[i]);
+    if (!std::isfinite(value[i])) {
+      ground.set_whole();
+      return ground.box();
+    }
+  }
+  for (std::size_t i = 0; i < 8; ++i) {
+    for (std::size_t bit = 1; bit < 8; bit <<= 1) {
+      if ((i & bit) != 0) continue;
+      const std::size_t j = i | bit;
+      const double a = value[i], b = value[j];
+      if (a == 0.0) ground.add_point(corner[i]);
+      if (b == 0.0) ground.add_point(corner[j]);
+      if ((a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0))
+        ground.add_point(glm::mix(corner[i], corner[j], static_cast<float>(a / (a - b))));
+    }
+  }
+  return ground.box();
 }
 
 // The meshes' and the trail's screen box.
@@ -171,6 +212,49 @@ PixelBox ground_screen_box(const glm::vec4& region_uv, float ground_height_m,
 
 }  // namespace
 
+PixelBox box_intersection(const PixelBox& a, const PixelBox& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+std::vector<PixelBox> box_minus(const PixelBox& outer, const PixelBox& inner) {
+  if (outer.empty()) return {};
+  const PixelBox cut = box_intersection(outer, inner);
+  if (cut.empty()) return {outer};
+  std::vector<PixelBox> rest;
+  const auto keep = [&rest](const PixelBox& b) {
+    if (!b.empty()) rest.push_back(b);
+  };
+  keep({outer.x0, outer.y0, outer.x1, cut.y0});
+  keep({outer.x0, cut.y1, outer.x1, outer.y1});
+  keep({outer.x0, cut.y0, cut.x0, cut.y1});
+  keep({cut.x1, cut.y0, outer.x1, cut.y1});
+  return rest;
+}
+
+bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int width_px,
+                  int height_px, float margin_px) {
+  // One pixel is 2 / width in normalized device x.
+  const float grow_x = 1.0f + 2.0f * margin_px / static_cast<float>(std::max(width_px, 1));
+  const float grow_y = 1.0f + 2.0f * margin_px / static_cast<float>(std::max(height_px, 1));
+  const glm::mat4 to_clip = world_to_clip * box.model_to_world;
+  // Bit k of `outside`: every corner so far is beyond plane k.
+  unsigned outside = 0x3f;
+  for (const glm::vec4& corner : box_corners(box)) {
+    const glm::vec4 c = to_clip * corner;
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !std::isfinite(c.w))
+      return true;
+    unsigned beyond = 0;
+    if (c.x > grow_x * c.w) beyond |= 1u;
+    if (c.x < -grow_x * c.w) beyond |= 2u;
+    if (c.y > grow_y * c.w) beyond |= 4u;
+    if (c.y < -grow_y * c.w) beyond |= 8u;
+    if (c.z > c.w) beyond |= 16u;
+    if (c.z < -c.w) beyond |= 32u;
+    outside &= beyond;
+  }
+  return outside == 0;
+}
+
 std::array<glm::vec4, 8> box_corners(const PlacedBox& box) {
   std::array<glm::vec4, 8> c;
   for (int i = 0; i < 8; ++i) {
@@ -185,6 +269,8 @@ FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDr
                          const FrameConstants& constants, int width_px, int height_px,
                          int shadow_map_size_px) {
   FrameBounds b;
+  b.screen = {0, 0, width_px, height_px};
+  b.ground = ground_view_box(frame.environment.ground_height_m, constants, width_px, height_px);
   // Stage 1: the model layer on screen.
   b.layer = layer_box(meshes, frame, constants, width_px, height_px);
   if (!constants.shadows) return b;

@@ -2,6 +2,8 @@
 // Internal (CPU only): conservative boxes that bound where a frame's passes
 // can change anything, so llvmpipe only rasterises and shades those pixels.
 //
+//  - ground: the screen box of the pixels whose view segment (near to far
+//    plane) can meet the ground plane; outside it every pixel is sky.
 //  - layer: the screen box of the model layer (meshes + trail). The layer is
 //    cleared, drawn and composited only inside it; outside it the layer is
 //    empty (alpha 0), so the composite would change nothing there.
@@ -35,6 +37,8 @@ struct PixelBox {
 };
 
 struct FrameBounds {
+  PixelBox screen;              // the whole target
+  PixelBox ground;              // screen pixels that may show the ground
   PixelBox layer;               // screen pixels
   bool shadow = false;          // some caster lies within the shadow map
   PixelBox shadow_clear;        // shadow-map texels to clear (and draw into)
@@ -52,6 +56,18 @@ struct PlacedBox {
 // The box's corners in its node's frame (w = 1); corner i takes max on axis k
 // where bit k of i is set.
 std::array<glm::vec4, 8> box_corners(const PlacedBox& box);
+
+PixelBox box_intersection(const PixelBox& a, const PixelBox& b);
+// False only where the box lies wholly outside the view frustum grown by
+// `margin_px` on every side: all eight corners beyond one clip plane. So
+// nothing drawn inside the box (grown by up to margin_px on screen) can reach
+// a pixel of a box found invisible.
+bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int width_px,
+                  int height_px, float margin_px);
+
+// `outer` less `inner`: at most four boxes (the rows below and above
+// `inner`, then the columns left and right of it), none empty.
+std::vector<PixelBox> box_minus(const PixelBox& outer, const PixelBox& inner);
 
 // `meshes` are the frame's drawn (non-empty) meshes; the trail and the ground
 // height come from `frame`.

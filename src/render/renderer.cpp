@@ -206,10 +206,8 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
   } else {
     // Environment at one sample per pixel, then the layer over it. The ground
     // therefore never hides the model: the butterfly flies above it.
-    if (constants.shadows)
-      r.environment.draw_background_with_shadow(frame, constants, bounds, r.shadow_map);
-    else
-      r.environment.draw_background(frame, constants);
+    r.environment.draw_background(frame, constants, bounds,
+                                  constants.shadows ? &r.shadow_map : nullptr);
     if (frame.environment.style == scene::EnvironmentStyle::meadow) r.plants.draw(frame, constants, {width, height});
   }
   r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);

@@ -30,6 +30,10 @@ std::string join(const std::vector<std::string_view>& files) {
 GlObject compile(std::string_view label, const ShaderStage& stage) {
   std::vector<const GLchar*> texts{kPrelude.data()};
   std::vector<GLint> lengths{static_cast<GLint>(kPrelude.size())};
+  if (!stage.defines.empty()) {
+    texts.push_back(stage.defines.data());
+    lengths.push_back(static_cast<GLint>(stage.defines.size()));
+  }
   for (std::string_view file : stage.files) {
     const std::string_view source = shader_source(file);
     texts.push_back(source.data());

@@ -1,9 +1,10 @@
 #pragma once
 // Internal: compiles and links one GLSL program from embedded shader files.
-// Each stage is "#version 330 core" followed by its files in order, so a
-// shared chunk (lighting.glsl) can precede a stage's own file.
+// Each stage is "#version 330 core", its defines, then its files in order, so
+// a shared chunk (lighting.glsl) can precede a stage's own file.
 
 #include <initializer_list>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace papilio::render::detail {
 struct ShaderStage {
   GLenum type;                             // GL_VERTEX_SHADER, ...
   std::vector<std::string_view> files;     // names in shaders/
+  std::string defines = {};                // "#define ..." lines, before the files
 };
 
 class ShaderProgram {
