@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "render/frame_bounds.h"
 #include "scene/meadow_plants.h"
 
 namespace papilio::render::detail {
@@ -109,13 +110,26 @@ PlantPass::PlantPass()
   glUseProgram(0);
 }
 
-GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame) {
+GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
+                                    const FrameConstants& constants, glm::ivec2 viewport_px) {
   const scene::Environment& env = frame.environment;
   const glm::vec2 camera_xz(frame.camera.position_m.x, frame.camera.position_m.z);
   std::vector<PlantInstance> instances;
-  for (const scene::Plant& p : scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed))
+  for (const scene::Plant& p : scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed)) {
+    // Off-screen plants cost llvmpipe their vertices and geometry shader on
+    // one thread before clipping drops them. The box holds either shape
+    // (plant_model: within 0.4 h of the stem, up to 1.03 h); the margin holds
+    // plant.geom's u_grow_px (1 px) with room.
+    const float h = p.height_m;
+    const PlacedBox bounds{glm::vec3(p.position_xz_m.x - 0.5f * h, env.ground_height_m,
+                                     p.position_xz_m.y - 0.5f * h),
+                           glm::vec3(p.position_xz_m.x + 0.5f * h, env.ground_height_m + 1.1f * h,
+                                     p.position_xz_m.y + 0.5f * h)};
+    if (!box_may_show(bounds, constants.world_to_clip, viewport_px.x, viewport_px.y, 4.0f))
+      continue;
     instances.push_back({{p.position_xz_m.x, p.position_xz_m.y, p.turn_rad, p.height_m},
                          {p.color_linear, p.kind == scene::PlantKind::flower ? 1.0f : 0.0f}});
+  }
   if (!instances.empty())
     upload_dynamic(instances_, instances.data(), instances.size() * sizeof(PlantInstance),
                    capacity_bytes_);
@@ -125,7 +139,7 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame) {
 void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
                           glm::ivec2 viewport_px, const glm::mat4& previous_world_to_clip,
                           const glm::mat4& next_world_to_clip, float matte_id) {
-  const GLsizei count = upload_instances(frame);
+  const GLsizei count = upload_instances(frame, constants, viewport_px);
   if (count == 0) return;
   data_.use();
   const DataUniforms& u = data_uniforms_;
@@ -146,7 +160,7 @@ void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstant
 void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
                      glm::ivec2 viewport_px) {
   const scene::Environment& env = frame.environment;
-  const GLsizei count = upload_instances(frame);
+  const GLsizei count = upload_instances(frame, constants, viewport_px);
   if (count == 0) return;
   program_.use();
   lighting_.set(frame, constants);

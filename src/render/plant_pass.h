@@ -22,8 +22,10 @@ class PlantPass {
                  const glm::mat4& next_world_to_clip, float matte_id);
 
  private:
-  // The plants round this frame's camera into the instance buffer; their count.
-  GLsizei upload_instances(const scene::FrameDrawList& frame);
+  // The plants round this frame's camera that may show in the view into the
+  // instance buffer; their count.
+  GLsizei upload_instances(const scene::FrameDrawList& frame, const FrameConstants& constants,
+                           glm::ivec2 viewport_px);
 
   ShaderProgram program_;
   ShaderProgram data_;
