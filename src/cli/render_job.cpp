@@ -113,7 +113,13 @@ CheckedJob check_job(const RenderJobOptions& o) {
   scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last));
   bind_own_models(sc, bound, cast);
   const scene::FrameSettings settings = frame_settings(sc, bound);
-  scene::check_camera_views(settings.camera, cast.camera(), settings.stroke_period_s);
+  // The extra frames baked for the motion passes are checked as such, and
+  // frames between those of a sparse --frames list not at all.
+  std::vector<int> neighbours;
+  if (exr && sc.render.passes.vector) neighbours.push_back(-1);
+  if (motion) neighbours.push_back(1);
+  scene::check_camera_views(settings.camera, cast.camera(), settings.stroke_period_s, frames,
+                            neighbours);
   return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
           std::move(bound), std::move(cast)};
 }

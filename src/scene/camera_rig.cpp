@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -181,22 +183,50 @@ const char* key_that_moves(CameraMode mode) {
 
 }  // namespace
 
+namespace {
+bool aimable_at(const CameraSettings& s, const anim::Pose& pose, double period_s) {
+  const Aim a = aim(s, pose, period_s, 1.0);
+  const glm::dvec3 d = a.look_at - a.eye;
+  // glm::lookAt with +Y up needs a horizontal part in the view direction.
+  return std::isfinite(glm::length(d)) && std::hypot(d.x, d.z) > 1e-6 * (1.0 + glm::length(d));
+}
+
+[[noreturn]] void throw_unaimable(const CameraSettings& s, const anim::Track& track,
+                                  std::size_t index, const std::string& why) {
+  const std::int64_t frame = track.first_frame + static_cast<std::int64_t>(index);
+  throw InputError("at frame " + std::to_string(frame) +
+                   " (t = " + std::to_string(track.poses[index].t_s) + " s)" + why + " the " +
+                   std::string(camera_mode_name(s.mode)) +
+                   " camera is on its target or straight above or below it, so it cannot be "
+                   "aimed; move it (" +
+                   key_that_moves(s.mode) + ")");
+}
+}  // namespace
+
 void check_camera_views(const CameraSettings& s, const anim::Track& track, double period_s) {
   if (s.mode == CameraMode::file) return;  // a file camera is aimed by its keys
-  for (std::size_t i = 0; i < track.poses.size(); ++i) {
-    const Aim a = aim(s, track.poses[i], period_s, 1.0);
-    const glm::dvec3 d = a.look_at - a.eye;
-    // glm::lookAt with +Y up needs a horizontal part in the view direction.
-    const bool aimable =
-        std::isfinite(glm::length(d)) && std::hypot(d.x, d.z) > 1e-6 * (1.0 + glm::length(d));
-    if (aimable) continue;
-    const std::int64_t frame = track.first_frame + static_cast<std::int64_t>(i);
-    throw InputError("at frame " + std::to_string(frame) +
-                     " (t = " + std::to_string(track.poses[i].t_s) + " s) the " +
-                     std::string(camera_mode_name(s.mode)) +
-                     " camera is on its target or straight above or below it, so it cannot be "
-                     "aimed; move it (" +
-                     key_that_moves(s.mode) + ")");
+  for (std::size_t i = 0; i < track.poses.size(); ++i)
+    if (!aimable_at(s, track.poses[i], period_s)) throw_unaimable(s, track, i, "");
+}
+
+void check_camera_views(const CameraSettings& s, const anim::Track& track, double period_s,
+                        std::span<const std::int64_t> frames, std::span<const int> neighbours) {
+  if (s.mode == CameraMode::file) return;
+  const auto index_of = [&track](std::int64_t frame) -> std::optional<std::size_t> {
+    const std::int64_t i = frame - track.first_frame;
+    if (i < 0 || i >= static_cast<std::int64_t>(track.poses.size())) return std::nullopt;
+    return static_cast<std::size_t>(i);
+  };
+  for (const std::int64_t frame : frames) {
+    const std::optional<std::size_t> own = index_of(frame);
+    if (!own) throw std::logic_error("check_camera_views: a frame outside the track");
+    if (!aimable_at(s, track.poses[*own], period_s)) throw_unaimable(s, track, *own, "");
+    for (const int step : neighbours) {
+      const std::optional<std::size_t> near = index_of(frame + step);
+      if (!near || aimable_at(s, track.poses[*near], period_s)) continue;
+      throw_unaimable(s, track, *near,
+                      ", which frame " + std::to_string(frame) + "'s motion pass looks at,");
+    }
   }
 }
 

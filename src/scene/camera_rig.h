@@ -11,7 +11,9 @@
 // - orbit: circles the butterfly at a radius and period (a turntable);
 // - file: an animated camera from a DCC file (a shot laid out in Blender).
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -92,7 +94,15 @@ double flight_heading_rad(const anim::Pose& pose);
 // Throws InputError naming the first frame whose camera cannot be aimed: it
 // sits on its target, or straight above or below it (a fixed camera the
 // butterfly passes under), and the key to change. Run before any output.
+// Checks every frame of the track (an export keys them all).
 void check_camera_views(const CameraSettings& settings, const anim::Track& track, double period_s);
+
+// A render's camera is aimed at its own frames and, for the motion passes,
+// at the frame before or after each (neighbours -1 and +1, where the track
+// has them): checks those, and names a neighbour as the frame whose motion
+// needs it. `frames` lie in the track.
+void check_camera_views(const CameraSettings& settings, const anim::Track& track, double period_s,
+                        std::span<const std::int64_t> frames, std::span<const int> neighbours);
 
 CameraView camera_view(const CameraSettings& settings, const anim::Pose& pose,
                        double stroke_period_s, double aspect_ratio);

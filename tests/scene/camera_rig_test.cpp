@@ -2,6 +2,9 @@
 #include "scene/camera_rig.h"
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -45,6 +48,51 @@ TEST(CameraRig, FollowCameraIsBehindAndAimsAtTheLaggedBody) {
   const CameraView v = camera_view(s, pose, 0.1, 16.0 / 9.0);
   EXPECT_LT(v.position_m.z, target.z);  // behind
   EXPECT_GT(v.position_m.y, target.y);  // above
+}
+
+// Frames 10..14, the butterfly hovering at x = 0, 1, ..., 4: a fixed camera
+// at (2, 5, 0) is straight above frame 12's.
+anim::Track hovering_track() {
+  anim::Track t;
+  t.first_frame = 10;
+  for (int i = 0; i < 5; ++i) {
+    anim::Pose p;
+    p.t_s = i / 60.0;
+    p.body_position_m = p.beat_mean_position_m = {static_cast<double>(i), 0, 0};
+    t.poses.push_back(p);
+  }
+  return t;
+}
+
+std::string unaimable_message(const anim::Track& track, std::vector<std::int64_t> frames,
+                              std::vector<int> neighbours) {
+  CameraSettings s;
+  s.mode = CameraMode::fixed;
+  s.fixed_position_m = {2, 5, 0};
+  try {
+    check_camera_views(s, track, 0.1, frames, neighbours);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CameraRig, OnlyTheRenderedFramesAndTheirMotionNeighboursMustBeAimable) {
+  const anim::Track track = hovering_track();
+  EXPECT_EQ(unaimable_message(track, {10, 14}, {}), "");  // a sparse list skips frame 12
+  EXPECT_EQ(unaimable_message(track, {10, 11, 13, 14}, {}), "");
+  const std::string own = unaimable_message(track, {11, 12}, {});
+  EXPECT_NE(own.find("at frame 12 (t = "), std::string::npos) << own;
+  EXPECT_NE(own.find("move it (camera.fixed_position_m)"), std::string::npos) << own;
+  // Frame 13's vector pass looks back at 12, frame 11's motion pass ahead at it.
+  const std::string back = unaimable_message(track, {13}, {-1});
+  EXPECT_NE(back.find("at frame 12 (t = 0.033333 s), which frame 13's motion pass looks at, the fixed"),
+            std::string::npos)
+      << back;
+  EXPECT_NE(unaimable_message(track, {11}, {1}).find("frame 11's motion pass"), std::string::npos);
+  EXPECT_EQ(unaimable_message(track, {13, 14}, {1}), "");
+  // A neighbour past the track's end is not looked at.
+  EXPECT_EQ(unaimable_message(track, {14}, {1}), "");
 }
 
 }  // namespace
