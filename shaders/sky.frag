@@ -1,5 +1,5 @@
 // The sky alone, where no pixel's view segment can meet the ground (outside
-// FrameBounds::ground_screen): environment.frag's miss, without the ground's
+// FrameBounds::ground): environment.frag's miss, without the ground's
 // noise, which llvmpipe would compute under a mask anyway.
 out vec4 o_color;
 

@@ -24,6 +24,8 @@ struct PlantInstance {
 // fade: lifting the barycentric of the corner opposite it by a constant puts
 // that edge thousands of pixels away (plant.frag), derivatives unchanged.
 constexpr float kInnerEdge = 16.0f;
+// plant.geom's greatest corner move (8 u_grow_px, u_grow_px = 1) and a pixel.
+constexpr float kPlantCullMarginPx = 10.0f;
 
 void triangle(std::vector<PlantVertex>& v, glm::vec3 a, glm::vec3 b, glm::vec3 c, float kind,
               float tinted, glm::vec3 inner = glm::vec3(0.0f)) {
@@ -118,14 +120,16 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
   for (const scene::Plant& p : scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed)) {
     // Off-screen plants cost llvmpipe their vertices and geometry shader on
     // one thread before clipping drops them. The box holds either shape
-    // (plant_model: within 0.4 h of the stem, up to 1.03 h); the margin holds
-    // plant.geom's u_grow_px (1 px) with room.
+    // (plant_model: within 0.35 h of the stem, up to 1.02 h). plant.geom moves
+    // a corner out by up to 8 u_grow_px (8 px), and a petal, outlined on its
+    // rim alone, may show a faint strip that far out: a 10 px margin.
     const float h = p.height_m;
     const PlacedBox bounds{glm::vec3(p.position_xz_m.x - 0.5f * h, env.ground_height_m,
                                      p.position_xz_m.y - 0.5f * h),
                            glm::vec3(p.position_xz_m.x + 0.5f * h, env.ground_height_m + 1.1f * h,
                                      p.position_xz_m.y + 0.5f * h)};
-    if (!box_may_show(bounds, constants.world_to_clip, viewport_px.x, viewport_px.y, 4.0f))
+    if (!box_may_show(bounds, constants.world_to_clip, viewport_px.x, viewport_px.y,
+                      kPlantCullMarginPx))
       continue;
     instances.push_back({{p.position_xz_m.x, p.position_xz_m.y, p.turn_rad, p.height_m},
                          {p.color_linear, p.kind == scene::PlantKind::flower ? 1.0f : 0.0f}});

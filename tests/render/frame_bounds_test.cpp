@@ -232,9 +232,14 @@ TEST(FrameBounds, ABoxMayShowUnlessWhollyBeyondOnePlaneOfTheGrownView) {
   EXPECT_FALSE(box_may_show(at(0, -1.3f, 0), clip, kWidth, kHeight, 4.0f));
   EXPECT_FALSE(box_may_show(at(0, 0, 1.2f), clip, kWidth, kHeight, 4.0f));   // beyond far
   EXPECT_FALSE(box_may_show(at(0, 0, -1.2f), clip, kWidth, kHeight, 4.0f));  // before near
-  // Beyond the right edge at one corner and the top at another, but not wholly beyond either.
-  const PlacedBox corner{glm::vec3(0.9f, 0.9f, 0.0f), glm::vec3(1.5f, 1.5f, 0.0f), glm::mat4(1.0f)};
-  EXPECT_TRUE(box_may_show(corner, clip, kWidth, kHeight, 0.0f));
+  // Off the view's top right corner, every point outside it, but beyond the
+  // right edge only at one end and the top only at the other: may show (the
+  // plane test is conservative).
+  const glm::mat4 diagonal = glm::translate(glm::mat4(1.0f), glm::vec3(1.2f, 1.2f, 0.0f)) *
+                             glm::rotate(glm::mat4(1.0f), -0.785398f, glm::vec3(0, 0, 1));
+  const PlacedBox off_corner{glm::vec3(-0.42f, -0.01f, 0.0f), glm::vec3(0.42f, 0.01f, 0.0f),
+                             diagonal};
+  EXPECT_TRUE(box_may_show(off_corner, clip, kWidth, kHeight, 0.0f));
   glm::mat4 broken(1.0f);
   broken[3][0] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_TRUE(box_may_show(PlacedBox{glm::vec3(-0.1f), glm::vec3(0.1f), broken}, clip, kWidth,
