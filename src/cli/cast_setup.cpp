@@ -49,16 +49,27 @@ void check_cast_choice(const io::SceneConfig& scene) {
                      " [[butterfly_instance]] tables: a scene has a [flock] or instances, not both");
 }
 
-physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file) {
+CastSetup set_up_cast(const io::SceneConfig& scene) {
+  CastSetup s;
+  s.base = scene_flight_params(scene);
+  s.members = cast_members(scene, s.base, &s.scales);
+  // Every member flies until the latest path's end (each planned flight settles after it).
+  s.end_s = plan::group_end_s(s.members, s.base.simulation.duration_s);
+  return s;
+}
+
+physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
+                                 std::optional<CastSetup>* cast) {
   check_cast_choice(scene);
   if (cast_count(scene) == 0) return flight_for(scene, controls_file);
   if (!controls_file.empty())
     throw InputError(cast_text(scene) +
                      ": --controls replays one butterfly's schedule; a flock is planned from "
                      "its [path] or cruises");
-  physics::FlightParams p = scene_flight_params(scene);
-  // Every member flies until the latest path's end (each planned flight settles after it).
-  p.simulation.duration_s = plan::group_end_s(cast_members(scene, p), p.simulation.duration_s);
+  CastSetup setup = set_up_cast(scene);
+  physics::FlightParams p = setup.base;
+  p.simulation.duration_s = setup.end_s;
+  if (cast) *cast = std::move(setup);
   return physics::make_flight_model(p);
 }
 
@@ -260,16 +271,18 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
   return members;
 }
 
-CastFlights fly_cast(const io::SceneConfig& scene) {
+CastFlights fly_cast(const io::SceneConfig& scene, const CastSetup* setup) {
+  std::optional<CastSetup> made;
+  if (!setup) setup = &made.emplace(set_up_cast(scene));
   CastFlights cast;
-  const physics::FlightParams base = scene_flight_params(scene);
-  cast.members = cast_members(scene, base, &cast.scales);
+  const physics::FlightParams& base = setup->base;
+  cast.members = setup->members;
+  cast.scales = setup->scales;
   std::vector<plan::GroupMember>& members = cast.members;
   plan::GroupPlanOptions group;
   group.separation_m = scene.flock.separation_m;
   // Before any trim: bound what keeping them apart would hold.
-  plan::check_group_size(members.size(), plan::group_end_s(members, base.simulation.duration_s),
-                         base.simulation.time_step_s, group);
+  plan::check_group_size(members.size(), setup->end_s, base.simulation.time_step_s, group);
   // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
   if (!scene.instances.empty()) {
     physics::parallel_for(members.size(), 0, [&](std::size_t k) {
@@ -293,7 +306,7 @@ CastFlights fly_cast(const io::SceneConfig& scene) {
 }
 
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                      const anim::BakeOptions& options) {
+                      const anim::BakeOptions& options, const std::optional<CastSetup>& setup) {
   if (cast_count(scene) == 0) return scene::single_cast(anim::bake_track(flight, options));
   const double frames = static_cast<double>(
       (options.last_frame < 0 ? anim::frame_count(flight, options.fps, options.time_scale)
@@ -301,7 +314,7 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
       options.first_frame);
   check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)),
                    flight.params.simulation.duration_s);
-  const CastFlights flown = fly_cast(scene);
+  const CastFlights flown = fly_cast(scene, setup ? &*setup : nullptr);
   std::vector<scene::CastMember> cast(flown.members.size());
   physics::parallel_for(cast.size(), 0, [&](std::size_t k) {
     scene::CastMember& m = cast[k];

@@ -4,6 +4,7 @@
 // flight and baked on every core (physics/flock.h, scene/cast.h).
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,24 @@ std::string cast_text(const io::SceneConfig& scene);
 // InputError when the scene has both a [flock] and [[butterfly_instance]] tables.
 void check_cast_choice(const io::SceneConfig& scene);
 
+// What a flock or the instances are set up from, made once per command: the
+// base parameters, the members not yet trimmed or planned (cast_members; on a
+// shared path, timed by the common limits) and when the last one ends.
+struct CastSetup {
+  physics::FlightParams base;  // scene_flight_params(scene)
+  std::vector<plan::GroupMember> members;
+  std::vector<double> scales;  // each member's size
+  double end_s = 0;            // plan::group_end_s(members, the scene's duration)
+};
+CastSetup set_up_cast(const io::SceneConfig& scene);
+
 // The flight the clip's frames are counted on: the one butterfly's, or a
 // flock's base, flying the scene's duration or until the latest member's path
-// ends (plan/group_planner.h). InputError for --controls with a flock.
-physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file);
+// ends (plan/group_planner.h). InputError for --controls with a flock. For a
+// flock or instances, `cast` (when given) gets the set-up, for bake_cast and
+// fly_cast to fly without making it again.
+physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
+                                 std::optional<CastSetup>* cast = nullptr);
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
 // more than about 4 GB of baked poses (`poses_per_member` each).
@@ -50,10 +65,12 @@ struct CastFlights {
   double closest_m = std::numeric_limits<double>::quiet_NaN();  // plan::GroupPlan's
   int bent = 0;
 };
-CastFlights fly_cast(const io::SceneConfig& scene);
+// `setup`: set_up_cast(scene)'s, made now when not given.
+CastFlights fly_cast(const io::SceneConfig& scene, const CastSetup* setup = nullptr);
 
-// The cast over `options`' frames; `flight` is clip_flight()'s.
+// The cast over `options`' frames; `flight` and `setup` are clip_flight()'s.
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                      const anim::BakeOptions& options);
+                      const anim::BakeOptions& options,
+                      const std::optional<CastSetup>& setup = std::nullopt);
 
 }  // namespace papilio::cli

@@ -69,7 +69,8 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
     throw InputError("--out " + out.string() + " is an existing folder; give a file name in it");
   const io::SceneConfig sc = load_scene(o.scene);
   const io::RenderConfig& rc = sc.render;
-  const physics::FlightModel flight = clip_flight(sc, o.controls);
+  std::optional<CastSetup> cast_setup;
+  const physics::FlightModel flight = clip_flight(sc, o.controls, &cast_setup);
   const std::optional<std::string> frames_text = o.frames;
   const FrameRange range = clip_frame_range(sc, flight, frames_text);
   // assimp's export cannot be stopped midway: at 200,000 keys it takes about
@@ -101,7 +102,7 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   // Keys are the frames' own poses: no motion-blur sub-samples.
   anim::BakeOptions bake = bake_options(rc, range.first, range.last);
   bake.motion_blur_samples = 0;
-  scene::Cast cast = bake_cast(sc, flight, bake);
+  scene::Cast cast = bake_cast(sc, flight, bake, cast_setup);
   bind_own_models(sc, bound, cast);
   const anim::Track& track = cast.camera();
   // The camera exactly as `papilio render` sets it up.

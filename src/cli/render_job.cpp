@@ -78,7 +78,8 @@ struct CheckedJob {
 
 CheckedJob check_job(const RenderJobOptions& o) {
   const io::SceneConfig& sc = o.scene;
-  physics::FlightModel flight = clip_flight(sc, o.controls_file);
+  std::optional<CastSetup> cast_setup;
+  physics::FlightModel flight = clip_flight(sc, o.controls_file, &cast_setup);
   std::vector<std::int64_t> frames = clip_frames(sc, flight, o.frames);
   io::FramePattern pattern(sc.render.output);
   std::optional<io::VideoFormat> video =
@@ -110,7 +111,7 @@ CheckedJob check_job(const RenderJobOptions& o) {
           : frames.back();
   const std::int64_t first =
       exr && sc.render.passes.vector && frames.front() > 0 ? frames.front() - 1 : frames.front();
-  scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last));
+  scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last), cast_setup);
   bind_own_models(sc, bound, cast);
   const scene::FrameSettings settings = frame_settings(sc, bound);
   // The extra frames baked for the motion passes are checked as such, and

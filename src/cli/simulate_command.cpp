@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -99,8 +100,9 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
     throw InputError(cast_text(config) +
                      ": simulate reports the group; --controls, --out and --plot fly one "
                      "butterfly so far");
-  check_flock_size(config, 0, clip_flight(config, "").params.simulation.duration_s);
-  const CastFlights cast = fly_cast(config);
+  std::optional<CastSetup> setup;
+  check_flock_size(config, 0, clip_flight(config, "", &setup).params.simulation.duration_s);
+  const CastFlights cast = fly_cast(config, setup ? &*setup : nullptr);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
     runs[k] = physics::summarize_flight(cast.flights[k], cast.members[k].start);
