@@ -60,6 +60,7 @@ CastSetup set_up_cast(const io::SceneConfig& scene) {
 
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
                                  std::optional<CastSetup>* cast) {
+  if (cast) cast->reset();
   check_cast_choice(scene);
   if (cast_count(scene) == 0) return flight_for(scene, controls_file);
   if (!controls_file.empty())

@@ -217,15 +217,18 @@ void check_camera_views(const CameraSettings& s, const anim::Track& track, doubl
     if (i < 0 || i >= static_cast<std::int64_t>(track.poses.size())) return std::nullopt;
     return static_cast<std::size_t>(i);
   };
+  // Every rendered frame first, so a rendered frame is named as itself.
   for (const std::int64_t frame : frames) {
     const std::optional<std::size_t> own = index_of(frame);
     if (!own) throw std::logic_error("check_camera_views: a frame outside the track");
     if (!aimable_at(s, track.poses[*own], period_s)) throw_unaimable(s, track, *own, "");
+  }
+  for (const std::int64_t frame : frames) {
     for (const int step : neighbours) {
       const std::optional<std::size_t> near = index_of(frame + step);
       if (!near || aimable_at(s, track.poses[*near], period_s)) continue;
       throw_unaimable(s, track, *near,
-                      ", which frame " + std::to_string(frame) + "'s motion pass looks at,");
+                      ", which frame " + std::to_string(frame) + "'s motion passes look at,");
     }
   }
 }

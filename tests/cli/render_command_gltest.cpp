@@ -146,7 +146,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Frame 0 is baked only for frame 1's vector pass, and named so.
         BadRender{"--frames 1-3 --camera fixed --set camera.fixed_position_m=[0,5,0] --output "
                   "{}/f_#.exr --set \"render.passes=['beauty','vector']\"",
-                  "at frame 0 (t = 0.000000 s), which frame 1's motion pass looks at, the fixed"},
+                  "at frame 0 (t = 0.000000 s), which frame 1's motion passes look at, the fixed"},
         BadRender{"--frames 0 --set camera.follow_offset_m=[0,0,0] --output {}/f_#.png",
                   "off the vertical"},
         BadRender{"--frames 0 --set camera.follow_offset_m=[0,0,1e300] --output {}/f_#.png",

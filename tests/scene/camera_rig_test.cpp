@@ -86,11 +86,15 @@ TEST(CameraRig, OnlyTheRenderedFramesAndTheirMotionNeighboursMustBeAimable) {
   EXPECT_NE(own.find("move it (camera.fixed_position_m)"), std::string::npos) << own;
   // Frame 13's vector pass looks back at 12, frame 11's motion pass ahead at it.
   const std::string back = unaimable_message(track, {13}, {-1});
-  EXPECT_NE(back.find("at frame 12 (t = 0.033333 s), which frame 13's motion pass looks at, the fixed"),
+  EXPECT_NE(back.find("at frame 12 (t = 0.033333 s), which frame 13's motion passes look at, "
+                      "the fixed"),
             std::string::npos)
       << back;
-  EXPECT_NE(unaimable_message(track, {11}, {1}).find("frame 11's motion pass"), std::string::npos);
+  EXPECT_NE(unaimable_message(track, {11}, {1}).find("frame 11's motion passes"), std::string::npos);
   EXPECT_EQ(unaimable_message(track, {13, 14}, {1}), "");
+  // Frame 12 rendered and frame 11's neighbour: named as itself.
+  const std::string both = unaimable_message(track, {11, 12, 13}, {1});
+  EXPECT_NE(both.find("at frame 12 (t = 0.033333 s) the fixed"), std::string::npos) << both;
   // A neighbour past the track's end is not looked at.
   EXPECT_EQ(unaimable_message(track, {14}, {1}), "");
 }
