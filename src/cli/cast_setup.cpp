@@ -272,18 +272,18 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
   return members;
 }
 
-CastFlights fly_cast(const io::SceneConfig& scene, const CastSetup* setup) {
+CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup>& given) {
   std::optional<CastSetup> made;
-  if (!setup) setup = &made.emplace(set_up_cast(scene));
+  const CastSetup& setup = given ? *given : made.emplace(set_up_cast(scene));
   CastFlights cast;
-  const physics::FlightParams& base = setup->base;
-  cast.members = setup->members;
-  cast.scales = setup->scales;
+  const physics::FlightParams& base = setup.base;
+  cast.members = setup.members;
+  cast.scales = setup.scales;
   std::vector<plan::GroupMember>& members = cast.members;
   plan::GroupPlanOptions group;
   group.separation_m = scene.flock.separation_m;
   // Before any trim: bound what keeping them apart would hold.
-  plan::check_group_size(members.size(), setup->end_s, base.simulation.time_step_s, group);
+  plan::check_group_size(members.size(), setup.end_s, base.simulation.time_step_s, group);
   // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
   if (!scene.instances.empty()) {
     physics::parallel_for(members.size(), 0, [&](std::size_t k) {
@@ -315,7 +315,7 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
       options.first_frame);
   check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)),
                    flight.params.simulation.duration_s);
-  const CastFlights flown = fly_cast(scene, setup ? &*setup : nullptr);
+  const CastFlights flown = fly_cast(scene, setup);
   std::vector<scene::CastMember> cast(flown.members.size());
   physics::parallel_for(cast.size(), 0, [&](std::size_t k) {
     scene::CastMember& m = cast[k];

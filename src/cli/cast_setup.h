@@ -66,7 +66,8 @@ struct CastFlights {
   int bent = 0;
 };
 // `setup`: set_up_cast(scene)'s, made now when not given.
-CastFlights fly_cast(const io::SceneConfig& scene, const CastSetup* setup = nullptr);
+CastFlights fly_cast(const io::SceneConfig& scene,
+                     const std::optional<CastSetup>& setup = std::nullopt);
 
 // The cast over `options`' frames; `flight` and `setup` are clip_flight()'s.
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,

@@ -102,7 +102,7 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
                      "butterfly so far");
   std::optional<CastSetup> setup;
   check_flock_size(config, 0, clip_flight(config, "", &setup).params.simulation.duration_s);
-  const CastFlights cast = fly_cast(config, setup ? &*setup : nullptr);
+  const CastFlights cast = fly_cast(config, setup);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
     runs[k] = physics::summarize_flight(cast.flights[k], cast.members[k].start);

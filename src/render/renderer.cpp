@@ -190,16 +190,12 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
   const detail::PixelBox& layer = bounds.layer;
   if (!layer.empty()) {
     r.targets.bind_layer_for_drawing();
-    const bool clear_whole = 2.0 * layer.width() * layer.height() > 1.0 * width * height;
-    if (!clear_whole) {
-      glEnable(GL_SCISSOR_TEST);
-      glScissor(layer.x0, layer.y0, layer.width(), layer.height());
-    }
+    glScissor(layer.x0, layer.y0, layer.width(), layer.height());
+    if (2.0 * layer.width() * layer.height() <= 1.0 * width * height) glEnable(GL_SCISSOR_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(layer.x0, layer.y0, layer.width(), layer.height());
     r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr,
                       height);
     r.trail.draw(frame, constants, width, height);
