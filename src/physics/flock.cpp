@@ -164,16 +164,7 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
         1.0 / (coarse.stroke.frequency_hz * h10) >= 100.0)
       coarse.simulation.time_step_s = h10;
     // From the member's own start: turbulence differs from place to place.
-    auto climb = [&](double phi_deg) {
-      FlightParams q = coarse;
-      q.stroke.phi_up_rad = deg_to_rad(phi_deg);
-      return summarize_flight(make_flight_model(q), m.start).mean_climb_rate_m_s;
-    };
-    constexpr double kDeltaDeg = 0.25;
-    const double r0 = climb(guess);
-    const double r1 = climb(guess + kDeltaDeg);
-    const double phi = r1 != r0 ? guess - r0 * kDeltaDeg / (r1 - r0) : guess;
-    m.params.stroke.phi_up_rad = deg_to_rad(std::clamp(phi, -90.0, 90.0));  // the key's range
+    m.params.stroke.phi_up_rad = deg_to_rad(secant_phi_up_deg(coarse, m.start, guess));
   });
   result.simulations += 2 * static_cast<int>(members.size());
   return result;

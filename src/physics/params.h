@@ -32,7 +32,7 @@ struct ButterflyParams {
   double wing_width_m = 0.05;
   WingShape wing_shape = WingShape::widening;
   // WingShape::mesh: the model's own, measured when the flight is set up
-  // (cli/flight_setup.h); wing_length_m is then its span.
+  // (clip/flight.h); wing_length_m is then its span.
   Planform planform;
   double body_area_m2 = 1.0e-4;
   // v_s of the heading equation (docs/flight-model-3d.md): below this forward speed a
@@ -43,10 +43,13 @@ struct ButterflyParams {
   double heading_alignment_time_s = 0.05;
 };
 
+constexpr double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
+constexpr double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
 struct StrokeParams {
   double frequency_hz = 10.0;
   double amplitude_rad = std::numbers::pi / 2.0;
-  double phi_up_rad = 12.77 * std::numbers::pi / 180.0;
+  double phi_up_rad = deg_to_rad(12.77);
   double phi_down_rad = 0.0;
   // θ(t) = Θ sin(2π f t + phase): a flock's butterflies do not beat in sync.
   // 0 is the paper's stroke; a control schedule needs 0 (its half-strokes
@@ -72,8 +75,5 @@ struct FlightParams {
 
 // The paper's swallowtail (MODEL.md table); equal to the embedded default scene.
 inline FlightParams paper_defaults() { return FlightParams{}; }
-
-constexpr double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
-constexpr double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 }  // namespace papilio::physics

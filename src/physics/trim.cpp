@@ -1,5 +1,6 @@
 #include "physics/trim.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -82,6 +83,19 @@ TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& o) {
   r.residual_climb_rate_m_s = s.mean_climb_rate_m_s;
   r.mean_forward_speed_m_s = s.mean_forward_speed_m_s;
   return r;
+}
+
+double secant_phi_up_deg(const FlightParams& p, const State& start, double guess_deg) {
+  auto climb = [&](double phi_deg) {
+    FlightParams q = p;
+    q.stroke.phi_up_rad = deg_to_rad(phi_deg);
+    return summarize_flight(make_flight_model(q), start).mean_climb_rate_m_s;
+  };
+  constexpr double kDeltaDeg = 0.25;
+  const double r0 = climb(guess_deg);
+  const double r1 = climb(guess_deg + kDeltaDeg);
+  const double phi_deg = r1 != r0 ? guess_deg - r0 * kDeltaDeg / (r1 - r0) : guess_deg;
+  return std::clamp(phi_deg, -90.0, 90.0);
 }
 
 }  // namespace papilio::physics

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "physics/flight.h"
 #include "physics/params.h"
 
 namespace papilio::physics {
@@ -30,5 +31,12 @@ struct TrimResult {
 double level_flight_residual_m_s(const FlightParams& p, double phi_up_deg);
 
 TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& options = {});
+
+// One secant step (0.25° apart) on the mean climb rate of `p` flown from
+// `start`, from guess_deg, clamped to the key's ±90°: a trim's φ_up where
+// its own run from the origin along +z does not tell the whole story
+// (moving air differs from place to place, a stroke phase shifts the first
+// beats' impulse). Two runs.
+double secant_phi_up_deg(const FlightParams& p, const State& start, double guess_deg);
 
 }  // namespace papilio::physics

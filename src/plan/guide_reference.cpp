@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "physics/params.h"
 #include "plan/number_text.h"
 #include "plan/smooth_curve.h"
 
@@ -68,7 +69,7 @@ void check_limits(const PathSpec& path, const ReferencePath& r, const FlightLimi
       throw InputError(at + "turns at " + number(glm::length(side)) + " m/s² at " + number(h) +
                        " m/s; the model's tightest level turn there gives " +
                        number(l.max_lateral_accel_m_s2) + " m/s² (largest bank " +
-                       number(l.max_bank_rad * 180 / 3.141592653589793) + "°, tan β = a / g)");
+                       number(physics::rad_to_deg(l.max_bank_rad)) + "°, tan β = a / g)");
   }
 }
 

@@ -7,6 +7,7 @@
 #include "base/input_error.h"
 #include "base/stop_request.h"
 #include "plan/guide_reference.h"
+#include "physics/params.h"
 #include "plan/number_text.h"
 #include "plan/smooth_curve.h"
 
@@ -24,7 +25,7 @@ constexpr double kMaxTrackedAccelM_S2 = 2.0;
 // Likewise for turns: the planner banks by the coordinated-turn relation, and
 // past about 30° of bank the lift it loses asks for a very different tilt from one
 // beat to the next. The model could bank to 70° and more at cruise speed.
-constexpr double kMaxTrackedBankRad = 30.0 * 3.141592653589793 / 180.0;
+constexpr double kMaxTrackedBankRad = physics::deg_to_rad(30.0);
 
 std::string waypoint_name(const PathSpec& path, std::size_t k) {
   const glm::dvec3& p = path.waypoints[k].position_m;
@@ -163,7 +164,7 @@ void check_speeds(const PathSpec& path, const Curve& c, const FlightLimits& limi
                        " m there; at speed_m_s = " + number(v) +
                        " the tightest level turn the model flies is " + number(min_radius) +
                        " m (largest bank " +
-                       number(limits.at(v).max_bank_rad * 180 / 3.141592653589793) +
+                       number(physics::rad_to_deg(limits.at(v).max_bank_rad)) +
                        "°, tan β = v² / (g R), g = " + number(gravity) + ")");
     }
   }
