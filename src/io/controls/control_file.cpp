@@ -1,13 +1,13 @@
 #include "io/controls/control_file.h"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
 #include "io/file/atomic_file.h"
 #include "io/file/csv_table.h"
+#include "base/number_text.h"
 #include "io/file/number_text.h"
 #include "io/file/text_file.h"
 
@@ -36,19 +36,16 @@ void check_header(const CsvTable& table, std::string_view source) {
 
 void check_time(double got, double want, std::string_view column, std::int64_t k,
                 std::string_view where) {
-  if (std::abs(got - want) > kTimeToleranceS) {
-    char want_text[32];
-    const auto r = std::to_chars(want_text, want_text + sizeof want_text, want);
+  if (std::abs(got - want) > kTimeToleranceS)
     throw InputError(std::string(where) + std::string(column) + " of half-stroke " +
-                     std::to_string(k) + " must be " + std::string(want_text, r.ptr) +
-                     " (stroke reversals are at (2k+1)/(4f) s), got " + std::to_string(got));
-  }
+                     std::to_string(k) + " must be " + message_number(want) +
+                     " (stroke reversals are at (2k+1)/(4f) s), got " + message_number(got));
 }
 
 double bounded(double value, double limit, std::string_view column, std::string_view where) {
   if (std::abs(value) > limit)
     throw InputError(std::string(where) + std::string(column) + " must be within ±" +
-                     std::to_string(static_cast<int>(limit)) + ", got " + std::to_string(value));
+                     message_number(limit) + ", got " + message_number(value));
   return value;
 }
 
@@ -78,7 +75,7 @@ physics::ControlSchedule parse_control_schedule(std::string_view text, std::stri
       throw InputError(where +
                        "t_end_s of the last row must lie after its t_start_s and at or "
                        "before the reversal at " +
-                       std::to_string(reversal) + " s, got " + std::to_string(t_end));
+                       message_number(reversal) + " s, got " + message_number(t_end));
     const std::string_view want_stroke = k % 2 == 0 ? "up" : "down";
     if (row.fields[2] != want_stroke)
       throw InputError(where + "stroke of half-stroke " + std::to_string(k) + " must be '" +
@@ -93,11 +90,11 @@ physics::ControlSchedule parse_control_schedule(std::string_view text, std::stri
   const double steps = schedule.end_s / simulation.time_step_s;
   const double whole = std::round(steps);
   if (whole < 1 || std::abs(whole * simulation.time_step_s - schedule.end_s) > 1e-9)
-    throw InputError(std::string(source) + ": the flight's end, " + std::to_string(schedule.end_s) +
+    throw InputError(std::string(source) + ": the flight's end, " + message_number(schedule.end_s) +
                      " s, must be a whole number of simulation.time_step_s = " +
-                     std::to_string(simulation.time_step_s) + " s");
+                     message_number(simulation.time_step_s) + " s");
   if (steps > physics::kMaxSimulationSteps)
-    throw InputError(std::string(source) + ": the flight would take " + std::to_string(steps) +
+    throw InputError(std::string(source) + ": the flight would take " + message_number(steps) +
                      " steps of simulation.time_step_s; at most " +
                      std::to_string(static_cast<std::int64_t>(physics::kMaxSimulationSteps)));
   schedule.end_s = whole * simulation.time_step_s;

@@ -1,5 +1,5 @@
 #pragma once
-// Control schedule files (README "Control schedules"): CSV with the header
+// Control schedule files (docs/planner.md): CSV with the header
 //   t_start_s,t_end_s,stroke,phi_deg,bank_deg[,more columns...]
 // one row per half-stroke, contiguous from t = 0; row k spans half-stroke k of
 // the stroke (k even: up), and the last row's t_end_s is the end of the flight.

@@ -1,10 +1,12 @@
 #include "io/file/csv_table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
+#include "io/file/number_text.h"
 
 namespace papilio::io {
 namespace {
@@ -28,15 +30,23 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 }
 
 // Text quoted in a message, cut short: a field may be a megabyte of junk.
-std::string quoted(std::string_view s) {
-  constexpr std::size_t kMaxShown = 40;
-  if (s.size() > kMaxShown) return "'" + std::string(s.substr(0, kMaxShown)) + "...'";
+std::string quoted(std::string_view s, std::size_t max_shown = 40) {
+  if (s.size() > max_shown) return "'" + std::string(s.substr(0, max_shown)) + "...'";
   return "'" + std::string(s) + "'";
+}
+
+// Excel and Notepad begin a UTF-8 CSV with a byte order mark; it is no part of
+// the first column's name.
+std::string_view without_bom(std::string_view text) {
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  if (text.starts_with(kUtf8Bom)) text.remove_prefix(kUtf8Bom.size());
+  return text;
 }
 
 }  // namespace
 
-CsvTable parse_csv(std::string_view text, std::string_view source, std::size_t max_rows) {
+CsvTable parse_csv(std::string_view file_text, std::string_view source, std::size_t max_rows) {
+  const std::string_view text = without_bom(file_text);
   CsvTable table;
   bool have_header = false;
   std::size_t line_number = 0, start = 0;
@@ -80,25 +90,34 @@ double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
 }
 
 double csv_within(double v, double lo, double hi, std::string_view what, const std::string& where) {
-  if (v < lo || v > hi) {
-    std::ostringstream s;
-    s << where << what << " must be in [" << lo << ", " << hi << "], got " << v;
-    throw InputError(s.str());
-  }
+  if (v < lo || v > hi)
+    throw InputError(where + std::string(what) + " must be in [" + message_number(lo) + ", " +
+                     message_number(hi) + "], got " + message_number(v));
   return v;
 }
 
 std::size_t csv_column(const CsvTable& table, std::string_view name, std::string_view source,
                        std::string_view expected) {
-  for (std::size_t c = 0; c < table.header.size(); ++c)
-    if (table.header[c] == name) return c;
+  const auto& header = table.header;
+  const auto first = std::find(header.begin(), header.end(), name);
+  if (first != header.end()) {
+    // Reading either of two columns of one name would silently ignore the other.
+    const auto second = std::find(first + 1, header.end(), name);
+    if (second != header.end())
+      throw InputError(std::string(source) + ": the header has column '" + std::string(name) +
+                       "' more than once, as columns " +
+                       std::to_string(first - header.begin() + 1) + " and " +
+                       std::to_string(second - header.begin() + 1) + " (" + std::string(expected) +
+                       ", each once)");
+    return static_cast<std::size_t>(first - header.begin());
+  }
   std::string found;
-  for (std::string_view h : table.header) {
+  for (std::string_view h : header) {
     if (!found.empty()) found += ',';
     found.append(h);
   }
   throw InputError(std::string(source) + ": the header has no column '" + std::string(name) +
-                   "' (" + std::string(expected) + "; the header is '" + found + "')");
+                   "' (" + std::string(expected) + "; the header is " + quoted(found, 200) + ")");
 }
 
 }  // namespace papilio::io

@@ -1,8 +1,8 @@
 #pragma once
 // A small CSV reader for numeric tables a user writes or a DCC tool exports
-// (control schedules, guide curves): a header row, then rows of plain fields.
+// (control schedules, guides, wind series): a header row, then rows of plain fields.
 // No quoting: none of these files has text with commas. Lines end in \n or \r\n;
-// blank lines are skipped.
+// blank lines are skipped; a UTF-8 byte order mark before the header is ignored.
 
 #include <cstddef>
 #include <string>
@@ -32,11 +32,12 @@ double csv_number(const CsvRow& row, std::size_t column, const CsvTable& table,
                   std::string_view source);
 
 // v itself when lo <= v <= hi; else InputError "<where><what> must be in
-// [lo, hi], got v" (where: "file:line: ").
+// [lo, hi], got v" (where: "file:line: "; numbers as message_number writes them).
 double csv_within(double v, double lo, double hi, std::string_view what, const std::string& where);
 
 // The index of the header's column `name`; InputError naming source, the
-// columns the file should have (`expected`, as "t,x,y,z") and the header it has.
+// columns the file should have (`expected`, as "a guide has columns t,x,y,z")
+// and the header it has when there is none, or both places when there are two.
 std::size_t csv_column(const CsvTable& table, std::string_view name, std::string_view source,
                        std::string_view expected);
 

@@ -1,7 +1,7 @@
 #pragma once
 // Numbers in the text files papilio writes (trajectories, control schedules):
 // the shortest text that reads back to the same double, so a file replays bit
-// for bit.
+// for bit. Numbers in messages are base/number_text.h's.
 
 #include <charconv>
 #include <string>

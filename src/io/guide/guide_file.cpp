@@ -1,8 +1,10 @@
 #include "io/guide/guide_file.h"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
-#include <sstream>
+#include <string_view>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -12,6 +14,7 @@
 #include "base/stop_request.h"
 #include "io/file/csv_table.h"
 #include "io/file/text_file.h"
+#include "io/file/timed_rows.h"
 #include "io/model/model_import.h"
 #include "io/model/node_animation.h"
 
@@ -21,9 +24,20 @@ namespace {
 constexpr std::uintmax_t kMaxGuideCsvBytes = std::uintmax_t{256} << 20;
 constexpr double kMaxCoordinateM = 1e4;  // as a [[path.waypoint]]'s position_m
 
-std::size_t column(const CsvTable& table, std::string_view name, std::string_view source) {
-  return csv_column(table, name, source, "a guide has columns t,x,y,z");
-}
+// Times need not increase here: the planner says so of any guide, CSV or node.
+constexpr TimedRowsFormat kGuideFormat{
+    .columns = "a guide has columns t,x,y,z",
+    .time_what = "t",
+    .value_unit = "",
+    .max_time_s = plan::kMaxPathDurationS,
+    .max_abs_value = kMaxCoordinateM,
+    .max_rows = plan::kMaxGuideKeys,
+};
+
+// What read_guide takes, by extension.
+constexpr std::array<std::string_view, 3> kModelExtensions = {".glb", ".gltf", ".fbx"};
+constexpr std::string_view kGuideFormats =
+    ".csv (columns t,x,y,z), or .glb, .gltf or .fbx (a node's animated translation)";
 
 std::string guide_location(const std::filesystem::path& file, const std::string& node) {
   return file.string() + " node '" + node + "'";
@@ -32,25 +46,10 @@ std::string guide_location(const std::filesystem::path& file, const std::string&
 }  // namespace
 
 std::vector<plan::GuideKey> parse_guide_csv(std::string_view text, std::string_view source) {
-  const CsvTable table = parse_csv(text, source, plan::kMaxGuideKeys);
-  const std::size_t t = column(table, "t", source), x = column(table, "x", source),
-                    y = column(table, "y", source), z = column(table, "z", source);
+  const std::vector<TimedRow> rows = parse_timed_rows(text, source, kGuideFormat);
   std::vector<plan::GuideKey> keys;
-  keys.reserve(table.rows.size());
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    if ((i & 0xFFFF) == 0) throw_if_stop_requested();
-    const CsvRow& row = table.rows[i];
-    const std::string where = std::string(source) + ":" + std::to_string(row.line) + ": ";
-    plan::GuideKey k;
-    k.t_s = csv_within(csv_number(row, t, table, source), 0, plan::kMaxPathDurationS, "t", where);
-    k.position_m.x =
-        csv_within(csv_number(row, x, table, source), -kMaxCoordinateM, kMaxCoordinateM, "x", where);
-    k.position_m.y =
-        csv_within(csv_number(row, y, table, source), -kMaxCoordinateM, kMaxCoordinateM, "y", where);
-    k.position_m.z =
-        csv_within(csv_number(row, z, table, source), -kMaxCoordinateM, kMaxCoordinateM, "z", where);
-    keys.push_back(k);
-  }
+  keys.reserve(rows.size());
+  for (const TimedRow& r : rows) keys.push_back({r.t_s, glm::dvec3(r.xyz[0], r.xyz[1], r.xyz[2])});
   return keys;
 }
 
@@ -127,6 +126,11 @@ std::vector<plan::GuideKey> read_guide(const std::filesystem::path& file, const 
                        ": a CSV guide has no nodes; 'node' is for glTF/FBX guides");
     return read_guide_csv(file);
   }
+  if (std::find(kModelExtensions.begin(), kModelExtensions.end(), extension) ==
+      kModelExtensions.end())
+    throw InputError("guide file " + file.string() + ": a guide's extension is " +
+                     std::string(kGuideFormats) + "; got " +
+                     (extension.empty() ? std::string("none") : "'" + extension + "'"));
   if (node.empty())
     throw InputError("guide file " + file.string() +
                      ": name the animated node to follow, node = \"Guide\" (a CSV guide, "

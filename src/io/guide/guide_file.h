@@ -1,5 +1,5 @@
 #pragma once
-// A guide for the planner (README "Direct the flight"): timed positions as a
+// A guide for the planner (docs/planner.md): timed positions as a
 // DCC tool exports them. Either a CSV with columns t,x,y,z (seconds, metres;
 // any order, more columns ignored), or the animated translation of a named
 // node in a glTF/GLB/FBX file read through assimp (an animator keys an empty
@@ -23,8 +23,8 @@ std::vector<plan::GuideKey> read_guide_csv(const std::filesystem::path& file);
 std::vector<plan::GuideKey> read_guide_node(const std::filesystem::path& file,
                                             const std::string& node);
 
-// By extension: .csv is read as CSV (node must be empty), anything else as a
-// model file's node.
+// By extension, case aside: .csv is read as CSV (node must be empty), .glb,
+// .gltf and .fbx as a model file's node; InputError naming these otherwise.
 std::vector<plan::GuideKey> read_guide(const std::filesystem::path& file, const std::string& node);
 
 }  // namespace papilio::io

@@ -1,5 +1,5 @@
 #pragma once
-// A wind time series (README "Wind", physics/wind.h): a CSV with columns
+// A wind time series (docs/wind.md, physics/wind.h): a CSV with columns
 // t,x,y,z (seconds; the air's velocity in m/s, world axes), any order, more
 // columns ignored. Times strictly increase; the wind is linear between rows
 // and held before the first and after the last.

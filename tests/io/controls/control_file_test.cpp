@@ -2,8 +2,11 @@
 // for bit, and every kind of bad row is exit 2 naming the line and the column.
 #include "io/controls/control_file.h"
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
+#include "support/command_line.h"
 #include "support/input_error_of.h"
 
 namespace papilio::io {
@@ -64,6 +67,33 @@ TEST(ControlFile, BadSchedulesNameTheLineAndWhatIsAllowed) {
   for (const Case& c : cases) {
     const std::string message = testing::input_error_of([&] { parse(c.text); });
     EXPECT_NE(message.find(c.says), std::string::npos) << "got: " << message;
+  }
+}
+
+TEST(ControlFile, AFileWithAByteOrderMarkReads) {
+  const auto file = testing::fresh_folder("io", "controls_bom") / "c.csv";
+  std::ofstream(file, std::ios::binary)
+      << "\xEF\xBB\xBFt_start_s,t_end_s,stroke,phi_deg,bank_deg\r\n"
+         "0,0.025,up,12.77,0\r\n";
+  const ControlSchedule c = read_control_schedule(file, kStroke, kSimulation);
+  ASSERT_EQ(c.half_strokes.size(), 1u);
+  EXPECT_EQ(c.half_strokes[0].phi_deg, 12.77);
+}
+
+TEST(ControlFile, NumbersInMessagesAreShortAndExact) {
+  const std::string header = "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {header + "0,0.025,up,180.0000001,0\n", "phi_deg must be within ±180, got 180.0000001"},
+      {header + "0,0.025,up,0,-1e308\n", "bank_deg must be within ±89, got -1e+308"},
+      {header + "0,0.0251,up,0,0\n0.0251,0.075,down,0,0\n",
+       "t_end_s of half-stroke 0 must be 0.025 (stroke reversals are at (2k+1)/(4f) s), got "
+       "0.0251"},
+      {header + "0,0.025,up,0,0\n0.025,1e300,down,0,0\n",
+       "at or before the reversal at 0.075 s, got 1e+300"},
+  };
+  for (const auto& [text, says] : cases) {
+    const std::string message = testing::input_error_of([&] { parse(text); });
+    EXPECT_NE(message.find(says), std::string::npos) << "got: " << message;
   }
 }
 

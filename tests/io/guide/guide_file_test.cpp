@@ -43,6 +43,53 @@ TEST(GuideFile, BadCsvNamesTheFileLineAndColumn) {
             std::string::npos);
 }
 
+TEST(GuideFile, ACsvWithAByteOrderMarkReads) {
+  const fs::path file = testing::fresh_folder("io", "guide_bom") / "g.csv";
+  std::ofstream(file, std::ios::binary) << "\xEF\xBB\xBFt,x,y,z\r\n0,0,0,0\r\n1,2,0,0\r\n";
+  const auto keys = read_guide(file, "");
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_EQ(keys[1].position_m.x, 2.0);
+}
+
+TEST(GuideFile, AColumnTwiceNamesTheFileAndTheColumn) {
+  EXPECT_EQ(input_error_of([] { parse_guide_csv("t,x,y,z,x\n0,0,0,0,1\n", "g.csv"); }),
+            "g.csv: the header has column 'x' more than once, as columns 2 and 5 (a guide has "
+            "columns t,x,y,z, each once)");
+}
+
+TEST(GuideFile, NumbersInMessagesAreShortAndExact) {
+  EXPECT_NE(input_error_of([] {
+              parse_guide_csv("t,x,y,z\n0,1e308,0,0\n", "g.csv");
+            }).find("g.csv:2: x must be in [-10000, 10000], got 1e+308"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([] {
+              parse_guide_csv("t,x,y,z\n3600.0000001,0,0,0\n", "g.csv");
+            }).find("t must be in [0, 3600], got 3600.0000001"),
+            std::string::npos);
+}
+
+TEST(GuideFile, AnotherExtensionNamesTheFormatsAGuideMayHave) {
+  const fs::path dir = testing::fresh_folder("io", "guide_extension");
+  for (const char* name : {"g.txt", "guide", "g.obj"}) {
+    std::ofstream(dir / name) << "t,x,y,z\n0,0,0,0\n";
+    for (const char* node : {"", "Guide"}) {
+      const std::string message = input_error_of([&] { read_guide(dir / name, node); });
+      EXPECT_NE(message.find("guide file " + (dir / name).string() +
+                             ": a guide's extension is .csv (columns t,x,y,z), or .glb, .gltf "
+                             "or .fbx (a node's animated translation); got "),
+                std::string::npos)
+          << message;
+    }
+  }
+  EXPECT_NE(input_error_of([&] { read_guide(dir / "g.txt", ""); }).find("got '.txt'"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([&] { read_guide(dir / "guide", ""); }).find("got none"),
+            std::string::npos);
+  // Upper case is the same extension.
+  std::ofstream(dir / "G.CSV") << "t,x,y,z\n0,0,0,0\n";
+  EXPECT_EQ(read_guide(dir / "G.CSV", "").size(), 1u);
+}
+
 // A GLB with an empty "Guide" under a parent lifted 1 m, keyed at 0, 0.5 and 1 s.
 fs::path write_guide_glb(const fs::path& dir) {
   aiScene scene;
