@@ -53,12 +53,28 @@ struct Target {
 };
 using TargetsByStep = std::multimap<std::int64_t, Target>;
 
-// The body's position at every step and its running trapezoid integral, so
-// the mean over any window is O(1).
+// The body's position and its running trapezoid integral at the steps that
+// bound a pose's beat window (two a pose), so the mean over the window is
+// O(1) and memory follows the poses asked for, not the length of the run.
 struct StepPositions {
+  std::vector<std::int64_t> steps;  // ascending, each once
   std::vector<glm::dvec3> position;
   std::vector<glm::dvec3> prefix;
+  std::size_t index_of(std::int64_t step) const {
+    return static_cast<std::size_t>(std::lower_bound(steps.begin(), steps.end(), step) -
+                                    steps.begin());
+  }
 };
+
+// The steps of the stroke period before time t (the beat window of add_beat_mean).
+std::pair<std::int64_t, std::int64_t> beat_window(const physics::FlightModel& m, double t_s) {
+  const double h = m.params.simulation.time_step_s;
+  const std::int64_t steps = physics::step_count(m.params.simulation);
+  const double period_s = 1.0 / m.params.stroke.frequency_hz;
+  const std::int64_t i1 = std::min(steps, static_cast<std::int64_t>(std::floor(t_s / h + 1e-9)));
+  const std::int64_t i0 = std::max<std::int64_t>(0, i1 - std::llround(period_s / h));
+  return {i0, i1};
+}
 
 // Every frame time, and each frame's shutter sub-times when blur is on.
 TargetsByStep schedule_samples(const physics::FlightModel& m, const BakeOptions& o, Track& track) {
@@ -85,21 +101,34 @@ TargetsByStep schedule_samples(const physics::FlightModel& m, const BakeOptions&
   return targets;
 }
 
-// One run of the physics fills every target, the trail's path and the step positions.
+// One run of the physics fills every target, the trail's path and the
+// positions at the beat windows' ends.
 StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o,
                              const TargetsByStep& targets, const State& start, Track& track) {
   const double h = m.params.simulation.time_step_s;
-  const std::int64_t steps = physics::step_count(m.params.simulation);
   StepPositions s;
-  s.prefix.resize(static_cast<std::size_t>(steps) + 1);
-  s.position.resize(static_cast<std::size_t>(steps) + 1);
+  for (const auto& [step, target] : targets) {
+    const auto [i0, i1] = beat_window(m, target.t_s);
+    s.steps.push_back(i0);
+    s.steps.push_back(i1);
+  }
+  std::sort(s.steps.begin(), s.steps.end());
+  s.steps.erase(std::unique(s.steps.begin(), s.steps.end()), s.steps.end());
+  s.position.resize(s.steps.size());
+  s.prefix.resize(s.steps.size());
   const auto path_stride = std::max<std::int64_t>(1, std::llround(track.path_interval_s / h));
   track.path_interval_s = static_cast<double>(path_stride) * h;
+  glm::dvec3 previous(0.0), prefix(0.0);
+  std::size_t next = 0;  // the next of s.steps to record
   auto sample = [&](std::int64_t i, double t_step, const State& x) {
-    const auto k = static_cast<std::size_t>(i);
-    s.position[k] = {x.x_m, x.y_m, x.z_m};
-    s.prefix[k] = k == 0 ? glm::dvec3(0.0)
-                         : s.prefix[k - 1] + 0.5 * h * (s.position[k - 1] + s.position[k]);
+    const glm::dvec3 position{x.x_m, x.y_m, x.z_m};
+    prefix = i == 0 ? glm::dvec3(0.0) : prefix + 0.5 * h * (previous + position);
+    previous = position;
+    if (next < s.steps.size() && s.steps[next] == i) {
+      s.position[next] = position;
+      s.prefix[next] = prefix;
+      ++next;
+    }
     if (i % path_stride == 0) track.path_m.push_back({x.x_m, x.y_m, x.z_m});
     for (auto [it, end] = targets.equal_range(i); it != end; ++it) {
       const double dt = it->second.t_s - t_step;
@@ -114,15 +143,12 @@ StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o
 // The mean position and velocity over the stroke period before the pose (cameras use them).
 void add_beat_mean(const physics::FlightModel& m, const StepPositions& s, Pose& p) {
   const double h = m.params.simulation.time_step_s;
-  const std::int64_t steps = physics::step_count(m.params.simulation);
-  const double period_s = 1.0 / m.params.stroke.frequency_hz;
-  const std::int64_t i1 = std::min(steps, static_cast<std::int64_t>(std::floor(p.t_s / h + 1e-9)));
-  const std::int64_t i0 = std::max<std::int64_t>(0, i1 - std::llround(period_s / h));
-  const auto a = static_cast<std::size_t>(i0), b = static_cast<std::size_t>(i1);
+  const auto [i0, i1] = beat_window(m, p.t_s);
   if (i1 == i0) {
     p.beat_mean_position_m = p.body_position_m;
     return;
   }
+  const std::size_t a = s.index_of(i0), b = s.index_of(i1);
   const double span = static_cast<double>(i1 - i0) * h;
   p.beat_mean_position_m = (s.prefix[b] - s.prefix[a]) / span;
   p.beat_mean_velocity_m_s = (s.position[b] - s.position[a]) / span;

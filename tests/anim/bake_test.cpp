@@ -1,6 +1,10 @@
 // Baking the run into frames.
 #include "anim/bake.h"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -146,6 +150,26 @@ TEST(Bake, PathCoversTheWholeRunWhateverTheRange) {
   ASSERT_EQ(a.path_m.size(), b.path_m.size());
   EXPECT_EQ(a.path_m.back().z, b.path_m.back().z);
   EXPECT_EQ(a.path_m.size(), 241u);  // 2 s at 1/120 s, both ends
+}
+
+// The probe's case: one frame of an hour's flight took 2.1 GB, two vectors
+// of 24 bytes for every RK4 step. A bake keeps what its poses need: baking
+// frame 0 of 600 s (7.2 million steps, 345 MB at 48 bytes a step) stays far
+// below that. Measured in a child process, whose peak is its own.
+TEST(Bake, MemoryFollowsThePosesNotTheLengthOfTheRun) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const Track t = bake_track(short_flight(600.0), {.fps = 60, .first_frame = 0, .last_frame = 2});
+    ::_exit(t.poses.size() == 3 ? 0 : 1);
+  }
+  int status = 0;
+  struct rusage usage {};
+  ASSERT_EQ(::wait4(pid, &status, 0, &usage), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const double peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB
+  EXPECT_LT(peak_mb, 200.0) << "a 600 s bake of 3 frames peaked at " << peak_mb << " MB";
 }
 
 }  // namespace
