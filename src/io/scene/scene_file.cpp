@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "io/file/text_file.h"
 #include "io/scene/scene_keys.h"
 #include "io/scene/scene_instances.h"
@@ -166,7 +167,44 @@ void apply_override(const SceneOverride& o, SceneConfig& config) {
   apply_value(o.key, *t.get("v"), shortened(o.origin), config);
 }
 
+// Every butterfly starts above the ground, and every waypoint is above it.
+void check_above_ground(const SceneConfig& c, std::string_view source) {
+  const double ground_m = c.frame.environment.ground_height_m;
+  const std::string where = std::string(source) + ": ";
+  const std::string ground = "environment.ground_height_m = " + message_number(ground_m);
+  auto check_path = [&](const plan::PathSpec& path, const std::string& table) {
+    for (std::size_t k = 0; k < path.waypoints.size(); ++k)
+      if (!(path.waypoints[k].position_m.y > ground_m))
+        throw InputError(where + table + " waypoint " + std::to_string(k + 1) + " at y = " +
+                         message_number(path.waypoints[k].position_m.y) + " m is not above the "
+                         "ground (" + ground + "); raise it or lower the ground");
+  };
+  if (c.path) check_path(*c.path, "[path]");
+  if (!c.instances.empty()) {
+    for (const ButterflyInstance& b : c.instances) {
+      if (!(b.start_m.y > ground_m))
+        throw InputError(where + "butterfly_instance '" + b.name + "' starts at y = " +
+                         message_number(b.start_m.y) + " m, not above the ground (" + ground +
+                         "); raise its start_m or lower the ground");
+      if (b.own_path) check_path(*b.own_path, "butterfly_instance '" + b.name + "' path");
+    }
+    return;
+  }
+  if (c.flock.count > 0) {
+    if (!(-c.flock.scatter_y_m > ground_m))
+      throw InputError(where + "flock.scatter_m's y = " + message_number(c.flock.scatter_y_m) +
+                       " m scatters starts down to y = " + message_number(-c.flock.scatter_y_m) +
+                       " m, not above the ground (" + ground +
+                       "); lower the scatter or the ground");
+    return;
+  }
+  if (ground_m < 0.0) return;
+  throw InputError(where + ground + " m is not below the butterfly's start at y = 0; the "
+                   "ground must lie below it");
+}
+
 void validate_whole(const SceneConfig& c, std::string_view source) {
+  check_above_ground(c, source);
   const auto& s = c.flight.simulation;
   const double steps = s.duration_s / s.time_step_s;
   // Counts are bounded in double, before any conversion to an integer.

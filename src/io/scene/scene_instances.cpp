@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <set>
+#include <map>
 
 #include "base/input_error.h"
+#include "io/file/file_names.h"
 #include "io/scene/scene_path.h"
 
 namespace papilio::io {
@@ -110,13 +111,16 @@ void apply_instances(const toml::array& tables, std::string_view source, SceneCo
     throw InputError(toml_location(source, tables) + ": " + std::to_string(tables.size()) +
                      " butterfly instances; at most " + std::to_string(kMaxButterflyInstances));
   config.instances.clear();
-  std::set<std::string> names;
+  // Unique ignoring case: their .chan files would collide on a case-insensitive disk.
+  std::map<std::string, std::string> names;  // lowercase -> as written
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const toml::table& t = *tables.get(i)->as_table();
     ButterflyInstance b = read_instance(t, i, source);
-    if (!names.insert(b.name).second)
+    const auto [earlier, added] = names.emplace(lowercase_ascii(b.name), b.name);
+    if (!added)
       throw InputError(toml_location(source, t) + ": butterfly_instance[" + std::to_string(i + 1) +
-                       "] is named '" + b.name + "' as an earlier one; names are unique");
+                       "] is named '" + b.name + "' as an earlier one ('" + earlier->second +
+                       "'); names are unique, ignoring case (they name files)");
     config.instances.push_back(std::move(b));
   }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// [[butterfly_instance]] tables (README "Flocks"): butterflies placed one by
+// [[butterfly_instance]] tables (docs/flocks.md): butterflies placed one by
 // one, each the scene's butterfly with its own
 //   [[butterfly_instance]]
 //   name = "lead"                  # optional; unique, 1-32 of [A-Za-z0-9_-]; its nodes' prefix

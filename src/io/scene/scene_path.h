@@ -1,5 +1,5 @@
 #pragma once
-// The scene's [path] (README "Direct the flight"): waypoints the planner flies.
+// The scene's [path] (docs/planner.md): waypoints the planner flies.
 //   [path]
 //   cruise_speed_m_s = 2.0            # optional
 //   [[path.waypoint]]
@@ -34,7 +34,7 @@ double toml_number(const toml::node& n, std::string_view key, double lo, double 
 std::vector<plan::Waypoint> read_waypoints(const toml::node& value, const std::string& table,
                                            std::string_view source);
 
-// A path of waypoints only (an instance's own, README "Flocks"): cruise_speed_m_s
+// A path of waypoints only (an instance's own, docs/flocks.md): cruise_speed_m_s
 // and [[TABLE.waypoint]].
 plan::PathSpec read_waypoint_path(const toml::table& section, const std::string& table,
                                   std::string_view source);

@@ -58,6 +58,12 @@ TEST(SceneInstances, BadTablesNameTheTableKeyAndWhatIsAllowed) {
   EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"x\"\n[[butterfly_instance]]\nname = \"x\"\n")
                 .find("butterfly_instance[2] is named 'x' as an earlier one"),
             std::string::npos);
+  // "a" and "A" would write a_a.chan and a_A.chan: one file on a case-insensitive disk.
+  EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"lead\"\n[[butterfly_instance]]\n"
+                     "name = \"Lead\"\n")
+                .find("butterfly_instance[2] is named 'Lead' as an earlier one ('lead'); names "
+                      "are unique, ignoring case"),
+            std::string::npos);
   EXPECT_NE(error_of("butterfly_instance = 3\n").find("must be tables, written [[butterfly_instance]]"),
             std::string::npos);
   EXPECT_NE(error_of("[[butterfly_instance]]\nstart_m = [0, 1e300, 0]\n").find("[-10000, 10000]"),
@@ -114,6 +120,32 @@ TEST(SceneInstances, BadPathsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("[flock]\nseparation_m = -1\n").find("flock.separation_m"),
             std::string::npos);
+}
+
+// "Silent nonsense" the probe found: butterflies that start, or are sent, under the ground.
+TEST(SceneInstances, NoButterflyStartsOrFliesToAWaypointBelowTheGround) {
+  EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"low\"\nstart_m = [0, -100, 0]\n")
+                .find("butterfly_instance 'low' starts at y = -100 m, not above the ground "
+                      "(environment.ground_height_m = -4)"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[butterfly_instance]]\n[butterfly_instance.path]\n"
+                     "[[butterfly_instance.path.waypoint]]\nposition_m = [0, -5, 3]\n")
+                .find("path waypoint 1 at y = -5 m is not above the ground"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[path.waypoint]]\nposition_m = [0, -4, 3]\n")
+                .find("[path] waypoint 1 at y = -4 m is not above the ground"),
+            std::string::npos);
+  EXPECT_NE(error_of("[environment]\nground_height_m = 1\n")
+                .find("environment.ground_height_m = 1 m is not below the butterfly's start"),
+            std::string::npos);
+  EXPECT_NE(error_of("[flock]\ncount = 3\nscatter_m = [0, 10000, 0]\n")
+                .find("flock.scatter_m's y = 10000 m scatters starts down to y = -10000 m"),
+            std::string::npos);
+  // At and above it is fine, and a lower ground makes room.
+  EXPECT_EQ(error_of("[[butterfly_instance]]\nstart_m = [0, -3.9, 0]\n"), "(no error)");
+  EXPECT_EQ(error_of("[environment]\nground_height_m = -200\n[[butterfly_instance]]\n"
+                     "start_m = [0, -100, 0]\n"),
+            "(no error)");
 }
 
 }  // namespace
