@@ -10,8 +10,8 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "cli/figures.h"
-#include "cli/flight_setup.h"
+#include "io/plot/figures.h"
+#include "clip/flight.h"
 #include "cli/scene_options.h"
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
@@ -45,7 +45,7 @@ int analyze_shapes(const AnalyzeOptions& o) {
   // The model's own wings beside the paper's three, when the scene flies them.
   if (c.flight.butterfly.wing_shape == physics::WingShape::mesh)
     reports.push_back(
-        physics::analyze_planform(c.flight.air, scene_flight_params(c).butterfly.planform));
+        physics::analyze_planform(c.flight.air, clip::scene_flight_params(c).butterfly.planform));
   std::size_t best_speed = 0, best_torque = 0;
   for (std::size_t i = 1; i < reports.size(); ++i) {
     if (reports[i].speed_efficiency_kg_m > reports[best_speed].speed_efficiency_kg_m)
@@ -132,7 +132,7 @@ int analyze_forces(const AnalyzeOptions& o) {
   if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const io::SceneConfig c = load_scene(o.scene);
   const auto points =
-      physics::force_curves(physics::make_flight_model(scene_flight_params(c)),
+      physics::force_curves(physics::make_flight_model(clip::scene_flight_params(c)),
                             parse_speeds(o.vz_m_s),
                             physics::deg_to_rad(o.phi_step_deg));
   std::ostringstream text;
@@ -162,7 +162,7 @@ int analyze_forces(const AnalyzeOptions& o) {
   }
   if (!o.plot.empty()) {  // last: the table is written by now
     io::prepare_output_folder(io::folder_of(o.plot));
-    io::write_plot(forces_figure(points), o.plot);
+    io::write_plot(io::forces_figure(points), o.plot);
   }
   return 0;
 }
@@ -171,10 +171,10 @@ int analyze_forces(const AnalyzeOptions& o) {
 int analyze_planform(const AnalyzeOptions& o) {
   if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const io::SceneConfig c = load_scene(o.scene);
-  const physics::ButterflyParams butterfly = scene_flight_params(c).butterfly;
+  const physics::ButterflyParams butterfly = clip::scene_flight_params(c).butterfly;
   if (!o.plot.empty()) {
     io::prepare_output_folder(io::folder_of(o.plot));
-    io::write_plot(planform_figure(butterfly), o.plot);
+    io::write_plot(io::planform_figure(butterfly), o.plot);
     if (!o.json) return 0;
   }
   const physics::ChordFunction chord = physics::chord_function(butterfly);
@@ -204,7 +204,7 @@ int analyze_planform(const AnalyzeOptions& o) {
 int analyze_max_speed(const AnalyzeOptions& o) {
   const io::SceneConfig c = load_scene(o.scene);
   const physics::MaxSpeed m =
-      physics::max_forward_speed(physics::make_flight_model(scene_flight_params(c)));
+      physics::max_forward_speed(physics::make_flight_model(clip::scene_flight_params(c)));
   if (o.json) {
     nlohmann::ordered_json j;
     j["body_area_m2"] = c.flight.butterfly.body_area_m2;

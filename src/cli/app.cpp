@@ -26,7 +26,8 @@ void add_common_options(CLI::App& app, CommonOptions& common) {
 
 extern "C" void on_stop_signal(int signal_number) { request_stop(signal_number); }
 
-// SIGINT and SIGTERM only ask to stop: the work polls and unwinds (base/stop_request.h).
+// SIGINT, SIGTERM and SIGHUP (an ssh session dropping) only ask to stop:
+// the work polls and unwinds (base/stop_request.h), removing its temporaries.
 void install_stop_handlers() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
@@ -34,11 +35,26 @@ void install_stop_handlers() {
   action.sa_flags = 0;  // no SA_RESTART: a blocking read or wait returns EINTR and is seen
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
+  ::sigaction(SIGHUP, &action, nullptr);
+}
+
+const char* signal_name(int signal_number) {
+  switch (signal_number) {
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "SIGINT";
+  }
 }
 
 }  // namespace
 
-int exit_code_for_stop() { return stop_signal() == SIGTERM ? kExitTerminated : kExitInterrupted; }
+int exit_code_for_stop() {
+  switch (stop_signal()) {
+    case SIGTERM: return kExitTerminated;
+    case SIGHUP: return kExitHangUp;
+    default: return kExitInterrupted;
+  }
+}
 
 int run_cli(int argc, char** argv) {
   CLI::App app{"papilio: physically simulated butterfly flight, rendered headlessly"};
@@ -52,6 +68,7 @@ int run_cli(int argc, char** argv) {
   register_info(app, action);
   register_export(app, action);
   register_plan(app, action);
+  register_keys(app, action);
   CommonOptions common;
   add_common_options(app, common);
   try {
@@ -68,7 +85,7 @@ int run_cli(int argc, char** argv) {
   try {
     return action(common);
   } catch (const Interrupted&) {
-    std::cerr << "papilio: interrupted by " << (stop_signal() == SIGTERM ? "SIGTERM" : "SIGINT")
+    std::cerr << "papilio: interrupted by " << signal_name(stop_signal())
               << "; temporary files removed\n";
     return exit_code_for_stop();
   } catch (const InputError& e) {

@@ -10,8 +10,9 @@ inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT
 inline constexpr int kExitTerminated = 143;   // 128 + SIGTERM
+inline constexpr int kExitHangUp = 129;       // 128 + SIGHUP
 
-// 128 + the signal that asked to stop (kExitInterrupted or kExitTerminated).
+// 128 + the signal that asked to stop (kExitInterrupted, kExitTerminated or kExitHangUp).
 int exit_code_for_stop();
 
 int run_cli(int argc, char** argv);

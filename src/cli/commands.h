@@ -22,5 +22,6 @@ void register_render(CLI::App& app, CommandAction& action);
 void register_info(CLI::App& app, CommandAction& action);
 void register_export(CLI::App& app, CommandAction& action);
 void register_plan(CLI::App& app, CommandAction& action);
+void register_keys(CLI::App& app, CommandAction& action);
 
 }  // namespace papilio::cli

@@ -7,14 +7,15 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "cli/figures.h"
-#include "cli/flight_setup.h"
+#include "io/plot/figures.h"
+#include "clip/flight.h"
 #include "cli/scene_options.h"
 #include "io/controls/control_file.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
-#include "io/file/output_folder.h"
+#include "io/file/output_file.h"
 #include "io/plot/gnuplot_writer.h"
+#include "plan/number_text.h"
 #include "plan/plan_report.h"
 
 namespace papilio::cli {
@@ -25,10 +26,12 @@ struct PlanCommandOptions {
   std::string out;
   std::string trajectory;  // optional: the replayed flight, as simulate --out writes it
   std::string plot;        // optional: --plot FILE.png|svg
+  std::int64_t stride = 1;  // --trajectory: every Nth RK4 step
   bool json = false;
+  bool allow_misses = false;
 };
 
-nlohmann::ordered_json report_json(const plan::PathSpec& path, const PlannedFlight& p,
+nlohmann::ordered_json report_json(const plan::PathSpec& path, const clip::PlannedFlight& p,
                                    const plan::PlanReport& r) {
   nlohmann::ordered_json j;
   j["waypoints"] = nlohmann::json::array();
@@ -56,36 +59,56 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const PlannedFlig
   return j;
 }
 
+// A waypoint missed by more than this is an error, unless --allow-misses.
+constexpr double kWaypointToleranceM = 0.05;
+
+void check_misses(const plan::PathSpec& path, const plan::PlanReport& report) {
+  for (std::size_t k = 0; k < report.waypoints.size(); ++k) {
+    const double miss_m = report.waypoints[k].miss_m;
+    if (!(miss_m > kWaypointToleranceM)) continue;
+    throw InputError("plan: waypoint " + std::to_string(k + 1) + " at " +
+                     plan::vector_text(path.waypoints[k].position_m) + " m is missed by " +
+                     plan::number(miss_m * 100) + " cm; at most " +
+                     plan::number(kWaypointToleranceM * 100) +
+                     " cm (space the waypoints further apart, slow the path, or accept it "
+                     "with --allow-misses)");
+  }
+}
+
 int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
   if (!config.path)
     throw InputError(
         "plan: the scene has no [path]; add [[path.waypoint]] tables "
-        "(README \"Direct the flight\")");
-  if (!o.trajectory.empty()) io::trajectory_format_for(o.trajectory);
-  if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
-  const PlannedFlight planned = plan_scene_flight(config);
-  const physics::FlightModel replay =
-      physics::make_flight_model(planned.flight, planned.plan.schedule);
-  const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
-  io::prepare_output_folder(io::folder_of(o.out));
-  io::write_control_schedule(o.out, planned.plan.schedule, config.flight.stroke);
+        "(docs/planner.md)");
+  // Every output checked before planning; written all or none.
+  io::check_output_file(o.out, "--out");
   if (!o.trajectory.empty()) {
-    io::prepare_output_folder(io::folder_of(o.trajectory));
-    io::write_trajectory(o.trajectory, physics::record_flight(replay));
+    io::trajectory_format_for(o.trajectory);
+    io::check_output_file(o.trajectory, "--trajectory");
   }
   if (!o.plot.empty()) {
-    // About 20,000 samples at most, evenly spaced: a path may last an hour.
-    constexpr std::int64_t kMaxPlotSamples = 20000;
-    const std::int64_t steps = physics::step_count(replay.params.simulation);
-    const std::int64_t stride =
-        std::max<std::int64_t>(1, (steps + kMaxPlotSamples - 1) / kMaxPlotSamples);
-    io::prepare_output_folder(io::folder_of(o.plot));
-    io::write_plot(plan_figure(planned.path, planned.plan.reference,
-                               physics::record_flight(replay, stride),
-                               1.0 / planned.flight.stroke.frequency_hz),
-                   o.plot);
+    io::check_plot_path(o.plot, "--plot");
+    io::check_output_file(o.plot, "--plot");
   }
+  const clip::PlannedFlight planned = clip::plan_scene_flight(config);
+  const physics::FlightModel replay =
+      physics::make_flight_model(planned.flight, planned.plan.schedule);
+  const std::int64_t steps = physics::step_count(replay.params.simulation);
+  if (!o.trajectory.empty()) io::check_trajectory_samples(steps, o.stride, "--trajectory");
+  const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
+  if (!o.allow_misses) check_misses(planned.path, report);
+  io::OutputSet outputs;
+  io::write_control_schedule(outputs.staged(o.out), planned.plan.schedule, config.flight.stroke);
+  if (!o.trajectory.empty())
+    io::write_trajectory(outputs.staged(o.trajectory), physics::record_flight(replay, o.stride));
+  if (!o.plot.empty()) {
+    io::write_plot(io::plan_figure(planned.path, planned.plan.reference,
+                                   physics::record_flight(replay, io::plot_stride(steps)),
+                                   1.0 / planned.flight.stroke.frequency_hz),
+                   outputs.staged(o.plot));
+  }
+  outputs.commit();
   const nlohmann::ordered_json j = report_json(planned.path, planned, report);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -113,6 +136,10 @@ void register_plan(CLI::App& app, CommandAction& action) {
   c->add_option("--out", o->out, "Write the control schedule here (CSV)")->required();
   c->add_option("--trajectory", o->trajectory,
                 "Also write the planned flight's trajectory (.csv or .json, as simulate --out)");
+  c->add_option("--stride", o->stride, "Write every Nth RK4 step to --trajectory (default 1: all)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
+  c->add_flag("--allow-misses", o->allow_misses,
+              "Write the plan even when it misses a waypoint by more than 5 cm");
   c->add_flag("--json", o->json, "Print the report as JSON to stdout");
   c->add_option("--plot", o->plot,
                 "Draw the path, waypoints, flown trajectory and bank over time (.png or .svg)");

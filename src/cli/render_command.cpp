@@ -1,4 +1,4 @@
-// papilio render: the flight as a PNG sequence.
+// papilio render: a scene's clip as PNG or EXR frames, or one video file.
 #include <iostream>
 #include <memory>
 #include <regex>
@@ -6,8 +6,8 @@
 #include "base/input_error.h"
 #include "cli/app.h"
 #include "cli/commands.h"
-#include "cli/flight_setup.h"
-#include "cli/render_job.h"
+#include "clip/flight.h"
+#include "clip/render_clip.h"
 #include "cli/scene_options.h"
 
 namespace papilio::cli {
@@ -34,17 +34,17 @@ void add_size_overrides(const std::string& size, SceneOptions& scene) {
   scene.flags.push_back({"render.height_px", m[2], false, "--size " + size + " (height)"});
 }
 
-SidecarMode sidecar_mode(const RenderCommandOptions& o) {
-  if (!o.sidecar_given) return SidecarMode::none;
-  if (o.sidecar.empty() || o.sidecar == "frame") return SidecarMode::per_frame;
-  if (o.sidecar == "clip") return SidecarMode::clip;
+clip::SidecarMode sidecar_mode(const RenderCommandOptions& o) {
+  if (!o.sidecar_given) return clip::SidecarMode::none;
+  if (o.sidecar.empty() || o.sidecar == "frame") return clip::SidecarMode::per_frame;
+  if (o.sidecar == "clip") return clip::SidecarMode::clip;
   throw InputError("--sidecar '" + o.sidecar +
                    "': allowed are frame (one JSON per frame, the default) or clip (one JSON)");
 }
 
 int run_render(RenderCommandOptions o, const CommonOptions& common) {
   if (!o.size.empty()) add_size_overrides(o.size, o.scene);
-  RenderJobOptions job;
+  clip::RenderOptions job;
   job.scene = load_scene(o.scene);
   job.controls_file = o.controls;
   if (o.frames_given) job.frames = o.frames;  // "" is an error, not the whole clip
@@ -55,12 +55,12 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   job.no_overwrite = o.no_overwrite;
   job.placeholders = o.placeholders;
   // One clip file from a process that renders only some frames would hold only those.
-  if (job.sidecar == SidecarMode::clip && (job.no_overwrite || job.placeholders)) {
+  if (job.sidecar == clip::SidecarMode::clip && (job.no_overwrite || job.placeholders)) {
     throw InputError(
         "--sidecar clip writes one file for the whole run, so it cannot be shared with "
         "--no-overwrite or --placeholders; use --sidecar frame (one JSON beside each PNG)");
   }
-  const RenderJobResult r = run_render_job(job);
+  const clip::RenderResult r = clip::render_clip(job);
   if (r.interrupted) {
     std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
     return exit_code_for_stop();
@@ -72,7 +72,7 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
 
 void register_render(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RenderCommandOptions>();
-  CLI::App* c = app.add_subcommand("render", "Render the flight to a PNG sequence (headless GL)");
+  CLI::App* c = app.add_subcommand("render", "Render the flight to PNG or EXR frames, or a video (headless GL)");
   SceneOptions& s = o->scene;
   add_scene_options(*c, s);
   add_controls_option(*c, o->controls);
@@ -98,7 +98,7 @@ void register_render(CLI::App& app, CommandAction& action) {
                "No sky or ground; straight alpha for compositing");
   c->add_option("--gl", o->gl, "GL backend: osmesa (default) or egl");
   c->add_option("--threads", o->threads, "PNG encode threads, 1 to 256 (default: one per core)")
-      ->check(CLI::Range(0u, 256u));
+      ->check(CLI::Range(1u, 256u));
   c->add_flag("--no-overwrite", o->no_overwrite,
               "Skip frames whose file exists (finished, or claimed by another process)");
   c->add_flag(

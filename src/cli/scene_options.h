@@ -47,6 +47,12 @@ inline CLI::Option* add_key_flag(CLI::App& command, SceneOptions& o, const std::
       flag, [&o, flag, key](std::int64_t) { o.flags.push_back({key, "true", false, flag}); }, help);
 }
 
+inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls_file) {
+  return command.add_option("--controls", controls_file,
+                            "Replay a control schedule (CSV from `papilio plan`, "
+                            "docs/planner.md \"Control schedules\")");
+}
+
 inline io::SceneConfig load_scene(const SceneOptions& o) {
   std::optional<std::filesystem::path> file;
   if (!o.scene_file.empty()) file = o.scene_file;

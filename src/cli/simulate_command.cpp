@@ -8,23 +8,20 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "cli/figures.h"
-#include "cli/flight_setup.h"
+#include "io/plot/figures.h"
+#include "clip/flight.h"
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
-#include "io/file/output_folder.h"
+#include "io/file/output_file.h"
 #include "io/plot/gnuplot_writer.h"
-#include "cli/cast_setup.h"
+#include "clip/cast.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
 
 namespace papilio::cli {
 namespace {
-
-// 5 million rows: about 800 MB of CSV.
-constexpr double kMaxTrajectorySamples = 5e6;
 
 struct SimulateOptions {
   SceneOptions scene;
@@ -36,13 +33,10 @@ struct SimulateOptions {
 };
 
 // The paper's Fig. 4 of this flight: about 20,000 samples at most, evenly spaced.
-void plot_flight(const physics::FlightModel& model, const std::string& plot) {
-  constexpr std::int64_t kMaxPlotSamples = 20000;
-  const std::int64_t steps = physics::step_count(model.params.simulation);
-  const std::int64_t stride = std::max<std::int64_t>(1, (steps + kMaxPlotSamples - 1) / kMaxPlotSamples);
-  io::prepare_output_folder(io::folder_of(plot));
-  io::write_plot(trajectory_figure(physics::record_flight(model, stride),
-                                   1.0 / model.params.stroke.frequency_hz),
+void plot_flight(const physics::FlightModel& model, const std::filesystem::path& plot) {
+  const std::int64_t stride = io::plot_stride(physics::step_count(model.params.simulation));
+  io::write_plot(io::trajectory_figure(physics::record_flight(model, stride),
+                                       1.0 / model.params.stroke.frequency_hz),
                  plot);
 }
 
@@ -52,9 +46,9 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
                      ": simulate reports the flock; --controls, --out and --plot fly "
                      "one butterfly so far (set flock.count = 0)");
-  check_flock_size(config, 0, config.flight.simulation.duration_s);
+  clip::check_flock_size(config, 0, config.flight.simulation.duration_s);
   std::vector<physics::FlockMember> members =
-      physics::make_flock(scene_flight_params(config), config.flock);
+      physics::make_flock(clip::scene_flight_params(config), config.flock);
   const physics::FlockTrim trim = physics::trim_flock(members, config.flock);
   const std::vector<physics::FlightSummary> runs = physics::summarize_flock(members);
   double slowest = 1e300, fastest = -1e300, mean = 0, worst_climb = 0;
@@ -94,15 +88,15 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
 }
 
 // Instances, or a flock on a [path] or kept apart: every member trimmed or
-// planned (cli/cast_setup.h) and flown.
+// planned (clip/cast.h) and flown.
 int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
   if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
-    throw InputError(cast_text(config) +
+    throw InputError(clip::cast_text(config) +
                      ": simulate reports the group; --controls, --out and --plot fly one "
                      "butterfly so far");
-  std::optional<CastSetup> setup;
-  check_flock_size(config, 0, clip_flight(config, "", &setup).params.simulation.duration_s);
-  const CastFlights cast = fly_cast(config, setup);
+  std::optional<clip::CastSetup> setup;
+  clip::check_flock_size(config, 0, clip::clip_flight(config, "", nullptr, &setup).params.simulation.duration_s);
+  const clip::CastFlights cast = clip::fly_cast(config, setup);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
     runs[k] = physics::summarize_flight(cast.flights[k], cast.members[k].start);
@@ -153,36 +147,38 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
 
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
-  check_cast_choice(config);
+  clip::check_cast_choice(config);
   if (!config.instances.empty() ||
       (config.flock.count > 0 && (config.path || config.flock.separation_m > 0)))
     return run_group(config, o);
   if (config.flock.count > 0) return run_flock(config, o);
-  if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
-  const physics::FlightModel model = flight_for(config, o.controls);
-  physics::FlightSummary s;
+  // Every output checked before the flight; written all or none.
+  if (!o.plot.empty()) {
+    io::check_plot_path(o.plot, "--plot");
+    io::check_output_file(o.plot, "--plot");
+  }
   if (!o.out.empty()) {
-    io::trajectory_format_for(o.out);  // reject a bad extension before the run
+    io::trajectory_format_for(o.out);
+    io::check_output_file(o.out, "--out");
+  }
+  const physics::FlightModel model = clip::flight_for(config, o.controls);
+  physics::FlightSummary s;
+  io::OutputSet outputs;
+  std::size_t samples_written = 0;
+  if (!o.out.empty()) {
     // Every recorded sample is held in memory and written: bound them before the run.
-    const double samples = static_cast<double>(physics::step_count(model.params.simulation)) /
-                           static_cast<double>(o.stride);
-    if (samples > kMaxTrajectorySamples) {
-      throw InputError("--out would hold " + std::to_string(static_cast<std::int64_t>(samples)) +
-                       " samples; at most " +
-                       std::to_string(static_cast<std::int64_t>(kMaxTrajectorySamples)) +
-                       ": write every Nth step with --stride N");
-    }
+    io::check_trajectory_samples(physics::step_count(model.params.simulation), o.stride, "--out");
     physics::RecordedFlight run = physics::record_and_summarize_flight(model, o.stride);
-    io::prepare_output_folder(io::folder_of(o.out));
-    io::write_trajectory(o.out, run.samples);
-    if (!common.quiet)
-      std::cerr << "papilio: wrote " << run.samples.size() << " samples to " << o.out << "\n";
+    io::write_trajectory(outputs.staged(o.out), run.samples);
+    samples_written = run.samples.size();
     s = run.summary;
   } else {
     s = physics::summarize_flight(model);
   }
-  // Last: every other output is checked and written by now.
-  if (!o.plot.empty()) plot_flight(model, o.plot);
+  if (!o.plot.empty()) plot_flight(model, outputs.staged(o.plot));
+  outputs.commit();
+  if (!o.out.empty() && !common.quiet)
+    std::cerr << "papilio: wrote " << samples_written << " samples to " << o.out << "\n";
   if (o.summary) {
     std::cout << summary_json(s).dump(2) << "\n";
   } else if (o.out.empty()) {

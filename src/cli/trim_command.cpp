@@ -5,7 +5,7 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "cli/flight_setup.h"
+#include "clip/flight.h"
 #include "cli/scene_options.h"
 #include "physics/trim.h"
 
@@ -23,7 +23,7 @@ int run_trim(const TrimCommandOptions& o, const CommonOptions&) {
   if (!(o.search.phi_min_deg < o.search.phi_max_deg) || o.search.phi_min_deg < -90 ||
       o.search.phi_max_deg > 90)
     throw InputError("--min-deg and --max-deg must satisfy -90 <= min < max <= 90");
-  const physics::TrimResult r = physics::trim_phi_up(scene_flight_params(config), o.search);
+  const physics::TrimResult r = physics::trim_phi_up(clip::scene_flight_params(config), o.search);
   if (!r.found) throw InputError("trim: " + r.message);
   const double phi_down_deg = physics::rad_to_deg(config.flight.stroke.phi_down_rad);
   if (o.json) {

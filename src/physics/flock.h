@@ -1,5 +1,5 @@
 #pragma once
-// Group flight (MODEL.md §8, README "Flocks"): `count` butterflies made from
+// Group flight (MODEL.md §8, docs/flocks.md): `count` butterflies made from
 // the scene's one with seeded variation, the way DCC users randomize an
 // instanced flock so it does not flap in sync. Each is still the paper's
 // equations with its own parameters: a geometric size (wing length and width
@@ -46,7 +46,7 @@ std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams&
 
 // The butterflies at the nodes of a 3 x 3 grid over the flock's size and
 // frequency ranges (one node along a range that is a point), phase 0: the
-// trims' grid, and what a flock on one path is timed by (cli/cast_setup.h).
+// trims' grid, and what a flock on one path is timed by (clip/cast.h).
 std::vector<FlightParams> flock_grid_params(const FlightParams& base, const FlockParams& flock);
 
 // The frequency range the flock draws from: its own, or the base's ± 5 %.

@@ -1,5 +1,5 @@
 #pragma once
-// Planning a group (MODEL.md §8 "group flight", README "Flocks"): every member
+// Planning a group (MODEL.md §8 "group flight", docs/flocks.md): every member
 // with a path is planned as plan_flight plans one butterfly; members without
 // one fly their own cruise. Then they are kept apart, in order: member k is
 // checked against every member before it, and where it comes closer than the

@@ -1,6 +1,6 @@
 #pragma once
-// The reference for a guide (a DCC tool's timed keys, README "Direct the
-// flight"): where the guide is at each time, averaged over one wing beat, as
+// The reference for a guide (a DCC tool's timed keys, docs/planner.md, "A guide
+// from a DCC tool"): where the guide is at each time, averaged over one wing beat, as
 // the planner tracks beat means. A guide keyed from a real flight carries the
 // body's in-beat swing; the average is the flight's own beat-mean path, and a
 // smooth guide is hardly changed by it. Infeasible guides are InputError naming

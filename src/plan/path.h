@@ -1,5 +1,5 @@
 #pragma once
-// A path to fly (the scene's [path], README "Direct the flight"): waypoints with
+// A path to fly (the scene's [path], docs/planner.md): waypoints with
 // optional timing, speed and hover, or a guide's timed keys. Plain data; the
 // planner reads it.
 
@@ -18,7 +18,7 @@ struct Waypoint {
   double hover_s = 0;               // hold here this long (the last one: a landing spot)
 };
 
-// A guide: where to be when, as a DCC tool keys it (README "Direct the flight").
+// A guide: where to be when, as a DCC tool keys it (docs/planner.md).
 struct GuideKey {
   double t_s = 0;
   glm::dvec3 position_m{0.0};

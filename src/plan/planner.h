@@ -1,5 +1,5 @@
 #pragma once
-// The flight planner (MODEL.md §8, README "Direct the flight"): chooses one
+// The flight planner (MODEL.md §8, docs/planner.md): chooses one
 // (φ_up, φ_down, β) per wing beat so that the model's own motion follows the
 // reference path. It only chooses controls: the flight is what §1-6 and the 3D
 // extension integrate for them, and replaying the schedule gives the same numbers.

@@ -1,5 +1,5 @@
 #pragma once
-// Keeping a group apart (README "Flocks"): no two body centres closer than a
+// Keeping a group apart (docs/flocks.md): no two body centres closer than a
 // set distance at any time. A flight is sampled every ~1 ms (a body at 2 m/s
 // moves 2 mm between samples); each 0.1 s window keeps the box its samples
 // span, so two flights are compared sample by sample only where their boxes

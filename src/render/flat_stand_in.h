@@ -4,7 +4,7 @@
 // UVs and normals of the mesh's own affine fit. The texture's alpha then cuts
 // the quad to the same outline. llvmpipe's 4x MSAA pays per triangle touched,
 // and a wing is ~200 thin slivers: a flock's distant wings drawn as quads
-// cost a third as much (README "Flocks").
+// cost a third as much (docs/flocks.md).
 //
 // Made only when it is exact: every vertex within 1e-3 of the plane (of the
 // outline's size), UVs within 1e-3 and normals within 1e-2 of the fit, and

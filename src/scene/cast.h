@@ -1,5 +1,5 @@
 #pragma once
-// The butterflies a clip shows (README "Flocks"): one, or a flock's members,
+// The butterflies a clip shows (docs/flocks.md): one, or a flock's members,
 // each with its own baked track, size and tint, and the track the cameras
 // follow: the one butterfly's own, or the flock's mean.
 

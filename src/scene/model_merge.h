@@ -1,5 +1,5 @@
 #pragma once
-// Several butterflies' models in one (README "Flocks": an instance may bring
+// Several butterflies' models in one (docs/flocks.md: an instance may bring
 // its own model file): the renderer uploads one model, and each butterfly
 // draws its own range of its nodes.
 

@@ -1,6 +1,6 @@
 #pragma once
-// The planform of the model's own wings (MODEL.md §8 "Planform", README
-// "Your own wings"): with the wings level (the rest pose, θ = 0), each wing's
+// The planform of the model's own wings (MODEL.md §8 "Planform",
+// docs/cameras-and-look.md "Your own wings"): with the wings level (the rest pose, θ = 0), each wing's
 // triangles, kept where the texture's alpha passes the material's cut as the
 // renderer keeps them, are projected onto the wing plane (world y = 0) and
 // measured along the span from the hinge: c(x_s) is the wing's extent along

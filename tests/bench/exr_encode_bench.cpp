@@ -1,11 +1,11 @@
 // The EXR encoder alone: how many 720p frames with every pass OpenEXR can
 // write a second on this machine's cores, with no rendering at all. It is
 // the ceiling of `papilio render --output f_####.exr` with every pass: the
-// renderer's own cost only lowers it (README "Performance"). Not a test: it
+// renderer's own cost only lowers it (docs/performance.md). Not a test: it
 // prints figures and is never run by ctest.
 //
 // One real frame (the default scene's frame 120, rendered once through
-// cli::run_render_job) is read back with OpenEXR and encoded again, over
+// clip::render_clip) is read back with OpenEXR and encoded again, over
 // and over, by 1 and by N threads at once (each thread its own frames, as
 // the encode pool does), in memory: no disk in the figure.
 //
@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/render_job.h"
+#include "clip/render_clip.h"
 #include "io/exr/exr_encoder.h"
 #include "io/scene/scene_file.h"
 #include "support/read_exr.h"
@@ -33,7 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path render_one_frame(const fs::path& dir) {
-  papilio::cli::RenderJobOptions job;
+  papilio::clip::RenderOptions job;
   job.scene = papilio::io::load_scene(std::nullopt);
   job.scene.render.width_px = 1280;
   job.scene.render.height_px = 720;
@@ -42,7 +42,7 @@ fs::path render_one_frame(const fs::path& dir) {
   job.scene.render.passes = papilio::io::RenderPasses{.beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
   job.frames = "120";
   job.quiet = true;
-  papilio::cli::run_render_job(job);
+  papilio::clip::render_clip(job);
   return dir / "f_0120.exr";
 }
 

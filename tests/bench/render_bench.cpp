@@ -1,5 +1,5 @@
 // End-to-end render throughput and peak memory: the default scene through
-// cli::run_render_job (bake -> GL draw -> readback -> PNG encode pool -> files),
+// clip::render_clip (bake -> GL draw -> readback -> PNG encode pool -> files),
 // exactly what `papilio render` does. Not a test: it prints figures and is
 // never run by ctest.
 //
@@ -9,7 +9,7 @@
 //
 // Each run happens in a fresh child process (fork before any GL or thread is
 // made), so its peak resident memory (VmHWM, /proc/self/status) is that run's
-// alone, like one `papilio render` invocation. fps = frames / run_render_job's
+// alone, like one `papilio render` invocation. fps = frames / render_clip's
 // own wall time (it includes loading the model, baking the track and creating
 // the GL context: a few tens of ms). The figures printed are medians over the
 // repetitions; min and max are shown beside them.
@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/render_job.h"
+#include "clip/render_clip.h"
 #include "io/scene/scene_file.h"
 
 namespace {
@@ -55,7 +55,7 @@ struct Case {
 
 struct Figures {
   bool ok = false;
-  double fps = 0;            // frames / wall seconds of run_render_job
+  double fps = 0;            // frames / wall seconds of render_clip
   double cpu_ms_per_frame = 0;  // process CPU time (all threads) / frames
   double peak_mb = 0;        // VmHWM, MiB
   long long frames = 0;
@@ -86,7 +86,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
                        ("papilio_render_bench_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  papilio::cli::RenderJobOptions job;
+  papilio::clip::RenderOptions job;
   job.scene = papilio::io::load_scene(std::nullopt);
   job.scene.render.width_px = c.width;
   job.scene.render.height_px = c.height;
@@ -100,7 +100,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.quiet = true;
   job.encode_threads = encode_threads;
   const double cpu0 = process_cpu_seconds();
-  const papilio::cli::RenderJobResult r = papilio::cli::run_render_job(job);
+  const papilio::clip::RenderResult r = papilio::clip::render_clip(job);
   const double cpu = process_cpu_seconds() - cpu0;
   Figures f;
   f.frames = r.frames_written;
@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
     }
   }
   const char* lp = std::getenv("LP_NUM_THREADS");
-  std::printf("papilio_render_bench: default scene through cli::run_render_job, gl %s, "
+  std::printf("papilio_render_bench: default scene through clip::render_clip, gl %s, "
               "LP_NUM_THREADS=%s, encode threads %s, %ld cores; medians over %d runs, "
               "each in a fresh process\n",
               gl.c_str(), lp ? lp : "(unset)",

@@ -1,4 +1,4 @@
-// A group on paths keeps apart on every rendered frame (README "Flocks"):
+// A group on paths keeps apart on every rendered frame (docs/flocks.md):
 // measured on the --sidecar's body transforms, the frames the render shows.
 #include <cmath>
 #include <fstream>

@@ -238,7 +238,7 @@ TEST(AnalyzeCommand, TheMeshPlanformStandsBesideThePapersShapes) {
   EXPECT_GT(std::abs(phi - 12.77), 1.0) << phi;
 }
 
-// README "Your own wings"'s worked scene: the mesh planform at its trimmed
+// docs/cameras-and-look.md's worked scene: the mesh planform at its trimmed
 // tilt flies level ("level": MODEL.md §7, within 1 cm/s over 10-20 s).
 TEST(SimulateCommand, TheWorkedOwnWingsSceneFliesLevel) {
   const CommandResult r = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR
@@ -301,7 +301,7 @@ TEST(SimulateCommand, AGroupOnPathsReportsEachMemberAndTheClosestPair) {
   EXPECT_EQ(j["bent"], 0);
 }
 
-// README "Flocks"' worked group scenes fly and keep apart.
+// docs/flocks.md' worked group scenes fly and keep apart.
 TEST(SimulateCommand, TheWorkedGroupScenesKeepApart) {
   for (const std::string scene : {"flock_path.toml", "crossing.toml"}) {
     const CommandResult r =
@@ -312,7 +312,7 @@ TEST(SimulateCommand, TheWorkedGroupScenesKeepApart) {
   }
 }
 
-// README "Wind"'s worked scene flies, its series found beside it.
+// docs/wind.md's worked scene flies, its series found beside it.
 TEST(SimulateCommand, TheWorkedWindySceneFlies) {
   const CommandResult windy = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR
                                           "/docs/scenes/windy.toml");

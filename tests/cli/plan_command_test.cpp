@@ -1,5 +1,6 @@
 // papilio plan from the outside: the schedule it writes replays to its own
 // trajectory exactly, its JSON report, and its exit-2 cases.
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -133,6 +134,91 @@ TEST(PlanCommand, ExportOfASceneWithAPathPlansItFirst) {
                   " --format gltf --fps 10 --out " + (dir / "flight.gltf").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "flight.gltf"));
+}
+
+// A zig-zag 2 cm wide with waypoints 1 cm apart: no flight of the model can
+// pass within 5 cm of each (the probe's case missed by up to 58 cm).
+std::string zigzag_scene(int waypoints) {
+  std::ostringstream s;
+  for (int k = 1; k <= waypoints; ++k)
+    s << "[[path.waypoint]]\nposition_m = [" << (k % 2 ? 0.02 : 0.0) << ", 0.0, " << 1.0 + 0.01 * k
+      << "]\n";
+  return s.str();
+}
+
+TEST(PlanCommand, AMissedWaypointIsExitTwoUnlessAllowed) {
+  const fs::path dir = fresh_folder("cli", "plan_misses");
+  std::ofstream(dir / "zigzag.toml") << zigzag_scene(40);
+  const std::string plan = "plan --scene " + (dir / "zigzag.toml").string() + " --out " +
+                           (dir / "c.csv").string() + " --trajectory " + (dir / "t.csv").string();
+  const CommandResult refused = run_papilio(plan);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("waypoint "), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--allow-misses"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  EXPECT_FALSE(fs::exists(dir / "t.csv"));
+  const CommandResult allowed = run_papilio(plan + " --allow-misses --json");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.err;
+  double worst_m = 0;
+  const auto report = nlohmann::json::parse(allowed.out);
+  for (const auto& w : report["waypoints"])
+    worst_m = std::max(worst_m, w["miss_m"].get<double>());
+  EXPECT_GT(worst_m, 0.05);
+  EXPECT_TRUE(fs::exists(dir / "c.csv"));
+  EXPECT_TRUE(fs::exists(dir / "t.csv"));
+}
+
+TEST(PlanCommand, EveryOutputIsCheckedBeforePlanningAndWrittenAllOrNone) {
+  const fs::path dir = fresh_folder("cli", "plan_outputs");
+  std::ofstream(dir / "scene.toml") << kHoverScene;
+  fs::create_directories(dir / "p.png");
+  fs::create_directories(dir / "t.csv");
+  const std::string scene = "plan --scene " + (dir / "scene.toml").string();
+  struct Case {
+    std::string args, says;
+  } cases[] = {
+      {" --out " + (dir / "c.csv").string() + " --plot " + (dir / "p.png").string(), "--plot"},
+      {" --out " + (dir / "c.csv").string() + " --trajectory " + (dir / "t.csv").string(),
+       "--trajectory"},
+      {" --out " + (dir / "t.csv").string(), "--out"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run_papilio(scene + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("is an existing folder"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("planned"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "c.csv")) << c.args;
+  }
+  // No temporary file is left beside any output.
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+}
+
+TEST(PlanCommand, ATrajectoryIsBoundedAndThinnedByStride) {
+  const fs::path dir = fresh_folder("cli", "plan_stride");
+  std::ofstream(dir / "scene.toml") << kHoverScene;
+  // A flight of about 6 s at 12,000 steps a second is ~72,000 samples.
+  const std::string plan = "plan --scene " + (dir / "scene.toml").string() + " --out " +
+                           (dir / "c.csv").string() + " --trajectory " + (dir / "t.csv").string();
+  const CommandResult all = run_papilio(plan + " --quiet");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const std::string every = file_text(dir / "t.csv");
+  const CommandResult thinned = run_papilio(plan + " --quiet --stride 100");
+  ASSERT_EQ(thinned.exit_code, 0) << thinned.err;
+  const std::string hundredth = file_text(dir / "t.csv");
+  const auto lines = [](const std::string& text) {
+    return static_cast<double>(std::count(text.begin(), text.end(), '\n'));
+  };
+  EXPECT_NEAR(lines(every) / lines(hundredth), 100.0, 2.0);
+  // At a microsecond a step the same flight is ~6 million samples: refused,
+  // with nothing written.
+  const CommandResult refused = run_papilio(
+      "plan --scene " + (dir / "scene.toml").string() + " --set simulation.time_step_s=1e-6" +
+      " --out " + (dir / "c2.csv").string() + " --trajectory " + (dir / "t2.csv").string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("--stride"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "c2.csv"));
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
-// --plot (README "Plots"): Fig. 3, Fig. 4, the planform and a planned
+// --plot (docs/plots.md): Fig. 3, Fig. 4, the planform and a planned
 // flight drawn by gnuplot, through the real binary; the figures' data
-// checked where it is built (cli/figures.h).
+// checked where it is built (io/plot/figures.h).
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
-#include "cli/figures.h"
+#include "io/plot/figures.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -98,7 +98,7 @@ TEST(Figures, Fig3HasBothForcesPerSpeedAndStrokeInMillinewtons) {
   for (double vz : {0.0, 2.0})
     for (bool up : {true, false})
       for (int i = 0; i < 3; ++i) points.push_back({vz, up, 0.1 * i, 0.001 * (i + 1), -0.002});
-  const io::PlotFigure f = cli::forces_figure(points);
+  const io::PlotFigure f = io::forces_figure(points);
   ASSERT_EQ(f.panels.size(), 2u);
   ASSERT_EQ(f.panels[0].series.size(), 4u);
   const io::PlotSeries& first = f.panels[0].series[0];
@@ -121,7 +121,7 @@ TEST(Figures, Fig4IsHeightAgainstDistanceWithTheBeatMean) {
     s.state.y_m = 0.01 * std::sin(2 * 3.14159265358979 * 10 * s.t_s);  // a 10 Hz bob
     samples.push_back(s);
   }
-  const io::PlotFigure f = cli::trajectory_figure(samples, 0.1);
+  const io::PlotFigure f = io::trajectory_figure(samples, 0.1);
   ASSERT_EQ(f.panels.size(), 1u);
   ASSERT_EQ(f.panels[0].series.size(), 2u);
   EXPECT_EQ(f.panels[0].series[0].x.size(), 101u);

@@ -115,6 +115,23 @@ TEST(SignalsGLTest, SigtermStopsTheRenderWithExit143) {
   expect_only_whole_frames(dir);
 }
 
+// SIGHUP (an ssh session dropping) is a stop like SIGTERM: exit 129, and a
+// video stopped so is a shorter clip with no temporary file beside it.
+TEST(SignalsGLTest, SighupStopsARenderLikeSigtermWithExit129) {
+  const fs::path dir = fresh_folder("signals", "sighup");
+  const Stopped s = render_and_signal(dir, SIGHUP);
+  EXPECT_EQ(s.exit_code, 129);
+  EXPECT_LT(s.seconds_to_exit, 10.0);
+  expect_only_whole_frames(dir);
+  const fs::path video_dir = fresh_folder("signals", "sighup_video");
+  const Stopped v = run_and_signal(
+      video_dir, {"render", "--quiet", "--size", "320x180", "--output", "h.mp4"}, SIGHUP,
+      std::chrono::milliseconds(1500));
+  EXPECT_EQ(v.exit_code, 129);
+  for (const auto& e : fs::directory_iterator(video_dir))
+    EXPECT_EQ(e.path().filename().string(), "h.mp4") << "left behind";
+}
+
 std::vector<std::string> names_in(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::recursive_directory_iterator(dir))

@@ -14,7 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "anim/bake.h"
-#include "cli/clip_setup.h"
+#include "clip/clip.h"
 #include "io/model/model_binding.h"
 #include "io/model/model_import.h"
 #include "io/scene/scene_file.h"
@@ -55,10 +55,10 @@ inline ExpectedExport expected_export(const std::vector<std::string>& overrides,
                                       std::int64_t first, std::int64_t last) {
   ExpectedExport e;
   e.scene = io::load_scene(std::nullopt, overrides);
-  const auto model_file = cli::model_path(e.scene);
+  const auto model_file = clip::model_path(e.scene);
   e.model = io::load_model(model_file);
   e.binding = io::bind_model_nodes(e.model, "body", "wing_left", "wing_right", model_file.string());
-  // The cameras frame the model's wingspan, as cli::frame_settings sets it.
+  // The cameras frame the model's wingspan, as clip::frame_settings sets it.
   e.scene.frame.camera.subject_span_m = scene::wingspan_m(e.model, e.binding);
   anim::BakeOptions bake;
   bake.fps = fps;

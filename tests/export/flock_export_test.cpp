@@ -1,6 +1,6 @@
-// papilio export of a flock (README "Flocks"): every butterfly its own node
+// papilio export of a flock (docs/flocks.md): every butterfly its own node
 // tree in one glTF, its own .chan, each placed exactly as the renderer draws
-// it (cli::bake_cast and scene::butterfly_node_transforms, to 1e-5).
+// it (clip::bake_cast and scene::butterfly_node_transforms, to 1e-5).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <assimp/Importer.hpp>
 
-#include "cli/cast_setup.h"
+#include "clip/cast.h"
 #include "export/export_test_support.h"
 #include "io/export/chan_writer.h"
 #include "scene/frame_builder.h"
@@ -33,7 +33,7 @@ struct ExpectedFlock {
     bake.fps = 60;
     bake.first_frame = 0;
     bake.last_frame = 60;
-    cast = cli::bake_cast(e.scene, cli::clip_flight(e.scene, ""), bake);
+    cast = clip::bake_cast(e.scene, clip::clip_flight(e.scene, ""), bake);
   }
   glm::dmat4 node_world(int member, int node, std::size_t k) const {
     const scene::CastMember& m = cast.members[static_cast<std::size_t>(member)];

@@ -15,9 +15,9 @@ foreach(entry ${papilio_fuzz_targets})
   list(GET entry 0 name)
   list(GET entry 1 lib)
   set(sources ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cpp)
-  # The --frames parser lives in cli/, whose library links everything: build just its file.
+  # The --frames parser lives in clip/, whose library links everything: build just its file.
   if(name STREQUAL "frame_list")
-    list(APPEND sources ${PAPILIO_SOURCE_DIR}/src/cli/frame_range.cpp)
+    list(APPEND sources ${PAPILIO_SOURCE_DIR}/src/clip/frame_range.cpp)
   endif()
   add_executable(papilio_fuzz_${name}_replay ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
   target_link_libraries(papilio_fuzz_${name}_replay PRIVATE ${lib} papilio_options)

@@ -210,7 +210,7 @@ std::string describe(const char* what, const Silhouette& s) {
          std::to_string(s.x_px) + ", " + std::to_string(s.y_px) + ")";
 }
 
-// Frame settings exactly as run_render_job makes them, but transparent and without a trail.
+// Frame settings exactly as render_clip makes them, but transparent and without a trail.
 scene::FrameSettings transparent_settings(const io::SceneConfig& sc, int width, int height) {
   scene::FrameSettings f = sc.frame;
   f.environment.transparent = true;

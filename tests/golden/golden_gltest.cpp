@@ -1,6 +1,6 @@
 // Golden-image tests (DESIGN.md "Golden-image tests"): small frames rendered
 // through the path users take (a scene + `--set`-style overrides into
-// cli::run_render_job, which writes the PNG), compared with the PNGs committed
+// clip::render_clip, which writes the PNG), compared with the PNGs committed
 // in tests/golden/. Exact bytes first; otherwise pixels within the tolerance of
 // golden_image.h (max channel diff <= 8, <= 0.5 % of pixels off by > 2), and
 // both figures are printed on every mismatch.
@@ -23,7 +23,7 @@
 #include <iostream>
 #include <optional>
 
-#include "cli/render_job.h"
+#include "clip/render_clip.h"
 #include "golden_image.h"
 #include "io/export/gltf_writer.h"
 #include "io/scene/scene_file.h"
@@ -100,7 +100,7 @@ const GoldenCase& golden_case(const std::string& name) {
   throw std::logic_error("no golden case " + name);
 }
 
-void write_golden_info(const cli::RenderJobResult& r) {
+void write_golden_info(const clip::RenderResult& r) {
   std::ostringstream s;
   s << "# Goldens of tests/golden/golden_gltest.cpp, " << kWidth << "x" << kHeight
     << ", msaa 4, fps 60; frames 6k (t = 0.1 k s) are mid-upstroke (theta = 0, omega max).\n"
@@ -125,7 +125,7 @@ std::string recorded_renderer() {
 }
 
 // Renders one frame of `scene_file` (or the default scene) with the case's
-// overrides through run_render_job, then compares it with (or, in update
+// overrides through render_clip, then compares it with (or, in update
 // mode, stores it as) tests/golden/<name>.png.
 void check_golden(const std::string& name,
                   const std::optional<fs::path>& scene_file = std::nullopt) {
@@ -140,11 +140,11 @@ void check_golden(const std::string& name,
   overrides.push_back("render.fps=60");
   overrides.push_back("render.output=\"" + (out_dir / "frame_####.png").string() + "\"");
 
-  cli::RenderJobOptions job;
+  clip::RenderOptions job;
   job.scene = io::load_scene(scene_file, overrides);
   job.frames = std::to_string(gc.frame) + "-" + std::to_string(gc.frame);
   job.quiet = true;
-  const cli::RenderJobResult r = cli::run_render_job(job);
+  const clip::RenderResult r = clip::render_clip(job);
   ASSERT_EQ(r.frames_written, 1);
   char number[16];
   std::snprintf(number, sizeof number, "%04d", gc.frame);

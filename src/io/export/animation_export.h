@@ -39,7 +39,7 @@ namespace papilio::io {
 inline constexpr const char* kCameraNodeName = "render_camera";
 inline constexpr const char* kAnimationName = "flight";
 
-// One of a flock's butterflies (README "Flocks"): its own copy of the
+// One of a flock's butterflies (docs/flocks.md): its own copy of the
 // model's node tree, every node named NAME_node, under a group node NAME.
 struct ExportedButterfly {
   std::string name;                    // flock_0007

@@ -11,6 +11,7 @@
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
 #include "io/file/number_text.h"
+#include "io/file/output_format.h"
 
 namespace papilio::io {
 namespace {
@@ -40,11 +41,19 @@ std::array<double, 15> row_of(const physics::TrajectorySample& s) {
 
 }  // namespace
 
+void check_trajectory_samples(std::int64_t steps, std::int64_t stride, const std::string& option) {
+  const double samples = static_cast<double>(steps) / static_cast<double>(stride);
+  if (samples > kMaxTrajectorySamples)
+    throw InputError(option + " would hold " + std::to_string(static_cast<std::int64_t>(samples)) +
+                     " samples; at most " +
+                     std::to_string(static_cast<std::int64_t>(kMaxTrajectorySamples)) +
+                     ": write every Nth step with --stride N");
+}
+
 TrajectoryFormat trajectory_format_for(const std::filesystem::path& path) {
-  const std::string ext = lowercase_extension(path);
-  if (ext == ".csv") return TrajectoryFormat::csv;
-  if (ext == ".json") return TrajectoryFormat::json;
-  throw InputError("trajectory file '" + path.string() + "': the extension must be .csv or .json");
+  return output_format_for(path, kTrajectory, "trajectory file") == OutputFormat::json
+             ? TrajectoryFormat::json
+             : TrajectoryFormat::csv;
 }
 
 std::string trajectory_csv(const std::vector<physics::TrajectorySample>& samples) {

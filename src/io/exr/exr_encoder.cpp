@@ -55,7 +55,7 @@ std::vector<std::uint8_t> encode_exr(const ExrFrame& frame, ExrCompression compr
     header.compression() =
         compression == ExrCompression::dwaa ? Imf::DWAA_COMPRESSION : Imf::ZIP_COMPRESSION;
     // zlib's fastest level: the frames are smooth, and the encode pool keeps
-    // pace with the renderer only if compression is cheap (README "Compositing").
+    // pace with the renderer only if compression is cheap (docs/outputs.md).
     header.zipCompressionLevel() = 1;
     Imf::FrameBuffer buffer;
     // A file's channel and its slice must share a type: half channels get

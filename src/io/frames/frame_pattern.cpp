@@ -32,13 +32,21 @@ FramePattern::FramePattern(std::string pattern) : pattern_(std::move(pattern)) {
 
 std::filesystem::path FramePattern::path_for(std::int64_t frame) const {
   if (run_length_ == 0) return pattern_;
+  return path_with_frame_text(frame_text(frame));
+}
+
+std::string FramePattern::frame_text(std::int64_t frame) const {
   // Magnitude via unsigned so INT64_MIN does not overflow.
   const std::uint64_t magnitude = frame < 0 ? 0 - static_cast<std::uint64_t>(frame)
                                             : static_cast<std::uint64_t>(frame);
   std::string digits = std::to_string(magnitude);
   if (digits.size() < run_length_) digits.insert(0, run_length_ - digits.size(), '0');
   if (frame < 0) digits.insert(0, 1, '-');
-  return path_with_frame_text(digits);
+  return digits;
+}
+
+std::filesystem::path FramePattern::path_for_range(std::int64_t first, std::int64_t last) const {
+  return path_with_frame_text(frame_text(first) + "-" + frame_text(last));
 }
 
 std::filesystem::path FramePattern::path_with_frame_text(std::string_view text) const {

@@ -26,6 +26,11 @@ class FramePattern {
   explicit FramePattern(std::string pattern);
 
   std::filesystem::path path_for(std::int64_t frame) const;
+  // One file for frames first..last, as Blender names a movie: the run
+  // becomes "first-last", each padded ("clip_####.mp4" -> "clip_0000-0120.mp4").
+  std::filesystem::path path_for_range(std::int64_t first, std::int64_t last) const;
+  // The run's text for `frame`: zero-padded to the run's length, sign first.
+  std::string frame_text(std::int64_t frame) const;
   // The pattern with its run replaced by `text` (unchanged when it has no run).
   std::filesystem::path path_with_frame_text(std::string_view text) const;
   bool has_frame_number() const { return run_length_ > 0; }

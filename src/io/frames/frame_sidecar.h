@@ -17,7 +17,7 @@
 
 namespace papilio::io {
 
-// One of a flock's butterflies in a frame (README "Flocks").
+// One of a flock's butterflies in a frame (docs/flocks.md).
 struct SidecarButterfly {
   std::string name;  // flock_0007: its node tree's name in an export
   double scale = 1;  // its size, the model's = 1

@@ -11,6 +11,7 @@
 #include "io/file/atomic_file.h"
 #include "io/file/child_process.h"
 #include "io/file/file_names.h"
+#include "io/file/output_format.h"
 #include "io/file/staging.h"
 
 namespace papilio::io {
@@ -72,8 +73,9 @@ const char* style_of(PlotStyle style) {
 
 void check_plot_path(const std::filesystem::path& out, const std::string& option) {
   const std::string ext = lowercase_extension(out);
-  if (ext != ".png" && ext != ".svg")
-    throw InputError(option + " " + out.string() + ": a plot is written as .png or .svg");
+  if (ext.size() < 2 || !output_format_named(ext.substr(1), kPlot))
+    throw InputError(option + " " + out.string() + ": a plot is written as " +
+                     output_format_names(kPlot, "."));
   // The path goes into gnuplot's script as a quoted string: no line breaks.
   for (char c : out.string())
     if (static_cast<unsigned char>(c) < 0x20)

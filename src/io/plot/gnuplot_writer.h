@@ -7,6 +7,7 @@
 // one Debian package with no plotting code of ours to keep, and a child
 // process is stopped with papilio (io/file/child_process.h).
 
+#include <cstdint>
 #include <filesystem>
 
 #include "io/plot/plot_figure.h"
@@ -15,6 +16,13 @@ namespace papilio::io {
 
 // InputError unless `out` ends in .png or .svg (naming the option).
 void check_plot_path(const std::filesystem::path& out, const std::string& option);
+
+// Every how many RK4 steps a plot samples a flight of `steps`: about 20,000
+// samples at most, evenly spaced (a path may last an hour).
+inline std::int64_t plot_stride(std::int64_t steps) {
+  constexpr std::int64_t kMaxPlotSamples = 20000;
+  return steps > kMaxPlotSamples ? (steps + kMaxPlotSamples - 1) / kMaxPlotSamples : 1;
+}
 
 // Draws `figure` into `out` (.png: cairo, .svg). InputError when gnuplot is
 // not installed (naming the package) or the folder cannot be written;

@@ -1,5 +1,5 @@
 #pragma once
-// A figure as plain data (README "Plots"): panels stacked top to bottom, each
+// A figure as plain data (docs/plots.md): panels stacked top to bottom, each
 // with its axes' titles and units and its labelled series, for a plotting
 // program to draw (io/plot/gnuplot_writer.h).
 

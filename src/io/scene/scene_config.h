@@ -14,7 +14,7 @@
 
 namespace papilio::io {
 
-// One [[butterfly_instance]] (README "Flocks"): the scene's butterfly with
+// One [[butterfly_instance]] (docs/flocks.md): the scene's butterfly with
 // its own name, start, heading, stroke phase and, where given, parameters.
 struct ButterflyInstance {
   std::string name;
@@ -30,7 +30,7 @@ struct ButterflyInstance {
 };
 
 // [render]: how frames are made (command-line options override these).
-// render.passes: the layers of an EXR frame (README "Compositing").
+// render.passes: the layers of an EXR frame (docs/outputs.md).
 struct RenderPasses {
   bool beauty = true, depth = false, motion = false, cryptomatte = false;
   bool vector = false;  // Blender's 4-channel Vector: motion from the previous frame and to the next
@@ -49,8 +49,10 @@ struct RenderConfig {
   double pitch_smoothing_s = 0;   // 0: φ switches sharply, as in the physics
   std::string output = "renders/default/frame_####.png";  // .mp4 .webm .mov: one video
   int video_crf = 18;             // H.264 / VP9 constant quality (lower: better, larger)
+  bool video_crf_given = false;   // set by the scene or a flag: refused where nothing takes it
   RenderPasses passes;
   bool exr_dwaa = false;          // render.exr_compression: "zip" (lossless) or "dwaa"
+  bool exr_compression_given = false;
 };
 
 // [model]: which mesh, and which of its nodes the animation drives.
@@ -67,7 +69,7 @@ struct SceneConfig {
   ModelConfig model;
   scene::FrameSettings frame;     // [camera] and [environment]
   std::optional<bool> trail;      // unset: drawn for the side camera only
-  std::optional<plan::PathSpec> path;  // [path]: a flight to plan (README "Direct the flight")
+  std::optional<plan::PathSpec> path;  // [path]: a flight to plan (docs/planner.md)
   // [path] file (and node): a guide, read when the path is planned
   // (io/guide/guide_file.h); relative to source_dir.
   std::string path_guide_file, path_guide_node;

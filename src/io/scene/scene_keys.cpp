@@ -93,7 +93,10 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
   k.push_back(int_key("render.msaa", 0, 32, [](SceneConfig& c, int v) { c.render.msaa = v; }));
   // H.264's scale is 0..51, VP9's 0..63; the video writer checks the codec's own.
   k.push_back(
-      int_key("render.video_crf", 0, 63, [](SceneConfig& c, int v) { c.render.video_crf = v; }));
+      int_key("render.video_crf", 0, 63, [](SceneConfig& c, int v) {
+        c.render.video_crf = v;
+        c.render.video_crf_given = true;
+      }));
   k.push_back(number_key("render.time_scale", "a number in [0.001, 1000]",
                          [](double v) { return v >= 0.001 && v <= 1000; },
                          [](SceneConfig& c, double v) { c.render.time_scale = v; }));
@@ -236,6 +239,7 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                          "\"zip\" (lossless) or \"dwaa\" (lossy beauty, lossless data)",
                          [](SceneConfig& c, const std::string& v) {
                            c.render.exr_dwaa = v == "dwaa";
+                           c.render.exr_compression_given = true;
                            return v == "zip" || v == "dwaa";
                          }));
   k.push_back(string_key("render.tone_curve",
@@ -385,7 +389,7 @@ void add_wind_keys(std::vector<SceneKey>& k) {
                  return true;
                }});
   k.push_back(string_key("air.wind_file",
-                         "a CSV file path (columns t,x,y,z: seconds and m/s; README \"Wind\")",
+                         "a CSV file path (columns t,x,y,z: seconds and m/s; docs/wind.md)",
                          [](SceneConfig& c, const std::string& v) {
                            if (v.empty()) return false;
                            c.wind_file = v;

@@ -1,10 +1,10 @@
-#include "cli/exr_frame.h"
+#include "clip/exr_frame.h"
 
 #include <cmath>
 
 #include "io/exr/cryptomatte.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 const std::string& part_name(const MatteNames& m, scene::ModelPart part) {
@@ -113,4 +113,4 @@ std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompres
   return io::encode_exr(exr, compression);
 }
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

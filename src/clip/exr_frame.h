@@ -1,5 +1,5 @@
 #pragma once
-// One rendered frame as a multi-layer EXR (README "Compositing"): the linear
+// One rendered frame as a multi-layer EXR (docs/outputs.md): the linear
 // premultiplied beauty R,G,B,A (half), Z (camera distance in metres, float),
 // motion.u, motion.v (pixels to the next frame, x right, y up; half),
 // Vector.X..W (Blender's: pixels from the previous frame, then to the next;
@@ -17,7 +17,7 @@
 #include "render/renderer.h"
 #include "scene/draw_list.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 // The matte names: the bound nodes' names (as a DCC shows them) and "ground".
 // A flock's butterflies each have their own: "flock_0007/" before the node's name.
@@ -45,4 +45,4 @@ render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
 
 std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& frame, io::ExrCompression compression);
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

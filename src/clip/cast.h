@@ -1,5 +1,5 @@
 #pragma once
-// What a clip shows (README "Flocks"): the scene's one butterfly, flown as
+// What a clip shows (docs/flocks.md): the scene's one butterfly, flown as
 // flight_for() says, or its [flock], each member made, trimmed for level
 // flight and baked on every core (physics/flock.h, scene/cast.h).
 
@@ -9,17 +9,21 @@
 #include <vector>
 
 #include "anim/bake.h"
+#include "clip/bound_model.h"
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
 #include "plan/group_planner.h"
 #include "scene/cast.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 // How many butterflies the scene places: its [[butterfly_instance]] tables,
 // or flock.count; 0 for the one butterfly. cast_text names them for messages.
 int cast_count(const io::SceneConfig& scene);
 std::string cast_text(const io::SceneConfig& scene);
+
+// A flock member's name: flock_0007 (node, .chan file and matte names).
+std::string flock_member_name(std::size_t k);
 
 // InputError when the scene has both a [flock] and [[butterfly_instance]] tables.
 void check_cast_choice(const io::SceneConfig& scene);
@@ -27,13 +31,14 @@ void check_cast_choice(const io::SceneConfig& scene);
 // What a flock or the instances are set up from, made once per command: the
 // base parameters, the members not yet trimmed or planned (cast_members; on a
 // shared path, timed by the common limits) and when the last one ends.
+// `bound` (when given) is the clip's model, whose wings wing_shape = "mesh" measures.
 struct CastSetup {
   physics::FlightParams base;  // scene_flight_params(scene)
   std::vector<plan::GroupMember> members;
   std::vector<double> scales;  // each member's size
   double end_s = 0;            // plan::group_end_s(members, the scene's duration)
 };
-CastSetup set_up_cast(const io::SceneConfig& scene);
+CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
 
 // The flight the clip's frames are counted on: the one butterfly's, or a
 // flock's base, flying the scene's duration or until the latest member's path
@@ -41,6 +46,7 @@ CastSetup set_up_cast(const io::SceneConfig& scene);
 // flock or instances, `cast` (when given) gets the set-up, for bake_cast and
 // fly_cast to fly without making it again.
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
+                                 const BoundModel* bound = nullptr,
                                  std::optional<CastSetup>* cast = nullptr);
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
@@ -54,7 +60,8 @@ void check_flock_size(const io::SceneConfig& scene, double poses_per_member, dou
 // instance asks for a [path] the scene lacks, or the scene's is flown by none.
 std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
                                             const physics::FlightParams& base,
-                                            std::vector<double>* scales = nullptr);
+                                            std::vector<double>* scales = nullptr,
+                                            const BoundModel* bound = nullptr);
 
 // Every member's flight: cruisers trimmed level; members on a path, or all
 // when flock.separation_m > 0, planned as a group kept apart.
@@ -74,4 +81,4 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
                       const anim::BakeOptions& options,
                       const std::optional<CastSetup>& setup = std::nullopt);
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

@@ -1,4 +1,4 @@
-#include "cli/progress.h"
+#include "clip/progress.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 using namespace std::chrono_literals;
@@ -137,4 +137,4 @@ TEST(ProgressReporter, LongRunsUseClockTime) {
 }
 
 }  // namespace
-}  // namespace papilio::cli
+}  // namespace papilio::clip

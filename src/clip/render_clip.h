@@ -1,7 +1,8 @@
 #pragma once
-// `papilio render` as a library call: scene -> bake -> draw lists -> GL ->
-// PNG files. The GL thread draws while an encode pool compresses and writes,
-// joined by a bounded queue so memory stays flat whatever the clip's length.
+// `papilio render` as a library call: a scene's clip (clip.h) -> draw lists
+// -> GL -> PNG or EXR frames, or one video file. The GL thread draws while an
+// encode pool compresses and writes, joined by a bounded queue so memory
+// stays flat whatever the clip's length.
 
 #include <atomic>
 #include <cstdint>
@@ -11,11 +12,11 @@
 
 #include "io/scene/scene_config.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 enum class SidecarMode { none, per_frame, clip };
 
-struct RenderJobOptions {
+struct RenderOptions {
   io::SceneConfig scene;                 // [render] etc. already holds overrides
   std::string controls_file;             // a control schedule to replay; empty: the scene's flight
   std::optional<std::string> frames;  // a --frames list ("0,30,300-310:2"); empty: the whole clip
@@ -27,7 +28,7 @@ struct RenderJobOptions {
   SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
 };
 
-struct RenderJobResult {
+struct RenderResult {
   std::int64_t frames_written = 0;
   std::uint64_t bytes_written = 0;
   std::int64_t frames_skipped = 0;       // on disk already, or claimed by another process
@@ -37,7 +38,6 @@ struct RenderJobResult {
   std::string gl_version;
 };
 
+RenderResult render_clip(const RenderOptions& options);
 
-RenderJobResult run_render_job(const RenderJobOptions& options);
-
-}  // namespace papilio::cli
+}  // namespace papilio::clip

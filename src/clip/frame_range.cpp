@@ -1,4 +1,4 @@
-#include "cli/frame_range.h"
+#include "clip/frame_range.h"
 
 #include <charconv>
 #include <optional>
@@ -7,7 +7,7 @@
 
 #include "base/input_error.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 namespace {
 
@@ -149,4 +149,4 @@ void check_within_clip(const FrameRange& range, std::int64_t clip_first,
   }
 }
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

@@ -14,7 +14,7 @@
 #include <mutex>
 #include <string>
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 class ProgressReporter {
  public:
@@ -61,4 +61,4 @@ class ProgressReporter {
   bool finished_ = false;
 };
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

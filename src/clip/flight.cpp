@@ -1,24 +1,25 @@
-#include "cli/flight_setup.h"
+#include "clip/flight.h"
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
+#include "base/input_error.h"
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
-#include "base/input_error.h"
-#include "cli/clip_setup.h"
 #include "io/wind/wind_file.h"
 #include "scene/wing_planform.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 // The planner flies one butterfly, until it keeps a flock apart.
 void refuse_flock(const io::SceneConfig& scene) {
   if (!scene.instances.empty())
     throw InputError(std::to_string(scene.instances.size()) +
-                     " [[butterfly_instance]] tables: `papilio render` and `export` fly them; "
-                     "simulate and plan take one butterfly or a [flock] so far");
+                     " [[butterfly_instance]] tables: `papilio simulate`, `render` and `export` "
+                     "fly them; plan takes one butterfly so far (plan each instance's path in "
+                     "a scene of its own)");
   if (scene.flock.count > 0)
     throw InputError("flock.count = " + std::to_string(scene.flock.count) +
                      ": `papilio simulate`, `render` and `export` fly a flock; plan takes one "
@@ -27,12 +28,13 @@ void refuse_flock(const io::SceneConfig& scene) {
 
 }  // namespace
 
-physics::FlightParams scene_flight_params(const io::SceneConfig& scene) {
+physics::FlightParams scene_flight_params(const io::SceneConfig& scene, const BoundModel* bound) {
   physics::FlightParams p = scene.flight;
   if (p.butterfly.wing_shape == physics::WingShape::mesh) {
     // The model's own wings (MODEL.md §8 "Planform"): their span is the wing length.
-    const BoundModel bound = load_model_file(scene, model_path(scene));
-    p.butterfly.planform = scene::measure_wing_planforms(bound.model, bound.binding).mean;
+    std::optional<BoundModel> loaded;
+    const BoundModel& model = bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
+    p.butterfly.planform = scene::measure_wing_planforms(model.model, model.binding).mean;
     p.butterfly.wing_length_m = p.butterfly.planform.span_m;
   }
   if (!scene.wind_file.empty()) {
@@ -55,10 +57,10 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene) {
   return path;
 }
 
-PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
+PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound) {
   refuse_flock(scene);
   PlannedFlight p;
-  p.flight = scene_flight_params(scene);
+  p.flight = scene_flight_params(scene, bound);
   p.path = scene_path_spec(scene);
   const auto start = std::chrono::steady_clock::now();
   p.plan = plan::plan_flight(p.flight, p.path);
@@ -66,17 +68,18 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene) {
   return p;
 }
 
-physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file) {
+physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
+                                const BoundModel* bound) {
   refuse_flock(scene);
   if (controls_file.empty() && scene.path) {
-    const PlannedFlight planned = plan_scene_flight(scene);
+    const PlannedFlight planned = plan_scene_flight(scene, bound);
     return physics::make_flight_model(planned.flight, planned.plan.schedule);
   }
-  const physics::FlightParams params = scene_flight_params(scene);
+  const physics::FlightParams params = scene_flight_params(scene, bound);
   if (controls_file.empty()) return physics::make_flight_model(params);
   const physics::ControlSchedule schedule =
       io::read_control_schedule(controls_file, params.stroke, params.simulation);
   return physics::make_flight_model(params, schedule);
 }
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

@@ -1,4 +1,4 @@
-#include "cli/progress.h"
+#include "clip/progress.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 namespace {
 
@@ -143,4 +143,4 @@ void ProgressReporter::finish(std::int64_t skipped) {
   out_.flush();
 }
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

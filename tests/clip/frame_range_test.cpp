@@ -1,4 +1,4 @@
-#include "cli/frame_range.h"
+#include "clip/frame_range.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "base/input_error.h"
 #include "support/input_error_of.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 using Frames = std::vector<std::int64_t>;
@@ -77,9 +77,9 @@ TEST(FrameRange, WholeClip) {
 }
 
 }  // namespace
-}  // namespace papilio::cli
+}  // namespace papilio::clip
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 using Frames = std::vector<std::int64_t>;
@@ -119,9 +119,9 @@ TEST(FrameList, TheItemCountIsBounded) {
 }
 
 }  // namespace
-}  // namespace papilio::cli
+}  // namespace papilio::clip
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 TEST(FrameList, AHugeStepDoesNotOverflow) {
@@ -130,4 +130,4 @@ TEST(FrameList, AHugeStepDoesNotOverflow) {
 }
 
 }  // namespace
-}  // namespace papilio::cli
+}  // namespace papilio::clip

@@ -1,4 +1,4 @@
-#include "cli/render_job.h"
+#include "clip/render_clip.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,12 +11,13 @@
 #include "anim/bake.h"
 #include "base/input_error.h"
 #include "base/stop_request.h"
-#include "cli/cast_setup.h"
-#include "cli/clip_setup.h"
-#include "cli/exr_frame.h"
-#include "cli/flight_setup.h"
-#include "cli/progress.h"
+#include "clip/cast.h"
+#include "clip/clip.h"
+#include "clip/exr_frame.h"
+#include "clip/progress.h"
 #include "io/file/file_names.h"
+#include "io/file/output_file.h"
+#include "io/file/output_format.h"
 #include "io/file/output_folder.h"
 #include "io/frames/frame_claims.h"
 #include "io/frames/frame_pattern.h"
@@ -32,7 +33,7 @@
 #include "scene/image_average.h"
 #include "scene/pose_transforms.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 
 io::VideoWriterOptions video_options(const io::RenderConfig& rc) {
@@ -65,29 +66,66 @@ void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std:
                      "--frames)");
 }
 
+// One video file for the frames, named as Blender names a movie when the
+// pattern has a run of '#' (io/frames/frame_pattern.h).
+std::filesystem::path video_path(const io::FramePattern& pattern,
+                                 const std::vector<std::int64_t>& frames) {
+  return pattern.has_frame_number() ? pattern.path_for_range(frames.front(), frames.back())
+                                    : std::filesystem::path(pattern.text());
+}
+
+// Every file a render writes, checked before any work: a folder of that
+// name, or a folder that cannot be made or written, is an InputError.
+void check_output_paths(const RenderOptions& o, const io::FramePattern& pattern, bool video,
+                        const std::vector<std::int64_t>& frames) {
+  if (o.sidecar == SidecarMode::clip)
+    io::check_output_file(io::clip_sidecar_path_for(pattern), "--sidecar clip");
+  if (video) return io::check_output_file(video_path(pattern, frames), "--output");
+  io::check_output_file(pattern.path_for(frames.front()), "--output");
+  std::error_code error;
+  if (!std::filesystem::is_directory(pattern.folder(), error)) return;  // made later, empty
+  std::size_t checked = 0;
+  for (const std::int64_t f : frames) {
+    if (++checked % 4096 == 0) throw_if_stop_requested();
+    const std::filesystem::path image = pattern.path_for(f);
+    if (std::filesystem::is_directory(image, error))
+      throw InputError("--output " + pattern.text() + ": frame " + std::to_string(f) + "'s file " +
+                       image.string() + " is an existing folder; remove it or choose another "
+                       "pattern");
+    if (o.sidecar == SidecarMode::per_frame &&
+        std::filesystem::is_directory(io::sidecar_path_for(image), error))
+      throw InputError("--sidecar: frame " + std::to_string(f) + "'s sidecar " +
+                       io::sidecar_path_for(image).string() + " is an existing folder");
+  }
+}
+
 // Everything a user can get wrong, checked before the first frame.
 struct CheckedJob {
-  physics::FlightModel flight;
-  std::vector<std::int64_t> frames;
+  Clip clip;
   io::FramePattern pattern;
   std::optional<io::VideoFormat> video;  // set: one video file instead of a frame sequence
-  bool exr = false;                      // multi-layer EXR frames (cli/exr_frame.h)
-  BoundModel bound;
-  scene::Cast cast;  // the poses of the frames' span (the camera is checked on each)
+  bool exr = false;                      // multi-layer EXR frames (clip/exr_frame.h)
 };
 
-CheckedJob check_job(const RenderJobOptions& o) {
+CheckedJob check_job(const RenderOptions& o) {
   const io::SceneConfig& sc = o.scene;
-  std::optional<CastSetup> cast_setup;
-  physics::FlightModel flight = clip_flight(sc, o.controls_file, &cast_setup);
-  std::vector<std::int64_t> frames = clip_frames(sc, flight, o.frames);
   io::FramePattern pattern(sc.render.output);
+  // The output's extension picks PNG or EXR frames, or one video file.
+  const io::OutputFormat format =
+      io::output_format_for(sc.render.output, io::kFrames | io::kVideo, "render.output");
   std::optional<io::VideoFormat> video =
       io::video_format_for(sc.render.output, sc.render.transparent);
-  const bool exr = io::lowercase_extension(sc.render.output) == ".exr";
+  const bool exr = format == io::OutputFormat::exr;
   if (sc.render.passes.given && !exr)
     throw InputError("render.passes: only an EXR output takes passes; " + sc.render.output +
                      " is not a .exr (PNG and video frames are the beauty)");
+  if (sc.render.exr_compression_given && !exr)
+    throw InputError("render.exr_compression: only an EXR output is compressed so; " +
+                     sc.render.output + " is not a .exr");
+  if (sc.render.video_crf_given && (!video || video->codec == io::VideoCodec::prores_4444))
+    throw InputError("render.video_crf: only H.264 (.mp4) and VP9 (.webm) video take a "
+                     "constant quality; " + sc.render.output +
+                     (video ? " is ProRes 4444, whose quality is fixed" : " is not a video"));
   if (video) {
     io::check_video_options(*video, video_options(sc.render), sc.render.output);
     if (o.sidecar == SidecarMode::per_frame || o.no_overwrite || o.placeholders)
@@ -97,32 +135,22 @@ CheckedJob check_job(const RenderJobOptions& o) {
                        " is for frame sequences; " + sc.render.output + " is one " +
                        io::video_format_name(*video) +
                        " file (use --sidecar clip for its camera and poses)");
-  } else {
-    pattern.check_frame_count(frames.size());
   }
-  BoundModel bound = load_bound_model(sc);
-  check_flock_frames(sc, bound, frames.size(), o.sidecar == SidecarMode::clip);
-  // Motion vectors look one frame ahead, Blender's Vector also one back:
-  // bake those too, where the clip has them.
-  const bool motion = exr && (sc.render.passes.motion || sc.render.passes.vector);
-  const std::int64_t last =
-      motion && frames.back() + 1 < anim::frame_count(flight, sc.render.fps, sc.render.time_scale)
-          ? frames.back() + 1
-          : frames.back();
-  const std::int64_t first =
-      exr && sc.render.passes.vector && frames.front() > 0 ? frames.front() - 1 : frames.front();
-  scene::Cast cast = bake_cast(sc, flight, bake_options(sc.render, first, last), cast_setup);
-  bind_own_models(sc, bound, cast);
-  const scene::FrameSettings settings = frame_settings(sc, bound);
-  // The extra frames baked for the motion passes are checked as such, and
-  // frames between those of a sparse --frames list not at all.
-  std::vector<int> neighbours;
-  if (exr && sc.render.passes.vector) neighbours.push_back(-1);
-  if (motion) neighbours.push_back(1);
-  scene::check_camera_views(settings.camera, cast.camera(), settings.stroke_period_s, frames,
-                            neighbours);
-  return {std::move(flight), std::move(frames), std::move(pattern), std::move(video), exr,
-          std::move(bound), std::move(cast)};
+  // The output's folder before any work; its files once the frames are known.
+  io::check_output_folder_can_be_made(pattern.folder(), "--output " + pattern.text());
+  ClipRequest request;
+  request.controls_file = o.controls_file;
+  request.frames = o.frames;
+  // Motion vectors look one frame ahead, Blender's Vector also one back.
+  request.next_frame = exr && (sc.render.passes.motion || sc.render.passes.vector);
+  request.previous_frame = exr && sc.render.passes.vector;
+  request.check = [&](const ClipOutline& outline) {
+    if (!video) pattern.check_frame_count(outline.frames.size());
+    check_output_paths(o, pattern, video.has_value(), outline.frames);
+    check_flock_frames(sc, outline.bound, outline.frames.size(), o.sidecar == SidecarMode::clip);
+  };
+  Clip clip = prepare_clip(sc, request);
+  return {std::move(clip), std::move(pattern), std::move(video), exr};
 }
 
 // Where finished frames go: the PNG encode pool, or one video's encoder.
@@ -130,7 +158,7 @@ class FrameOutput {
  public:
   FrameOutput(const CheckedJob& job, const io::RenderConfig& rc, unsigned encode_threads) {
     if (job.video) {
-      video_.emplace(job.pattern.text(), *job.video, video_options(rc));
+      video_.emplace(video_path(job.pattern, job.clip.frames), *job.video, video_options(rc));
     } else {
       io::FrameWriterOptions o;
       o.with_alpha = rc.transparent;
@@ -300,7 +328,7 @@ class ExrFramePool {
 
 // One EXR frame's layers, rendered on the GL thread; encoded by the pool.
 std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Renderer& renderer,
-                                               const RenderJobOptions& o, const CheckedJob& job,
+                                               const RenderOptions& o, const CheckedJob& job,
                                                std::size_t index,
                                                const scene::FrameDrawList& draw,
                                                const scene::FrameSettings& frame) {
@@ -313,17 +341,17 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
   data->mattes.left_wing = o.scene.model.left_wing_node;
   data->mattes.right_wing = o.scene.model.right_wing_node;
   data->mattes.butterflies.clear();
-  if (job.cast.flock)
-    for (const scene::CastMember& m : job.cast.members) data->mattes.butterflies.push_back(m.name);
+  if (job.clip.cast.flock)
+    for (const scene::CastMember& m : job.clip.cast.members) data->mattes.butterflies.push_back(m.name);
   if (rc.passes.beauty)
-    render_linear_frame(renderer, job.bound, job.cast, index, draw, frame, data->beauty);
+    render_linear_frame(renderer, job.clip.bound, job.clip.cast, index, draw, frame, data->beauty);
   if (rc.passes.depth || rc.passes.motion || rc.passes.vector || rc.passes.cryptomatte) {
     // One frame later and one earlier; the clip's last frame has no next
     // one, its first no previous one: there it stands still.
     auto at = [&](std::size_t i) {
-      return scene::build_cast_frame(job.bound.model, job.bound.binding, job.cast, i, -1, frame);
+      return scene::build_cast_frame(job.clip.bound.model, job.clip.bound.binding, job.clip.cast, i, -1, frame);
     };
-    const scene::FrameDrawList next = at(std::min(index + 1, job.cast.camera().poses.size() - 1));
+    const scene::FrameDrawList next = at(std::min(index + 1, job.clip.cast.camera().poses.size() - 1));
     const scene::FrameDrawList previous = at(index == 0 ? 0 : index - 1);
     if (!data->data) data->data.emplace();
     render::DataPassInput input = data_pass_input(previous, draw, next, data->mattes);
@@ -337,15 +365,15 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
 
 }  // namespace
 
-RenderJobResult run_render_job(const RenderJobOptions& o) {
+RenderResult render_clip(const RenderOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const io::RenderConfig& rc = o.scene.render;
 
   // Stage 1: check every input, and the GL limits (size, samples, memory)
   // by building the renderer; only then make the output folder.
   const CheckedJob job = check_job(o);
-  const anim::Track& track = job.cast.camera();
-  scene::FrameSettings frame = frame_settings(o.scene, job.bound);
+  const anim::Track& track = job.clip.cast.camera();
+  scene::FrameSettings frame = job.clip.settings;
   // EXR holds scene-linear light: the exposure applies, the tone curve is the compositor's.
   if (job.exr) frame.environment.filmic = false;
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
@@ -356,8 +384,8 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
           ? std::max(1, rc.msaa)
           : (rc.passes.depth || rc.passes.motion || rc.passes.vector ? 1 : 0);
   render::Renderer renderer(
-      *context, job.bound.model,
-      {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples, job.cast.flock});
+      *context, job.clip.bound.model,
+      {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples, job.clip.cast.flock});
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool
@@ -365,16 +393,16 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   io::FrameClaims claims(o.no_overwrite, o.placeholders);
   ExrFramePool exr_buffers;  // its buffers outlive the writer that holds them
   FrameOutput writer(job, rc, o.encode_threads);
-  ProgressReporter progress(static_cast<std::int64_t>(job.frames.size()), "render", o.quiet);
+  ProgressReporter progress(static_cast<std::int64_t>(job.clip.frames.size()), "render", o.quiet);
 
-  RenderJobResult result;
+  RenderResult result;
   result.gl_renderer = context->renderer();
   result.gl_version = context->version();
 
   // Stage 3: draw each frame (and its sidecar) and hand it to the encoders.
   std::vector<io::FrameSidecar> clip_sidecars;
   std::int64_t done = 0;
-  for (const std::int64_t f : job.frames) {
+  for (const std::int64_t f : job.clip.frames) {
     if (stop_requested()) {
       writer.cancel();
       result.interrupted = true;
@@ -386,12 +414,12 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
     const scene::FrameDrawList draw =
-        scene::build_cast_frame(job.bound.model, job.bound.binding, job.cast, i, -1, frame);
+        scene::build_cast_frame(job.clip.bound.model, job.clip.bound.binding, job.clip.cast, i, -1, frame);
     std::string sidecar_text;
     std::filesystem::path sidecar_path;
     if (o.sidecar != SidecarMode::none) {
       io::FrameSidecar side =
-          make_sidecar(f, job.pattern.path_for(f), rc, draw, job.bound, job.cast, i);
+          make_sidecar(f, job.pattern.path_for(f), rc, draw, job.clip.bound, job.clip.cast, i);
       if (o.sidecar == SidecarMode::per_frame) {
         nlohmann::ordered_json j = io::sidecar_json(side);
         j["fps"] = rc.fps;
@@ -413,7 +441,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
     } else if (job.video) {
       Image image;
       try {
-        image = render_frame(renderer, job.bound, job.cast, i, draw, frame);
+        image = render_frame(renderer, job.clip.bound, job.clip.cast, i, draw, frame);
       } catch (const Interrupted&) {
         // Stopped inside a frame's sub-frames: the clip so far is still
         // finalized (below), as a stop between frames leaves it.
@@ -423,7 +451,7 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
       }
       writer.submit(f, std::move(image), {}, {});
     } else {
-      writer.submit(f, render_frame(renderer, job.bound, job.cast, i, draw, frame),
+      writer.submit(f, render_frame(renderer, job.clip.bound, job.clip.cast, i, draw, frame),
                     std::move(sidecar_text), std::move(sidecar_path));
     }
     progress.update(static_cast<std::size_t>(++done));
@@ -446,4 +474,4 @@ RenderJobResult run_render_job(const RenderJobOptions& o) {
   return result;
 }
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

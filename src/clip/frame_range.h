@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace papilio::cli {
+namespace papilio::clip {
 
 struct FrameRange {
   std::int64_t first = 0;
@@ -42,4 +42,4 @@ FrameRange whole_clip(std::int64_t clip_first, std::int64_t clip_frame_count);
 void check_within_clip(const FrameRange& range, std::int64_t clip_first,
                        std::int64_t clip_frame_count);
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

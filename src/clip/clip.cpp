@@ -1,108 +1,16 @@
-#include "cli/clip_setup.h"
+#include "clip/clip.h"
 
 #include <algorithm>
 #include <sstream>
 
 #include "base/input_error.h"
 #include "io/export/camera_file.h"
-#include "io/model/model_binding.h"
-#include "io/model/model_import.h"
+#include "clip/cast.h"
 #include "io/scene/scene_file.h"
-#include "scene/model_merge.h"
+#include "scene/camera_rig.h"
 #include "scene/model_span.h"
 
-namespace papilio::cli {
-namespace {
-// Each is loaded, uploaded and given its stand-ins once; 64 distinct files
-// (each at most 1 GiB, io/model/model_import.h) bound the merged model.
-constexpr std::size_t kMaxInstanceModelFiles = 64;
-}  // namespace
-
-std::filesystem::path model_path(const io::SceneConfig& scene) {
-  if (scene.model.file.empty()) return PAPILIO_DEFAULT_MODEL;
-  std::filesystem::path p = scene.model.file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  return p;
-}
-
-std::filesystem::path instance_model_path(const io::SceneConfig& scene,
-                                          const io::ButterflyInstance& instance) {
-  std::filesystem::path p = instance.model_file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  // One spelling per file: ./a.glb, a.glb and an absolute path are one model.
-  std::error_code ignored;
-  const std::filesystem::path canonical = std::filesystem::weakly_canonical(p, ignored);
-  return canonical.empty() ? p : canonical;
-}
-
-BoundModel load_model_file(const io::SceneConfig& scene, const std::filesystem::path& file) {
-  BoundModel b;
-  b.file = file;
-  b.model = io::load_model(b.file);
-  b.binding = io::bind_model_nodes(b.model, scene.model.body_node, scene.model.left_wing_node,
-                                   scene.model.right_wing_node, b.file.string());
-  return b;
-}
-
-BoundModel load_bound_model(const io::SceneConfig& scene) {
-  BoundModel b = load_model_file(scene, model_path(scene));
-  // Each instance's own model file, once, its nodes after the scene's: the
-  // scene's butterflies draw only the scene model's.
-  b.binding.node_end = static_cast<int>(b.model.nodes.size());
-  std::error_code ignored;
-  const std::filesystem::path scene_file = std::filesystem::weakly_canonical(b.file, ignored);
-  for (const io::ButterflyInstance& instance : scene.instances) {
-    if (instance.model_file.empty()) continue;
-    const std::filesystem::path file = instance_model_path(scene, instance);
-    if (b.own_binding(file)) continue;
-    if (file == scene_file) {  // the scene's own model, named again
-      b.own_models.push_back({file, b.binding});
-      continue;
-    }
-    if (b.own_models.size() >= kMaxInstanceModelFiles)
-      throw InputError("butterfly_instance '" + instance.name + "': model_file '" +
-                       instance.model_file + "' would be model file " +
-                       std::to_string(kMaxInstanceModelFiles + 1) + "; a scene's instances bring " +
-                       "at most " + std::to_string(kMaxInstanceModelFiles) + " model files");
-    const BoundModel own = load_model_file(scene, file);
-    b.own_models.push_back({file, scene::append_model(b.model, own.model, own.binding)});
-  }
-  return b;
-}
-
-const scene::ModelBinding* BoundModel::own_binding(const std::filesystem::path& other) const {
-  for (const auto& [file, binding] : own_models)
-    if (file == other) return &binding;
-  return nullptr;
-}
-
-CastParts cast_parts(const io::SceneConfig& scene, const BoundModel& bound, int count) {
-  auto add = [&](const scene::ModelBinding& b, double times, CastParts& parts) {
-    for (int n = b.first_node; n < scene::node_end_of(bound.model, b); ++n) {
-      parts.nodes += times;
-      parts.meshes += times * static_cast<double>(
-                                  bound.model.nodes[static_cast<std::size_t>(n)].meshes.size());
-    }
-  };
-  CastParts parts;
-  if (scene.instances.empty()) {
-    add(bound.binding, count, parts);
-    return parts;
-  }
-  for (const io::ButterflyInstance& b : scene.instances) {
-    const scene::ModelBinding* own =
-        b.model_file.empty() ? nullptr : bound.own_binding(instance_model_path(scene, b));
-    add(own ? *own : bound.binding, 1.0, parts);
-  }
-  return parts;
-}
-
-void bind_own_models(const io::SceneConfig& scene, const BoundModel& bound, scene::Cast& cast) {
-  for (std::size_t k = 0; k < scene.instances.size() && k < cast.members.size(); ++k)
-    if (!scene.instances[k].model_file.empty())
-      cast.members[k].binding = *bound.own_binding(instance_model_path(scene, scene.instances[k]));
-}
-
+namespace papilio::clip {
 namespace {
 
 // The clip's frame count, bounded in double before it becomes an integer.
@@ -206,4 +114,40 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
   return frame;
 }
 
-}  // namespace papilio::cli
+Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
+  Clip clip;
+  // The model first: wing_shape = "mesh" flies its measured wings, so the
+  // flight reads them from the one load.
+  clip.bound = load_bound_model(scene);
+  std::optional<CastSetup> cast_setup;
+  clip.flight = clip_flight(scene, request.controls_file, &clip.bound, &cast_setup);
+  const std::int64_t clip_count =
+      anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);
+  if (request.one_range)
+    clip.frames = clip_frame_range(scene, clip.flight, request.frames).frames();
+  else
+    clip.frames = clip_frames(scene, clip.flight, request.frames);
+  if (request.check) request.check({clip.flight, clip.frames, clip.bound});
+
+  const std::int64_t first = request.previous_frame && clip.frames.front() > 0
+                                 ? clip.frames.front() - 1
+                                 : clip.frames.front();
+  const std::int64_t last = request.next_frame && clip.frames.back() + 1 < clip_count
+                                ? clip.frames.back() + 1
+                                : clip.frames.back();
+  anim::BakeOptions bake = bake_options(scene.render, first, last);
+  if (!request.motion_blur) bake.motion_blur_samples = 0;
+  clip.cast = bake_cast(scene, clip.flight, bake, cast_setup);
+  bind_own_models(scene, clip.bound, clip.cast);
+  clip.settings = frame_settings(scene, clip.bound);
+  // The neighbours baked for the motion passes are checked as such, and
+  // frames between those of a sparse --frames list not at all.
+  std::vector<int> neighbours;
+  if (request.previous_frame) neighbours.push_back(-1);
+  if (request.next_frame) neighbours.push_back(1);
+  scene::check_camera_views(clip.settings.camera, clip.cast.camera(),
+                            clip.settings.stroke_period_s, clip.frames, neighbours);
+  return clip;
+}
+
+}  // namespace papilio::clip

@@ -4,23 +4,18 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
-
+#include "clip/bound_model.h"
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
 #include "plan/planner.h"
 
-namespace papilio::cli {
-
-inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls_file) {
-  return command.add_option("--controls", controls_file,
-                            "Replay a control schedule (CSV from `papilio plan`, README "
-                            "\"Control schedules\")");
-}
+namespace papilio::clip {
 
 // The scene's flight parameters with its wind file's series read in
-// (InputError naming the file when it is bad).
-physics::FlightParams scene_flight_params(const io::SceneConfig& scene);
+// (InputError naming the file when it is bad). With wing_shape = "mesh" the
+// model's wings are measured: `bound`'s, when the caller has loaded it.
+physics::FlightParams scene_flight_params(const io::SceneConfig& scene,
+                                          const BoundModel* bound = nullptr);
 
 struct PlannedFlight {
   physics::FlightParams flight;  // scene_flight_params(scene)
@@ -35,11 +30,12 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene);
 
 // Plans the scene's [path], reading its guide file first if it names one
 // (InputError when it has none, or asks too much, or the guide is bad).
-PlannedFlight plan_scene_flight(const io::SceneConfig& scene);
+PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
 
 // controls_file given: that schedule. Otherwise a scene with a [path] is planned
 // first, and a scene without one is the paper's flight. Otherwise the schedule, checked
 // against the scene's stroke and time step (InputError naming the file).
-physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file);
+physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
+                                const BoundModel* bound = nullptr);
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

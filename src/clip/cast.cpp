@@ -1,4 +1,4 @@
-#include "cli/cast_setup.h"
+#include "clip/cast.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,8 +9,7 @@
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
-#include "cli/clip_setup.h"
-#include "cli/flight_setup.h"
+#include "clip/flight.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
 #include "physics/simulation.h"
@@ -19,18 +18,19 @@
 #include "plan/group_planner.h"
 #include "scene/wing_planform.h"
 
-namespace papilio::cli {
+namespace papilio::clip {
 namespace {
 // Every member's run in all: ~7 minutes on two cores at most.
 constexpr double kMaxFlockSteps = 1e10;
 constexpr double kMaxFlockPoseBytes = 4e9;
 
-std::string member_name(std::size_t k) {
+}  // namespace
+
+std::string flock_member_name(std::size_t k) {
   char name[48];
   std::snprintf(name, sizeof name, "flock_%04zu", k);
   return name;
 }
-}  // namespace
 
 int cast_count(const io::SceneConfig& scene) {
   return scene.instances.empty() ? scene.flock.count : static_cast<int>(scene.instances.size());
@@ -49,25 +49,25 @@ void check_cast_choice(const io::SceneConfig& scene) {
                      " [[butterfly_instance]] tables: a scene has a [flock] or instances, not both");
 }
 
-CastSetup set_up_cast(const io::SceneConfig& scene) {
+CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
   CastSetup s;
-  s.base = scene_flight_params(scene);
-  s.members = cast_members(scene, s.base, &s.scales);
+  s.base = scene_flight_params(scene, bound);
+  s.members = cast_members(scene, s.base, &s.scales, bound);
   // Every member flies until the latest path's end (each planned flight settles after it).
   s.end_s = plan::group_end_s(s.members, s.base.simulation.duration_s);
   return s;
 }
 
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
-                                 std::optional<CastSetup>* cast) {
+                                 const BoundModel* bound, std::optional<CastSetup>* cast) {
   if (cast) cast->reset();
   check_cast_choice(scene);
-  if (cast_count(scene) == 0) return flight_for(scene, controls_file);
+  if (cast_count(scene) == 0) return flight_for(scene, controls_file, bound);
   if (!controls_file.empty())
     throw InputError(cast_text(scene) +
                      ": --controls replays one butterfly's schedule; a flock is planned from "
                      "its [path] or cruises");
-  CastSetup setup = set_up_cast(scene);
+  CastSetup setup = set_up_cast(scene, bound);
   physics::FlightParams p = setup.base;
   p.simulation.duration_s = setup.end_s;
   if (cast) *cast = std::move(setup);
@@ -133,7 +133,7 @@ using PlanformCache = std::map<std::filesystem::path, physics::Planform>;
 
 physics::FlightParams instance_params(const io::SceneConfig& scene, const io::ButterflyInstance& b,
                                       const physics::FlightParams& base, double& scale,
-                                      PlanformCache& planforms) {
+                                      PlanformCache& planforms, const BoundModel* bound) {
   physics::FlightParams p = base;
   physics::ButterflyParams& butterfly = p.butterfly;
   scale = 1;
@@ -143,8 +143,13 @@ physics::FlightParams instance_params(const io::SceneConfig& scene, const io::Bu
     auto found = planforms.find(file);
     if (found == planforms.end()) {
       throw_if_stop_requested();
-      const BoundModel own = load_model_file(scene, file);
-      found = planforms.emplace(file, scene::measure_wing_planforms(own.model, own.binding).mean)
+      // The clip's model holds it already (bound_model.h); else it is loaded here.
+      const scene::ModelBinding* merged = bound ? bound->own_binding(file) : nullptr;
+      std::optional<BoundModel> own;
+      if (!merged) own = load_model_file(scene, file);
+      found = planforms
+                  .emplace(file, merged ? scene::measure_wing_planforms(bound->model, *merged).mean
+                                        : scene::measure_wing_planforms(own->model, own->binding).mean)
                   .first;
     }
     butterfly.planform = found->second;
@@ -173,19 +178,11 @@ void trim_instance(const std::string& name, const physics::State& start,
     throw InputError("butterfly_instance '" + name + "' has no level flight (" + trim.message +
                      "); change its mass_kg, wing_length_m, wing_width_m or frequency_hz");
   double phi_deg = trim.phi_up_deg;
-  if (physics::make_flight_model(p).moving_air) {
-    // The trim flew from the origin along +z; moving air differs from place
-    // to place and by heading, so one secant step on its own run, as a
-    // flock's member gets (physics/flock.h).
-    auto climb = [&](double deg) {
-      physics::FlightParams q = p;
-      q.stroke.phi_up_rad = physics::deg_to_rad(deg);
-      return physics::summarize_flight(physics::make_flight_model(q), start).mean_climb_rate_m_s;
-    };
-    constexpr double kDeltaDeg = 0.25;
-    const double r0 = climb(phi_deg), r1 = climb(phi_deg + kDeltaDeg);
-    if (r1 != r0) phi_deg = std::clamp(phi_deg - r0 * kDeltaDeg / (r1 - r0), -90.0, 90.0);
-  }
+  // The trim flew from the origin along +z; moving air differs from place
+  // to place and by heading, so one secant step on its own run, as a
+  // flock's member gets (physics/flock.h).
+  if (physics::make_flight_model(p).moving_air)
+    phi_deg = physics::secant_phi_up_deg(p, start, phi_deg);
   p.stroke.phi_up_rad = physics::deg_to_rad(phi_deg);
 }
 
@@ -218,7 +215,7 @@ bool any_path(const std::vector<plan::GroupMember>& members) {
 
 std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
                                             const physics::FlightParams& base,
-                                            std::vector<double>* scales) {
+                                            std::vector<double>* scales, const BoundModel* bound) {
   std::vector<plan::GroupMember> members;
   std::optional<plan::PathSpec> shared;
   if (scene.path) shared = scene_path_spec(scene);
@@ -230,7 +227,7 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
       plan::GroupMember m;
       m.name = b.name;
       double scale = 1;
-      m.params = instance_params(scene, b, base, scale, planforms);
+      m.params = instance_params(scene, b, base, scale, planforms, bound);
       m.start = start_at(b.start_m, b.heading_deg);
       if (b.scene_path) {
         if (!shared)
@@ -258,7 +255,7 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
   }
   for (physics::FlockMember& f : physics::make_flock(base, scene.flock)) {
     plan::GroupMember m;
-    m.name = member_name(members.size());
+    m.name = flock_member_name(members.size());
     m.params = f.params;
     m.start = f.start;
     if (shared) m.path = shifted(*shared, plan::body_position_m(f.start));
@@ -329,4 +326,4 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
   return scene::flock_cast(std::move(cast));
 }
 
-}  // namespace papilio::cli
+}  // namespace papilio::clip

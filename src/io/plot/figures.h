@@ -1,6 +1,6 @@
 #pragma once
-// The figures behind --plot (README "Plots"): the paper's Fig. 3 and Fig. 4,
-// a planform's chord, and a planned flight, as io::PlotFigure data.
+// The figures behind --plot (docs/plots.md): the paper's Fig. 3 and Fig. 4,
+// a planform's chord, and a planned flight, as PlotFigure data.
 
 #include <vector>
 
@@ -11,22 +11,22 @@
 #include "plan/path.h"
 #include "plan/reference_path.h"
 
-namespace papilio::cli {
+namespace papilio::io {
 
 // Fig. 3: F_y and F_z against φ, one line per speed and stroke (downstrokes dashed).
-io::PlotFigure forces_figure(const std::vector<physics::ForcePoint>& points);
+PlotFigure forces_figure(const std::vector<physics::ForcePoint>& points);
 
 // Fig. 4: y against z, the flight and its path averaged over each stroke period.
-io::PlotFigure trajectory_figure(const std::vector<physics::TrajectorySample>& samples,
+PlotFigure trajectory_figure(const std::vector<physics::TrajectorySample>& samples,
                                  double stroke_period_s);
 
 // c(x_s) of the scene's wing beside the paper's three shapes at its L and W.
-io::PlotFigure planform_figure(const physics::ButterflyParams& butterfly, int samples = 400);
+PlotFigure planform_figure(const physics::ButterflyParams& butterfly, int samples = 400);
 
 // A planned flight: the path seen from above and from the side, with its
 // waypoints and the flown (beat-averaged) body centre, and the bank over time.
-io::PlotFigure plan_figure(const plan::PathSpec& path, const plan::ReferencePath& reference,
+PlotFigure plan_figure(const plan::PathSpec& path, const plan::ReferencePath& reference,
                            const std::vector<physics::TrajectorySample>& flown,
                            double stroke_period_s);
 
-}  // namespace papilio::cli
+}  // namespace papilio::io
