@@ -76,12 +76,14 @@ fi
 # nothing. Warnings are errors in both: the set-up targets Debian 12's GCC,
 # on which CI keeps the tree warning-free.
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPAPILIO_WERROR=ON >/dev/null
-cmake --build "$build_dir" -j"$(nproc)"
 
 if [[ "$mode" == render ]]; then
+  # Only the program: a first clip does not wait for the test suite to compile.
+  cmake --build "$build_dir" -j"$(nproc)" --target papilio
   # The paper's flight, 20 s at 60 fps, into renders/default/frame_####.png.
   "$build_dir/papilio" render
 else
+  cmake --build "$build_dir" -j"$(nproc)"
   # The Khronos glTF validator for the export tests, into the build folder.
   if [[ ! -f "$build_dir/npm/node_modules/gltf-validator/package.json" ]]; then
     read -r -a npm_command <<<"$(find_npm)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Remakes the README's figures as papilio draws them (gnuplot): the paper's
-# Fig. 3 (wing forces against the tilt) and Fig. 4 (the flight seen from the
-# side), into docs/figures/ (or the folder given second).
+# Remakes the figures of docs/reproduction.md as papilio draws them (gnuplot):
+# the paper's Fig. 3 (wing forces against the tilt) and Fig. 4 (the flight seen
+# from the side), into docs/figures/ (or the folder given second).
 #   bash docs/figures/make_figures.sh [PAPILIO_BINARY] [OUT_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
