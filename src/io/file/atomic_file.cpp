@@ -19,7 +19,6 @@ namespace papilio::io {
 
 namespace {
 
-std::string in_quotes(const std::filesystem::path& path) { return "\"" + path.string() + "\""; }
 
 std::string error_text(int error) { return std::strerror(error); }
 

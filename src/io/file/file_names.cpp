@@ -19,4 +19,12 @@ std::string lowercase_extension(const std::filesystem::path& file) {
   return lowercase_ascii(file.extension().string());
 }
 
+// Built with append: GCC 12 at -O3 flags "\"" + text with a false -Wrestrict.
+std::string in_quotes(const std::filesystem::path& path) {
+  std::string quoted(1, '"');
+  quoted.append(path.string());
+  quoted.push_back('"');
+  return quoted;
+}
+
 }  // namespace papilio::io

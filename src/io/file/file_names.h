@@ -12,6 +12,9 @@ std::filesystem::path folder_of(const std::filesystem::path& file);
 // ASCII letters lowercased (file extensions, format names).
 std::string lowercase_ascii(std::string text);
 
+// The path in double quotes, for messages ("renders/x").
+std::string in_quotes(const std::filesystem::path& path);
+
 // The extension with its dot, lowercased (".PNG" -> ".png"); empty when there is none.
 std::string lowercase_extension(const std::filesystem::path& file);
 

@@ -9,18 +9,6 @@
 #include "io/file/staging.h"
 
 namespace papilio::io {
-namespace {
-
-// Built with append: GCC 12 at -O3 flags "\"" + text with a false -Wrestrict.
-std::string in_quotes(const std::filesystem::path& path) {
-  std::string quoted(1, '"');
-  quoted.append(path.string());
-  quoted.push_back('"');
-  return quoted;
-}
-
-}  // namespace
-
 void check_output_file(const std::filesystem::path& file, std::string_view what) {
   std::error_code error;
   if (std::filesystem::is_directory(file, error))

@@ -10,18 +10,11 @@
 #include <vector>
 
 #include "base/input_error.h"
+#include "io/file/file_names.h"
 #include "io/file/staging.h"
 
 namespace papilio::io {
 namespace {
-
-// Built with append: GCC 12 at -O3 flags "\"" + text with a false -Wrestrict.
-std::string in_quotes(const std::filesystem::path& path) {
-  std::string quoted(1, '"');
-  quoted.append(path.string());
-  quoted.push_back('"');
-  return quoted;
-}
 
 // The missing folders of `folder`, outermost first; InputError when an
 // existing part of the path is not a folder.

@@ -1,14 +1,10 @@
 #include "io/frames/frame_pattern.h"
 
 #include "base/input_error.h"
+#include "io/file/file_names.h"
 
 namespace papilio::io {
 
-namespace {
-
-std::string in_quotes(const std::string& text) { return "\"" + text + "\""; }
-
-}  // namespace
 
 FramePattern::FramePattern(std::string pattern) : pattern_(std::move(pattern)) {
   if (pattern_.empty()) {
