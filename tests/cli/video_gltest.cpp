@@ -1,6 +1,9 @@
 // render --output clip.mp4|.webm|.mov: one video through FFmpeg's libraries,
 // read back with libavformat/libavcodec as a player would.
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -92,6 +95,51 @@ TEST(VideoGLTest, WhatAVideoCannotBeIsExit2BeforeAnythingIsWritten) {
   EXPECT_EQ(sidecar.exit_code, 2);
   EXPECT_NE(sidecar.err.find("--sidecar clip"), std::string::npos) << sidecar.err;
   EXPECT_EQ(entries_in(dir), 0u);
+}
+
+// The probe's "internal error"s: a full disk during a .mov render and the
+// output folder removed during an mp4 render are the machine's failures,
+// exit 1 with the cause named, and leave no temporary file.
+TEST(VideoGLTest, AFullDiskIsExitOneNamedNotAnInternalError) {
+  const fs::path dir = fresh_folder("video_cli", "full_disk");
+  // ulimit -f 64: writes past 64 KB fail with EFBIG, as a full disk fails with ENOSPC.
+  const CommandResult r = run_command(
+      "bash -c 'trap \"\" XFSZ; ulimit -f 64; exec " + std::string(PAPILIO_BINARY_DIR) +
+      "/papilio render --quiet --size 320x180 --frames 0-59 --output " +
+      (dir / "clip.mov").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("papilio: error: writing " + (dir / "clip.mov").string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  EXPECT_EQ(entries_in(dir), 0u) << "a temporary file was left behind";
+}
+
+TEST(VideoGLTest, AnOutputFolderRemovedMidRenderIsExitOneNamed) {
+  const fs::path dir = fresh_folder("video_cli", "removed");
+  const fs::path out = dir / "sub";
+  // In the background; the folder goes once the clip's temporary file is there.
+  const std::string log = (dir / "err.txt").string();
+  const std::string command = "bash -c '" + std::string(PAPILIO_BINARY_DIR) +
+                              "/papilio render --quiet --size 320x180 --frames 0-299 --output " +
+                              (out / "clip.mp4").string() + " 2>" + log +
+                              "; echo $? > " + (dir / "code.txt").string() + "' &";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  auto started = [&] {
+    std::error_code ec;
+    return fs::exists(out, ec) && !fs::is_empty(out, ec);
+  };
+  while (!started() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  fs::remove_all(out);
+  while (!fs::exists(dir / "code.txt") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the echo's write
+  EXPECT_EQ(file_text(dir / "code.txt"), "1\n") << file_text(log);
+  EXPECT_NE(file_text(log).find("papilio: error: writing"), std::string::npos) << file_text(log);
+  EXPECT_EQ(file_text(log).find("internal error"), std::string::npos) << file_text(log);
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -77,9 +77,12 @@ struct VideoWriter::Encoder {
     }
   }
 
+  // A failing libav call while writing is the machine's (a full disk, a
+  // folder removed under the render), named with libav's cause: exit 1,
+  // not an internal error.
   [[noreturn]] void fail(const std::string& what, int code) const {
-    throw std::runtime_error("writing " + target.string() + ": " + what + ": " +
-                             av_error_text(code));
+    throw EnvironmentError("writing " + target.string() + ": " + what + ": " +
+                           av_error_text(code));
   }
 
   void open() {
@@ -328,7 +331,11 @@ void VideoWriter::finish() {
     return;
   }
   bytes_written_ += encoder_->finalize();
-  std::filesystem::rename(encoder_->temp_path, target_);
+  std::error_code error;
+  std::filesystem::rename(encoder_->temp_path, target_, error);
+  if (error)
+    throw EnvironmentError("writing " + target_.string() + ": cannot move the finished clip " +
+                           encoder_->temp_path.string() + " into place: " + error.message());
   finished_ = true;
 }
 
