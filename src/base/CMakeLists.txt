@@ -7,5 +7,6 @@ target_sources(papilio_base INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/stop_request.h
   ${CMAKE_CURRENT_SOURCE_DIR}/image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/number_text.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/progress_callback.h
   ${CMAKE_CURRENT_SOURCE_DIR}/srgb.h)
 target_link_libraries(papilio_base INTERFACE papilio_options)

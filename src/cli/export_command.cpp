@@ -128,6 +128,7 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   request.frames = o.frames;
   request.one_range = true;
   request.motion_blur = false;
+  request.quiet = common.quiet;
   request.check = [&sc](const clip::ClipOutline& outline) { check_export_size(sc, outline); };
   const clip::Clip prepared = clip::prepare_clip(sc, request);
   const clip::BoundModel& bound = prepared.bound;

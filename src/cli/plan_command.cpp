@@ -91,7 +91,7 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
     io::check_plot_path(o.plot, "--plot");
     io::check_output_file(o.plot, "--plot");
   }
-  const clip::PlannedFlight planned = clip::plan_scene_flight(config);
+  const clip::PlannedFlight planned = clip::plan_scene_flight(config, nullptr, common.quiet);
   const physics::FlightModel replay =
       physics::make_flight_model(planned.flight, planned.plan.schedule);
   const std::int64_t steps = physics::step_count(replay.params.simulation);

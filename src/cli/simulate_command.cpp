@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "io/plot/figures.h"
 #include "clip/flight.h"
+#include "clip/progress.h"
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
 #include "io/export/trajectory_file.h"
@@ -41,7 +42,7 @@ void plot_flight(const physics::FlightModel& model, const std::filesystem::path&
 }
 
 // [flock]: every member made, trimmed for level flight and flown (physics/flock.h).
-int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
+int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quiet) {
   if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
     throw InputError("flock.count = " + std::to_string(config.flock.count) +
                      ": simulate reports the flock; --controls, --out and --plot fly "
@@ -49,7 +50,8 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
   clip::check_flock_size(config, 0, config.flight.simulation.duration_s);
   std::vector<physics::FlockMember> members =
       physics::make_flock(clip::scene_flight_params(config), config.flock);
-  const physics::FlockTrim trim = physics::trim_flock(members, config.flock);
+  clip::PhaseProgress trims("trim", "butterflies", quiet);
+  const physics::FlockTrim trim = physics::trim_flock(members, config.flock, 0, trims.callback());
   const std::vector<physics::FlightSummary> runs = physics::summarize_flock(members);
   double slowest = 1e300, fastest = -1e300, mean = 0, worst_climb = 0;
   for (const physics::FlightSummary& r : runs) {
@@ -89,14 +91,14 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o) {
 
 // Instances, or a flock on a [path] or kept apart: every member trimmed or
 // planned (clip/cast.h) and flown.
-int run_group(const io::SceneConfig& config, const SimulateOptions& o) {
+int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quiet) {
   if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
     throw InputError(clip::cast_text(config) +
                      ": simulate reports the group; --controls, --out and --plot fly one "
                      "butterfly so far");
   std::optional<clip::CastSetup> setup;
-  clip::check_flock_size(config, 0, clip::clip_flight(config, "", nullptr, &setup).params.simulation.duration_s);
-  const clip::CastFlights cast = clip::fly_cast(config, setup);
+  clip::check_flock_size(config, 0, clip::clip_flight(config, "", nullptr, &setup, quiet).params.simulation.duration_s);
+  const clip::CastFlights cast = clip::fly_cast(config, setup, quiet);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
     runs[k] = physics::summarize_flight(cast.flights[k], cast.members[k].start);
@@ -150,8 +152,8 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   clip::check_cast_choice(config);
   if (!config.instances.empty() ||
       (config.flock.count > 0 && (config.path || config.flock.separation_m > 0)))
-    return run_group(config, o);
-  if (config.flock.count > 0) return run_flock(config, o);
+    return run_group(config, o, common.quiet);
+  if (config.flock.count > 0) return run_flock(config, o, common.quiet);
   // Every output checked before the flight; written all or none.
   if (!o.plot.empty()) {
     io::check_plot_path(o.plot, "--plot");
@@ -161,7 +163,7 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
     io::trajectory_format_for(o.out);
     io::check_output_file(o.out, "--out");
   }
-  const physics::FlightModel model = clip::flight_for(config, o.controls);
+  const physics::FlightModel model = clip::flight_for(config, o.controls, nullptr, common.quiet);
   physics::FlightSummary s;
   io::OutputSet outputs;
   std::size_t samples_written = 0;

@@ -1,6 +1,7 @@
 #include "clip/cast.h"
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <map>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "base/input_error.h"
 #include "base/stop_request.h"
 #include "clip/flight.h"
+#include "clip/progress.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
 #include "physics/simulation.h"
@@ -59,10 +61,11 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
 }
 
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
-                                 const BoundModel* bound, std::optional<CastSetup>* cast) {
+                                 const BoundModel* bound, std::optional<CastSetup>* cast,
+                                 bool quiet) {
   if (cast) cast->reset();
   check_cast_choice(scene);
-  if (cast_count(scene) == 0) return flight_for(scene, controls_file, bound);
+  if (cast_count(scene) == 0) return flight_for(scene, controls_file, bound, quiet);
   if (!controls_file.empty())
     throw InputError(cast_text(scene) +
                      ": --controls replays one butterfly's schedule; a flock is planned from "
@@ -269,7 +272,8 @@ std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
   return members;
 }
 
-CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup>& given) {
+CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup>& given,
+                     bool quiet) {
   std::optional<CastSetup> made;
   const CastSetup& setup = given ? *given : made.emplace(set_up_cast(scene));
   CastFlights cast;
@@ -282,16 +286,22 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
   // Before any trim: bound what keeping them apart would hold.
   plan::check_group_size(members.size(), setup.end_s, base.simulation.time_step_s, group);
   // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
+  PhaseProgress trims("trim", "butterflies", quiet);
   if (!scene.instances.empty()) {
+    const ProgressCallback progress = trims.callback();
+    std::atomic<std::int64_t> trimmed{0};
     physics::parallel_for(members.size(), 0, [&](std::size_t k) {
       if (!members[k].path) trim_instance(members[k].name, members[k].start, members[k].params);
+      if (progress) progress(++trimmed, static_cast<std::int64_t>(members.size()));
     });
   } else if (!scene.path) {
     std::vector<physics::FlockMember> flock = physics::make_flock(base, scene.flock);
-    physics::trim_flock(flock, scene.flock);
+    physics::trim_flock(flock, scene.flock, 0, trims.callback());
     for (std::size_t k = 0; k < flock.size(); ++k) members[k].params = flock[k].params;
   }
   if (any_path(members) || scene.flock.separation_m > 0) {
+    PhaseProgress plans("plan", "butterflies", quiet);
+    group.progress = plans.callback();
     plan::GroupPlan planned = plan::plan_group(members, group);
     cast.flights = std::move(planned.flights);
     cast.closest_m = planned.closest_m;
@@ -304,7 +314,8 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
 }
 
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                      const anim::BakeOptions& options, const std::optional<CastSetup>& setup) {
+                      const anim::BakeOptions& options, const std::optional<CastSetup>& setup,
+                      bool quiet) {
   if (cast_count(scene) == 0) return scene::single_cast(anim::bake_track(flight, options));
   const double frames = static_cast<double>(
       (options.last_frame < 0 ? anim::frame_count(flight, options.fps, options.time_scale)
@@ -312,8 +323,11 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
       options.first_frame);
   check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)),
                    flight.params.simulation.duration_s);
-  const CastFlights flown = fly_cast(scene, setup);
+  const CastFlights flown = fly_cast(scene, setup, quiet);
   std::vector<scene::CastMember> cast(flown.members.size());
+  PhaseProgress baking("bake", "butterflies", quiet);
+  const ProgressCallback progress = baking.callback();
+  std::atomic<std::int64_t> baked{0};
   physics::parallel_for(cast.size(), 0, [&](std::size_t k) {
     scene::CastMember& m = cast[k];
     m.name = flown.members[k].name;
@@ -322,6 +336,7 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
     m.scale = flown.scales[k];
     if (scene.instances.empty())
       m.tint = scene::flock_tint(scene.flock.seed, k, scene.flock_tint_variation);
+    if (progress) progress(++baked, static_cast<std::int64_t>(cast.size()));
   });
   return scene::flock_cast(std::move(cast));
 }

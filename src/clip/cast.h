@@ -47,7 +47,7 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nu
 // fly_cast to fly without making it again.
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
                                  const BoundModel* bound = nullptr,
-                                 std::optional<CastSetup>* cast = nullptr);
+                                 std::optional<CastSetup>* cast = nullptr, bool quiet = true);
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
 // more than about 4 GB of baked poses (`poses_per_member` each).
@@ -73,12 +73,13 @@ struct CastFlights {
   int bent = 0;
 };
 // `setup`: set_up_cast(scene)'s, made now when not given.
+// Progress of the trims and plans on stderr unless quiet.
 CastFlights fly_cast(const io::SceneConfig& scene,
-                     const std::optional<CastSetup>& setup = std::nullopt);
+                     const std::optional<CastSetup>& setup = std::nullopt, bool quiet = true);
 
 // The cast over `options`' frames; `flight` and `setup` are clip_flight()'s.
 scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& flight,
                       const anim::BakeOptions& options,
-                      const std::optional<CastSetup>& setup = std::nullopt);
+                      const std::optional<CastSetup>& setup = std::nullopt, bool quiet = true);
 
 }  // namespace papilio::clip

@@ -120,7 +120,8 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   // flight reads them from the one load.
   clip.bound = load_bound_model(scene);
   std::optional<CastSetup> cast_setup;
-  clip.flight = clip_flight(scene, request.controls_file, &clip.bound, &cast_setup);
+  clip.flight =
+      clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet);
   const std::int64_t clip_count =
       anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);
   if (request.one_range)
@@ -137,7 +138,7 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
                                 : clip.frames.back();
   anim::BakeOptions bake = bake_options(scene.render, first, last);
   if (!request.motion_blur) bake.motion_blur_samples = 0;
-  clip.cast = bake_cast(scene, clip.flight, bake, cast_setup);
+  clip.cast = bake_cast(scene, clip.flight, bake, cast_setup, request.quiet);
   bind_own_models(scene, clip.bound, clip.cast);
   clip.settings = frame_settings(scene, clip.bound);
   // The neighbours baked for the motion passes are checked as such, and

@@ -53,6 +53,7 @@ struct ClipRequest {
   bool motion_blur = true;    // false: each frame's own pose only (an export's keys)
   bool previous_frame = false;  // also bake the frame before each (Blender's Vector pass)
   bool next_frame = false;      // and the one after (the motion passes)
+  bool quiet = true;            // false: each long phase's progress on stderr
   std::function<void(const ClipOutline&)> check;  // may be empty
 };
 

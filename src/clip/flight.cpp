@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "base/input_error.h"
+#include "clip/progress.h"
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
 #include "io/wind/wind_file.h"
@@ -57,22 +58,25 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene) {
   return path;
 }
 
-PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound) {
+PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound, bool quiet) {
   refuse_flock(scene);
   PlannedFlight p;
   p.flight = scene_flight_params(scene, bound);
   p.path = scene_path_spec(scene);
   const auto start = std::chrono::steady_clock::now();
-  p.plan = plan::plan_flight(p.flight, p.path);
+  PhaseProgress progress("plan", "wing beats", quiet);
+  plan::PlanOptions options;
+  options.progress = progress.callback();
+  p.plan = plan::plan_flight(p.flight, p.path, options);
   p.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return p;
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
-                                const BoundModel* bound) {
+                                const BoundModel* bound, bool quiet) {
   refuse_flock(scene);
   if (controls_file.empty() && scene.path) {
-    const PlannedFlight planned = plan_scene_flight(scene, bound);
+    const PlannedFlight planned = plan_scene_flight(scene, bound, quiet);
     return physics::make_flight_model(planned.flight, planned.plan.schedule);
   }
   const physics::FlightParams params = scene_flight_params(scene, bound);

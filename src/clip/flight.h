@@ -30,12 +30,14 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene);
 
 // Plans the scene's [path], reading its guide file first if it names one
 // (InputError when it has none, or asks too much, or the guide is bad).
-PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
+// Progress of the search on stderr unless quiet.
+PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound = nullptr,
+                                bool quiet = true);
 
 // controls_file given: that schedule. Otherwise a scene with a [path] is planned
 // first, and a scene without one is the paper's flight. Otherwise the schedule, checked
 // against the scene's stroke and time step (InputError naming the file).
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
-                                const BoundModel* bound = nullptr);
+                                const BoundModel* bound = nullptr, bool quiet = true);
 
 }  // namespace papilio::clip

@@ -65,6 +65,13 @@ ProgressReporter::~ProgressReporter() {
   }
 }
 
+void ProgressReporter::set_unit(std::string unit) {
+  std::lock_guard lock(mutex_);
+  unit_ = std::move(unit);
+}
+
+std::string ProgressReporter::rate_unit() const { return unit_ == "frames" ? "fps" : unit_ + "/s"; }
+
 std::string ProgressReporter::status_text(TimePoint now, bool bar) const {
   const double elapsed_s = Seconds(now - start_).count();
   const double fraction =
@@ -78,12 +85,12 @@ std::string ProgressReporter::status_text(TimePoint now, bool bar) const {
   } else {
     text += ": ";
   }
-  text += std::to_string(done_) + "/" + std::to_string(total_) + (bar ? " " : " frames (") +
+  text += std::to_string(done_) + "/" + std::to_string(total_) + (bar ? " " : " " + unit_ + " (") +
           // Floored, so 100% means done.
           std::to_string(static_cast<int>(std::floor(fraction * 100.0))) + "%" + (bar ? "" : ")");
   if (elapsed_s > 0 && done_ > 0) {
     const double fps = static_cast<double>(done_) / elapsed_s;
-    text += (bar ? "  " : ", ") + fixed(fps, 1) + " fps";
+    text += (bar ? "  " : ", ") + fixed(fps, 1) + " " + rate_unit();
     if (done_ < total_) {
       text += (bar ? "  " : ", ") + clock_text(static_cast<double>(total_ - done_) / fps) + " left";
     }
@@ -134,13 +141,25 @@ void ProgressReporter::finish(std::int64_t skipped) {
   const std::int64_t worked = done_ - skipped;
   std::string summary = label_ + ": " + std::to_string(worked);
   if (done_ < total_) summary += " of " + std::to_string(total_);
-  summary += " frames in " + elapsed_text(elapsed_s);
+  summary += " " + unit_ + " in " + elapsed_text(elapsed_s);
   if (elapsed_s > 0 && worked > 0)
-    summary += " (" + fixed(static_cast<double>(worked) / elapsed_s, 1) + " fps)";
+    summary += " (" + fixed(static_cast<double>(worked) / elapsed_s, 1) + " " + rate_unit() + ")";
   if (skipped > 0)
     summary += ", " + std::to_string(skipped) + " skipped (on disk or claimed by another process)";
   out_ << summary << '\n';
   out_.flush();
+}
+
+ProgressCallback PhaseProgress::callback() {
+  if (quiet_) return {};
+  return [this](std::int64_t done, std::int64_t total) {
+    std::lock_guard lock(mutex_);
+    if (!reporter_) {
+      reporter_ = std::make_unique<ProgressReporter>(total, label_, false);
+      reporter_->set_unit(unit_);
+    }
+    reporter_->update(done);
+  };
 }
 
 }  // namespace papilio::clip

@@ -10,9 +10,12 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <iosfwd>
 #include <mutex>
 #include <string>
+
+#include "base/progress_callback.h"
 
 namespace papilio::clip {
 
@@ -32,6 +35,9 @@ class ProgressReporter {
   ProgressReporter(const ProgressReporter&) = delete;
   ProgressReporter& operator=(const ProgressReporter&) = delete;
 
+  // What is counted: "frames" (the default, rated in fps), "butterflies", ...
+  void set_unit(std::string unit);
+
   void update(std::int64_t done);
   // The summary: count, elapsed time and mean rate. `skipped` of the done
   // items were not worked on (frames on disk already); the rate leaves them
@@ -43,6 +49,7 @@ class ProgressReporter {
 
  private:
   std::string status_text(TimePoint now, bool bar) const;
+  std::string rate_unit() const;
   void draw_bar(TimePoint now);
 
   const std::int64_t total_;
@@ -59,6 +66,30 @@ class ProgressReporter {
   bool drawn_ = false;        // a live bar is on screen, its line not yet ended
   std::size_t bar_length_ = 0;  // characters of the last bar, to blank leftovers
   bool finished_ = false;
+  std::string unit_ = "frames";
+};
+
+// One phase of preparing a clip (planning, trims, flights, baking), whose
+// total the work knows when it starts: callback() hands the work a
+// ProgressCallback, and the reporter is made at its first call. It prints
+// no summary, only a live bar on a terminal or a line every few seconds
+// for a phase that takes that long; nothing when quiet.
+class PhaseProgress {
+ public:
+  // `unit`: what the phase counts ("butterflies", "beats").
+  PhaseProgress(std::string label, std::string unit, bool quiet)
+      : label_(std::move(label)), unit_(std::move(unit)), quiet_(quiet) {}
+  PhaseProgress(const PhaseProgress&) = delete;
+  PhaseProgress& operator=(const PhaseProgress&) = delete;
+
+  // Valid while this lives; empty when quiet.
+  ProgressCallback callback();
+
+ private:
+  const std::string label_, unit_;
+  const bool quiet_;
+  std::mutex mutex_;
+  std::unique_ptr<ProgressReporter> reporter_;
 };
 
 }  // namespace papilio::clip

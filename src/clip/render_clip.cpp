@@ -141,6 +141,7 @@ CheckedJob check_job(const RenderOptions& o) {
   ClipRequest request;
   request.controls_file = o.controls_file;
   request.frames = o.frames;
+  request.quiet = o.quiet;
   // Motion vectors look one frame ahead, Blender's Vector also one back.
   request.next_frame = exr && (sc.render.passes.motion || sc.render.passes.vector);
   request.previous_frame = exr && sc.render.passes.vector;

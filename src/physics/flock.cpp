@@ -1,6 +1,7 @@
 #include "physics/flock.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -112,7 +113,8 @@ std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams&
   return members;
 }
 
-FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, unsigned threads) {
+FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, unsigned threads,
+                     const ProgressCallback& progress) {
   FlockTrim result;
   if (members.empty()) return result;
   const std::vector<double> sizes = nodes(f.size_min, f.size_max);
@@ -145,6 +147,7 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
   });
   for (const TrimResult& t : trims) result.simulations += t.simulations;
   auto phi_at = [&](std::size_t s, std::size_t q) { return trims[s * freqs.size() + q].phi_up_deg; };
+  std::atomic<std::int64_t> trimmed{0};
   // Then each member's own: its stroke phase matters (eq. 7 leaves out the
   // vertical speed, so only the body's small drag damps a climb, and the
   // first beats' impulse carries on), so from the grid's bilinear guess one
@@ -165,6 +168,7 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
       coarse.simulation.time_step_s = h10;
     // From the member's own start: turbulence differs from place to place.
     m.params.stroke.phi_up_rad = deg_to_rad(secant_phi_up_deg(coarse, m.start, guess));
+    if (progress) progress(++trimmed, static_cast<std::int64_t>(members.size()));
   });
   result.simulations += 2 * static_cast<int>(members.size());
   return result;

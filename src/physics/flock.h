@@ -10,6 +10,8 @@
 #include <limits>
 #include <vector>
 
+#include "base/progress_callback.h"
+
 #include "physics/params.h"
 #include "physics/simulation.h"
 
@@ -64,8 +66,9 @@ struct FlockTrim {
 };
 // InputError (naming flock.size_range and flock.frequency_range_hz) when a
 // corner of the ranges has no level flight.
+// `progress` hears of each member trimmed.
 FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& flock,
-                     unsigned threads = 0);
+                     unsigned threads = 0, const ProgressCallback& progress = {});
 
 // Every member's run, member k's summary at k. Each run depends only on its
 // member, so the result is the same for any thread count.

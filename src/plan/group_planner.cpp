@@ -1,6 +1,7 @@
 #include "plan/group_planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -131,6 +132,8 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
   check_group_size(members.size(), group.end_s, h, options);
   PlanOptions plan_options = options.plan;
   plan_options.end_s = group.end_s;
+  plan_options.progress = {};  // members plan in parallel: the group reports them
+  std::atomic<std::int64_t> planned{0};
 
   // Each on its own, in parallel.
   std::vector<MemberWork> work(members.size());
@@ -150,6 +153,7 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
       w.flight = physics::make_flight_model(p);
     }
     if (keep_apart) w.samples = sample_flight(w.flight, m.start, kSampleS);
+    if (options.progress) options.progress(++planned, static_cast<std::int64_t>(members.size()));
   });
 
   if (keep_apart) {

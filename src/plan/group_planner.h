@@ -36,6 +36,7 @@ struct GroupPlanOptions {
   std::string separation_key = "flock.separation_m";  // for messages
   PlanOptions plan;
   unsigned threads = 0;     // 0: one per core; the result is the same for any count
+  ProgressCallback progress;  // hears of each member planned or flown (plan.progress is unused)
 };
 
 struct GroupPlan {

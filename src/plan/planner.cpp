@@ -88,6 +88,7 @@ class Planner {
       schedule.half_strokes.push_back({u[1], u[2]});
       commit(j, u);
       committed_bank_deg_ = u[2];
+      if (options_.progress) options_.progress(j + 1, beats);
       // Warm start: the next search begins from the second beat's solution.
       u = {u[3], u[4], u[5], u[3], u[4], u[5]};
     }

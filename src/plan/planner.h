@@ -18,6 +18,7 @@
 
 #include <cstdint>
 
+#include "base/progress_callback.h"
 #include "physics/controls.h"
 #include "physics/flight.h"
 #include "plan/path.h"
@@ -29,6 +30,7 @@ struct PlanOptions {
   int coarse_steps_per_half_stroke = 40;
   int max_iterations = 8;
   double end_s = 0;  // fly at least this long (a group's common end); else the path's end + 0.3 s
+  ProgressCallback progress;  // hears of each wing beat planned (of them all)
 };
 
 struct Plan {

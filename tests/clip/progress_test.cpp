@@ -136,5 +136,30 @@ TEST(ProgressReporter, LongRunsUseClockTime) {
   EXPECT_NE(out.str().find("in 1:02:03"), std::string::npos) << out.str();
 }
 
+// The phases before the first frame (planning, trims, baking a flock)
+// count their own things: "render --set flock.count=10000" was silent for
+// minutes before its first frame.
+TEST(ProgressReporter, APhaseCountsItsOwnUnit) {
+  FakeClock clock;
+  std::ostringstream out;
+  ProgressReporter progress(10000, "bake", false, false, &out, clock.function());
+  progress.set_unit("butterflies");
+  clock.now += 5s;
+  progress.update(2000);
+  progress.finish();
+  const std::string lines = out.str();
+  EXPECT_NE(lines.find("bake: 2000/10000 butterflies (20%), 400.0 butterflies/s, 0:20 left\n"),
+            std::string::npos)
+      << lines;
+  EXPECT_NE(lines.find("butterflies in"), std::string::npos) << lines;
+}
+
+TEST(PhaseProgress, QuietGivesTheWorkNoCallback) {
+  PhaseProgress quiet("plan", "wing beats", /*quiet=*/true);
+  EXPECT_FALSE(quiet.callback());
+  PhaseProgress shown("plan", "wing beats", /*quiet=*/false);
+  EXPECT_TRUE(shown.callback());
+}
+
 }  // namespace
 }  // namespace papilio::clip
