@@ -267,6 +267,31 @@ void extend_reference(ReferencePath& r, double until_s) {
   }
 }
 
+namespace {
+
+// The body turns into its air velocity (MODEL.md §8): it flies forward only.
+// A path that turns back on itself at a waypoint would be flown tail-first
+// (the probe's 0,0,3 then 0,0,0: backwards at 1.7 m/s, pitched to 150°).
+// Refused unless the waypoint hovers, where the butterfly can turn round.
+constexpr double kMaxTurnBackDeg = 150;
+
+void check_no_doubling_back(const PathSpec& path, const std::vector<glm::dvec3>& pts) {
+  for (std::size_t k = 0; k + 2 < pts.size(); ++k) {
+    if (path.waypoints[k].hover_s > 0) continue;
+    const glm::dvec3 in = glm::normalize(pts[k + 1] - pts[k]);
+    const glm::dvec3 out = glm::normalize(pts[k + 2] - pts[k + 1]);
+    const double turn_deg =
+        physics::rad_to_deg(std::acos(std::clamp(glm::dot(in, out), -1.0, 1.0)));
+    if (turn_deg > kMaxTurnBackDeg)
+      throw InputError(waypoint_name(path, k) + ": the path turns back by " + number(turn_deg) +
+                       "° here (at most " + number(kMaxTurnBackDeg) +
+                       "°); the butterfly flies forward only: hover here (hover_s) to turn "
+                       "round, or add waypoints that loop round");
+  }
+}
+
+}  // namespace
+
 ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
                               const FlightLimits& limits, double gravity) {
   if (!path.guide.empty()) {
@@ -282,6 +307,7 @@ ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
                        ": it is within 1 cm of the point before it (use hover_s to stay)");
     pts.push_back(path.waypoints[k].position_m);
   }
+  check_no_doubling_back(path, pts);
   const Curve c = sample_curve(pts);
   check_speeds(path, c, limits, gravity);
   std::vector<double> leg_speed(path.waypoints.size(),

@@ -74,6 +74,10 @@ TEST(PlanCommand, BadPathsAreExitTwoWithNothingWritten) {
       {"[path]\nfile = 3\n", "key 'path.file' must be a non-empty string"},
       {"[path]\nfile = \"missing.csv\"\n", "missing.csv' cannot be read (missing or not a regular file)"},
       {"[path]\nfile = \"g.csv\"\nnode = \"Guide\"\n", "a CSV guide has no nodes"},
+      // The probe's doubling back: flown tail-first before.
+      {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n[[path.waypoint]]\n"
+       "position_m = [0.0, 0.0, 0.0]\n",
+       "waypoint 1 (position_m = [0, 0, 3]): the path turns back by 180° here"},
   };
   for (const Case& c : cases) {
     std::ofstream(dir / "scene.toml") << c.scene;
