@@ -3,7 +3,7 @@
 // (Rossignac and Borrel 1993): a grid of cubic cells, `cells` along the
 // mesh's longest side, each cell's vertices merged into one at their mean
 // (normal renormalised, UV averaged), and the triangles that collapse or
-// repeat dropped. Where the mesh is a few pixels across (instances.h's
+// repeat dropped. Where the mesh is a few pixels across (gpu_model.h's
 // kFarRadiusPx) a cell is under 3 pixels, and a flock's distant bodies cost a
 // fraction of their triangles.
 

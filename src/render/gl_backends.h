@@ -3,7 +3,11 @@
 
 #include <memory>
 
-#include "render/gl_context.h"
+// Only declared: gl_context.cpp, which calls these, includes this file; each
+// backend's .cpp includes gl_context.h for the class it derives from.
+namespace papilio::render {
+class GlContext;
+}  // namespace papilio::render
 
 namespace papilio::render::detail {
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "render/gl_backends.h"
+#include "render/gl_context.h"
 #include "render/gl_loader.h"
 
 namespace papilio::render::detail {

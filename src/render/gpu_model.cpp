@@ -9,13 +9,12 @@
 #include "render/clustered_stand_in.h"
 #include "render/flat_stand_in.h"
 #include "render/gl_check.h"
-#include "render/instances.h"
 
 namespace papilio::render::detail {
 namespace {
 
 // Far stand-ins of meshes that are not flat wings: 8 cells along the longest
-// side, under 3 px at instances.h's kFarRadiusPx.
+// side, under 3 px at kFarRadiusPx (gpu_model.h).
 constexpr int kFarClusterCells = 8;
 
 // The vertex buffer is scene::Vertex verbatim.

@@ -12,6 +12,13 @@
 
 namespace papilio::render::detail {
 
+// Under this radius on screen a flat wing's ~200 slivers and its quad
+// (flat_stand_in.h) cover the same few pixels; above it the mesh's edges
+// keep their multisampled antialiasing, which an alpha cut lacks. A clustered
+// stand-in of 8 cells switches here too (a cell under 3 px); one of fewer
+// cells at as much less (GpuMesh::far_radius_px).
+inline constexpr float kFarRadiusPx = 12.0f;
+
 struct GpuMesh {
   GlObject vertex_array;
   GlObject vertices;

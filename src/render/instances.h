@@ -37,13 +37,6 @@ struct InstanceGroup {
 bool box_in_view(const glm::vec3& min_m, const glm::vec3& max_m, const glm::mat4& model_to_world,
                  const glm::mat4& world_to_clip);
 
-// Under this radius on screen a flat wing's ~200 slivers and its quad
-// (flat_stand_in.h) cover the same few pixels; above it the mesh's edges
-// keep their multisampled antialiasing, which an alpha cut lacks. A clustered
-// stand-in of 8 cells switches here too (a cell under 3 px); one of fewer
-// cells at as much less (GpuMesh::far_radius_px).
-inline constexpr float kFarRadiusPx = 12.0f;
-
 // The radius in pixels of a box's bounding sphere placed by `model_to_world`
 // and seen through `world_to_clip` on a target `height_px` high; infinite
 // where the sphere reaches the camera's plane.
@@ -58,8 +51,8 @@ class InstanceBuffer {
   // The groups of `frame`'s non-empty items that `world_to_clip` may see, in
   // the order their first item comes, each group's items in theirs. In a
   // crowd (frame.far_stand_ins) an item whose mesh has a far stand-in is drawn
-  // as it where the mesh's bounding sphere is under kFarRadiusPx on a target
-  // `height_px` high.
+  // as it where the mesh's bounding sphere is under GpuMesh::far_radius_px
+  // (kFarRadiusPx or less) on a target `height_px` high.
   std::span<const InstanceGroup> fill(const GpuModel& model, const scene::FrameDrawList& frame,
                                       const glm::mat4& world_to_clip, int height_px);
   // The mesh a group draws, its far stand-in or itself.

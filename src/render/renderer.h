@@ -8,12 +8,9 @@
 
 #include <memory>
 
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include "base/image.h"
 #include "base/linear_image.h"
+#include "render/data_pass_io.h"
 #include "render/gl_context.h"
 #include "scene/draw_list.h"
 #include "scene/model.h"
@@ -33,33 +30,6 @@ struct RenderSettings {
   // Frames will show a crowd (FrameDrawList::far_stand_ins): make the meshes'
   // far stand-ins at start-up (render/instances.h). Off, none is made.
   bool far_stand_ins = false;
-};
-
-// The EXR passes beside the beauty, one sample per pixel except the mattes.
-struct DataPasses {
-  // Per pixel: camera distance (m; 1e10 where nothing is hit, as Blender's
-  // Z), screen motion to the next frame (px, x right, y up), unused.
-  LinearImage depth_motion;
-  // Per pixel: screen motion from the previous frame (px), unused, unused.
-  LinearImage previous_motion;
-  // Cryptomatte ranks 0..5 as (id float, coverage), highest coverage first,
-  // coverage from the MSAA samples: ranks 2k and 2k+1 in mattes[k] (RGBA).
-  LinearImage mattes[3];
-};
-
-// Where the frame's items and camera are one frame later and one earlier
-// (motion vectors), and each item's matte id (io/exr/cryptomatte.h's float
-// of its name's hash).
-struct DataPassInput {
-  bool distance_and_motion = true;  // read back depth_motion
-  bool previous_motion = false;     // read back previous_motion
-  bool mattes = true;               // read back mattes (and draw at every MSAA sample)
-  glm::mat4 next_world_to_clip{1.0f};
-  std::vector<glm::mat4> next_model_to_world;  // one per frame item
-  glm::mat4 previous_world_to_clip{1.0f};
-  std::vector<glm::mat4> previous_model_to_world;  // one per frame item
-  std::vector<float> item_matte_id;            // one per frame item
-  float ground_matte_id = 0.0f;
 };
 
 class Renderer {

@@ -14,6 +14,7 @@
 #include "io/image/image_decode.h"
 #include "io/model/model_import.h"
 #include "support/command_line.h"
+#include "support/projection.h"
 #include "support/read_exr.h"
 
 namespace papilio::testing {
@@ -55,18 +56,6 @@ const Rendered& frame_300() {
 glm::dvec3 body_centre(const nlohmann::json& car) {
   const auto& b = car["body_to_world"];
   return {b[0][3].get<double>(), b[1][3].get<double>(), b[2][3].get<double>()};
-}
-
-// The pixel position (x right, y down) where a sidecar's camera sees `p`.
-glm::dvec2 projected(const nlohmann::json& car, glm::dvec3 p) {
-  const auto& w = car["camera"]["extrinsics"]["world_to_camera"];
-  glm::dvec3 c(0.0);
-  for (int r = 0; r < 3; ++r)
-    c[r] = w[r][0].get<double>() * p.x + w[r][1].get<double>() * p.y +
-           w[r][2].get<double>() * p.z + w[r][3].get<double>();
-  const auto& k = car["camera"]["intrinsics"];
-  return {k["cx_px"].get<double>() + k["fx_px"].get<double>() * c.x / -c.z,
-          k["cy_px"].get<double>() - k["fy_px"].get<double>() * c.y / -c.z};
 }
 
 glm::dvec3 camera_position(const nlohmann::json& car) {
@@ -225,7 +214,7 @@ double ray_to_body_m(const nlohmann::json& car, int x, int y) {
 TEST(ExrGLTest, DepthAndMotionAtTheBodyAreItsOwn) {
   const Rendered& r = frame_300();
   const glm::dvec3 body = body_centre(r.now);
-  const glm::dvec2 at = projected(r.now, body);
+  const glm::dvec2 at = project_to_pixel(r.now, body);
   const int x = static_cast<int>(at.x), y = static_cast<int>(at.y);
   const double centre = glm::distance(camera_position(r.now), body);
   const double surface = ray_to_body_m(r.now, x, y);
@@ -238,7 +227,7 @@ TEST(ExrGLTest, DepthAndMotionAtTheBodyAreItsOwn) {
   EXPECT_NEAR(z, surface, 1e-3);
   EXPECT_LT(centre - surface, 0.01);
   // The body's motion: its centre's projections one frame apart (y up in EXR).
-  const glm::dvec2 moved = projected(r.next, body_centre(r.next)) - at;
+  const glm::dvec2 moved = project_to_pixel(r.next, body_centre(r.next)) - at;
   std::printf("motion (%.3f, %.3f) px, projections (%.3f, %.3f) px\n", r.exr.at("motion.u", x, y),
               r.exr.at("motion.v", x, y), moved.x, -moved.y);
   EXPECT_NEAR(r.exr.at("motion.u", x, y), moved.x, 0.25);
@@ -267,9 +256,9 @@ TEST(ExrGLTest, BlendersVectorLooksBackAFrameAndAhead) {
   EXPECT_EQ(v.channels.at("Vector.W"), v.channels.at("motion.v"));
   const auto before = nlohmann::json::parse(file_text(dir / "p_0299.json"));
   const auto now = nlohmann::json::parse(file_text(dir / "p_0300.json"));
-  const glm::dvec2 at = projected(now, body_centre(now));
+  const glm::dvec2 at = project_to_pixel(now, body_centre(now));
   const int x = static_cast<int>(at.x), y = static_cast<int>(at.y);
-  const glm::dvec2 moved = at - projected(before, body_centre(before));
+  const glm::dvec2 moved = at - project_to_pixel(before, body_centre(before));
   std::printf("vector from the previous frame (%.3f, %.3f) px, projections (%.3f, %.3f) px\n",
               v.at("Vector.X", x, y), v.at("Vector.Y", x, y), moved.x, -moved.y);
   EXPECT_NEAR(v.at("Vector.X", x, y), moved.x, 0.25);
@@ -311,7 +300,7 @@ TEST(ExrGLTest, MattesCoverEveryPixelOnceAndNameTheFourObjects) {
     }
   EXPECT_GT(counted, 0);
   // The body's id where the body is.
-  const glm::dvec2 at = projected(frame_300().now, body_centre(frame_300().now));
+  const glm::dvec2 at = project_to_pixel(frame_300().now, body_centre(frame_300().now));
   EXPECT_EQ(e.at("CryptoObject00.R", static_cast<int>(at.x), static_cast<int>(at.y)),
             io::cryptomatte_id_float(io::murmur3_32("body")));
 }

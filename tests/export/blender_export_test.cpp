@@ -14,34 +14,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "export/blender_test_support.h"
 #include "export/export_test_support.h"
-#include "io/export/fbx_export.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
 namespace {
 
-const std::filesystem::path kCheckScript =
-    std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests" / "export" / "blender_check_body.py";
+class BlenderExport : public BlenderTest {
+ protected:
+  // Runs the Blender check script; prints its per-frame lines (the recorded result).
+  void check_in_blender(const std::filesystem::path& file, const ExpectedExport& e,
+                        int frame_offset, const std::filesystem::path& dir) const;
+};
 
-std::optional<std::filesystem::path> blender_or_skip_notice() {
-  auto blender = io::find_program_on_path("blender");
-  if (!blender) {
-    std::cerr << "NOTICE: blender is not on PATH: skipping the Blender export checks "
-                 "(apt-get install blender to run them)\n";
-  }
-  return blender;
-}
-
-CommandResult run(const std::string& command) { return run_command(command, true); }
-
-std::filesystem::path fresh_folder(const std::string& name) {
-  return testing::fresh_folder("blender", name);
-}
-
-// Runs the Blender check script; prints its per-frame lines (the recorded result).
-void check_in_blender(const std::filesystem::path& blender, const std::filesystem::path& file,
-                      const ExpectedExport& e, int frame_offset, const std::filesystem::path& dir) {
+void BlenderExport::check_in_blender(const std::filesystem::path& file, const ExpectedExport& e,
+                                     int frame_offset, const std::filesystem::path& dir) const {
   nlohmann::json expected;
   expected["fps"] = e.track.fps;
   expected["frame_offset"] = frame_offset;
@@ -57,8 +45,7 @@ void check_in_blender(const std::filesystem::path& blender, const std::filesyste
   const auto expected_file = dir / "expected.json";
   std::ofstream(expected_file) << expected.dump(1);
   const CommandResult r =
-      run(blender.string() + " -b --factory-startup --python-exit-code 1 --python " +
-          kCheckScript.string() + " -- " + file.string() + " " + expected_file.string());
+      run_blender_script("blender_check_body.py", file.string() + " " + expected_file.string());
   std::string lines;
   std::istringstream in(r.out);
   for (std::string line; std::getline(in, line);)
@@ -68,23 +55,19 @@ void check_in_blender(const std::filesystem::path& blender, const std::filesyste
   EXPECT_NE(lines.find("\"ok\": true"), std::string::npos) << r.out;
 }
 
-TEST(BlenderExport, GlbBodyWorldPositionMatchesTheTrack) {
-  const auto blender = blender_or_skip_notice();
-  if (!blender) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
-  const auto dir = fresh_folder("glb");
+TEST_F(BlenderExport, GlbBodyWorldPositionMatchesTheTrack) {
+  const auto dir = scratch_folder("glb");
   const CommandResult e = run_papilio("export --format glb --out " + (dir / "flight.glb").string() +
                                       " --set simulation.duration_s=1");
   ASSERT_EQ(e.exit_code, 0) << e.err;
   // glTF key time k / fps lands on Blender frame k when the scene runs at the export fps.
-  check_in_blender(*blender, dir / "flight.glb",
-                   expected_export({"simulation.duration_s=1"}, 60, 0, 60), 0, dir);
+  check_in_blender(dir / "flight.glb", expected_export({"simulation.duration_s=1"}, 60, 0, 60), 0,
+                   dir);
   std::filesystem::remove_all(dir);
 }
 
-TEST(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
-  const auto blender = blender_or_skip_notice();
-  if (!blender) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
-  const auto dir = fresh_folder("fbx");
+TEST_F(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
+  const auto dir = scratch_folder("fbx");
   const auto fbx = dir / "flight.fbx";
   const CommandResult e = run_papilio("export --format fbx --fps 60 --out " + fbx.string() +
                                       " --set simulation.duration_s=1");
@@ -117,15 +100,13 @@ TEST(BlenderExport, FbxKeeps61Of61KeysAndTheValues) {
 
   // Blender re-imports it with the animation starting at frame 1: papilio frame k is Blender frame
   // k + 1.
-  check_in_blender(*blender, fbx, expected_export({"simulation.duration_s=1"}, 60, 0, 60), 1, dir);
+  check_in_blender(fbx, expected_export({"simulation.duration_s=1"}, 60, 0, 60), 1, dir);
   std::filesystem::remove_all(dir);
 }
 
 // A flock's FBX: Blender re-imports every butterfly's body with all its keys.
-TEST(BlenderExport, AFlocksFbxKeepsEveryButterfly) {
-  const auto blender = blender_or_skip_notice();
-  if (!blender) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
-  const auto dir = fresh_folder("fbx_flock");
+TEST_F(BlenderExport, AFlocksFbxKeepsEveryButterfly) {
+  const auto dir = scratch_folder("fbx_flock");
   const auto fbx = dir / "flock.fbx";
   const CommandResult e = run_papilio("export --format fbx --fps 60 --out " + fbx.string() +
                                       " --set simulation.duration_s=1 --set flock.count=3");

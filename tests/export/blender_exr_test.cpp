@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/export/fbx_export.h"
+#include "export/blender_test_support.h"
 #include "support/command_line.h"
 #include "support/read_exr.h"
 
@@ -21,26 +21,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(BlenderExr, TheCompositorReadsEveryPassWithPapiliosValues) {
-  const auto blender = io::find_program_on_path("blender");
-  if (!blender) {
-    std::cerr << "NOTICE: blender is not on PATH: skipping the Blender EXR check "
-                 "(apt-get install blender to run it)\n";
-    GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
-  }
-  const fs::path dir = fresh_folder("blender", "exr");
+using BlenderExr = BlenderTest;
+
+TEST_F(BlenderExr, TheCompositorReadsEveryPassWithPapiliosValues) {
+  const fs::path dir = scratch_folder("exr");
   ASSERT_EQ(
       run_papilio("render --quiet --size 160x90 --frames 300 --set "
                   "\"render.passes=['beauty','depth','motion','vector','cryptomatte']\" --output " +
                   (dir / "f_####.exr").string())
           .exit_code,
       0);
-  const fs::path script = fs::path(PAPILIO_SOURCE_DIR) / "tests/export/blender_read_exr.py";
   const CommandResult r =
-      run_command(blender->string() + " -b --factory-startup --python-exit-code 1 --python " +
-                      script.string() + " -- " + (dir / "f_0300.exr").string() + " 160 90 " +
-                      dir.string() + " Combined Depth Vector",
-                  true);
+      run_blender_script("blender_read_exr.py", (dir / "f_0300.exr").string() + " 160 90 " +
+                                                    dir.string() + " Combined Depth Vector");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* socket : {"\"Combined\"", "\"Alpha\"", "\"Depth\"", "\"motion\"", "\"Vector\"",
                              "\"CryptoObject00\"", "\"CryptoObject01\"", "\"CryptoObject02\""})

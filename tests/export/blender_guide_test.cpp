@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/export/fbx_export.h"
+#include "export/blender_test_support.h"
 #include "support/command_line.h"
 
 namespace papilio::testing {
@@ -16,19 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(BlenderGuide, AnEmptyKeyedInBlenderIsFollowedOnItsPathAndClock) {
-  const auto blender = io::find_program_on_path("blender");
-  if (!blender) {
-    std::cerr << "NOTICE: blender is not on PATH: skipping the Blender guide check "
-                 "(apt-get install blender to run it)\n";
-    GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
-  }
-  const fs::path dir = fresh_folder("blender", "guide");
-  const fs::path script = fs::path(PAPILIO_SOURCE_DIR) / "tests/export/blender_make_guide.py";
+using BlenderGuide = BlenderTest;
+
+TEST_F(BlenderGuide, AnEmptyKeyedInBlenderIsFollowedOnItsPathAndClock) {
+  const fs::path dir = scratch_folder("guide");
   const CommandResult made =
-      run_command(blender->string() + " -b --factory-startup --python-exit-code 1 --python " +
-                      script.string() + " -- " + (dir / "guide.glb").string(),
-                  true);
+      run_blender_script("blender_make_guide.py", (dir / "guide.glb").string());
   ASSERT_EQ(made.exit_code, 0) << made.out;
   std::ofstream(dir / "scene.toml") << "[path]\nfile = \"guide.glb\"\nnode = \"Guide\"\n";
   const CommandResult r = run_papilio("plan --scene " + (dir / "scene.toml").string() + " --out " +

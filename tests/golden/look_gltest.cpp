@@ -12,6 +12,7 @@
 #include "golden_image.h"
 #include "io/scene/scene_file.h"
 #include "support/command_line.h"
+#include "support/projection.h"
 
 namespace papilio::golden {
 namespace {
@@ -180,14 +181,7 @@ TEST(LookGLTest, TheShadowLiesWhereTheSunCastsTheBody) {
   const glm::dvec3 to_sun = glm::normalize(glm::dvec3(scene.frame.sun.direction_to_sun));
   const double ground = scene.frame.environment.ground_height_m;
   const glm::dvec3 cast = centre - to_sun * ((centre.y - ground) / to_sun.y);
-  const auto& w2c = car["camera"]["extrinsics"]["world_to_camera"];
-  glm::dvec3 c(0.0);
-  for (int r = 0; r < 3; ++r)
-    c[r] = w2c[r][0].get<double>() * cast.x + w2c[r][1].get<double>() * cast.y +
-           w2c[r][2].get<double>() * cast.z + w2c[r][3].get<double>();
-  const auto& k = car["camera"]["intrinsics"];
-  const glm::dvec2 predicted(k["cx_px"].get<double>() + k["fx_px"].get<double>() * c.x / -c.z,
-                             k["cy_px"].get<double>() - k["fy_px"].get<double>() * c.y / -c.z);
+  const glm::dvec2 predicted = testing::project_to_pixel(car, cast);
   std::cout << "shadow centre: measured (" << measured.x << ", " << measured.y << ") px, cast ("
             << predicted.x << ", " << predicted.y << ") px\n";
   EXPECT_LT(glm::length(measured - predicted), 4.0);
