@@ -98,31 +98,27 @@ void expect_only_whole_frames(const fs::path& dir) {
   EXPECT_LT(frames, 1201u) << "the render was not stopped";
 }
 
-TEST(SignalsGLTest, SigintStopsTheRenderWithExit130) {
-  const fs::path dir = fresh_folder("signals", "sigint");
-  const Stopped s = render_and_signal(dir, SIGINT);
-  EXPECT_EQ(s.exit_code, 130);
+// A render signalled after its first frame ends with 128 + the signal and
+// leaves only whole frames.
+void expect_render_stops(const std::string& name, int signal_number, int exit_code) {
+  const fs::path dir = fresh_folder("signals", name);
+  const Stopped s = render_and_signal(dir, signal_number);
+  EXPECT_EQ(s.exit_code, exit_code);
   // Liveness, not a benchmark: the render checks between frames (a few ms each here).
   EXPECT_LT(s.seconds_to_exit, 10.0);
   expect_only_whole_frames(dir);
 }
 
+TEST(SignalsGLTest, SigintStopsTheRenderWithExit130) { expect_render_stops("sigint", SIGINT, 130); }
+
 TEST(SignalsGLTest, SigtermStopsTheRenderWithExit143) {
-  const fs::path dir = fresh_folder("signals", "sigterm");
-  const Stopped s = render_and_signal(dir, SIGTERM);
-  EXPECT_EQ(s.exit_code, 143);
-  EXPECT_LT(s.seconds_to_exit, 10.0);
-  expect_only_whole_frames(dir);
+  expect_render_stops("sigterm", SIGTERM, 143);
 }
 
 // SIGHUP (an ssh session dropping) is a stop like SIGTERM: exit 129, and a
 // video stopped so is a shorter clip with no temporary file beside it.
 TEST(SignalsGLTest, SighupStopsARenderLikeSigtermWithExit129) {
-  const fs::path dir = fresh_folder("signals", "sighup");
-  const Stopped s = render_and_signal(dir, SIGHUP);
-  EXPECT_EQ(s.exit_code, 129);
-  EXPECT_LT(s.seconds_to_exit, 10.0);
-  expect_only_whole_frames(dir);
+  expect_render_stops("sighup", SIGHUP, 129);
   const fs::path video_dir = fresh_folder("signals", "sighup_video");
   const Stopped v = run_and_signal(
       video_dir, {"render", "--quiet", "--size", "320x180", "--output", "h.mp4"}, SIGHUP,
