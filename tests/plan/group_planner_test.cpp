@@ -99,8 +99,9 @@ TEST(GroupPlanner, KeepsCrossingPathsApartAtEveryStepAndEachStillFollowsItsPath)
   EXPECT_LT(closest_to(r.positions[0], {0, 0, 8}), kPassM);
   EXPECT_LT(closest_to(r.positions[1], {-4, 0, 4}), kPassM);
   // a flew exactly as it would alone.
-  const Plan alone = plan_flight(members[0].params, *members[0].path, {.end_s = g.end_s},
-                                 members[0].start);
+  PlanOptions own_end;
+  own_end.end_s = g.end_s;
+  const Plan alone = plan_flight(members[0].params, *members[0].path, own_end, members[0].start);
   const auto own = physics::make_flight_model(members[0].params, alone.schedule).controls;
   ASSERT_EQ(g.flights[0].controls.size(), own.size());
   for (std::size_t i = 0; i < own.size(); ++i) {
