@@ -28,6 +28,7 @@ struct ExportCommandOptions {
   std::string controls;
   std::string format, out;
   std::optional<std::string> frames;  // given: checked, even when empty
+  bool allow_misses = false;
 };
 
 using io::OutputFormat;
@@ -129,6 +130,7 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   request.one_range = true;
   request.motion_blur = false;
   request.quiet = common.quiet;
+  request.allow_misses = o.allow_misses;
   request.check = [&sc](const clip::ClipOutline& outline) { check_export_size(sc, outline); };
   const clip::Clip prepared = clip::prepare_clip(sc, request);
   const clip::BoundModel& bound = prepared.bound;
@@ -186,6 +188,7 @@ void register_export(CLI::App& app, CommandAction& action) {
       "export", "Export the flight as animation for DCC tools (glTF, FBX, Nuke .chan)");
   add_scene_options(*c, o->scene);
   add_controls_option(*c, o->controls);
+  add_allow_misses_flag(*c, o->allow_misses);
   c->add_option("--format", o->format,
                 "glb, gltf, fbx or chan (default: from the --out extension)");
   c->add_option("--out", o->out,

@@ -59,22 +59,6 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const clip::Plann
   return j;
 }
 
-// A waypoint missed by more than this is an error, unless --allow-misses.
-constexpr double kWaypointToleranceM = 0.05;
-
-void check_misses(const plan::PathSpec& path, const plan::PlanReport& report) {
-  for (std::size_t k = 0; k < report.waypoints.size(); ++k) {
-    const double miss_m = report.waypoints[k].miss_m;
-    if (!(miss_m > kWaypointToleranceM)) continue;
-    throw InputError("plan: waypoint " + std::to_string(k + 1) + " at " +
-                     plan::vector_text(path.waypoints[k].position_m) + " m is missed by " +
-                     plan::number(miss_m * 100) + " cm; at most " +
-                     plan::number(kWaypointToleranceM * 100) +
-                     " cm (space the waypoints further apart, slow the path, or accept it "
-                     "with --allow-misses)");
-  }
-}
-
 int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
   if (!config.path)
@@ -97,7 +81,7 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   const std::int64_t steps = physics::step_count(replay.params.simulation);
   if (!o.trajectory.empty()) io::check_trajectory_samples(steps, o.stride, "--trajectory");
   const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
-  if (!o.allow_misses) check_misses(planned.path, report);
+  if (!o.allow_misses) clip::check_waypoint_misses(planned.path, report);
   io::OutputSet outputs;
   io::write_control_schedule(outputs.staged(o.out), planned.plan.schedule, config.flight.stroke);
   if (!o.trajectory.empty())
@@ -138,8 +122,7 @@ void register_plan(CLI::App& app, CommandAction& action) {
                 "Also write the planned flight's trajectory (.csv or .json, as simulate --out)");
   c->add_option("--stride", o->stride, "Write every Nth RK4 step to --trajectory (default 1: all)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
-  c->add_flag("--allow-misses", o->allow_misses,
-              "Write the plan even when it misses a waypoint by more than 5 cm");
+  add_allow_misses_flag(*c, o->allow_misses);
   c->add_flag("--json", o->json, "Print the report as JSON to stdout");
   c->add_option("--plot", o->plot,
                 "Draw the path, waypoints, flown trajectory and bank over time (.png or .svg)");

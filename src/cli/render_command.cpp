@@ -22,6 +22,7 @@ struct RenderCommandOptions {
   bool frames_given = false;
   unsigned threads = 0;
   bool no_overwrite = false, placeholders = false;
+  bool allow_misses = false;
 };
 
 // --size WxH sets render.width_px and render.height_px; their keys check the numbers.
@@ -54,6 +55,7 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   job.sidecar = sidecar_mode(o);
   job.no_overwrite = o.no_overwrite;
   job.placeholders = o.placeholders;
+  job.allow_misses = o.allow_misses;
   // One clip file from a process that renders only some frames would hold only those.
   if (job.sidecar == clip::SidecarMode::clip && (job.no_overwrite || job.placeholders)) {
     throw InputError(
@@ -76,6 +78,7 @@ void register_render(CLI::App& app, CommandAction& action) {
   SceneOptions& s = o->scene;
   add_scene_options(*c, s);
   add_controls_option(*c, o->controls);
+  add_allow_misses_flag(*c, o->allow_misses);
   add_key_option(
       *c, s, "--output", "render.output",
       "Output pattern; a run of # is the frame number (default renders/default/frame_####.png); "

@@ -53,6 +53,11 @@ inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls
                             "docs/planner.md \"Control schedules\")");
 }
 
+inline CLI::Option* add_allow_misses_flag(CLI::App& command, bool& allow_misses) {
+  return command.add_flag("--allow-misses", allow_misses,
+                          "Fly a planned [path] even when it misses a waypoint by more than 5 cm");
+}
+
 inline io::SceneConfig load_scene(const SceneOptions& o) {
   std::optional<std::filesystem::path> file;
   if (!o.scene_file.empty()) file = o.scene_file;

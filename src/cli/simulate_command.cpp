@@ -31,6 +31,7 @@ struct SimulateOptions {
   bool summary = false;
   std::int64_t stride = 1;
   std::string plot;  // --plot FILE.png|svg: Fig. 4
+  bool allow_misses = false;
 };
 
 // The paper's Fig. 4 of this flight: about 20,000 samples at most, evenly spaced.
@@ -163,7 +164,7 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
     io::trajectory_format_for(o.out);
     io::check_output_file(o.out, "--out");
   }
-  const physics::FlightModel model = clip::flight_for(config, o.controls, nullptr, common.quiet);
+  const physics::FlightModel model = clip::flight_for(config, o.controls, nullptr, common.quiet, o.allow_misses);
   physics::FlightSummary s;
   io::OutputSet outputs;
   std::size_t samples_written = 0;
@@ -201,6 +202,7 @@ void register_simulate(CLI::App& app, CommandAction& action) {
   CLI::App* c = app.add_subcommand("simulate", "Run the flight model (MODEL.md) and report it");
   add_scene_options(*c, o->scene);
   add_controls_option(*c, o->controls);
+  add_allow_misses_flag(*c, o->allow_misses);
   c->add_option("--out", o->out, "Write the trajectory to a .csv or .json file");
   c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
   c->add_option("--plot", o->plot, "Draw the paper's Fig. 4 (y against z) into a .png or .svg");

@@ -62,10 +62,10 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
 
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
                                  const BoundModel* bound, std::optional<CastSetup>* cast,
-                                 bool quiet) {
+                                 bool quiet, bool allow_misses) {
   if (cast) cast->reset();
   check_cast_choice(scene);
-  if (cast_count(scene) == 0) return flight_for(scene, controls_file, bound, quiet);
+  if (cast_count(scene) == 0) return flight_for(scene, controls_file, bound, quiet, allow_misses);
   if (!controls_file.empty())
     throw InputError(cast_text(scene) +
                      ": --controls replays one butterfly's schedule; a flock is planned from "

@@ -47,7 +47,8 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nu
 // fly_cast to fly without making it again.
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
                                  const BoundModel* bound = nullptr,
-                                 std::optional<CastSetup>* cast = nullptr, bool quiet = true);
+                                 std::optional<CastSetup>* cast = nullptr, bool quiet = true,
+                                 bool allow_misses = false);
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
 // more than about 4 GB of baked poses (`poses_per_member` each).

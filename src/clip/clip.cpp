@@ -121,7 +121,8 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   clip.bound = load_bound_model(scene);
   std::optional<CastSetup> cast_setup;
   clip.flight =
-      clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet);
+      clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet,
+                  request.allow_misses);
   const std::int64_t clip_count =
       anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);
   if (request.one_range)

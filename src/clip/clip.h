@@ -54,6 +54,7 @@ struct ClipRequest {
   bool previous_frame = false;  // also bake the frame before each (Blender's Vector pass)
   bool next_frame = false;      // and the one after (the motion passes)
   bool quiet = true;            // false: each long phase's progress on stderr
+  bool allow_misses = false;    // a planned [path] may miss a waypoint by more than 5 cm
   std::function<void(const ClipOutline&)> check;  // may be empty
 };
 

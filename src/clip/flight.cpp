@@ -5,6 +5,8 @@
 #include <optional>
 
 #include "base/input_error.h"
+#include "plan/number_text.h"
+#include "plan/plan_report.h"
 #include "clip/progress.h"
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
@@ -13,6 +15,9 @@
 
 namespace papilio::clip {
 namespace {
+
+// A waypoint missed by more than this is an error, unless --allow-misses.
+constexpr double kWaypointToleranceM = 0.05;
 
 // The planner flies one butterfly, until it keeps a flock apart.
 void refuse_flock(const io::SceneConfig& scene) {
@@ -28,6 +33,19 @@ void refuse_flock(const io::SceneConfig& scene) {
 }
 
 }  // namespace
+
+void check_waypoint_misses(const plan::PathSpec& path, const plan::PlanReport& report) {
+  for (std::size_t k = 0; k < report.waypoints.size(); ++k) {
+    const double miss_m = report.waypoints[k].miss_m;
+    if (!(miss_m > kWaypointToleranceM)) continue;
+    throw InputError("waypoint " + std::to_string(k + 1) + " at " +
+                     plan::vector_text(path.waypoints[k].position_m) + " m is missed by " +
+                     plan::number(miss_m * 100) + " cm; at most " +
+                     plan::number(kWaypointToleranceM * 100) +
+                     " cm (space the waypoints further apart, slow the path, or accept it "
+                     "with --allow-misses)");
+  }
+}
 
 physics::FlightParams scene_flight_params(const io::SceneConfig& scene, const BoundModel* bound) {
   physics::FlightParams p = scene.flight;
@@ -73,11 +91,15 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
-                                const BoundModel* bound, bool quiet) {
+                                const BoundModel* bound, bool quiet, bool allow_misses) {
   refuse_flock(scene);
   if (controls_file.empty() && scene.path) {
     const PlannedFlight planned = plan_scene_flight(scene, bound, quiet);
-    return physics::make_flight_model(planned.flight, planned.plan.schedule);
+    physics::FlightModel flight = physics::make_flight_model(planned.flight, planned.plan.schedule);
+    if (!allow_misses)
+      check_waypoint_misses(planned.path,
+                            plan::evaluate_plan(flight, planned.path, planned.plan.reference));
+    return flight;
   }
   const physics::FlightParams params = scene_flight_params(scene, bound);
   if (controls_file.empty()) return physics::make_flight_model(params);

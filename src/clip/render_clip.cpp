@@ -142,6 +142,7 @@ CheckedJob check_job(const RenderOptions& o) {
   request.controls_file = o.controls_file;
   request.frames = o.frames;
   request.quiet = o.quiet;
+  request.allow_misses = o.allow_misses;
   // Motion vectors look one frame ahead, Blender's Vector also one back.
   request.next_frame = exr && (sc.render.passes.motion || sc.render.passes.vector);
   request.previous_frame = exr && sc.render.passes.vector;

@@ -22,6 +22,7 @@ struct RenderOptions {
   std::optional<std::string> frames;  // a --frames list ("0,30,300-310:2"); empty: the whole clip
   std::string gl_backend = "osmesa";
   bool quiet = false;
+  bool allow_misses = false;             // a planned [path] may miss its waypoints
   unsigned encode_threads = 0;           // 0: one per core
   bool no_overwrite = false;             // skip frames whose file exists (io/frames/frame_claims.h)
   bool placeholders = false;             // claim each frame with an empty file while rendering it

@@ -170,6 +170,15 @@ TEST(PlanCommand, AMissedWaypointIsExitTwoUnlessAllowed) {
   EXPECT_GT(worst_m, 0.05);
   EXPECT_TRUE(fs::exists(dir / "c.csv"));
   EXPECT_TRUE(fs::exists(dir / "t.csv"));
+  // Every command that plans the scene's [path] says so too.
+  const std::string scene = " --scene " + (dir / "zigzag.toml").string();
+  for (const std::string& command :
+       {"simulate --summary" + scene, "export --format chan --out " + (dir / "e.chan").string() + scene}) {
+    const CommandResult r = run_papilio(command);
+    EXPECT_EQ(r.exit_code, 2) << command << r.err;
+    EXPECT_NE(r.err.find("--allow-misses"), std::string::npos) << r.err;
+    EXPECT_EQ(run_papilio(command + " --quiet --allow-misses").exit_code, 0) << command;
+  }
 }
 
 TEST(PlanCommand, EveryOutputIsCheckedBeforePlanningAndWrittenAllOrNone) {
