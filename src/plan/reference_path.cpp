@@ -270,23 +270,33 @@ void extend_reference(ReferencePath& r, double until_s) {
 namespace {
 
 // The body turns into its air velocity (MODEL.md §8): it flies forward only.
-// A path that turns back on itself at a waypoint would be flown tail-first
-// (the probe's 0,0,3 then 0,0,0: backwards at 1.7 m/s, pitched to 150°).
-// Refused unless the waypoint hovers, where the butterfly can turn round.
-constexpr double kMaxTurnBackDeg = 150;
+// Where the spline through the waypoints turns back on itself (a cusp: the
+// probe's 0,0,3 then 0,0,0), the flight would stop and go on tail-first
+// (backwards at 1.7 m/s, pitched to 150°). A smooth curve turns a few
+// degrees from one sample to the next, a figure of eight included; a cusp
+// turns by nearly 180° at once. Refused unless the waypoint there hovers,
+// where the butterfly can turn round.
+constexpr double kMaxTurnPerSampleDeg = 90;
 
-void check_no_doubling_back(const PathSpec& path, const std::vector<glm::dvec3>& pts) {
-  for (std::size_t k = 0; k + 2 < pts.size(); ++k) {
-    if (path.waypoints[k].hover_s > 0) continue;
-    const glm::dvec3 in = glm::normalize(pts[k + 1] - pts[k]);
-    const glm::dvec3 out = glm::normalize(pts[k + 2] - pts[k + 1]);
+void check_no_doubling_back(const PathSpec& path, const Curve& c) {
+  for (std::size_t j = 1; j + 1 < c.point.size(); ++j) {
+    const glm::dvec3 a = c.point[j] - c.point[j - 1], b = c.point[j + 1] - c.point[j];
+    const double la = glm::length(a), lb = glm::length(b);
+    if (la <= 0 || lb <= 0) continue;
     const double turn_deg =
-        physics::rad_to_deg(std::acos(std::clamp(glm::dot(in, out), -1.0, 1.0)));
-    if (turn_deg > kMaxTurnBackDeg)
-      throw InputError(waypoint_name(path, k) + ": the path turns back by " + number(turn_deg) +
-                       "° here (at most " + number(kMaxTurnBackDeg) +
-                       "°); the butterfly flies forward only: hover here (hover_s) to turn "
-                       "round, or add waypoints that loop round");
+        physics::rad_to_deg(std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0)));
+    if (turn_deg <= kMaxTurnPerSampleDeg) continue;
+    // The waypoint it happens at, or the nearest one.
+    std::size_t k = 0;
+    for (std::size_t w = 0; w < c.waypoint.size(); ++w)
+      if (std::abs(static_cast<double>(c.waypoint[w]) - static_cast<double>(j)) <
+          std::abs(static_cast<double>(c.waypoint[k]) - static_cast<double>(j)))
+        k = w;
+    if (path.waypoints[k].hover_s > 0) continue;
+    throw InputError(waypoint_name(path, k) + ": the path turns back on itself by " +
+                     number(turn_deg) +
+                     "° here; the butterfly flies forward only: hover here (hover_s) to turn "
+                     "round, or add waypoints that loop round");
   }
 }
 
@@ -307,8 +317,8 @@ ReferencePath build_reference(const PathSpec& path, const glm::dvec3& start,
                        ": it is within 1 cm of the point before it (use hover_s to stay)");
     pts.push_back(path.waypoints[k].position_m);
   }
-  check_no_doubling_back(path, pts);
   const Curve c = sample_curve(pts);
+  check_no_doubling_back(path, c);
   check_speeds(path, c, limits, gravity);
   std::vector<double> leg_speed(path.waypoints.size(),
                                 std::min(path.cruise_speed_m_s, 0.9 * limits.max_speed_m_s));

@@ -77,7 +77,7 @@ TEST(PlanCommand, BadPathsAreExitTwoWithNothingWritten) {
       // The probe's doubling back: flown tail-first before.
       {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n[[path.waypoint]]\n"
        "position_m = [0.0, 0.0, 0.0]\n",
-       "waypoint 1 (position_m = [0, 0, 3]): the path turns back by 180° here"},
+       "waypoint 1 (position_m = [0, 0, 3]): the path turns back on itself by"},
   };
   for (const Case& c : cases) {
     std::ofstream(dir / "scene.toml") << c.scene;

@@ -128,7 +128,8 @@ std::string recorded_renderer() {
 // overrides through render_clip, then compares it with (or, in update
 // mode, stores it as) tests/golden/<name>.png.
 void check_golden(const std::string& name,
-                  const std::optional<fs::path>& scene_file = std::nullopt) {
+                  const std::optional<fs::path>& scene_file = std::nullopt,
+                  bool allow_misses = false) {
   const GoldenCase& gc = golden_case(name);
   const fs::path out_dir = work_dir(name);
   for (const char* suffix : {"_actual.png", "_diff.png", "_expected.png"})
@@ -144,6 +145,7 @@ void check_golden(const std::string& name,
   job.scene = io::load_scene(scene_file, overrides);
   job.frames = std::to_string(gc.frame) + "-" + std::to_string(gc.frame);
   job.quiet = true;
+  job.allow_misses = allow_misses;
   const clip::RenderResult r = clip::render_clip(job);
   ASSERT_EQ(r.frames_written, 1);
   char number[16];
@@ -302,7 +304,10 @@ TEST(GoldenGLTest, PlannedTurnShowsItsBank) {
     }
     scene << "[[path.waypoint]]\nposition_m = [-1.3, 0.0, 1.8]\n";
   }
-  check_golden("turn_bank", scene_path);
+  // Waypoints 0.63 m apart round a 1.2 m radius: the planner passes the
+  // second 6.2 cm off, beyond the 5 cm a render holds a plan to; this
+  // golden guards the look of a bank, so it flies the plan anyway.
+  check_golden("turn_bank", scene_path, /*allow_misses=*/true);
   const double banked = silhouette_tilt_deg(read_png(golden_dir() / "turn_bank.png"));
   const double level = silhouette_tilt_deg(read_png(golden_dir() / "transparent_upstroke.png"));
   std::cout << "silhouette tilt: turning " << banked << "°, straight " << level << "°\n";
