@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "cli/commands.h"
 #include "io/plot/figures.h"
 #include "clip/flight.h"
@@ -128,7 +129,7 @@ int analyze_forces(const AnalyzeOptions& o) {
   // 0.001° gives 180,001 points a curve: the bound on the table's size.
   if (!(o.phi_step_deg >= 0.001 && o.phi_step_deg <= 90))
     throw InputError("--phi-step-deg must be in [0.001, 90], got " +
-                     std::to_string(o.phi_step_deg));
+                     message_number(o.phi_step_deg));
   if (!o.plot.empty()) io::check_plot_path(o.plot, "--plot");
   const io::SceneConfig c = load_scene(o.scene);
   const auto points =

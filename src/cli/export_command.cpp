@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "clip/cast.h"
@@ -84,7 +85,7 @@ void check_export_size(const io::SceneConfig& sc, const clip::ClipOutline& outli
   const double copied_nodes = clip::cast_parts(sc, outline.bound, butterflies).nodes;
   if (butterflies > 1 && copied_nodes > kMaxExportNodes)
     throw InputError(clip::cast_text(sc) + " x their models' nodes = " +
-                     std::to_string(copied_nodes) +
+                     message_number(copied_nodes) +
                      ": an export holds at most 1e6 nodes in all (export fewer butterflies "
                      "or use a model of fewer nodes)");
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "base/stop_request.h"
 #include "clip/flight.h"
 #include "clip/progress.h"
@@ -93,12 +94,12 @@ void check_flock_size(const io::SceneConfig& scene, double poses_per_member, dou
                        std::ceil(duration_s / scene.flight.simulation.time_step_s);
   if (steps > kMaxFlockSteps)
     throw InputError(cast_text(scene) + " x the flight's RK4 steps (" +
-                     std::to_string(duration_s) + " s)" +
+                     message_number(duration_s) + " s)" +
                      (runs_each > 1 ? " x " + std::to_string(static_cast<int>(runs_each)) +
                                           " (each one's trim or plan)"
                                     : "") +
                      " = " +
-                     std::to_string(steps) +
+                     message_number(steps) +
                      "; a flock runs at most 1e10 steps in all (lower flock.count, "
                      "simulation.duration_s or the path's length)");
   const double bytes = count * poses_per_member * static_cast<double>(sizeof(anim::Pose));

@@ -10,6 +10,7 @@
 
 #include "anim/bake.h"
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "base/stop_request.h"
 #include "clip/cast.h"
 #include "clip/clip.h"
@@ -55,13 +56,13 @@ void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std:
   constexpr double kMaxClipSidecarRows = 2e5;  // ~0.3 GB of JSON
   const double items = cast_parts(sc, bound, count).meshes;
   if (items > kMaxDrawItems)
-    throw InputError(cast_text(sc) + " x their models' meshes = " + std::to_string(items) +
+    throw InputError(cast_text(sc) + " x their models' meshes = " + message_number(items) +
                      " draws a frame; at most 2e6 (lower flock.count or use a model of fewer "
                      "meshes)");
   const double rows = static_cast<double>(count) * static_cast<double>(frames);
   if (clip_sidecar && rows > kMaxClipSidecarRows)
     throw InputError("--sidecar clip with " + cast_text(sc) + " x " +
-                     std::to_string(frames) + " frames holds " + std::to_string(rows) +
+                     std::to_string(frames) + " frames holds " + message_number(rows) +
                      " butterfly rows; at most 2e5 in one file (use --sidecar frame, or fewer "
                      "--frames)");
 }

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "physics/parallel_for.h"
 #include "physics/seeded_random.h"
 #include "physics/trim.h"
@@ -104,7 +105,7 @@ std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams&
     if (!placed)
       throw InputError("flock.count = " + std::to_string(f.count) + ": no room for member " +
                        std::to_string(k) + " at flock.separation_m = " +
-                       std::to_string(f.separation_m) +
+                       message_number(f.separation_m) +
                        " m (+ 10 cm for the first beats' sway) from the others inside "
                        "flock.scatter_m; widen the scatter or lower "
                        "the count or the separation");
@@ -140,8 +141,8 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
     trims[i] = trim_phi_up(p);
     if (!trims[i].found)
       throw InputError("flock.size_range and flock.frequency_range_hz: a butterfly of size " +
-                       std::to_string(sizes[i / freqs.size()]) + " at " +
-                       std::to_string(freqs[i % freqs.size()]) +
+                       message_number(sizes[i / freqs.size()]) + " at " +
+                       message_number(freqs[i % freqs.size()]) +
                        " Hz has no level flight (" + trims[i].message +
                        "); narrow the ranges");
   });
