@@ -6,6 +6,7 @@ target_sources(papilio_base INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/environment_error.h
   ${CMAKE_CURRENT_SOURCE_DIR}/stop_request.h
   ${CMAKE_CURRENT_SOURCE_DIR}/image.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/image_average.h
   ${CMAKE_CURRENT_SOURCE_DIR}/number_text.h
   ${CMAKE_CURRENT_SOURCE_DIR}/progress_callback.h
   ${CMAKE_CURRENT_SOURCE_DIR}/srgb.h)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "anim/bake.h"
+#include "base/image_average.h"
 #include "base/input_error.h"
 #include "base/number_text.h"
 #include "base/stop_request.h"
@@ -31,7 +32,6 @@
 #include "scene/camera_rig.h"
 #include "scene/cast.h"
 #include "scene/frame_builder.h"
-#include "scene/image_average.h"
 #include "scene/pose_transforms.h"
 
 namespace papilio::clip {
@@ -275,7 +275,7 @@ Image render_frame(render::Renderer& renderer, const BoundModel& bound, const sc
   const bool averaged = for_each_view(bound, cast, index, draw, frame, [&](const auto& d) {
     views.push_back(renderer.render(d));
   });
-  return averaged ? scene::average_images(views) : std::move(views.front());
+  return averaged ? average_images(views) : std::move(views.front());
 }
 
 // render_frame's linear twin for EXR: the same views, averaged in float.

@@ -1,18 +1,13 @@
 // Motion blur's average of sub-frames.
-#include "scene/image_average.h"
+#include "base/image_average.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "toy_model.h"
 
-namespace papilio::scene {
+namespace papilio {
 namespace {
-
-using testing::apply;
-using testing::kBinding;
-using testing::toy_model;
 
 TEST(ImageAverage, AveragesInLinearLightWithPremultipliedAlpha) {
   Image black{1, 1, {0, 0, 0, 255}}, white{1, 1, {255, 255, 255, 255}}, clear{1, 1, {0, 0, 0, 0}};
@@ -24,4 +19,4 @@ TEST(ImageAverage, AveragesInLinearLightWithPremultipliedAlpha) {
 }
 
 }  // namespace
-}  // namespace papilio::scene
+}  // namespace papilio

@@ -1,14 +1,21 @@
-#include "scene/image_average.h"
+#pragma once
+// Motion blur and depth of field: the mean of sub-frame images, in linear
+// light and with premultiplied alpha (averaging sRGB bytes would darken
+// moving edges). Image math on base's Image, so it lives beside it.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
+#include "base/image.h"
 #include "base/srgb.h"
 
-namespace papilio::scene {
-Image average_images(const std::vector<Image>& images) {
+namespace papilio {
+
+// All images must share one size; returns a straight-alpha sRGB image.
+inline Image average_images(const std::vector<Image>& images) {
   if (images.empty()) throw std::invalid_argument("average_images: no images");
   if (images.size() == 1) return images.front();
   static const std::array<double, 256> to_linear = [] {
@@ -40,4 +47,4 @@ Image average_images(const std::vector<Image>& images) {
   return out;
 }
 
-}  // namespace papilio::scene
+}  // namespace papilio
