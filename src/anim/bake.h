@@ -12,12 +12,12 @@ namespace papilio::anim {
 
 struct BakeOptions {
   double fps = 60;
-  double time_scale = 1;           // 4 plays the flight four times slower
+  double time_scale = 1;  // 4 plays the flight four times slower
   std::int64_t first_frame = 0;
-  std::int64_t last_frame = -1;    // inclusive; -1 = the run's last frame
-  int motion_blur_samples = 0;     // 0 or 1: off; N: N poses across the shutter
-  double shutter_fraction = 0.5;   // of a frame interval, centred on the frame time
-  double pitch_smoothing_s = 0;    // 0: φ switches sharply, as in the physics
+  std::int64_t last_frame = -1;   // inclusive; -1 = the run's last frame
+  int motion_blur_samples = 0;    // 0 or 1: off; N: N poses across the shutter
+  double shutter_fraction = 0.5;  // of a frame interval, centred on the frame time
+  double pitch_smoothing_s = 0;   // 0: φ switches sharply, as in the physics
 };
 
 // Number of frames in the whole run: frames 0 .. floor(duration * fps * time_scale).

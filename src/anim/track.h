@@ -12,14 +12,14 @@
 namespace papilio::anim {
 
 struct Pose {
-  double t_s = 0;                    // physics time shown
-  glm::dvec3 body_position_m{0.0};   // (x, y, z) in world axes (MODEL.md frame)
-  double body_pitch_rad = 0;         // φ, nose-up positive (rotation about +x by -φ)
-  double body_heading_rad = 0;       // ψ about +y (0: flying along +z)
-  double body_bank_rad = 0;          // β about the heading, left wing down positive
-  double wing_theta_rad = 0;         // θ; left wing +θ, right wing -θ about the body's long axis
-  physics::State state;              // full physics state at t_s
-  physics::ForceSample forces;       // eq. 11's wing forces at t_s
+  double t_s = 0;                   // physics time shown
+  glm::dvec3 body_position_m{0.0};  // (x, y, z) in world axes (MODEL.md frame)
+  double body_pitch_rad = 0;        // φ, nose-up positive (rotation about +x by -φ)
+  double body_heading_rad = 0;      // ψ about +y (0: flying along +z)
+  double body_bank_rad = 0;         // β about the heading, left wing down positive
+  double wing_theta_rad = 0;        // θ; left wing +θ, right wing -θ about the body's long axis
+  physics::State state;             // full physics state at t_s
+  physics::ForceSample forces;      // eq. 11's wing forces at t_s
   // Body position averaged over the stroke period before t_s (the wing-beat
   // bob averages out) and the mean velocity over that window; cameras use them.
   glm::dvec3 beat_mean_position_m{0.0};
@@ -28,9 +28,9 @@ struct Pose {
 
 struct Track {
   double fps = 60;
-  double time_scale = 1;             // > 1 slows the clip (slow motion)
+  double time_scale = 1;  // > 1 slows the clip (slow motion)
   std::int64_t first_frame = 0;
-  std::vector<Pose> poses;           // poses[i] is frame first_frame + i
+  std::vector<Pose> poses;  // poses[i] is frame first_frame + i
   // Motion blur: shutter_samples[i] holds the sub-frame poses of frame i
   // (empty when blur is off).
   std::vector<std::vector<Pose>> shutter_samples;

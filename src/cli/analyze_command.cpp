@@ -11,12 +11,12 @@
 #include "base/input_error.h"
 #include "base/number_text.h"
 #include "cli/commands.h"
-#include "io/plot/figures.h"
-#include "clip/flight.h"
 #include "cli/scene_options.h"
+#include "clip/flight.h"
 #include "io/file/atomic_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_folder.h"
+#include "io/plot/figures.h"
 #include "io/plot/gnuplot_writer.h"
 #include "physics/analysis.h"
 #include "physics/max_speed.h"
@@ -60,17 +60,18 @@ int analyze_shapes(const AnalyzeOptions& o) {
   if (o.json) {
     nlohmann::ordered_json j;
     for (const auto& r : reports)
-      j["shapes"].push_back({{"shape", physics::wing_shape_name(r.shape)},
-                             {"s2_m4", r.moments.s2_m4},
-                             {"s3_m5", r.moments.s3_m5},
-                             {"wing_length_m", r.wing_length_m},
-                             {"area_m2", r.area_m2},
-                             {"force_per_alpha_vw2", r.force_coefficient},
-                             {"paper_force_per_alpha_vw2", paper_or_null(r.paper_force_coefficient)},
-                             {"torque_per_alpha_L_vw2", r.torque_coefficient},
-                             {"paper_torque_per_alpha_L_vw2", paper_or_null(r.paper_torque_coefficient)},
-                             {"speed_efficiency_kg_m", r.speed_efficiency_kg_m},
-                             {"torque_efficiency_per_m", r.torque_efficiency_per_m}});
+      j["shapes"].push_back(
+          {{"shape", physics::wing_shape_name(r.shape)},
+           {"s2_m4", r.moments.s2_m4},
+           {"s3_m5", r.moments.s3_m5},
+           {"wing_length_m", r.wing_length_m},
+           {"area_m2", r.area_m2},
+           {"force_per_alpha_vw2", r.force_coefficient},
+           {"paper_force_per_alpha_vw2", paper_or_null(r.paper_force_coefficient)},
+           {"torque_per_alpha_L_vw2", r.torque_coefficient},
+           {"paper_torque_per_alpha_L_vw2", paper_or_null(r.paper_torque_coefficient)},
+           {"speed_efficiency_kg_m", r.speed_efficiency_kg_m},
+           {"torque_efficiency_per_m", r.torque_efficiency_per_m}});
     j["best_speed_efficiency"] = name(best_speed);
     j["best_torque_efficiency"] = name(best_torque);
     std::cout << j.dump(2) << "\n";
@@ -79,7 +80,8 @@ int analyze_shapes(const AnalyzeOptions& o) {
   std::cout << std::left << std::setw(11) << "shape" << std::setw(26) << "F/(a vw^2) [paper]"
             << std::setw(26) << "tau/(a L vw^2) [paper]" << std::setw(18) << "F/vw^2 [kg/m]"
             << std::setw(14) << "F/tau [1/m]" << std::setw(14) << "S2 [m^4]" << std::setw(14)
-            << "S3 [m^5]" << "area [cm^2]\n";
+            << "S3 [m^5]"
+            << "area [cm^2]\n";
   for (const auto& r : reports) {
     std::ostringstream f, t;
     const auto paper = [](double v) {
@@ -134,8 +136,7 @@ int analyze_forces(const AnalyzeOptions& o) {
   const io::SceneConfig c = load_scene(o.scene);
   const auto points =
       physics::force_curves(physics::make_flight_model(clip::scene_flight_params(c)),
-                            parse_speeds(o.vz_m_s),
-                            physics::deg_to_rad(o.phi_step_deg));
+                            parse_speeds(o.vz_m_s), physics::deg_to_rad(o.phi_step_deg));
   std::ostringstream text;
   text << std::setprecision(17);
   if (o.json) {
@@ -231,7 +232,8 @@ int analyze_max_speed(const AnalyzeOptions& o) {
 
 void register_analyze(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<AnalyzeOptions>();
-  CLI::App* c = app.add_subcommand("analyze", "The paper's analyses: shapes, forces, planform, max-speed");
+  CLI::App* c =
+      app.add_subcommand("analyze", "The paper's analyses: shapes, forces, planform, max-speed");
   c->require_subcommand(1);
   auto add = [&](const char* name, const char* help, int (*run)(const AnalyzeOptions&)) {
     CLI::App* s = c->add_subcommand(name, help);
@@ -248,9 +250,9 @@ void register_analyze(CLI::App& app, CommandAction& action) {
   forces->add_option("--phi-step-deg", o->phi_step_deg, "Step in phi (default 1)");
   forces->add_option("--out", o->out, "Write to a file instead of stdout");
   forces->add_option("--plot", o->plot, "Draw the paper's Fig. 3 into a .png or .svg");
-  CLI::App* planform = add("planform",
-                           "The wing's chord c(x_s) from the hinge (CSV or JSON, or --plot)",
-                           analyze_planform);
+  CLI::App* planform =
+      add("planform", "The wing's chord c(x_s) from the hinge (CSV or JSON, or --plot)",
+          analyze_planform);
   planform->add_option("--plot", o->plot,
                        "Draw c(x_s) beside the paper's three shapes into a .png or .svg");
   add("max-speed", "Largest forward speed (section 4): 1 cm/s sweep and closed form",

@@ -40,9 +40,12 @@ void install_stop_handlers() {
 
 const char* signal_name(int signal_number) {
   switch (signal_number) {
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "SIGINT";
   }
 }
 
@@ -50,9 +53,12 @@ const char* signal_name(int signal_number) {
 
 int exit_code_for_stop() {
   switch (stop_signal()) {
-    case SIGTERM: return kExitTerminated;
-    case SIGHUP: return kExitHangUp;
-    default: return kExitInterrupted;
+    case SIGTERM:
+      return kExitTerminated;
+    case SIGHUP:
+      return kExitHangUp;
+    default:
+      return kExitInterrupted;
   }
 }
 

@@ -17,8 +17,8 @@
 #include "io/export/fbx_export.h"
 #include "io/file/file_names.h"
 #include "io/file/output_file.h"
-#include "io/file/output_format.h"
 #include "io/file/output_folder.h"
+#include "io/file/output_format.h"
 #include "scene/camera_rig.h"
 
 namespace papilio::cli {
@@ -46,7 +46,8 @@ OutputFormat parse_format(const std::string& format, const std::filesystem::path
     name = ext.substr(1);
   }
   const std::optional<OutputFormat> f = io::output_format_named(name, io::kAnimation);
-  if (!f) throw InputError("--format '" + name + "': unknown export format; allowed are " + allowed);
+  if (!f)
+    throw InputError("--format '" + name + "': unknown export format; allowed are " + allowed);
   if (ext != "." + name)
     throw InputError(
         "--out " + out.string() + ": a " + name + " export must be written to a file ending in ." +
@@ -84,8 +85,8 @@ void check_export_size(const io::SceneConfig& sc, const clip::ClipOutline& outli
   }
   const double copied_nodes = clip::cast_parts(sc, outline.bound, butterflies).nodes;
   if (butterflies > 1 && copied_nodes > kMaxExportNodes)
-    throw InputError(clip::cast_text(sc) + " x their models' nodes = " +
-                     message_number(copied_nodes) +
+    throw InputError(clip::cast_text(sc) +
+                     " x their models' nodes = " + message_number(copied_nodes) +
                      ": an export holds at most 1e6 nodes in all (export fewer butterflies "
                      "or use a model of fewer nodes)");
 }
@@ -147,15 +148,20 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   in.binding = bound.binding;
   in.track = &cast.camera();
   if (cast.flock)
-    for (const scene::CastMember& m : cast.members) in.flock.push_back({m.name, &m.track, m.scale, m.binding});
+    for (const scene::CastMember& m : cast.members)
+      in.flock.push_back({m.name, &m.track, m.scale, m.binding});
   in.camera = frame.camera;
   in.aspect_ratio = frame.aspect_ratio;
   in.stroke_period_s = frame.stroke_period_s;
 
   std::string written = out.string();
   switch (format) {
-    case OutputFormat::glb: io::write_animated_gltf(in, out, io::GltfFormat::glb); break;
-    case OutputFormat::gltf: io::write_animated_gltf(in, out, io::GltfFormat::gltf); break;
+    case OutputFormat::glb:
+      io::write_animated_gltf(in, out, io::GltfFormat::glb);
+      break;
+    case OutputFormat::gltf:
+      io::write_animated_gltf(in, out, io::GltfFormat::gltf);
+      break;
     case OutputFormat::fbx: {
       const io::FbxReport report = io::write_fbx(in, out, conversion_script());
       written += " (Blender re-import: " + std::to_string(report.body_keys) + " of " +

@@ -7,13 +7,13 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "io/plot/figures.h"
-#include "clip/flight.h"
 #include "cli/scene_options.h"
+#include "clip/flight.h"
 #include "io/controls/control_file.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_file.h"
+#include "io/plot/figures.h"
 #include "io/plot/gnuplot_writer.h"
 #include "plan/number_text.h"
 #include "plan/plan_report.h"
@@ -24,8 +24,8 @@ namespace {
 struct PlanCommandOptions {
   SceneOptions scene;
   std::string out;
-  std::string trajectory;  // optional: the replayed flight, as simulate --out writes it
-  std::string plot;        // optional: --plot FILE.png|svg
+  std::string trajectory;   // optional: the replayed flight, as simulate --out writes it
+  std::string plot;         // optional: --plot FILE.png|svg
   std::int64_t stride = 1;  // --trajectory: every Nth RK4 step
   bool json = false;
   bool allow_misses = false;

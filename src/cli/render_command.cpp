@@ -6,9 +6,9 @@
 #include "base/input_error.h"
 #include "cli/app.h"
 #include "cli/commands.h"
+#include "cli/scene_options.h"
 #include "clip/flight.h"
 #include "clip/render_clip.h"
-#include "cli/scene_options.h"
 
 namespace papilio::cli {
 namespace {
@@ -74,7 +74,8 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
 
 void register_render(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RenderCommandOptions>();
-  CLI::App* c = app.add_subcommand("render", "Render the flight to PNG or EXR frames, or a video (headless GL)");
+  CLI::App* c = app.add_subcommand(
+      "render", "Render the flight to PNG or EXR frames, or a video (headless GL)");
   SceneOptions& s = o->scene;
   add_scene_options(*c, s);
   add_controls_option(*c, o->controls);

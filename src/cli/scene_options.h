@@ -16,9 +16,9 @@
 namespace papilio::cli {
 
 struct SceneOptions {
-  std::string scene_file;                  // empty: the embedded default
-  std::vector<std::string> overrides;      // --set section.key=value, in order
-  std::vector<io::SceneOverride> flags;    // the command's own flags, in order
+  std::string scene_file;                // empty: the embedded default
+  std::vector<std::string> overrides;    // --set section.key=value, in order
+  std::vector<io::SceneOverride> flags;  // the command's own flags, in order
 };
 
 inline void add_scene_options(CLI::App& command, SceneOptions& o) {
@@ -44,7 +44,11 @@ inline CLI::Option* add_key_option(CLI::App& command, SceneOptions& o, const std
 inline CLI::Option* add_key_flag(CLI::App& command, SceneOptions& o, const std::string& flag,
                                  const std::string& key, const std::string& help) {
   return command.add_flag_function(
-      flag, [&o, flag, key](std::int64_t) { o.flags.push_back({key, "true", false, flag}); }, help);
+      flag,
+      [&o, flag, key](std::int64_t) {
+        o.flags.push_back({key, "true", false, flag});
+      },
+      help);
 }
 
 inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls_file) {

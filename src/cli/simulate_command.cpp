@@ -8,16 +8,16 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "io/plot/figures.h"
-#include "clip/flight.h"
-#include "clip/progress.h"
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
+#include "clip/cast.h"
+#include "clip/flight.h"
+#include "clip/progress.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_file.h"
+#include "io/plot/figures.h"
 #include "io/plot/gnuplot_writer.h"
-#include "clip/cast.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
 
@@ -70,14 +70,13 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                  {"simulations", trim.simulations}};
     for (std::size_t k = 0; k < members.size(); ++k) {
       const physics::FlockMember& m = members[k];
-      j["members"].push_back(
-          {{"size", m.size},
-           {"frequency_hz", m.params.stroke.frequency_hz},
-           {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
-           {"phi_up_deg", physics::rad_to_deg(m.params.stroke.phi_up_rad)},
-           {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
-           {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
-           {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
+      j["members"].push_back({{"size", m.size},
+                              {"frequency_hz", m.params.stroke.frequency_hz},
+                              {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
+                              {"phi_up_deg", physics::rad_to_deg(m.params.stroke.phi_up_rad)},
+                              {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
+                              {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
+                              {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
     }
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -98,7 +97,9 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                      ": simulate reports the group; --controls, --out and --plot fly one "
                      "butterfly so far");
   std::optional<clip::CastSetup> setup;
-  clip::check_flock_size(config, 0, clip::clip_flight(config, "", nullptr, &setup, quiet).params.simulation.duration_s);
+  clip::check_flock_size(
+      config, 0,
+      clip::clip_flight(config, "", nullptr, &setup, quiet).params.simulation.duration_s);
   const clip::CastFlights cast = clip::fly_cast(config, setup, quiet);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
@@ -113,22 +114,21 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const plan::GroupMember& m = cast.members[k];
       const physics::State& end = runs[k].final_state;
-      j["members"].push_back(
-          {{"name", m.name},
-           {"scale", cast.scales[k]},
-           {"frequency_hz", m.params.stroke.frequency_hz},
-           {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
-           {"planned", m.path.has_value()},
-           {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
-           {"end_m", {end.x_m, end.y_m, end.z_m}},
-           {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
-           {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
+      j["members"].push_back({{"name", m.name},
+                              {"scale", cast.scales[k]},
+                              {"frequency_hz", m.params.stroke.frequency_hz},
+                              {"phase_deg", physics::rad_to_deg(m.params.stroke.phase_rad)},
+                              {"planned", m.path.has_value()},
+                              {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
+                              {"end_m", {end.x_m, end.y_m, end.z_m}},
+                              {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
+                              {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
     }
     if (checked) {
       j["separation_m"] = config.flock.separation_m;
       // +inf (no pair within separation + 1 m) is written as null.
       j["closest_m"] = std::isfinite(cast.closest_m) ? nlohmann::ordered_json(cast.closest_m)
-                                                      : nlohmann::ordered_json();
+                                                     : nlohmann::ordered_json();
       j["bent"] = cast.bent;
     }
     std::cout << j.dump(2) << "\n";
@@ -137,8 +137,9 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
   std::cout << "flew " << runs.size() << " butterflies for " << runs.front().final_t_s << " s\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const physics::State& end = runs[k].final_state;
-    std::cout << "  " << cast.members[k].name << ": " << (cast.members[k].path ? "planned" : "cruised")
-              << ", ends at (" << end.x_m << ", " << end.y_m << ", " << end.z_m << ") m\n";
+    std::cout << "  " << cast.members[k].name << ": "
+              << (cast.members[k].path ? "planned" : "cruised") << ", ends at (" << end.x_m << ", "
+              << end.y_m << ", " << end.z_m << ") m\n";
   }
   if (checked) {
     std::cout << "kept at least " << config.flock.separation_m << " m apart";
@@ -164,7 +165,8 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
     io::trajectory_format_for(o.out);
     io::check_output_file(o.out, "--out");
   }
-  const physics::FlightModel model = clip::flight_for(config, o.controls, nullptr, common.quiet, o.allow_misses);
+  const physics::FlightModel model =
+      clip::flight_for(config, o.controls, nullptr, common.quiet, o.allow_misses);
   physics::FlightSummary s;
   io::OutputSet outputs;
   std::size_t samples_written = 0;

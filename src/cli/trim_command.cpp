@@ -5,8 +5,8 @@
 
 #include "base/input_error.h"
 #include "cli/commands.h"
-#include "clip/flight.h"
 #include "cli/scene_options.h"
+#include "clip/flight.h"
 #include "physics/trim.h"
 
 namespace papilio::cli {

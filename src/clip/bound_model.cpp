@@ -76,8 +76,8 @@ CastParts cast_parts(const io::SceneConfig& scene, const BoundModel& bound, int 
   auto add = [&](const scene::ModelBinding& b, double times, CastParts& parts) {
     for (int n = b.first_node; n < scene::node_end_of(bound.model, b); ++n) {
       parts.nodes += times;
-      parts.meshes += times * static_cast<double>(
-                                  bound.model.nodes[static_cast<std::size_t>(n)].meshes.size());
+      parts.meshes +=
+          times * static_cast<double>(bound.model.nodes[static_cast<std::size_t>(n)].meshes.size());
     }
   };
   CastParts parts;

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <map>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -47,9 +47,10 @@ std::string cast_text(const io::SceneConfig& scene) {
 
 void check_cast_choice(const io::SceneConfig& scene) {
   if (scene.flock.count > 0 && !scene.instances.empty())
-    throw InputError("flock.count = " + std::to_string(scene.flock.count) + " and " +
-                     std::to_string(scene.instances.size()) +
-                     " [[butterfly_instance]] tables: a scene has a [flock] or instances, not both");
+    throw InputError(
+        "flock.count = " + std::to_string(scene.flock.count) + " and " +
+        std::to_string(scene.instances.size()) +
+        " [[butterfly_instance]] tables: a scene has a [flock] or instances, not both");
 }
 
 CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
@@ -90,23 +91,23 @@ void check_flock_size(const io::SceneConfig& scene, double poses_per_member, dou
     for (const io::ButterflyInstance& b : scene.instances)
       if (!b.scene_path && !b.own_path) runs_each = 51.0;
   }
-  const double steps = count * runs_each *
-                       std::ceil(duration_s / scene.flight.simulation.time_step_s);
+  const double steps =
+      count * runs_each * std::ceil(duration_s / scene.flight.simulation.time_step_s);
   if (steps > kMaxFlockSteps)
-    throw InputError(cast_text(scene) + " x the flight's RK4 steps (" +
-                     message_number(duration_s) + " s)" +
-                     (runs_each > 1 ? " x " + std::to_string(static_cast<int>(runs_each)) +
-                                          " (each one's trim or plan)"
-                                    : "") +
-                     " = " +
-                     message_number(steps) +
-                     "; a flock runs at most 1e10 steps in all (lower flock.count, "
-                     "simulation.duration_s or the path's length)");
+    throw InputError(
+        cast_text(scene) + " x the flight's RK4 steps (" + message_number(duration_s) + " s)" +
+        (runs_each > 1
+             ? " x " + std::to_string(static_cast<int>(runs_each)) + " (each one's trim or plan)"
+             : "") +
+        " = " + message_number(steps) +
+        "; a flock runs at most 1e10 steps in all (lower flock.count, "
+        "simulation.duration_s or the path's length)");
   const double bytes = count * poses_per_member * static_cast<double>(sizeof(anim::Pose));
   if (bytes > kMaxFlockPoseBytes) {
     std::ostringstream m;
-    m << cast_text(scene) << " x the frames' poses = " << count * poses_per_member << " poses, about "
-      << bytes / 1e9 << " GB; a flock keeps at most 4 GB of poses (lower flock.count, "
+    m << cast_text(scene) << " x the frames' poses = " << count * poses_per_member
+      << " poses, about " << bytes / 1e9
+      << " GB; a flock keeps at most 4 GB of poses (lower flock.count, "
       << "render.fps, render.motion_blur_samples or the --frames range)";
     throw InputError(m.str());
   }
@@ -151,10 +152,11 @@ physics::FlightParams instance_params(const io::SceneConfig& scene, const io::Bu
       const scene::ModelBinding* merged = bound ? bound->own_binding(file) : nullptr;
       std::optional<BoundModel> own;
       if (!merged) own = load_model_file(scene, file);
-      found = planforms
-                  .emplace(file, merged ? scene::measure_wing_planforms(bound->model, *merged).mean
-                                        : scene::measure_wing_planforms(own->model, own->binding).mean)
-                  .first;
+      found =
+          planforms
+              .emplace(file, merged ? scene::measure_wing_planforms(bound->model, *merged).mean
+                                    : scene::measure_wing_planforms(own->model, own->binding).mean)
+              .first;
     }
     butterfly.planform = found->second;
     butterfly.wing_length_m = butterfly.planform.span_m;
@@ -175,8 +177,7 @@ physics::FlightParams instance_params(const io::SceneConfig& scene, const io::Bu
 }
 
 // A cruising instance's φ_up for level flight from its own start and heading.
-void trim_instance(const std::string& name, const physics::State& start,
-                   physics::FlightParams& p) {
+void trim_instance(const std::string& name, const physics::State& start, physics::FlightParams& p) {
   const physics::TrimResult trim = physics::trim_phi_up(p);
   if (!trim.found)
     throw InputError("butterfly_instance '" + name + "' has no level flight (" + trim.message +

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "base/input_error.h"
-#include "io/export/camera_file.h"
 #include "clip/cast.h"
+#include "io/export/camera_file.h"
 #include "io/scene/scene_file.h"
 #include "scene/camera_rig.h"
 #include "scene/model_span.h"
@@ -21,8 +21,8 @@ std::int64_t clip_frame_count(const io::SceneConfig& scene, const physics::Fligh
   if (!(frames <= io::kMaxClipFrames)) {
     std::ostringstream m;
     m << "the flight's duration (" << flight.params.simulation.duration_s
-      << " s) x render.fps x render.time_scale = " << frames
-      << " frames; a clip has at most " << io::kMaxClipFrames << " (lower --fps or --time-scale)";
+      << " s) x render.fps x render.time_scale = " << frames << " frames; a clip has at most "
+      << io::kMaxClipFrames << " (lower --fps or --time-scale)";
     throw InputError(m.str());
   }
   return anim::frame_count(flight, scene.render.fps, scene.render.time_scale);
@@ -105,8 +105,8 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
     // The cameras frame the flock's start (its scatter and its largest
     // member), the sun's map reaches over it, and no trail: whose would it be?
     const physics::FlockParams& f = sc.flock;
-    const double extent_m = frame.camera.subject_span_m * f.size_max +
-                            2.0 * std::max(f.scatter_x_m, f.scatter_z_m);
+    const double extent_m =
+        frame.camera.subject_span_m * f.size_max + 2.0 * std::max(f.scatter_x_m, f.scatter_z_m);
     frame.camera.subject_span_m = extent_m;
     frame.shadow_radius_m = static_cast<float>(std::max(3.0, extent_m));
     frame.trail = false;
@@ -120,9 +120,8 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   // flight reads them from the one load.
   clip.bound = load_bound_model(scene);
   std::optional<CastSetup> cast_setup;
-  clip.flight =
-      clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet,
-                  request.allow_misses);
+  clip.flight = clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet,
+                            request.allow_misses);
   const std::int64_t clip_count =
       anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);
   if (request.one_range)
@@ -147,8 +146,8 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   std::vector<int> neighbours;
   if (request.previous_frame) neighbours.push_back(-1);
   if (request.next_frame) neighbours.push_back(1);
-  scene::check_camera_views(clip.settings.camera, clip.cast.camera(),
-                            clip.settings.stroke_period_s, clip.frames, neighbours);
+  scene::check_camera_views(clip.settings.camera, clip.cast.camera(), clip.settings.stroke_period_s,
+                            clip.frames, neighbours);
   return clip;
 }
 

@@ -49,12 +49,12 @@ struct ClipOutline {
 struct ClipRequest {
   std::string controls_file;          // a schedule to replay; empty: the scene's own flight
   std::optional<std::string> frames;  // --frames; none: the whole clip
-  bool one_range = false;     // export: one A-B range keyed whole (no list, no step)
-  bool motion_blur = true;    // false: each frame's own pose only (an export's keys)
-  bool previous_frame = false;  // also bake the frame before each (Blender's Vector pass)
-  bool next_frame = false;      // and the one after (the motion passes)
-  bool quiet = true;            // false: each long phase's progress on stderr
-  bool allow_misses = false;    // a planned [path] may miss a waypoint by more than 5 cm
+  bool one_range = false;             // export: one A-B range keyed whole (no list, no step)
+  bool motion_blur = true;            // false: each frame's own pose only (an export's keys)
+  bool previous_frame = false;        // also bake the frame before each (Blender's Vector pass)
+  bool next_frame = false;            // and the one after (the motion passes)
+  bool quiet = true;                  // false: each long phase's progress on stderr
+  bool allow_misses = false;          // a planned [path] may miss a waypoint by more than 5 cm
   std::function<void(const ClipOutline&)> check;  // may be empty
 };
 

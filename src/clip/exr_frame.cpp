@@ -33,7 +33,8 @@ std::vector<std::string> MatteNames::all() const {
   if (butterflies.empty()) return {body, left_wing, right_wing, ground};
   std::vector<std::string> names;
   for (const std::string& b : butterflies)
-    for (const std::string* part : {&body, &left_wing, &right_wing}) names.push_back(b + "/" + *part);
+    for (const std::string* part : {&body, &left_wing, &right_wing})
+      names.push_back(b + "/" + *part);
   names.push_back(ground);
   return names;
 }
@@ -60,10 +61,10 @@ render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
 
 std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompression compression) {
   io::ExrFrame exr;
-  const LinearImage& size = f.passes.beauty                              ? f.beauty
+  const LinearImage& size = f.passes.beauty ? f.beauty
                             : f.passes.depth || f.passes.motion || f.passes.vector
                                 ? f.data->depth_motion
-                                                                  : f.data->mattes[0];
+                                : f.data->mattes[0];
   exr.width = size.width;
   exr.height = size.height;
   if (f.passes.beauty) {
@@ -107,7 +108,8 @@ std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& f, io::ExrCompres
   exr.floats.push_back({"focalLength_mm", static_cast<float>(focal_mm)});
   exr.floats.push_back({"apertureHeight_mm", static_cast<float>(f.sensor_height_mm)});
   exr.floats.push_back({"apertureWidth_mm", static_cast<float>(f.sensor_height_mm * aspect)});
-  exr.floats.push_back({"verticalFov_deg", static_cast<float>(f.camera.vertical_fov_rad * 57.29577951308232)});
+  exr.floats.push_back(
+      {"verticalFov_deg", static_cast<float>(f.camera.vertical_fov_rad * 57.29577951308232)});
   exr.floats.push_back({"near_m", f.camera.near_m});
   exr.floats.push_back({"far_m", f.camera.far_m});
   return io::encode_exr(exr, compression);

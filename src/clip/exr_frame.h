@@ -43,6 +43,7 @@ render::DataPassInput data_pass_input(const scene::FrameDrawList& previous,
                                       const scene::FrameDrawList& now,
                                       const scene::FrameDrawList& next, const MatteNames& mattes);
 
-std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& frame, io::ExrCompression compression);
+std::vector<std::uint8_t> encode_exr_frame(const ExrFrameData& frame,
+                                           io::ExrCompression compression);
 
 }  // namespace papilio::clip

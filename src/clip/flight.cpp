@@ -5,12 +5,12 @@
 #include <optional>
 
 #include "base/input_error.h"
-#include "plan/number_text.h"
-#include "plan/plan_report.h"
 #include "clip/progress.h"
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
 #include "io/wind/wind_file.h"
+#include "plan/number_text.h"
+#include "plan/plan_report.h"
 #include "scene/wing_planform.h"
 
 namespace papilio::clip {
@@ -52,7 +52,8 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene, const Bo
   if (p.butterfly.wing_shape == physics::WingShape::mesh) {
     // The model's own wings (MODEL.md §8 "Planform"): their span is the wing length.
     std::optional<BoundModel> loaded;
-    const BoundModel& model = bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
+    const BoundModel& model =
+        bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
     p.butterfly.planform = scene::measure_wing_planforms(model.model, model.binding).mean;
     p.butterfly.wing_length_m = p.butterfly.planform.span_m;
   }

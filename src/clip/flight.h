@@ -20,7 +20,7 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene,
 
 struct PlannedFlight {
   physics::FlightParams flight;  // scene_flight_params(scene)
-  plan::PathSpec path;  // the scene's, with a guide file's keys read in
+  plan::PathSpec path;           // the scene's, with a guide file's keys read in
   plan::Plan plan;
   double planning_s = 0;  // wall-clock time of the search
 };

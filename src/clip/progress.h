@@ -10,8 +10,8 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <iosfwd>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -63,7 +63,7 @@ class ProgressReporter {
   std::mutex mutex_;
   std::int64_t done_ = 0;
   TimePoint last_output_;
-  bool drawn_ = false;        // a live bar is on screen, its line not yet ended
+  bool drawn_ = false;          // a live bar is on screen, its line not yet ended
   std::size_t bar_length_ = 0;  // characters of the last bar, to blank leftovers
   bool finished_ = false;
   std::string unit_ = "frames";

@@ -19,8 +19,8 @@
 #include "clip/progress.h"
 #include "io/file/file_names.h"
 #include "io/file/output_file.h"
-#include "io/file/output_format.h"
 #include "io/file/output_folder.h"
+#include "io/file/output_format.h"
 #include "io/frames/frame_claims.h"
 #include "io/frames/frame_pattern.h"
 #include "io/frames/frame_sidecar.h"
@@ -52,7 +52,7 @@ void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std:
                         bool clip_sidecar) {
   const int count = cast_count(sc);
   if (count == 0) return;
-  constexpr double kMaxDrawItems = 2e6;       // ~0.4 GB of items and instances a frame
+  constexpr double kMaxDrawItems = 2e6;        // ~0.4 GB of items and instances a frame
   constexpr double kMaxClipSidecarRows = 2e5;  // ~0.3 GB of JSON
   const double items = cast_parts(sc, bound, count).meshes;
   if (items > kMaxDrawItems)
@@ -61,8 +61,8 @@ void check_flock_frames(const io::SceneConfig& sc, const BoundModel& bound, std:
                      "meshes)");
   const double rows = static_cast<double>(count) * static_cast<double>(frames);
   if (clip_sidecar && rows > kMaxClipSidecarRows)
-    throw InputError("--sidecar clip with " + cast_text(sc) + " x " +
-                     std::to_string(frames) + " frames holds " + message_number(rows) +
+    throw InputError("--sidecar clip with " + cast_text(sc) + " x " + std::to_string(frames) +
+                     " frames holds " + message_number(rows) +
                      " butterfly rows; at most 2e5 in one file (use --sidecar frame, or fewer "
                      "--frames)");
 }
@@ -91,7 +91,8 @@ void check_output_paths(const RenderOptions& o, const io::FramePattern& pattern,
     const std::filesystem::path image = pattern.path_for(f);
     if (std::filesystem::is_directory(image, error))
       throw InputError("--output " + pattern.text() + ": frame " + std::to_string(f) + "'s file " +
-                       image.string() + " is an existing folder; remove it or choose another "
+                       image.string() +
+                       " is an existing folder; remove it or choose another "
                        "pattern");
     if (o.sidecar == SidecarMode::per_frame &&
         std::filesystem::is_directory(io::sidecar_path_for(image), error))
@@ -124,9 +125,10 @@ CheckedJob check_job(const RenderOptions& o) {
     throw InputError("render.exr_compression: only an EXR output is compressed so; " +
                      sc.render.output + " is not a .exr");
   if (sc.render.video_crf_given && (!video || video->codec == io::VideoCodec::prores_4444))
-    throw InputError("render.video_crf: only H.264 (.mp4) and VP9 (.webm) video take a "
-                     "constant quality; " + sc.render.output +
-                     (video ? " is ProRes 4444, whose quality is fixed" : " is not a video"));
+    throw InputError(
+        "render.video_crf: only H.264 (.mp4) and VP9 (.webm) video take a "
+        "constant quality; " +
+        sc.render.output + (video ? " is ProRes 4444, whose quality is fixed" : " is not a video"));
   if (video) {
     io::check_video_options(*video, video_options(sc.render), sc.render.output);
     if (o.sidecar == SidecarMode::per_frame || o.no_overwrite || o.placeholders)
@@ -200,8 +202,7 @@ class FrameOutput {
 
 io::FrameSidecar make_sidecar(std::int64_t frame, const std::filesystem::path& image,
                               const io::RenderConfig& rc, const scene::FrameDrawList& draw,
-                              const BoundModel& bound, const scene::Cast& cast,
-                              std::size_t index) {
+                              const BoundModel& bound, const scene::Cast& cast, std::size_t index) {
   io::FrameSidecar s;
   s.frame = frame;
   s.image = image.filename().string();
@@ -272,9 +273,8 @@ Image render_frame(render::Renderer& renderer, const BoundModel& bound, const sc
                    std::size_t index, const scene::FrameDrawList& draw,
                    const scene::FrameSettings& frame) {
   std::vector<Image> views;
-  const bool averaged = for_each_view(bound, cast, index, draw, frame, [&](const auto& d) {
-    views.push_back(renderer.render(d));
-  });
+  const bool averaged = for_each_view(bound, cast, index, draw, frame,
+                                      [&](const auto& d) { views.push_back(renderer.render(d)); });
   return averaged ? average_images(views) : std::move(views.front());
 }
 
@@ -332,8 +332,7 @@ class ExrFramePool {
 // One EXR frame's layers, rendered on the GL thread; encoded by the pool.
 std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Renderer& renderer,
                                                const RenderOptions& o, const CheckedJob& job,
-                                               std::size_t index,
-                                               const scene::FrameDrawList& draw,
+                                               std::size_t index, const scene::FrameDrawList& draw,
                                                const scene::FrameSettings& frame) {
   const io::RenderConfig& rc = o.scene.render;
   std::shared_ptr<ExrFrameData> data = pool.take();
@@ -345,16 +344,19 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
   data->mattes.right_wing = o.scene.model.right_wing_node;
   data->mattes.butterflies.clear();
   if (job.clip.cast.flock)
-    for (const scene::CastMember& m : job.clip.cast.members) data->mattes.butterflies.push_back(m.name);
+    for (const scene::CastMember& m : job.clip.cast.members)
+      data->mattes.butterflies.push_back(m.name);
   if (rc.passes.beauty)
     render_linear_frame(renderer, job.clip.bound, job.clip.cast, index, draw, frame, data->beauty);
   if (rc.passes.depth || rc.passes.motion || rc.passes.vector || rc.passes.cryptomatte) {
     // One frame later and one earlier; the clip's last frame has no next
     // one, its first no previous one: there it stands still.
     auto at = [&](std::size_t i) {
-      return scene::build_cast_frame(job.clip.bound.model, job.clip.bound.binding, job.clip.cast, i, -1, frame);
+      return scene::build_cast_frame(job.clip.bound.model, job.clip.bound.binding, job.clip.cast, i,
+                                     -1, frame);
     };
-    const scene::FrameDrawList next = at(std::min(index + 1, job.clip.cast.camera().poses.size() - 1));
+    const scene::FrameDrawList next =
+        at(std::min(index + 1, job.clip.cast.camera().poses.size() - 1));
     const scene::FrameDrawList previous = at(index == 0 ? 0 : index - 1);
     if (!data->data) data->data.emplace();
     render::DataPassInput input = data_pass_input(previous, draw, next, data->mattes);
@@ -382,10 +384,9 @@ RenderResult render_clip(const RenderOptions& o) {
   auto context = render::create_gl_context(render::parse_gl_backend(o.gl_backend));
   // The data passes draw one sample a pixel, or the msaa's for the mattes.
   const int data_pass_samples =
-      !job.exr ? 0
-      : rc.passes.cryptomatte
-          ? std::max(1, rc.msaa)
-          : (rc.passes.depth || rc.passes.motion || rc.passes.vector ? 1 : 0);
+      !job.exr                ? 0
+      : rc.passes.cryptomatte ? std::max(1, rc.msaa)
+                              : (rc.passes.depth || rc.passes.motion || rc.passes.vector ? 1 : 0);
   render::Renderer renderer(
       *context, job.clip.bound.model,
       {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples, job.clip.cast.flock});
@@ -416,8 +417,8 @@ RenderResult render_clip(const RenderOptions& o) {
       continue;
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
-    const scene::FrameDrawList draw =
-        scene::build_cast_frame(job.clip.bound.model, job.clip.bound.binding, job.clip.cast, i, -1, frame);
+    const scene::FrameDrawList draw = scene::build_cast_frame(
+        job.clip.bound.model, job.clip.bound.binding, job.clip.cast, i, -1, frame);
     std::string sidecar_text;
     std::filesystem::path sidecar_path;
     if (o.sidecar != SidecarMode::none) {

@@ -7,8 +7,8 @@ namespace papilio::physics {
 
 namespace {
 
-ShapeReport report_for(const AirParams& air, WingShape shape, const ChordFunction& chord,
-                       double L, double W) {
+ShapeReport report_for(const AirParams& air, WingShape shape, const ChordFunction& chord, double L,
+                       double W) {
   ShapeReport r;
   r.shape = shape;
   r.wing_length_m = L;

@@ -11,14 +11,14 @@ namespace papilio::physics {
 struct ShapeReport {
   WingShape shape = WingShape::widening;
   SpanMoments moments;
-  double force_coefficient = 0;   // F / (α v_w²) from quadrature; paper: 1/24, 1/8, 1/12
-  double torque_coefficient = 0;  // τ / (α L v_w²); paper: 1/40, 1/10, 1/16
-  double paper_force_coefficient = 0;   // 0 for a measured planform: the paper has none
+  double force_coefficient = 0;        // F / (α v_w²) from quadrature; paper: 1/24, 1/8, 1/12
+  double torque_coefficient = 0;       // τ / (α L v_w²); paper: 1/40, 1/10, 1/16
+  double paper_force_coefficient = 0;  // 0 for a measured planform: the paper has none
   double paper_torque_coefficient = 0;
-  double wing_length_m = 0;             // L: the span
-  double area_m2 = 0;                   // one wing's, ∫ c dx_s (W L / 2 for the paper's)
-  double speed_efficiency_kg_m = 0;   // F / v_w²
-  double torque_efficiency_per_m = 0; // F / τ
+  double wing_length_m = 0;            // L: the span
+  double area_m2 = 0;                  // one wing's, ∫ c dx_s (W L / 2 for the paper's)
+  double speed_efficiency_kg_m = 0;    // F / v_w²
+  double torque_efficiency_per_m = 0;  // F / τ
 };
 
 // With α = ρ C_d L W (eq. 5): F = ½ ρ C_d ω² S2 = α v_w² · S2 / (2 W L³).

@@ -42,8 +42,8 @@ inline double stroke_lead_s(const StrokeParams& s) {
 // The paper's index of this stroke's half-stroke 0 (even).
 inline std::int64_t first_paper_half_stroke(const StrokeParams& s) {
   if (s.phase_rad == 0.0) return 0;
-  const auto k = static_cast<std::int64_t>(
-      std::floor((4.0 * s.frequency_hz * stroke_lead_s(s) + 1.0) / 2.0));
+  const auto k =
+      static_cast<std::int64_t>(std::floor((4.0 * s.frequency_hz * stroke_lead_s(s) + 1.0) / 2.0));
   return k - ((k % 2 + 2) % 2);  // even, at or below k (also for a negative phase)
 }
 
@@ -51,8 +51,8 @@ inline std::int64_t first_paper_half_stroke(const StrokeParams& s) {
 inline double half_stroke_end_s(const StrokeParams& s, std::int64_t k) {
   if (s.phase_rad == 0.0) return static_cast<double>(2 * k + 1) / (4.0 * s.frequency_hz);
   const std::int64_t paper_k = k + first_paper_half_stroke(s);
-  const double end = static_cast<double>(2 * paper_k + 1) / (4.0 * s.frequency_hz) -
-                     stroke_lead_s(s);
+  const double end =
+      static_cast<double>(2 * paper_k + 1) / (4.0 * s.frequency_hz) - stroke_lead_s(s);
   return end > 0.0 ? end : 0.0;
 }
 inline double half_stroke_start_s(const StrokeParams& s, std::int64_t k) {

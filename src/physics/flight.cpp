@@ -6,7 +6,7 @@
 namespace papilio::physics {
 
 ControlTrig control_trig(double phi_rad, double bank_rad) {
-  return {phi_rad, std::sin(phi_rad), std::cos(phi_rad),
+  return {phi_rad,  std::sin(phi_rad),  std::cos(phi_rad),
           bank_rad, std::sin(bank_rad), std::cos(bank_rad)};
 }
 

@@ -30,12 +30,12 @@ struct State {
 };
 
 inline State operator+(const State& a, const State& b) {
-  return {a.y_m + b.y_m,   a.z_m + b.z_m,   a.vy_m_s + b.vy_m_s,          a.vz_m_s + b.vz_m_s,
-          a.x_m + b.x_m,   a.vx_m_s + b.vx_m_s, a.heading_rad + b.heading_rad};
+  return {a.y_m + b.y_m, a.z_m + b.z_m,       a.vy_m_s + b.vy_m_s,          a.vz_m_s + b.vz_m_s,
+          a.x_m + b.x_m, a.vx_m_s + b.vx_m_s, a.heading_rad + b.heading_rad};
 }
 inline State operator*(const State& a, double s) {
-  return {a.y_m * s,  a.z_m * s,  a.vy_m_s * s,       a.vz_m_s * s,
-          a.x_m * s,  a.vx_m_s * s, a.heading_rad * s};
+  return {a.y_m * s, a.z_m * s,    a.vy_m_s * s,     a.vz_m_s * s,
+          a.x_m * s, a.vx_m_s * s, a.heading_rad * s};
 }
 
 // One half-stroke's controls with their sines and cosines, computed once.
@@ -102,10 +102,10 @@ inline Heading heading_of(const State& x) {
 // Everything eq. 11 uses at time t, exposed for trajectories and the renderer.
 struct ForceSample {
   StrokeSample stroke;
-  WingForces wing;   // eqs. 8-9 in the heading frame (up, forward), before cos θ and bank
-  double fy_n = 0;   // F_up cos β cos θ: the wing's vertical force in eq. 11
-  double fz_n = 0;   // world z part of the wing force (F_f cos θ when ψ = 0)
-  double fx_n = 0;   // world x part of the wing force
+  WingForces wing;       // eqs. 8-9 in the heading frame (up, forward), before cos θ and bank
+  double fy_n = 0;       // F_up cos β cos θ: the wing's vertical force in eq. 11
+  double fz_n = 0;       // world z part of the wing force (F_f cos θ when ψ = 0)
+  double fx_n = 0;       // world x part of the wing force
   double forward_n = 0;  // F_f cos θ, along the heading
   double lateral_n = 0;  // F_up sin β cos θ, to the butterfly's left
 };
@@ -168,8 +168,8 @@ inline State derivative(const FlightModel& m, const StrokeKinematics& k, const S
   // a sideslip v_l / v_f within τ; v_s keeps both finite in a hover.
   const double v_s = m.params.butterfly.heading_speed_scale_m_s;
   const double tau = m.params.butterfly.heading_alignment_time_s;
-  const double heading_rate = (f_left / mass + v_left / tau) * v_forward /
-                              (v_forward * v_forward + v_s * v_s);
+  const double heading_rate =
+      (f_left / mass + v_left / tau) * v_forward / (v_forward * v_forward + v_s * v_s);
   return {x.vy_m_s,
           x.vz_m_s,
           (f.fy_n + body_y) / mass - m.params.air.gravity_m_s2,
@@ -194,8 +194,8 @@ inline State step_with(const FlightModel& m, const StrokeKinematics& at_start,
 
 // The one step function: advance the state from t by h with RK4.
 inline State step(const FlightModel& m, double t, double h, const State& x) {
-  return step_with(m, kinematics_at(m, t), kinematics_at(m, t + 0.5 * h),
-                   kinematics_at(m, t + h), h, x);
+  return step_with(m, kinematics_at(m, t), kinematics_at(m, t + 0.5 * h), kinematics_at(m, t + h),
+                   h, x);
 }
 
 inline bool is_finite(const State& x) {

@@ -61,8 +61,7 @@ std::vector<FlightParams> flock_grid_params(const FlightParams& base, const Floc
   return grid;
 }
 
-std::pair<double, double> flock_frequency_range_hz(const FlightParams& base,
-                                                   const FlockParams& f) {
+std::pair<double, double> flock_frequency_range_hz(const FlightParams& base, const FlockParams& f) {
   if (std::isnan(f.frequency_min_hz) || std::isnan(f.frequency_max_hz))
     return {0.95 * base.stroke.frequency_hz, 1.05 * base.stroke.frequency_hz};
   return {f.frequency_min_hz, f.frequency_max_hz};
@@ -104,8 +103,8 @@ std::vector<FlockMember> make_flock(const FlightParams& base, const FlockParams&
     }
     if (!placed)
       throw InputError("flock.count = " + std::to_string(f.count) + ": no room for member " +
-                       std::to_string(k) + " at flock.separation_m = " +
-                       message_number(f.separation_m) +
+                       std::to_string(k) +
+                       " at flock.separation_m = " + message_number(f.separation_m) +
                        " m (+ 10 cm for the first beats' sway) from the others inside "
                        "flock.scatter_m; widen the scatter or lower "
                        "the count or the separation");
@@ -142,12 +141,13 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
     if (!trims[i].found)
       throw InputError("flock.size_range and flock.frequency_range_hz: a butterfly of size " +
                        message_number(sizes[i / freqs.size()]) + " at " +
-                       message_number(freqs[i % freqs.size()]) +
-                       " Hz has no level flight (" + trims[i].message +
-                       "); narrow the ranges");
+                       message_number(freqs[i % freqs.size()]) + " Hz has no level flight (" +
+                       trims[i].message + "); narrow the ranges");
   });
   for (const TrimResult& t : trims) result.simulations += t.simulations;
-  auto phi_at = [&](std::size_t s, std::size_t q) { return trims[s * freqs.size() + q].phi_up_deg; };
+  auto phi_at = [&](std::size_t s, std::size_t q) {
+    return trims[s * freqs.size() + q].phi_up_deg;
+  };
   std::atomic<std::int64_t> trimmed{0};
   // Then each member's own: its stroke phase matters (eq. 7 leaves out the
   // vertical speed, so only the body's small drag damps a climb, and the
@@ -157,7 +157,8 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
     FlockMember& m = members[k];
     const auto [s, fs] = cell_of(sizes, m.size);
     const auto [q, fq] = cell_of(freqs, m.params.stroke.frequency_hz);
-    const std::size_t s1 = std::min(s + 1, sizes.size() - 1), q1 = std::min(q + 1, freqs.size() - 1);
+    const std::size_t s1 = std::min(s + 1, sizes.size() - 1),
+                      q1 = std::min(q + 1, freqs.size() - 1);
     const double guess = (1 - fs) * ((1 - fq) * phi_at(s, q) + fq * phi_at(s, q1)) +
                          fs * ((1 - fq) * phi_at(s1, q) + fq * phi_at(s1, q1));
     // Coarser only while a beat keeps 100 steps, and only by whole steps.

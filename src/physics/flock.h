@@ -26,7 +26,7 @@ struct FlockParams {
   // Unset (NaN): the scene's frequency ± 5 %.
   double frequency_min_hz = std::numeric_limits<double>::quiet_NaN();
   double frequency_max_hz = std::numeric_limits<double>::quiet_NaN();
-  double phase_min = 0.0, phase_max = 1.0;  // of a stroke period
+  double phase_min = 0.0, phase_max = 1.0;                         // of a stroke period
   double scatter_x_m = 1.0, scatter_y_m = 0.3, scatter_z_m = 1.0;  // start within ± these
   // > 0: starts at least this far apart, and the planner keeps every flight
   // that far apart on a [path] (plan/group_planner.h). Also the instances'.
@@ -36,7 +36,7 @@ struct FlockParams {
 struct FlockMember {
   FlightParams params;  // scaled, its frequency and phase, φ_up once trimmed
   double size = 1;
-  State start;          // at rest, scattered about the origin
+  State start;  // at rest, scattered about the origin
 };
 
 // Member k draws from its own stream of the seed, so it is the same butterfly

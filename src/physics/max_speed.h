@@ -14,9 +14,9 @@ struct BestThrust {
 BestThrust best_forward_thrust(const FlightModel& m, double omega_rad_s, double vz_m_s);
 
 struct MaxSpeed {
-  double sweep_m_s = 0;        // 1 cm/s steps, the paper's procedure
-  double closed_form_m_s = 0;  // v_max = L ω̄ (8 S2 / (27 L² A_b))^(1/3)
-  double best_phi_deg = 0;     // tilt at the sweep's speed
+  double sweep_m_s = 0;           // 1 cm/s steps, the paper's procedure
+  double closed_form_m_s = 0;     // v_max = L ω̄ (8 S2 / (27 L² A_b))^(1/3)
+  double best_phi_deg = 0;        // tilt at the sweep's speed
   bool closed_form_valid = true;  // needs v_max >= L ω̄ / 3 (sin φ* <= 1)
   double omega_rad_s = 0;
 };

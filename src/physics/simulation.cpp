@@ -66,10 +66,13 @@ RecordedFlight record_and_summarize_flight(const FlightModel& m, std::int64_t st
   RecordedFlight r;
   r.samples.reserve(static_cast<std::size_t>(n / stride + 2));
   SummaryBuilder summary(m);
-  const State end = run_flight(m, [&](std::int64_t i, double t, const State& x) {
-    summary.observe(i, t, x);
-    if (i % stride == 0 || i == n) r.samples.push_back({t, x, forces_at(m, t, x)});
-  }, start);
+  const State end = run_flight(
+      m,
+      [&](std::int64_t i, double t, const State& x) {
+        summary.observe(i, t, x);
+        if (i % stride == 0 || i == n) r.samples.push_back({t, x, forces_at(m, t, x)});
+      },
+      start);
   r.summary = summary.finish(end);
   return r;
 }
@@ -82,8 +85,7 @@ std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t s
 FlightSummary summarize_flight(const FlightModel& m, const State& start) {
   SummaryBuilder summary(m);
   const State end = run_flight(
-      m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); },
-      start);
+      m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); }, start);
   return summary.finish(end);
 }
 

@@ -31,9 +31,15 @@ State run_flight_as(const FlightModel& m, Observer&& observer, const State& star
   const std::int64_t n = step_count(m.params.simulation);
   const double h = m.params.simulation.time_step_s;
   Integrated x{};
-  if constexpr (std::is_same_v<Integrated, State>) x = start; else x = to_planar(start);
+  if constexpr (std::is_same_v<Integrated, State>)
+    x = start;
+  else
+    x = to_planar(start);
   auto as_state = [](const Integrated& s) {
-    if constexpr (std::is_same_v<Integrated, State>) return s; else return to_state(s);
+    if constexpr (std::is_same_v<Integrated, State>)
+      return s;
+    else
+      return to_state(s);
   };
   observer(std::int64_t{0}, 0.0, as_state(x));
   // t from the index, not by accumulation, so step k is at exactly k h; the end

@@ -14,8 +14,8 @@ namespace papilio::physics {
 struct TrimOptions {
   double phi_min_deg = 0.0;
   double phi_max_deg = 45.0;
-  double scan_step_deg = 1.0;        // coarse scan that brackets the root
-  double tolerance_deg = 1e-4;       // width of the final bracket
+  double scan_step_deg = 1.0;   // coarse scan that brackets the root
+  double tolerance_deg = 1e-4;  // width of the final bracket
 };
 
 struct TrimResult {
@@ -24,7 +24,7 @@ struct TrimResult {
   double residual_climb_rate_m_s = 0;  // mean climb rate at phi_up_deg
   double mean_forward_speed_m_s = 0;
   int simulations = 0;
-  std::string message;                 // why no trim exists, when found is false
+  std::string message;  // why no trim exists, when found is false
 };
 
 // Mean climb rate over the second half of the run for a given φ_up.

@@ -96,8 +96,8 @@ AirVelocity wind_at(const WindField& w, double x_m, double y_m, double z_m, doub
     u.z_m_s += f * g.peak.z_m_s;
   }
   for (const TurbulenceMode& m : w.turbulence) {
-    const double c = std::cos(m.kx * x_m + m.ky * y_m + m.kz * z_m - m.omega_rad_s * t_s +
-                              m.phase_rad);
+    const double c =
+        std::cos(m.kx * x_m + m.ky * y_m + m.kz * z_m - m.omega_rad_s * t_s + m.phase_rad);
     u.x_m_s += m.ax * c;
     u.y_m_s += m.ay * c;
     u.z_m_s += m.az * c;

@@ -7,10 +7,14 @@ namespace papilio::physics {
 
 ChordFunction chord_function(WingShape shape, double L, double W) {
   switch (shape) {
-    case WingShape::narrowing: return [L, W](double x) { return W * (1.0 - x / L); };
-    case WingShape::widening: return [L, W](double x) { return W * x / L; };
-    case WingShape::rectangle: return [W](double) { return W / 2.0; };
-    case WingShape::mesh: break;  // needs its planform: chord_function(butterfly)
+    case WingShape::narrowing:
+      return [L, W](double x) { return W * (1.0 - x / L); };
+    case WingShape::widening:
+      return [L, W](double x) { return W * x / L; };
+    case WingShape::rectangle:
+      return [W](double) { return W / 2.0; };
+    case WingShape::mesh:
+      break;  // needs its planform: chord_function(butterfly)
   }
   return [](double) { return 0.0; };
 }
@@ -36,10 +40,14 @@ ChordFunction chord_function(const ButterflyParams& b) {
 
 std::string_view wing_shape_name(WingShape shape) {
   switch (shape) {
-    case WingShape::narrowing: return "narrowing";
-    case WingShape::widening: return "widening";
-    case WingShape::rectangle: return "rectangle";
-    case WingShape::mesh: return "mesh";
+    case WingShape::narrowing:
+      return "narrowing";
+    case WingShape::widening:
+      return "widening";
+    case WingShape::rectangle:
+      return "rectangle";
+    case WingShape::mesh:
+      return "mesh";
   }
   return "?";
 }

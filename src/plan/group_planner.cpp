@@ -51,8 +51,8 @@ FlightLimits limits_of(const GroupMember& m) {
 Plan reference_for(const GroupMember& m, const FlightLimits& limits) {
   Plan plan;
   plan.limits = limits;
-  plan.reference = build_reference(*m.path, body_position_m(m.start), plan.limits,
-                                   m.params.air.gravity_m_s2);
+  plan.reference =
+      build_reference(*m.path, body_position_m(m.start), plan.limits, m.params.air.gravity_m_s2);
   return plan;
 }
 
@@ -142,10 +142,9 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
     MemberWork& w = work[k];
     if (m.path) {
       Plan plan = reference_for(m, limits[k]);
-      check_wind_against_reference(m.params.air.wind, plan.reference, plan.limits,
-                                   m.path->source);
-      plan_along_reference(m.params, planar_path(m.params, *m.path, m.start), plan_options,
-                           m.start, plan);
+      check_wind_against_reference(m.params.air.wind, plan.reference, plan.limits, m.path->source);
+      plan_along_reference(m.params, planar_path(m.params, *m.path, m.start), plan_options, m.start,
+                           plan);
       w.flight = planned_flight(m, plan, group.end_s);
     } else {
       physics::FlightParams p = m.params;
@@ -188,11 +187,11 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
       if (!found.empty()) {
         const auto [c, j] = found.front();
         for (std::size_t j2 : done) {
-          const double apart = glm::length(body_position_m(members[k].start) -
-                                           body_position_m(members[j2].start));
+          const double apart =
+              glm::length(body_position_m(members[k].start) - body_position_m(members[j2].start));
           if (apart < sep)
-            throw InputError(message(j2, k, {0.0, apart},
-                                     "they start that close; place them further apart"));
+            throw InputError(
+                message(j2, k, {0.0, apart}, "they start that close; place them further apart"));
         }
         if (!members[k].path)
           throw InputError(message(j, k, c,

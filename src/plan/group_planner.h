@@ -19,10 +19,10 @@
 namespace papilio::plan {
 
 struct GroupMember {
-  std::string name;                // for messages
-  physics::FlightParams params;    // without a path: its cruise, φ already trimmed
-  physics::State start;            // at rest
-  std::optional<PathSpec> path;    // waypoints where to be in the world
+  std::string name;              // for messages
+  physics::FlightParams params;  // without a path: its cruise, φ already trimmed
+  physics::State start;          // at rest
+  std::optional<PathSpec> path;  // waypoints where to be in the world
   // Set: the reference is timed by these, not the member's own (a shared path's
   // common limits, so every member flies it on one clock and keeps its offset).
   std::optional<FlightLimits> limits;
@@ -32,10 +32,10 @@ struct GroupMember {
 };
 
 struct GroupPlanOptions {
-  double separation_m = 0;  // 0: no check, every member on its own
+  double separation_m = 0;                            // 0: no check, every member on its own
   std::string separation_key = "flock.separation_m";  // for messages
   PlanOptions plan;
-  unsigned threads = 0;     // 0: one per core; the result is the same for any count
+  unsigned threads = 0;       // 0: one per core; the result is the same for any count
   ProgressCallback progress;  // hears of each member planned or flown (plan.progress is unused)
 };
 
@@ -45,7 +45,7 @@ struct GroupPlan {
   // The closest two body centres came, sampled every ~1 ms, when under the
   // separation + 1 m (+inf otherwise; NaN when not checked).
   double closest_m = 0;
-  int bent = 0;          // members whose reference was bent to keep apart
+  int bent = 0;  // members whose reference was bent to keep apart
 };
 
 // The common end: the latest path's end plus 0.3 s of settling, on a time

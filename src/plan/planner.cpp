@@ -428,8 +428,8 @@ Plan plan_flight(const physics::FlightParams& params, const PathSpec& path,
   Plan plan;
   const FlightModel model = physics::make_flight_model(params);
   plan.limits = flight_limits(model);
-  plan.reference = build_reference(path, body_position_m(start), plan.limits,
-                                   params.air.gravity_m_s2);
+  plan.reference =
+      build_reference(path, body_position_m(start), plan.limits, params.air.gravity_m_s2);
   check_wind_against_reference(params.air.wind, plan.reference, plan.limits, path.source);
   plan_along_reference(params, planar_path(params, path, start), options, start, plan);
   return plan;

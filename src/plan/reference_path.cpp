@@ -6,8 +6,8 @@
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
-#include "plan/guide_reference.h"
 #include "physics/params.h"
+#include "plan/guide_reference.h"
 #include "plan/number_text.h"
 #include "plan/smooth_curve.h"
 
@@ -34,7 +34,6 @@ std::string waypoint_name(const PathSpec& path, std::size_t k) {
     << p.z << "])";
   return s.str();
 }
-
 
 struct Curve {
   std::vector<glm::dvec3> point;

@@ -23,7 +23,7 @@ constexpr double kHoldS = 0.3;     // a push is held this long either side of it
 constexpr double kSmoothS = 0.1;   // ... then smoothed with this σ (3σ = the hold)
 constexpr double kFadeInS = 0.15;  // and fades in from the start, where the flight is at rest
 constexpr double kVelocityWindowS = 0.1;  // a neighbour's velocity: over one beat, not its sway
-constexpr double kSlowM_S = 0.05;  // relative motion below this: push straight away
+constexpr double kSlowM_S = 0.05;         // relative motion below this: push straight away
 
 }  // namespace
 
@@ -41,7 +41,8 @@ SampledFlight sample_flight(const physics::FlightModel& m, const physics::State&
   const std::int64_t stride = std::max<std::int64_t>(1, std::llround(dt_s / h));
   SampledFlight f;
   f.dt_s = static_cast<double>(stride) * h;
-  f.position_m.reserve(static_cast<std::size_t>(physics::step_count(m.params.simulation) / stride + 1));
+  f.position_m.reserve(
+      static_cast<std::size_t>(physics::step_count(m.params.simulation) / stride + 1));
   physics::run_flight(
       m,
       [&](std::int64_t i, double, const physics::State& x) {
@@ -85,13 +86,14 @@ double bend_away(ReferencePath& reference, const SampledFlight& flown,
     const double t = static_cast<double>(i) * dt;
     const glm::dvec3 r = flown.at(t);
     for (const SampledFlight* other : neighbours) {
-      const auto w = std::min(static_cast<std::size_t>(t / other->dt_s) /
-                                  SampledFlight::kWindowSamples,
-                              other->windows.size() - 1);
+      const auto w =
+          std::min(static_cast<std::size_t>(t / other->dt_s) / SampledFlight::kWindowSamples,
+                   other->windows.size() - 1);
       if (point_box_distance_m(r, other->windows[w]) > keep_m) continue;
       const glm::dvec3 q = other->at(t);
-      const glm::dvec3 qv = (other->at(t + 0.5 * kVelocityWindowS) -
-                             other->at(t - 0.5 * kVelocityWindowS)) / kVelocityWindowS;
+      const glm::dvec3 qv =
+          (other->at(t + 0.5 * kVelocityWindowS) - other->at(t - 0.5 * kVelocityWindowS)) /
+          kVelocityWindowS;
       const glm::dvec3 d = r - q + push[i];
       const glm::dvec3 rel = reference.velocity_m_s[i] - qv;
       // Split d along the relative motion (a) and across it (e): moving across
@@ -124,7 +126,8 @@ double bend_away(ReferencePath& reference, const SampledFlight& flown,
   for (std::size_t i = 0; i < n; ++i) {
     if (glm::length(push[i]) == 0.0) continue;
     largest = std::max(largest, glm::length(push[i]));
-    const auto lo = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, static_cast<std::ptrdiff_t>(i) - hold));
+    const auto lo = static_cast<std::size_t>(
+        std::max<std::ptrdiff_t>(0, static_cast<std::ptrdiff_t>(i) - hold));
     const std::size_t hi = std::min(n - 1, i + static_cast<std::size_t>(hold));
     for (std::size_t k = lo; k <= hi; ++k)
       if (glm::length(push[i]) > glm::length(held[k])) held[k] = push[i];
@@ -151,8 +154,7 @@ double bend_away(ReferencePath& reference, const SampledFlight& flown,
   }
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t a = i == 0 ? 0 : i - 1, b = std::min(n - 1, i + 1);
-    reference.velocity_m_s[i] +=
-        (offset[b] - offset[a]) / (static_cast<double>(b - a) * dt);
+    reference.velocity_m_s[i] += (offset[b] - offset[a]) / (static_cast<double>(b - a) * dt);
   }
   for (std::size_t i = 0; i < n; ++i) reference.position_m[i] += offset[i];
   return largest;

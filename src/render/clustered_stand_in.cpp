@@ -26,7 +26,9 @@ std::optional<scene::Mesh> clustered_stand_in(const scene::Mesh& mesh, int cells
   const double cell_m = side / cells;
   auto cell_of = [&](const glm::vec3& p) {
     const glm::dvec3 c = glm::floor((glm::dvec3(p) - lo) / cell_m);
-    auto clamp = [&](double v) { return static_cast<std::int64_t>(std::clamp(v, 0.0, double(cells))); };
+    auto clamp = [&](double v) {
+      return static_cast<std::int64_t>(std::clamp(v, 0.0, double(cells)));
+    };
     return (clamp(c.x) * (cells + 1) + clamp(c.y)) * (cells + 1) + clamp(c.z);
   };
   // Each cell's new vertex: the mean of the used vertices in it.

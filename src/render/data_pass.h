@@ -4,8 +4,8 @@
 // frame and from the previous one in pixels, matte id: data_sample.glsl),
 // then resolved into five single-sample float targets,
 // the ground filling the samples nothing covered: distance and motion from
-// sample 0, Cryptomatte ranks from all samples (data_resolve.frag). The meadow's plants are in them (as ground); the
-// trail, a guide drawn over the picture, is not.
+// sample 0, Cryptomatte ranks from all samples (data_resolve.frag). The meadow's plants are in them
+// (as ground); the trail, a guide drawn over the picture, is not.
 
 #include "render/data_pass_io.h"
 #include "render/frame_constants.h"

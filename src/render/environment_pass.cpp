@@ -45,10 +45,9 @@ namespace {
 ShaderProgram environment_program(const char* label, scene::EnvironmentStyle style,
                                   std::string_view fragment_file) {
   const std::string defines = "#define STYLE " + std::to_string(static_cast<int>(style)) + "\n";
-  return ShaderProgram(label, {{GL_VERTEX_SHADER, {"environment.vert"}},
-                               {GL_FRAGMENT_SHADER,
-                                {"lighting.glsl", "environment.glsl", fragment_file},
-                                defines}});
+  return ShaderProgram(
+      label, {{GL_VERTEX_SHADER, {"environment.vert"}},
+              {GL_FRAGMENT_SHADER, {"lighting.glsl", "environment.glsl", fragment_file}, defines}});
 }
 }  // namespace
 

@@ -9,12 +9,12 @@
 namespace papilio::render::detail {
 namespace {
 
-constexpr double kFlatness = 1e-3;       // of the outline's size
-constexpr double kUvTolerance = 1e-3;    // in UV units
+constexpr double kFlatness = 1e-3;     // of the outline's size
+constexpr double kUvTolerance = 1e-3;  // in UV units
 constexpr double kNormalTolerance = 1e-2;
 constexpr double kOutlineSlackTexels = 1.5;
-constexpr int kMaxMaskSide = 4096;       // texels a side checked at most
-constexpr double kMaxMaskWork = 3e7;     // texel tests at most (~0.1 s)
+constexpr int kMaxMaskSide = 4096;    // texels a side checked at most
+constexpr double kMaxMaskWork = 3e7;  // texel tests at most (~0.1 s)
 
 // The plane's frame: origin, two in-plane axes along the outline's spread, normal.
 struct PlaneFrame {
@@ -92,8 +92,10 @@ bool alpha_cuts_to_outline(const scene::Mesh& mesh, const scene::Material& mater
   // Checked in double before any cast: the quad stays within a texture or two.
   if (!(lo.x >= -2.0 * w && lo.y >= -2.0 * h && hi.x <= 3.0 * w && hi.y <= 3.0 * h)) return false;
   // The box over the quad's texels, as a mask of "inside some triangle (with slack)".
-  const int x0 = static_cast<int>(std::floor(lo.x)) - 2, y0 = static_cast<int>(std::floor(lo.y)) - 2;
-  const int bw = static_cast<int>(std::ceil(hi.x)) + 2 - x0, bh = static_cast<int>(std::ceil(hi.y)) + 2 - y0;
+  const int x0 = static_cast<int>(std::floor(lo.x)) - 2,
+            y0 = static_cast<int>(std::floor(lo.y)) - 2;
+  const int bw = static_cast<int>(std::ceil(hi.x)) + 2 - x0,
+            bh = static_cast<int>(std::ceil(hi.y)) + 2 - y0;
   if (bw <= 0 || bh <= 0 || bw > kMaxMaskSide + 4 || bh > kMaxMaskSide + 4) return false;
   // The triangles' boxes are scanned: slivers over a large texture could cost
   // billions of tests, so past a budget there is no stand-in.
@@ -125,9 +127,11 @@ bool alpha_cuts_to_outline(const scene::Mesh& mesh, const scene::Material& mater
            x < std::min(bw, static_cast<int>(std::ceil(thi.x)) - x0 + 1); ++x) {
         const glm::dvec2 p(x0 + x + 0.5, y0 + y + 0.5);
         // Each edge's signed distance, pushed out by the slack.
-        if (edge(a, b, p) / ab >= -kOutlineSlackTexels && edge(b, c, p) / bc >= -kOutlineSlackTexels &&
+        if (edge(a, b, p) / ab >= -kOutlineSlackTexels &&
+            edge(b, c, p) / bc >= -kOutlineSlackTexels &&
             edge(c, a, p) / ca >= -kOutlineSlackTexels)
-          inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(x)] = 1;
+          inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(bw) +
+                 static_cast<std::size_t>(x)] = 1;
       }
   }
   const double cutoff = material.alpha_cutoff;
@@ -137,12 +141,18 @@ bool alpha_cuts_to_outline(const scene::Mesh& mesh, const scene::Material& mater
       const glm::dvec2 d = p - p0;
       const double s = (d.x * dt.y - d.y * dt.x) / det, t = (ds.x * d.y - ds.y * d.x) / det;
       if (s < 0 || s > 1 || t < 0 || t > 1) continue;  // outside the quad: never drawn
-      if (inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(x)]) continue;
+      if (inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(bw) +
+                 static_cast<std::size_t>(x)])
+        continue;
       // GL_REPEAT: the texel the quad's UV wraps to.
       const int tx = ((x0 + x) % w + w) % w, ty = ((y0 + y) % h + h) % h;
-      const double alpha = material.base_color.a *
-                           texture.rgba[(static_cast<std::size_t>(ty) * static_cast<std::size_t>(w) +
-                                         static_cast<std::size_t>(tx)) * 4 + 3] / 255.0;
+      const double alpha =
+          material.base_color.a *
+          texture.rgba[(static_cast<std::size_t>(ty) * static_cast<std::size_t>(w) +
+                        static_cast<std::size_t>(tx)) *
+                           4 +
+                       3] /
+          255.0;
       if (alpha >= cutoff) return false;
     }
   return true;

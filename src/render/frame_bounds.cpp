@@ -231,8 +231,8 @@ std::vector<PixelBox> box_minus(const PixelBox& outer, const PixelBox& inner) {
   return rest;
 }
 
-bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int width_px,
-                  int height_px, float margin_px) {
+bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int width_px, int height_px,
+                  float margin_px) {
   // One pixel is 2 / width in normalized device x.
   const float grow_x = 1.0f + 2.0f * margin_px / static_cast<float>(std::max(width_px, 1));
   const float grow_y = 1.0f + 2.0f * margin_px / static_cast<float>(std::max(height_px, 1));
@@ -258,9 +258,9 @@ bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int widt
 std::array<glm::vec4, 8> box_corners(const PlacedBox& box) {
   std::array<glm::vec4, 8> c;
   for (int i = 0; i < 8; ++i) {
-    c[static_cast<std::size_t>(i)] = glm::vec4(i & 1 ? box.max_m.x : box.min_m.x,
-                                               i & 2 ? box.max_m.y : box.min_m.y,
-                                               i & 4 ? box.max_m.z : box.min_m.z, 1.0f);
+    c[static_cast<std::size_t>(i)] =
+        glm::vec4(i & 1 ? box.max_m.x : box.min_m.x, i & 2 ? box.max_m.y : box.min_m.y,
+                  i & 4 ? box.max_m.z : box.min_m.z, 1.0f);
   }
   return c;
 }

@@ -37,13 +37,13 @@ struct PixelBox {
 };
 
 struct FrameBounds {
-  PixelBox screen;              // the whole target
-  PixelBox ground;              // screen pixels that may show the ground
-  PixelBox layer;               // screen pixels
-  bool shadow = false;          // some caster lies within the shadow map
-  PixelBox shadow_clear;        // shadow-map texels to clear (and draw into)
+  PixelBox screen;                   // the whole target
+  PixelBox ground;                   // screen pixels that may show the ground
+  PixelBox layer;                    // screen pixels
+  bool shadow = false;               // some caster lies within the shadow map
+  PixelBox shadow_clear;             // shadow-map texels to clear (and draw into)
   glm::vec4 shadow_region_uv{0.0f};  // (u0, v0, u1, v1): ground that may be shadowed
-  PixelBox shadow_screen;       // screen pixels of that ground region
+  PixelBox shadow_screen;            // screen pixels of that ground region
 };
 
 // A mesh's own bounding box (metres, in its node's frame) where this frame places it.
@@ -62,8 +62,8 @@ PixelBox box_intersection(const PixelBox& a, const PixelBox& b);
 // `margin_px` on every side: all eight corners beyond one clip plane. So
 // nothing drawn inside the box (grown by up to margin_px on screen) can reach
 // a pixel of a box found invisible.
-bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int width_px,
-                  int height_px, float margin_px);
+bool box_may_show(const PlacedBox& box, const glm::mat4& world_to_clip, int width_px, int height_px,
+                  float margin_px);
 
 // `outer` less `inner`: at most four boxes (the rows below and above
 // `inner`, then the columns left and right of it), none empty.

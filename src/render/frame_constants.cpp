@@ -32,8 +32,7 @@ void validate(const scene::FrameDrawList& frame, int mesh_count) {
                      std::to_string(frame.environment.ground_tile_m) + " must be > 0 m");
   }
   if (!(frame.shadow_radius_m > 0.0f)) {
-    throw InputError("shadow_radius_m " + std::to_string(frame.shadow_radius_m) +
-                     " must be > 0 m");
+    throw InputError("shadow_radius_m " + std::to_string(frame.shadow_radius_m) + " must be > 0 m");
   }
   if (!frame.trail.points_m.empty() && !(frame.trail.width_px > 0.0f)) {
     throw InputError("trail width_px " + std::to_string(frame.trail.width_px) + " must be > 0 px");
@@ -56,9 +55,9 @@ glm::mat4 sun_world_to_clip(const scene::FrameDrawList& frame, const glm::vec3& 
   const float cx = std::round(focus.x / texel_m) * texel_m;
   const float cy = std::round(focus.y / texel_m) * texel_m;
   // View space looks down -z: the focus sits at distance -focus.z.
-  const glm::mat4 projection = glm::ortho(cx - radius_m, cx + radius_m, cy - radius_m,
-                                          cy + radius_m, -focus.z - depth_half_m,
-                                          -focus.z + depth_half_m);
+  const glm::mat4 projection =
+      glm::ortho(cx - radius_m, cx + radius_m, cy - radius_m, cy + radius_m,
+                 -focus.z - depth_half_m, -focus.z + depth_half_m);
   return projection * view;
 }
 

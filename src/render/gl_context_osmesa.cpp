@@ -25,13 +25,20 @@ GlProc osmesa_proc(const char* name) {
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext() {
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,   0,
-                           OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS,   0,
-                           OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
                            0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (context_ == nullptr) {
@@ -55,8 +62,7 @@ class OsmesaContext final : public GlContext {
     // Another context may have been made current since (same thread, other
     // backend), so trust our own record of who owns the GL table too.
     if ((!gl_functions_loaded_for(this) || OSMesaGetCurrentContext() != context_) &&
-        !OSMesaMakeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, kDummySizePx,
-                           kDummySizePx)) {
+        !OSMesaMakeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, kDummySizePx, kDummySizePx)) {
       throw std::runtime_error("osmesa: OSMesaMakeCurrent on a " + std::to_string(kDummySizePx) +
                                "x" + std::to_string(kDummySizePx) +
                                " RGBA8 dummy buffer returned GL_FALSE");

@@ -28,8 +28,8 @@ inline double gl_buffer_bytes(const GlBufferNeeds& n) {
   const double samples = n.msaa > 1 ? n.msaa : 1;
   const bool data = n.data_pass_samples > 0;
   const double per_sample = 12.0 + (n.linear_output ? 4.0 : 0.0);
-  const double per_pixel = (n.linear_output ? 8.0 : 0.0) + (data ? 80.0 : 0.0) +
-                           20.0 * (data ? n.data_pass_samples : 0);
+  const double per_pixel =
+      (n.linear_output ? 8.0 : 0.0) + (data ? 80.0 : 0.0) + 20.0 * (data ? n.data_pass_samples : 0);
   return static_cast<double>(n.width_px) * n.height_px * (samples * per_sample + per_pixel);
 }
 

@@ -33,13 +33,13 @@ void validate(const scene::Model& model, GLint max_texture_size_px) {
                        std::to_string(tex.height) + " px; allowed: 1.." +
                        std::to_string(max_texture_size_px) + " px per side (GL_MAX_TEXTURE_SIZE)");
     }
-    const std::size_t expected = static_cast<std::size_t>(tex.width) *
-                                 static_cast<std::size_t>(tex.height) * 4u;
+    const std::size_t expected =
+        static_cast<std::size_t>(tex.width) * static_cast<std::size_t>(tex.height) * 4u;
     if (tex.rgba.size() != expected) {
       throw InputError("texture " + std::to_string(t) + " holds " +
-                       std::to_string(tex.rgba.size()) + " bytes; a " +
-                       std::to_string(tex.width) + "x" + std::to_string(tex.height) +
-                       " RGBA8 texture needs " + std::to_string(expected));
+                       std::to_string(tex.rgba.size()) + " bytes; a " + std::to_string(tex.width) +
+                       "x" + std::to_string(tex.height) + " RGBA8 texture needs " +
+                       std::to_string(expected));
     }
   }
   for (std::size_t m = 0; m < model.materials.size(); ++m) {
@@ -131,8 +131,9 @@ GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px, bool fa
     if (!far_stand_ins) continue;
     throw_if_stop_requested();  // a stand-in checks the texture: up to ~0.1 s a mesh
     const scene::Material& material = materials_[static_cast<std::size_t>(mesh.material)];
-    const Image* texture =
-        material.texture >= 0 ? &model.textures[static_cast<std::size_t>(material.texture)] : nullptr;
+    const Image* texture = material.texture >= 0
+                               ? &model.textures[static_cast<std::size_t>(material.texture)]
+                               : nullptr;
     std::optional<scene::Mesh> far = flat_stand_in(mesh, material, texture);
     float far_radius_px = kFarRadiusPx;
     // A small part that 8 cells do not halve (a head, a thorax): fewer cells,

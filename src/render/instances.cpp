@@ -11,8 +11,8 @@
 namespace papilio::render::detail {
 namespace {
 // Vertex attribute locations of the per-instance data (mesh.vert, shadow.vert).
-constexpr GLuint kModelToWorldLocation = 3;    // 4 columns: 3..6
-constexpr GLuint kNormalToWorldLocation = 7;   // 3 columns: 7..9
+constexpr GLuint kModelToWorldLocation = 3;   // 4 columns: 3..6
+constexpr GLuint kNormalToWorldLocation = 7;  // 3 columns: 7..9
 constexpr GLuint kTintLocation = 10;
 // A frame's batch: 4M vertices (176 MB) and 16M indices (64 MB) at most, well
 // inside GLsizei; a crowd's far parts are a few dozen vertices each.
@@ -44,11 +44,14 @@ float projected_radius_px(const glm::vec3& min_m, const glm::vec3& max_m,
                           const glm::mat4& model_to_world, const glm::mat4& world_to_clip,
                           int height_px) {
   const glm::mat3 linear(model_to_world);
-  const float scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+  const float scale =
+      std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
   const float radius_m = 0.5f * glm::length(max_m - min_m) * scale;
-  const glm::vec4 centre = world_to_clip * (model_to_world * glm::vec4(0.5f * (min_m + max_m), 1.0f));
+  const glm::vec4 centre =
+      world_to_clip * (model_to_world * glm::vec4(0.5f * (min_m + max_m), 1.0f));
   // Clip y per world metre across the view (P[1][1] for a camera, 1/half-height for the sun).
-  const float y_per_m = glm::length(glm::vec3(world_to_clip[0][1], world_to_clip[1][1], world_to_clip[2][1]));
+  const float y_per_m =
+      glm::length(glm::vec3(world_to_clip[0][1], world_to_clip[1][1], world_to_clip[2][1]));
   if (!(centre.w > radius_m)) return std::numeric_limits<float>::infinity();
   return radius_m * y_per_m / centre.w * 0.5f * static_cast<float>(height_px);
 }
@@ -91,8 +94,7 @@ const GpuMesh& InstanceBuffer::mesh_of(const GpuModel& model, const InstanceGrou
 
 std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
                                                     const scene::FrameDrawList& frame,
-                                                    const glm::mat4& world_to_clip,
-                                                    int height_px) {
+                                                    const glm::mat4& world_to_clip, int height_px) {
   groups_.clear();
   group_of_item_.assign(frame.items.size(), -1);
   // Pass 1: each visible item's group, and the groups' sizes.
@@ -132,8 +134,7 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
     instances_[static_cast<std::size_t>(next[static_cast<std::size_t>(group_of_item_[i])]++)] = {
         item.model_to_world, glm::inverseTranspose(glm::mat3(item.model_to_world)), item.tint};
   }
-  upload_dynamic(buffer_, instances_.data(), instances_.size() * sizeof(Instance),
-                 capacity_bytes_);
+  upload_dynamic(buffer_, instances_.data(), instances_.size() * sizeof(Instance), capacity_bytes_);
   // Far groups: their stand-ins placed in world space, one batch each.
   batch_vertex_data_.clear();
   batch_index_data_.clear();

@@ -26,8 +26,7 @@ class MeshPass {
   // own shadow without shadowing a surface with itself.
   // Only the items that can reach the map are drawn, instanced.
   void draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
-                           const glm::mat4& world_to_light_clip, int map_size_px,
-                           bool self_map);
+                           const glm::mat4& world_to_light_clip, int map_size_px, bool self_map);
   // `self_shadow`: the map the model cast on itself (null: the sun is unoccluded).
   void draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
                 const FrameConstants& constants, const SelfShadowMap* self_shadow,
@@ -39,12 +38,10 @@ class MeshPass {
   // One per pass: refilling the buffer a queued pass still reads would make
   // llvmpipe finish that pass first.
   InstanceBuffer shadow_instances_, lit_instances_;
-  GLint world_to_clip_, base_color_, use_texture_, alpha_cutoff_,
-      camera_, translucency_, sheen_, fuzz_, self_shadow_, world_to_self_uv_, self_texel_uv_,
-      self_offset_m_;
+  GLint world_to_clip_, base_color_, use_texture_, alpha_cutoff_, camera_, translucency_, sheen_,
+      fuzz_, self_shadow_, world_to_self_uv_, self_texel_uv_, self_offset_m_;
   ShaderProgram shadow_;
-  GLint shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_,
-      shadow_alpha_cutoff_;
+  GLint shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_, shadow_alpha_cutoff_;
 };
 
 }  // namespace papilio::render::detail

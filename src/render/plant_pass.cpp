@@ -124,10 +124,10 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
     // a corner out by up to 8 u_grow_px (8 px), and a petal, outlined on its
     // rim alone, may show a faint strip that far out: a 10 px margin.
     const float h = p.height_m;
-    const PlacedBox bounds{glm::vec3(p.position_xz_m.x - 0.5f * h, env.ground_height_m,
-                                     p.position_xz_m.y - 0.5f * h),
-                           glm::vec3(p.position_xz_m.x + 0.5f * h, env.ground_height_m + 1.1f * h,
-                                     p.position_xz_m.y + 0.5f * h)};
+    const PlacedBox bounds{
+        glm::vec3(p.position_xz_m.x - 0.5f * h, env.ground_height_m, p.position_xz_m.y - 0.5f * h),
+        glm::vec3(p.position_xz_m.x + 0.5f * h, env.ground_height_m + 1.1f * h,
+                  p.position_xz_m.y + 0.5f * h)};
     if (!box_may_show(bounds, constants.world_to_clip, viewport_px.x, viewport_px.y,
                       kPlantCullMarginPx))
       continue;

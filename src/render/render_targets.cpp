@@ -44,16 +44,14 @@ void validate(int width_px, int height_px, int msaa, bool float_color, int data_
                        " samples (GL_MAX_INTEGER_SAMPLES, and the matte resolve's 8)");
   }
   const bool data_passes = data_pass_samples > 0;
-  const double bytes =
-      gl_buffer_bytes({width_px, height_px, msaa, float_color, data_pass_samples});
+  const double bytes = gl_buffer_bytes({width_px, height_px, msaa, float_color, data_pass_samples});
   if (bytes > kMaxGlBufferBytes) {
     throw InputError("render size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
                      " at msaa " + std::to_string(msaa) +
-                     (data_passes    ? " with EXR data passes"
+                     (data_passes   ? " with EXR data passes"
                       : float_color ? " as EXR"
                                     : "") +
-                     " needs about " +
-                     std::to_string(static_cast<int>(bytes / (1 << 20))) +
+                     " needs about " + std::to_string(static_cast<int>(bytes / (1 << 20))) +
                      " MB of GL buffers; at most 4096 MB: lower the size or the msaa");
   }
 }
@@ -85,8 +83,8 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_c
     // A multisampled texture, not a renderbuffer: the composite pass reads
     // its samples directly, so no resolve blit and no resolved copy.
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, layer_texture_.id());
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, requested, color_format, width_px,
-                            height_px, GL_TRUE);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, requested, color_format, width_px, height_px,
+                            GL_TRUE);
     glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &samples_);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     layer_depth_ = make_renderbuffer(requested, GL_DEPTH_COMPONENT24, width_px, height_px);
@@ -95,22 +93,22 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_c
                            layer_texture_.id(), 0);
   } else {
     glBindTexture(GL_TEXTURE_2D, layer_texture_.id());
-    glTexImage2D(GL_TEXTURE_2D, 0, color_format, width_px, height_px, 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, color_format, width_px, height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_2D, 0);
     layer_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
     glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                           layer_texture_.id(), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_texture_.id(),
+                           0);
   }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                             layer_depth_.id());
-  check_framebuffer(GL_FRAMEBUFFER,
-                    requested > 0 ? "multisampled model layer (" + std::to_string(requested) +
-                                        " samples, " + size + ")"
-                                  : "single-sample model layer (" + size + ")");
+  check_framebuffer(GL_FRAMEBUFFER, requested > 0
+                                        ? "multisampled model layer (" + std::to_string(requested) +
+                                              " samples, " + size + ")"
+                                        : "single-sample model layer (" + size + ")");
 
   // Colour only: the environment is ray cast per pixel and needs no depth.
   output_fbo_ = GlObject(GlKind::framebuffer);

@@ -16,8 +16,8 @@
 #include "render/mesh_pass.h"
 #include "render/plant_pass.h"
 #include "render/readback.h"
-#include "render/self_shadow.h"
 #include "render/render_targets.h"
+#include "render/self_shadow.h"
 #include "render/shadow_map.h"
 #include "render/trail_pass.h"
 
@@ -160,7 +160,7 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     const detail::PixelBox& c = bounds.shadow_clear;
     r.shadow_map.begin(c.x0, c.y0, c.width(), c.height());
     r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip,
-                                   kShadowMapSizePx, false);
+                                 kShadowMapSizePx, false);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the shadow pass");
   }
@@ -172,11 +172,11 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
       glDisable(GL_FRAMEBUFFER_SRGB);
       r.self_shadow_map.begin(0, 0, kSelfShadowMapSizePx, kSelfShadowMapSizePx);
       r.meshes.draw_shadow_casters(r.gpu_model, frame, view->world_to_light_clip,
-                                     kSelfShadowMapSizePx, true);
+                                   kSelfShadowMapSizePx, true);
       glDisable(GL_SCISSOR_TEST);
       detail::check_gl("the self-shadow pass");
-      self_shadow = detail::SelfShadowMap{*view, r.self_shadow_map.depth_texture(),
-                                          kSelfShadowMapSizePx};
+      self_shadow =
+          detail::SelfShadowMap{*view, r.self_shadow_map.depth_texture(), kSelfShadowMapSizePx};
     }
   }
 
@@ -196,8 +196,7 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_SCISSOR_TEST);
-    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr,
-                      height);
+    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr, height);
     r.trail.draw(frame, constants, width, height);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the model layer");
@@ -212,7 +211,8 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     // therefore never hides the model: the butterfly flies above it.
     r.environment.draw_background(frame, constants, bounds,
                                   constants.shadows ? &r.shadow_map : nullptr);
-    if (frame.environment.style == scene::EnvironmentStyle::meadow) r.plants.draw(frame, constants, {width, height});
+    if (frame.environment.style == scene::EnvironmentStyle::meadow)
+      r.plants.draw(frame, constants, {width, height});
   }
   r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);
   detail::check_gl("the environment and composite passes");

@@ -52,8 +52,7 @@ class Renderer {
   // Distance, motion and mattes of the frame's meshes, ground and plants
   // (not its trail). std::invalid_argument when `input`'s sizes do not
   // match the frame's items.
-  void render_data(const scene::FrameDrawList& frame, const DataPassInput& input,
-                   DataPasses& out);
+  void render_data(const scene::FrameDrawList& frame, const DataPassInput& input, DataPasses& out);
 
   const RenderSettings& settings() const { return settings_; }
   int samples() const;  // actual MSAA samples the driver gave, 0 = none

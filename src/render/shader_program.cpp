@@ -11,10 +11,14 @@ constexpr std::string_view kPrelude = "#version 330 core\n";
 
 std::string stage_name(GLenum type) {
   switch (type) {
-    case GL_VERTEX_SHADER: return "vertex";
-    case GL_GEOMETRY_SHADER: return "geometry";
-    case GL_FRAGMENT_SHADER: return "fragment";
-    default: return "unknown-stage";
+    case GL_VERTEX_SHADER:
+      return "vertex";
+    case GL_GEOMETRY_SHADER:
+      return "geometry";
+    case GL_FRAGMENT_SHADER:
+      return "fragment";
+    default:
+      return "unknown-stage";
   }
 }
 
@@ -50,8 +54,8 @@ GlObject compile(std::string_view label, const ShaderStage& stage) {
     std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
     glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
     throw std::runtime_error("compiling the " + stage_name(stage.type) + " shader of '" +
-                             std::string(label) + "' (" + join(stage.files) +
-                             ") failed:\n" + log.c_str());
+                             std::string(label) + "' (" + join(stage.files) + ") failed:\n" +
+                             log.c_str());
   }
   return shader;
 }

@@ -15,9 +15,9 @@
 namespace papilio::render::detail {
 
 struct ShaderStage {
-  GLenum type;                             // GL_VERTEX_SHADER, ...
-  std::vector<std::string_view> files;     // names in shaders/
-  std::string defines = {};                // "#define ..." lines, before the files
+  GLenum type;                          // GL_VERTEX_SHADER, ...
+  std::vector<std::string_view> files;  // names in shaders/
+  std::string defines = {};             // "#define ..." lines, before the files
 };
 
 class ShaderProgram {

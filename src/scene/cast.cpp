@@ -63,12 +63,13 @@ Cast flock_cast(std::vector<CastMember> members) {
 
 glm::vec3 flock_tint(std::uint64_t seed, std::size_t member, double variation) {
   // A stream apart from physics/flock.cpp's, so tints do not track sizes.
-  physics::SeededRandom mix(~seed ^ (0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(member) + 1)));
+  physics::SeededRandom mix(~seed ^
+                            (0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(member) + 1)));
   physics::SeededRandom r(mix.next());
   const double brightness = r.uniform(1.0 - variation, 1.0 + variation);
   const double warmth = r.uniform(-0.5 * variation, 0.5 * variation);
-  return glm::vec3(glm::dvec3(brightness * (1.0 + warmth), brightness,
-                              brightness * (1.0 - warmth)));
+  return glm::vec3(
+      glm::dvec3(brightness * (1.0 + warmth), brightness, brightness * (1.0 - warmth)));
 }
 
 FrameDrawList build_cast_frame(const Model& model, const ModelBinding& binding, const Cast& cast,
@@ -80,9 +81,8 @@ FrameDrawList build_cast_frame(const Model& model, const ModelBinding& binding, 
                        settings);
   }
   // The camera, lights and shadow focus of the mean; then every member.
-  FrameDrawList f =
-      build_frame(model, binding, cast.flock_mean, pose_of(cast.flock_mean, index, sub), camera_pose,
-                  settings);
+  FrameDrawList f = build_frame(model, binding, cast.flock_mean,
+                                pose_of(cast.flock_mean, index, sub), camera_pose, settings);
   const std::size_t per_butterfly = f.items.size();
   f.items.clear();
   f.items.reserve(cast.members.size() * per_butterfly);

@@ -10,9 +10,9 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include "anim/track.h"
 #include "scene/draw_list.h"
-#include <optional>
 
 #include "scene/frame_builder.h"
 #include "scene/model.h"

@@ -2,8 +2,8 @@
 // One frame to draw, as plain data (DESIGN.md: Poses + camera + lights -> draw list).
 // render/ turns this into pixels; it knows nothing of how the poses came about.
 
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -80,7 +80,7 @@ struct DirectionalLight {
 
 struct FrameDrawList {
   CameraView camera;
-  SunLight sun;  // the key light: the one that casts shadows
+  SunLight sun;                                    // the key light: the one that casts shadows
   std::array<DirectionalLight, 2> extra_lights{};  // studio: fill, rim
   Environment environment;
   std::vector<DrawItem> items;

@@ -47,8 +47,7 @@ void append_butterfly(FrameDrawList& f, const Model& model, const ModelBinding& 
   const auto end = static_cast<std::size_t>(node_end_of(model, binding));
   for (auto n = static_cast<std::size_t>(binding.first_node); n < end; ++n)
     for (int mesh : model.nodes[n].meshes) {
-      DrawItem item{mesh, world[n],
-                    surface_of(model, binding, static_cast<int>(n)),
+      DrawItem item{mesh, world[n], surface_of(model, binding, static_cast<int>(n)),
                     part_of(model, binding, static_cast<int>(n)), tint};
       item.butterfly = butterfly;
       f.items.push_back(item);

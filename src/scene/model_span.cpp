@@ -6,9 +6,7 @@
 #include "scene/pose_transforms.h"
 
 namespace papilio::scene {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 double wingspan_m(const Model& model, const ModelBinding& binding) {
   const std::vector<glm::mat4> world = node_world_transforms(model, binding, anim::Pose{});
@@ -16,7 +14,8 @@ double wingspan_m(const Model& model, const ModelBinding& binding) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const int node = static_cast<int>(n);
-    if (wings && !is_under(model, node, binding.left_wing) && !is_under(model, node, binding.right_wing))
+    if (wings && !is_under(model, node, binding.left_wing) &&
+        !is_under(model, node, binding.right_wing))
       continue;
     for (int mesh : model.nodes[n].meshes)
       for (const Vertex& v : model.meshes[static_cast<std::size_t>(mesh)].vertices) {

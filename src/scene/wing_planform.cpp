@@ -83,8 +83,7 @@ SidePlanform measure_side(const Model& model, int wing, double side,
   // Square cells over the wing's extent; the chord grid bounded at 8x the
   // span's (in double first: a long thin wing must not overflow the cast).
   const double cell = span_hi / columns;
-  const int rows = static_cast<int>(
-      std::min(8.0 * columns, std::ceil((z_hi - z_lo) / cell) + 1.0));
+  const int rows = static_cast<int>(std::min(8.0 * columns, std::ceil((z_hi - z_lo) / cell) + 1.0));
   const double row_m = (z_hi - z_lo) / rows;
   std::vector<std::uint8_t> covered(static_cast<std::size_t>(columns) * rows, 0);
   for (const FlatTriangle& t : triangles) {
@@ -97,7 +96,9 @@ SidePlanform measure_side(const Model& model, int wing, double side,
     }
     // Cell ranges clamped in double, then cast: a triangle far behind the
     // hinge must not overflow an int.
-    auto clamped = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, double(hi))); };
+    auto clamped = [](double v, int hi) {
+      return static_cast<int>(std::clamp(v, 0.0, double(hi)));
+    };
     const int c0 = clamped(std::floor(x0 / cell), columns - 1);
     const int c1 = clamped(std::ceil(x1 / cell), columns - 1);
     const int r0 = clamped(std::floor((y0 - z_lo) / row_m), rows - 1);
@@ -137,8 +138,7 @@ SidePlanform measure_side(const Model& model, int wing, double side,
 
 }  // namespace
 
-WingPlanforms measure_wing_planforms(const Model& model, const ModelBinding& binding,
-                                     int columns) {
+WingPlanforms measure_wing_planforms(const Model& model, const ModelBinding& binding, int columns) {
   if (binding.left_wing < 0 || binding.right_wing < 0)
     throw InputError(
         "butterfly.wing_shape \"mesh\" measures the model's wings: bind both ([model] "

@@ -1,11 +1,10 @@
 #pragma once
 // The planform of the model's own wings (MODEL.md §8 "Planform",
-// docs/cameras-and-look.md "Your own wings"): with the wings level (the rest pose, θ = 0), each wing's
-// triangles, kept where the texture's alpha passes the material's cut as the
-// renderer keeps them, are projected onto the wing plane (world y = 0) and
-// measured along the span from the hinge: c(x_s) is the wing's extent along
-// the body axis at span x_s. Fore- and hindwings may be separate nodes: all
-// under a wing node count, their union (overlap counted once) per side.
+// docs/cameras-and-look.md "Your own wings"): with the wings level (the rest pose, θ = 0), each
+// wing's triangles, kept where the texture's alpha passes the material's cut as the renderer keeps
+// them, are projected onto the wing plane (world y = 0) and measured along the span from the hinge:
+// c(x_s) is the wing's extent along the body axis at span x_s. Fore- and hindwings may be separate
+// nodes: all under a wing node count, their union (overlap counted once) per side.
 
 #include <vector>
 
@@ -15,9 +14,9 @@
 namespace papilio::scene {
 
 struct SidePlanform {
-  double span_m = 0;            // hinge to the farthest covered point
-  double area_m2 = 0;           // ∫ c dx_s
-  physics::Planform planform;   // chord samples over [0, span]
+  double span_m = 0;           // hinge to the farthest covered point
+  double area_m2 = 0;          // ∫ c dx_s
+  physics::Planform planform;  // chord samples over [0, span]
 };
 
 struct WingPlanforms {

@@ -76,8 +76,13 @@ WingPattern make_pattern() {
                          {0.86, 0.20},
                          {0.95, 0.192},
                          {1.00, 0.17}});
-  w.fore_termen = smooth({{1.00, 0.17}, {0.995, 0.12}, {0.975, 0.05}, {0.94, -0.03}, {0.895, -0.10},
-                          {0.845, -0.155}, {0.80, -0.185}});
+  w.fore_termen = smooth({{1.00, 0.17},
+                          {0.995, 0.12},
+                          {0.975, 0.05},
+                          {0.94, -0.03},
+                          {0.895, -0.10},
+                          {0.845, -0.155},
+                          {0.80, -0.185}});
   w.fore_inner = smooth({{0.80, -0.185},
                          {0.64, -0.17},
                          {0.45, -0.125},
@@ -124,7 +129,7 @@ WingPattern make_pattern() {
                                 point_at(w.fore_termen, t), -0.04));
   }
   w.fore_veins.push_back(vein({0.30, -0.005}, point_at(w.fore_termen, 0.89), 0.05));  // Cu2
-  w.fore_veins.push_back(vein({0.02, -0.01}, {0.79, -0.178}, 0.03));                 // anal vein
+  w.fore_veins.push_back(vein({0.02, -0.01}, {0.79, -0.178}, 0.03));                  // anal vein
   // Pale spots between the veins, inside the black margin.
   const double fore_spot_ts[] = {0.075, 0.21, 0.355, 0.505, 0.66, 0.815, 0.945};
   for (const double t : fore_spot_ts)

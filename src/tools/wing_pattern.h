@@ -18,16 +18,16 @@ inline constexpr double kWingZTop = 0.22;
 inline constexpr double kWingZBottom = -0.80;
 
 struct WingPattern {
-  Polyline fore_costa;       // leading edge, base -> apex
-  Polyline fore_termen;      // outer margin, apex -> tornus
-  Polyline fore_inner;       // inner margin, tornus -> base
-  Polyline hind_front;       // base -> outer angle (mostly under the forewing)
-  Polyline hind_termen;      // outer margin, outer angle -> tail base (scalloped by `scallops`)
-  Polyline hind_tail;        // tail, front base -> tip -> back base
-  Polyline hind_inner;       // anal angle -> base along the abdomen
+  Polyline fore_costa;   // leading edge, base -> apex
+  Polyline fore_termen;  // outer margin, apex -> tornus
+  Polyline fore_inner;   // inner margin, tornus -> base
+  Polyline hind_front;   // base -> outer angle (mostly under the forewing)
+  Polyline hind_termen;  // outer margin, outer angle -> tail base (scalloped by `scallops`)
+  Polyline hind_tail;    // tail, front base -> tip -> back base
+  Polyline hind_inner;   // anal angle -> base along the abdomen
   std::vector<Polyline> fore_veins;
   std::vector<Polyline> hind_veins;
-  std::vector<glm::dvec3> scallops;  // (x, z, radius) bites out of the hind margin
+  std::vector<glm::dvec3> scallops;           // (x, z, radius) bites out of the hind margin
   std::vector<glm::dvec2> fore_margin_spots;  // pale yellow spots in the black margin
   std::vector<glm::dvec2> hind_lunules;       // pale yellow crescents at the hind margin
   std::vector<glm::dvec2> hind_blue_spots;    // blue spots inside the hind black band

@@ -23,9 +23,9 @@ void BM_DefaultRun(benchmark::State& state) {
     benchmark::DoNotOptimize(end);
   }
   // Seconds per RK4 step, printed with an SI prefix (e.g. 85n = 85 ns).
-  state.counters["time_per_step"] = benchmark::Counter(
-      static_cast<double>(steps),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["time_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_DefaultRun)->Unit(benchmark::kMillisecond);
 

@@ -48,19 +48,19 @@ struct Case {
   int msaa = 4;
   std::string frames = "0-239";
   std::string output = "frame_####.png";  // clip.mp4: one H.264 video
-  bool all_passes = false;  // EXR: beauty, depth, motion and cryptomatte
-  int flock = 0;            // [flock] count: the physics of every member is in the time
-  double duration_s = 20;   // simulation.duration_s (a flock's physics runs all of it)
+  bool all_passes = false;                // EXR: beauty, depth, motion and cryptomatte
+  int flock = 0;           // [flock] count: the physics of every member is in the time
+  double duration_s = 20;  // simulation.duration_s (a flock's physics runs all of it)
 };
 
 struct Figures {
   bool ok = false;
-  double fps = 0;            // frames / wall seconds of render_clip
+  double fps = 0;               // frames / wall seconds of render_clip
   double cpu_ms_per_frame = 0;  // process CPU time (all threads) / frames
-  double peak_mb = 0;        // VmHWM, MiB
+  double peak_mb = 0;           // VmHWM, MiB
   long long frames = 0;
-  double mean_png_kb = 0;   // bytes written per frame
-  double total_mb = 0;      // all bytes written
+  double mean_png_kb = 0;  // bytes written per frame
+  double total_mb = 0;     // all bytes written
 };
 
 double vm_hwm_mib() {
@@ -82,8 +82,8 @@ double process_cpu_seconds() {
 
 // Runs in the child process.
 Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("papilio_render_bench_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("papilio_render_bench_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   papilio::clip::RenderOptions job;
@@ -92,7 +92,9 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   job.scene.render.height_px = c.height;
   job.scene.render.msaa = c.msaa;
   job.scene.render.output = (dir / c.output).string();
-  if (c.all_passes) job.scene.render.passes = papilio::io::RenderPasses{.beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
+  if (c.all_passes)
+    job.scene.render.passes = papilio::io::RenderPasses{
+        .beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
   job.scene.flock.count = c.flock;
   job.scene.flight.simulation.duration_s = c.duration_s;
   job.frames = c.frames;
@@ -189,11 +191,12 @@ Summary measure(const Case& c, int reps, const std::string& gl, unsigned encode_
 // a short row over 5x the frames, so the two peaks show it stays flat).
 void print_row(const std::string& label, const Case& c, int reps, const Summary& s,
                double fps_target, double peak_cap_mb = 200.0) {
-  std::printf("%-16s %4dx%-4d msaa %d frames %-8s x%d  fps %6.2f (min %6.2f max %6.2f)  "
-              "cpu %6.1f ms/frame  peak %6.1f MB (max %6.1f)  out %5.0f KB/frame %6.1f MB  %s\n",
-              label.c_str(), c.width, c.height, c.msaa, c.frames.c_str(), reps, s.fps, s.fps_min,
-              s.fps_max, s.cpu_ms, s.peak_mb, s.peak_max_mb, s.png_kb, s.total_mb,
-              (s.fps >= fps_target && s.peak_max_mb < peak_cap_mb) ? "meets target" : "BELOW TARGET");
+  std::printf(
+      "%-16s %4dx%-4d msaa %d frames %-8s x%d  fps %6.2f (min %6.2f max %6.2f)  "
+      "cpu %6.1f ms/frame  peak %6.1f MB (max %6.1f)  out %5.0f KB/frame %6.1f MB  %s\n",
+      label.c_str(), c.width, c.height, c.msaa, c.frames.c_str(), reps, s.fps, s.fps_min, s.fps_max,
+      s.cpu_ms, s.peak_mb, s.peak_max_mb, s.png_kb, s.total_mb,
+      (s.fps >= fps_target && s.peak_max_mb < peak_cap_mb) ? "meets target" : "BELOW TARGET");
   std::fflush(stdout);
 }
 
@@ -216,28 +219,37 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--reps") reps = std::max(1, std::atoi(value().c_str()));
-    else if (a == "--frames") frames = value();
-    else if (a == "--long-frames") long_frames = value();
-    else if (a == "--gl") gl = value();
+    if (a == "--reps")
+      reps = std::max(1, std::atoi(value().c_str()));
+    else if (a == "--frames")
+      frames = value();
+    else if (a == "--long-frames")
+      long_frames = value();
+    else if (a == "--gl")
+      gl = value();
     else if (a == "--encode-threads")
       encode_threads = static_cast<unsigned>(std::atoi(value().c_str()));
-    else if (a == "--no-long") run_long = false;
-    else if (a == "--flocks-only") flocks_only = true;
-    else if (a == "--no-flocks") run_flocks = false;
+    else if (a == "--no-long")
+      run_long = false;
+    else if (a == "--flocks-only")
+      flocks_only = true;
+    else if (a == "--no-flocks")
+      run_flocks = false;
     else {
-      std::cerr << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
-                   "[--gl osmesa|egl] [--encode-threads N] [--no-long] [--no-flocks|--flocks-only]\n";
+      std::cerr
+          << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
+             "[--gl osmesa|egl] [--encode-threads N] [--no-long] [--no-flocks|--flocks-only]\n";
       return 2;
     }
   }
   const char* lp = std::getenv("LP_NUM_THREADS");
-  std::printf("papilio_render_bench: default scene through clip::render_clip, gl %s, "
-              "LP_NUM_THREADS=%s, encode threads %s, %ld cores; medians over %d runs, "
-              "each in a fresh process\n",
-              gl.c_str(), lp ? lp : "(unset)",
-              encode_threads == 0 ? "one per core" : std::to_string(encode_threads).c_str(),
-              sysconf(_SC_NPROCESSORS_ONLN), reps);
+  std::printf(
+      "papilio_render_bench: default scene through clip::render_clip, gl %s, "
+      "LP_NUM_THREADS=%s, encode threads %s, %ld cores; medians over %d runs, "
+      "each in a fresh process\n",
+      gl.c_str(), lp ? lp : "(unset)",
+      encode_threads == 0 ? "one per core" : std::to_string(encode_threads).c_str(),
+      sysconf(_SC_NPROCESSORS_ONLN), reps);
   std::fflush(stdout);
   try {
     if (run_flocks) {
@@ -251,8 +263,8 @@ int main(int argc, char** argv) {
                 1000.0);
       Case flock1000 = flock200;
       flock1000.flock = 1000;
-      print_row("720p flock 1000", flock1000, reps,
-                measure(flock1000, reps, gl, encode_threads), 5.0, 2000.0);
+      print_row("720p flock 1000", flock1000, reps, measure(flock1000, reps, gl, encode_threads),
+                5.0, 2000.0);
     }
     if (flocks_only) return 0;
     const Case hd{1280, 720, 4, frames};

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <glm/glm.hpp>
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "io/exr/cryptomatte.h"
@@ -22,7 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kAllPasses = R"(--set "render.passes=['beauty','depth','motion','cryptomatte']")";
+constexpr const char* kAllPasses =
+    R"(--set "render.passes=['beauty','depth','motion','cryptomatte']")";
 
 struct Rendered {
   fs::path dir;
@@ -34,8 +35,9 @@ const Rendered& frame_300() {
   static const Rendered r = [] {
     Rendered out;
     // ctest runs each test in its own process, at once: one folder per test.
-    out.dir = fresh_folder("exr_cli", std::string("frame300_") +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    out.dir = fresh_folder(
+        "exr_cli",
+        std::string("frame300_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const std::string common = "render --quiet --size 320x180 ";
     EXPECT_EQ(run_papilio(common + "--frames 300 " + kAllPasses + " --output " +
                           (out.dir / "f_####.exr").string())
@@ -83,8 +85,8 @@ TEST(ExrGLTest, TheFrameHoldsEveryLayerAndTheCamera) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(m[c][r], w[r][c].get<double>(), 1e-5);
   const double fov = frame_300().now["camera"]["intrinsics"]["vertical_fov_deg"].get<double>();
-  EXPECT_NEAR(e.floats.at("focalLength_mm"),
-              12.0 / std::tan(glm::radians(0.5 * fov)), 1e-3);  // 24 mm sensor height
+  EXPECT_NEAR(e.floats.at("focalLength_mm"), 12.0 / std::tan(glm::radians(0.5 * fov)),
+              1e-3);  // 24 mm sensor height
 }
 
 // OpenEXR's own command-line reader (Debian's openexr) lists the same layers.
@@ -140,11 +142,11 @@ TEST(ExrGLTest, TheBeautyIsThePngBeforeItsToneCurve) {
   const BeautyMatch meadow =
       beauty_against_png(frame_300().exr, io::read_image_file(frame_300().dir / "p_0300.png"));
   const fs::path dir = fresh_folder("exr_cli", "checker");
-  const std::string common = "render --quiet --size 320x180 --frames 300 --set "
-                             "environment.style=checker ";
-  ASSERT_EQ(run_papilio(common + kAllPasses + " --output " + (dir / "f_####.exr").string())
-                .exit_code,
-            0);
+  const std::string common =
+      "render --quiet --size 320x180 --frames 300 --set "
+      "environment.style=checker ";
+  ASSERT_EQ(
+      run_papilio(common + kAllPasses + " --output " + (dir / "f_####.exr").string()).exit_code, 0);
   ASSERT_EQ(run_papilio(common + "--output " + (dir / "p_####.png").string()).exit_code, 0);
   const BeautyMatch checker =
       beauty_against_png(read_exr(dir / "f_0300.exr"), io::read_image_file(dir / "p_0300.png"));
@@ -160,14 +162,15 @@ TEST(ExrGLTest, TheBeautyIsThePngBeforeItsToneCurve) {
 // bundled butterfly's body meshes, posed by the sidecar's body_to_world
 // (Moller-Trumbore on every triangle; the body is a few hundred).
 double ray_to_body_m(const nlohmann::json& car, int x, int y) {
-  const scene::Model model = io::load_model(std::string(PAPILIO_SOURCE_DIR) + "/assets/butterfly.glb");
+  const scene::Model model =
+      io::load_model(std::string(PAPILIO_SOURCE_DIR) + "/assets/butterfly.glb");
   std::vector<glm::dmat4> rest(model.nodes.size());
   int body = -1;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const auto& node = model.nodes[n];
-    rest[n] = node.parent >= 0 ? rest[static_cast<std::size_t>(node.parent)] *
-                                     glm::dmat4(node.local_transform)
-                               : glm::dmat4(node.local_transform);
+    rest[n] = node.parent >= 0
+                  ? rest[static_cast<std::size_t>(node.parent)] * glm::dmat4(node.local_transform)
+                  : glm::dmat4(node.local_transform);
     if (node.name == "body") body = static_cast<int>(n);
   }
   EXPECT_GE(body, 0);
@@ -182,7 +185,8 @@ double ray_to_body_m(const nlohmann::json& car, int x, int y) {
   const glm::dvec3 origin = camera_position(car);
   const glm::dvec3 dir = glm::normalize(
       to_world * glm::dvec3((x + 0.5 - k["cx_px"].get<double>()) / k["fx_px"].get<double>(),
-                            -(y + 0.5 - k["cy_px"].get<double>()) / k["fy_px"].get<double>(), -1.0));
+                            -(y + 0.5 - k["cy_px"].get<double>()) / k["fy_px"].get<double>(),
+                            -1.0));
   double nearest = INFINITY;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     bool under_body = false;
@@ -190,13 +194,15 @@ double ray_to_body_m(const nlohmann::json& car, int x, int y) {
       under_body = under_body || a == body;
     const std::string& name = model.nodes[n].name;
     if (!under_body || name.find("wing") != std::string::npos) continue;
-    const glm::dmat4 to = body_to_world * glm::inverse(rest[static_cast<std::size_t>(body)]) * rest[n];
+    const glm::dmat4 to =
+        body_to_world * glm::inverse(rest[static_cast<std::size_t>(body)]) * rest[n];
     for (const int mi : model.nodes[n].meshes) {
       const scene::Mesh& mesh = model.meshes[static_cast<std::size_t>(mi)];
       for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         glm::dvec3 v[3];
         for (int i = 0; i < 3; ++i)
-          v[i] = glm::dvec3(to * glm::dvec4(glm::dvec3(mesh.vertices[mesh.indices[t + i]].position), 1.0));
+          v[i] = glm::dvec3(
+              to * glm::dvec4(glm::dvec3(mesh.vertices[mesh.indices[t + i]].position), 1.0));
         const glm::dvec3 e1 = v[1] - v[0], e2 = v[2] - v[0], p = glm::cross(dir, e2);
         const double det = glm::dot(e1, p);
         if (std::abs(det) < 1e-15) continue;
@@ -219,9 +225,10 @@ TEST(ExrGLTest, DepthAndMotionAtTheBodyAreItsOwn) {
   const double centre = glm::distance(camera_position(r.now), body);
   const double surface = ray_to_body_m(r.now, x, y);
   const double z = r.exr.at("Z", x, y);
-  std::printf("body centre at (%.2f, %.2f) px: Z %.5f m; the ray meets the body at %.5f m, "
-              "its centre is %.5f m away\n",
-              at.x, at.y, z, surface, centre);
+  std::printf(
+      "body centre at (%.2f, %.2f) px: Z %.5f m; the ray meets the body at %.5f m, "
+      "its centre is %.5f m away\n",
+      at.x, at.y, z, surface, centre);
   // Z is the camera distance to what the pixel sees: the body's near surface,
   // a few millimetres before its centre.
   EXPECT_NEAR(z, surface, 1e-3);
@@ -284,7 +291,8 @@ TEST(ExrGLTest, MattesCoverEveryPixelOnceAndNameTheFourObjects) {
     if (name.size() > 9 && name.substr(name.size() - 9) == "/manifest") manifest = value;
   const nlohmann::json m = nlohmann::json::parse(manifest);
   ASSERT_EQ(m.size(), 4u) << manifest;
-  for (const char* object : {"body", "wing_left", "wing_right", "ground"}) EXPECT_TRUE(m.contains(object));
+  for (const char* object : {"body", "wing_left", "wing_right", "ground"})
+    EXPECT_TRUE(m.contains(object));
   char body_hex[16];
   std::snprintf(body_hex, sizeof body_hex, "%08x", io::murmur3_32("body"));
   EXPECT_EQ(m["body"], body_hex);
@@ -311,9 +319,9 @@ TEST(ExrGLTest, PassesAreForExrAndNamedOnce) {
                                         " --output " + (dir / "f_####.png").string());
   EXPECT_EQ(png.exit_code, 2);
   EXPECT_NE(png.err.find("only an EXR output takes passes"), std::string::npos) << png.err;
-  const CommandResult twice = run_papilio(
-      R"(render --quiet --frames 0 --set "render.passes=['depth','depth']" --output )" +
-      (dir / "f_####.exr").string());
+  const CommandResult twice =
+      run_papilio(R"(render --quiet --frames 0 --set "render.passes=['depth','depth']" --output )" +
+                  (dir / "f_####.exr").string());
   EXPECT_EQ(twice.exit_code, 2);
   EXPECT_NE(twice.err.find("render.passes"), std::string::npos) << twice.err;
   EXPECT_TRUE(fs::is_empty(dir));

@@ -23,9 +23,9 @@ using Centre = std::array<double, 3>;
 // Every frame's body centre of every butterfly, from a --sidecar clip file.
 std::vector<std::vector<Centre>> render_centres(const fs::path& dir, const std::string& scene) {
   std::ofstream(dir / "scene.toml") << scene;
-  const CommandResult r = run_papilio("render --scene " + (dir / "scene.toml").string() +
-                                      " --size 64x36 --quiet --sidecar clip --output " +
-                                      (dir / "f_####.png").string());
+  const CommandResult r =
+      run_papilio("render --scene " + (dir / "scene.toml").string() +
+                  " --size 64x36 --quiet --sidecar clip --output " + (dir / "f_####.png").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "f_clip.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -49,7 +49,8 @@ double closest_pair(const std::vector<std::vector<Centre>>& frames) {
   double closest = std::numeric_limits<double>::infinity();
   for (const auto& f : frames)
     for (std::size_t a = 0; a < f.size(); ++a)
-      for (std::size_t b = a + 1; b < f.size(); ++b) closest = std::min(closest, distance(f[a], f[b]));
+      for (std::size_t b = a + 1; b < f.size(); ++b)
+        closest = std::min(closest, distance(f[a], f[b]));
   return closest;
 }
 
@@ -139,9 +140,8 @@ fs::path red_butterfly(const fs::path& dir) {
   for (scene::Material& material : m.materials) material.base_color = {1.0f, 0.0f, 0.0f, 1.0f};
   for (scene::ModelNode& node : m.nodes)
     if (node.parent < 0)
-      node.local_transform =
-          glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0)) *
-          node.local_transform;
+      node.local_transform = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0)) *
+                             node.local_transform;
   const fs::path file = dir / "red.glb";
   io::write_gltf(m, file, io::GltfFormat::glb);
   return file;
@@ -200,16 +200,16 @@ TEST(GroupFlightGLTest, AnInstanceDrawsItsOwnModelFile) {
   EXPECT_EQ(own.red[1 - b_side], 0);
   EXPECT_GT(own.opaque[1 - b_side], 20);
   // Nuke's .chan: b's body is its own model's, turned 90° from a's.
-  const CommandResult chan = run_papilio("export --scene " + (dir / "own.toml").string() +
-                                         " --frames 0-1 --format chan --out " +
-                                         (dir / "o.chan").string());
+  const CommandResult chan =
+      run_papilio("export --scene " + (dir / "own.toml").string() +
+                  " --frames 0-1 --format chan --out " + (dir / "o.chan").string());
   ASSERT_EQ(chan.exit_code, 0) << chan.err;
   const double turn = chan_yaw_deg(dir / "o_b.chan") - chan_yaw_deg(dir / "o_a.chan");
   EXPECT_NEAR(std::abs(std::remainder(turn, 360.0)), 90.0, 1e-3) << turn;
   // b's own copy in an export: its nodes, its meshes.
-  const CommandResult e = run_papilio("export --scene " + (dir / "own.toml").string() +
-                                      " --frames 0-10 --format gltf --out " +
-                                      (dir / "own.gltf").string());
+  const CommandResult e =
+      run_papilio("export --scene " + (dir / "own.toml").string() +
+                  " --frames 0-10 --format gltf --out " + (dir / "own.gltf").string());
   ASSERT_EQ(e.exit_code, 0) << e.err;
   std::ifstream in(dir / "own.gltf");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -248,10 +248,9 @@ TEST(GroupFlightGLTest, BadGroupsAreRefusedNamingWhatIsWrong) {
                  "[[path.waypoint]]\nposition_m = [0, 0, 4]\n",
                  "'a' and 'b' come within 0.1 m at t = 0 s (flock.separation_m = 0.3 m): they "
                  "start that close");
-  expect_refused("crowded_flock", "[flock]\ncount = 50\nseparation_m = 1\n",
-                 "no room for member");
-  expect_refused("missing_model",
-                 "[[butterfly_instance]]\nmodel_file = \"missing.glb\"\n", "missing.glb");
+  expect_refused("crowded_flock", "[flock]\ncount = 50\nseparation_m = 1\n", "no room for member");
+  expect_refused("missing_model", "[[butterfly_instance]]\nmodel_file = \"missing.glb\"\n",
+                 "missing.glb");
   // 2000 planned over a 1500 s path: refused at once, before any plan.
   expect_refused("long_path",
                  "[flock]\ncount = 2000\nscatter_m = [20, 2, 20]\n"

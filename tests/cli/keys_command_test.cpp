@@ -20,8 +20,8 @@ TEST(KeysCommand, DocsSceneKeysIsTheMarkdownTheTableMakes) {
 TEST(KeysCommand, ListsEveryKeyWithWhatItAccepts) {
   const CommandResult r = run_papilio("keys");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* line : {"stroke.phi_up_deg", "render.video_crf", "flock.count",
-                           "an integer in [0, 63]"})
+  for (const char* line :
+       {"stroke.phi_up_deg", "render.video_crf", "flock.count", "an integer in [0, 63]"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line;
   const CommandResult md = run_papilio("keys --markdown");
   EXPECT_NE(md.out.find("## [render]"), std::string::npos);

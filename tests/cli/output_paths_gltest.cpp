@@ -21,10 +21,10 @@ std::size_t entries_in(const fs::path& dir) {
 }
 
 struct Blocked {
-  std::string name;      // a case's folder
-  std::string folder;    // made where a file goes
-  std::string args;      // {} is the case's folder
-  std::string message;   // a piece of the error
+  std::string name;     // a case's folder
+  std::string folder;   // made where a file goes
+  std::string args;     // {} is the case's folder
+  std::string message;  // a piece of the error
 };
 
 class OutputPathsGLTest : public ::testing::TestWithParam<Blocked> {};
@@ -73,8 +73,8 @@ INSTANTIATE_TEST_SUITE_P(
 // as Blender names a movie.
 TEST(OutputPathsGLTest, AVideoPatternNamesTheFramesItHolds) {
   const fs::path dir = fresh_folder("output_paths", "video_range");
-  const CommandResult r =
-      run_papilio("render --quiet --size 64x36 --frames 3-20 --output " + (dir / "a_####.mp4").string());
+  const CommandResult r = run_papilio("render --quiet --size 64x36 --frames 3-20 --output " +
+                                      (dir / "a_####.mp4").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "a_0003-0020.mp4"));
   EXPECT_EQ(entries_in(dir), 1u);

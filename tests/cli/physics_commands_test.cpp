@@ -172,8 +172,8 @@ std::string papers_schedule_csv() {
   std::ostringstream s;
   s << "t_start_s,t_end_s,stroke,phi_deg,bank_deg\n";
   for (int k = 0; k <= 400; ++k) {
-    s << (k == 0 ? 0.0 : (2 * k - 1) / 40.0) << ',' << (k == 400 ? 20.0 : (2 * k + 1) / 40.0)
-      << ',' << (k % 2 == 0 ? "up,12.77" : "down,0") << ",0\n";
+    s << (k == 0 ? 0.0 : (2 * k - 1) / 40.0) << ',' << (k == 400 ? 20.0 : (2 * k + 1) / 40.0) << ','
+      << (k % 2 == 0 ? "up,12.77" : "down,0") << ",0\n";
   }
   return s.str();
 }
@@ -183,8 +183,8 @@ TEST(SimulateCommand, ReplayingThePapersScheduleEqualsSimulateBitForBit) {
   std::ofstream(controls) << papers_schedule_csv();
   const fs::path plain = scratch("plain.csv"), replayed = fs::path(plain).replace_filename("r.csv");
   ASSERT_EQ(run_papilio("simulate --quiet --out " + plain.string()).exit_code, 0);
-  const CommandResult r =
-      run_papilio("simulate --quiet --controls " + controls.string() + " --out " + replayed.string());
+  const CommandResult r = run_papilio("simulate --quiet --controls " + controls.string() +
+                                      " --out " + replayed.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string a = file_text(plain), b = file_text(replayed);
   EXPECT_EQ(a.size(), b.size());
@@ -241,8 +241,8 @@ TEST(AnalyzeCommand, TheMeshPlanformStandsBesideThePapersShapes) {
 // docs/cameras-and-look.md's worked scene: the mesh planform at its trimmed
 // tilt flies level ("level": MODEL.md §7, within 1 cm/s over 10-20 s).
 TEST(SimulateCommand, TheWorkedOwnWingsSceneFliesLevel) {
-  const CommandResult r = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR
-                                      "/docs/scenes/own_wings.toml");
+  const CommandResult r =
+      run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR "/docs/scenes/own_wings.toml");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["mean_climb_rate_m_s"].get<double>(), 0.0, 0.01);
@@ -274,7 +274,11 @@ TEST(PlanCommand, AFlockIsRefusedNamingFlockCount) {
   const CommandResult r = run_papilio("plan --scene " + scene.string() + " --out " +
                                       (scene.parent_path() / "c.csv").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("flock.count = 3: `papilio simulate`, `render` and `export` fly a flock; plan takes one"), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find(
+          "flock.count = 3: `papilio simulate`, `render` and `export` fly a flock; plan takes one"),
+      std::string::npos)
+      << r.err;
 }
 
 // simulate reports a group: instances cruising or planned, and how close they came.
@@ -314,8 +318,8 @@ TEST(SimulateCommand, TheWorkedGroupScenesKeepApart) {
 
 // docs/wind.md's worked scene flies, its series found beside it.
 TEST(SimulateCommand, TheWorkedWindySceneFlies) {
-  const CommandResult windy = run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR
-                                          "/docs/scenes/windy.toml");
+  const CommandResult windy =
+      run_papilio("simulate --summary --scene " PAPILIO_SOURCE_DIR "/docs/scenes/windy.toml");
   ASSERT_EQ(windy.exit_code, 0) << windy.err;
   EXPECT_NE(windy.out, run_papilio("simulate --summary").out);
 }

@@ -72,7 +72,8 @@ TEST(PlanCommand, BadPathsAreExitTwoWithNothingWritten) {
        "a guide file or [[path.waypoint]], not both"},
       {"[path]\nnode = \"Guide\"\n", "node names a node of a guide file; add file"},
       {"[path]\nfile = 3\n", "key 'path.file' must be a non-empty string"},
-      {"[path]\nfile = \"missing.csv\"\n", "missing.csv' cannot be read (missing or not a regular file)"},
+      {"[path]\nfile = \"missing.csv\"\n",
+       "missing.csv' cannot be read (missing or not a regular file)"},
       {"[path]\nfile = \"g.csv\"\nnode = \"Guide\"\n", "a CSV guide has no nodes"},
       // The probe's doubling back: flown tail-first before.
       {"[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n[[path.waypoint]]\n"
@@ -165,15 +166,15 @@ TEST(PlanCommand, AMissedWaypointIsExitTwoUnlessAllowed) {
   ASSERT_EQ(allowed.exit_code, 0) << allowed.err;
   double worst_m = 0;
   const auto report = nlohmann::json::parse(allowed.out);
-  for (const auto& w : report["waypoints"])
-    worst_m = std::max(worst_m, w["miss_m"].get<double>());
+  for (const auto& w : report["waypoints"]) worst_m = std::max(worst_m, w["miss_m"].get<double>());
   EXPECT_GT(worst_m, 0.05);
   EXPECT_TRUE(fs::exists(dir / "c.csv"));
   EXPECT_TRUE(fs::exists(dir / "t.csv"));
   // Every command that plans the scene's [path] says so too.
   const std::string scene = " --scene " + (dir / "zigzag.toml").string();
   for (const std::string& command :
-       {"simulate --summary" + scene, "export --format chan --out " + (dir / "e.chan").string() + scene}) {
+       {"simulate --summary" + scene,
+        "export --format chan --out " + (dir / "e.chan").string() + scene}) {
     const CommandResult r = run_papilio(command);
     EXPECT_EQ(r.exit_code, 2) << command << r.err;
     EXPECT_NE(r.err.find("--allow-misses"), std::string::npos) << r.err;

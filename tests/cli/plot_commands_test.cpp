@@ -28,13 +28,13 @@ TEST(PlotCommands, EveryPlotIsWrittenWhole) {
   struct Case {
     std::string command, file;
   };
-  for (const Case& c : {Case{"analyze forces --plot", "fig3.svg"},
-                        Case{"simulate --set simulation.duration_s=4 --plot", "fig4.png"},
-                        Case{"analyze planform --set butterfly.wing_shape=mesh --plot",
-                             "planform.svg"},
-                        Case{"plan --scene " + (dir / "path.toml").string() + " --out " +
-                                 (dir / "c.csv").string() + " --plot",
-                             "plan.png"}}) {
+  for (const Case& c :
+       {Case{"analyze forces --plot", "fig3.svg"},
+        Case{"simulate --set simulation.duration_s=4 --plot", "fig4.png"},
+        Case{"analyze planform --set butterfly.wing_shape=mesh --plot", "planform.svg"},
+        Case{"plan --scene " + (dir / "path.toml").string() + " --out " + (dir / "c.csv").string() +
+                 " --plot",
+             "plan.png"}}) {
     const CommandResult r = run_papilio(c.command + " " + (dir / c.file).string());
     ASSERT_EQ(r.exit_code, 0) << c.command << ": " << r.err;
     const std::string bytes = read(dir / c.file);
@@ -62,12 +62,13 @@ TEST(PlotCommands, AForcesPlotAloneLeavesStdoutToIt) {
 
 TEST(PlotCommands, ABadPlotNameIsExitTwoAndWritesNothing) {
   const fs::path dir = fresh_folder("plots", "bad");
-  for (const std::string command : {"simulate --plot", "analyze forces --plot",
-                                    "analyze planform --plot"}) {
+  for (const std::string command :
+       {"simulate --plot", "analyze forces --plot", "analyze planform --plot"}) {
     const CommandResult r = run_papilio(command + " " + (dir / "f.jpg").string());
     EXPECT_EQ(r.exit_code, 2) << command;
-    EXPECT_NE(r.err.find("--plot " + (dir / "f.jpg").string() + ": a plot is written as .png or .svg"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("--plot " + (dir / "f.jpg").string() + ": a plot is written as .png or .svg"),
+        std::string::npos)
         << r.err;
   }
   EXPECT_TRUE(fs::is_empty(dir));
@@ -103,7 +104,7 @@ TEST(Figures, Fig3HasBothForcesPerSpeedAndStrokeInMillinewtons) {
   ASSERT_EQ(f.panels[0].series.size(), 4u);
   const io::PlotSeries& first = f.panels[0].series[0];
   EXPECT_EQ(first.label, "v_z = 0 m/s, upstroke");
-  EXPECT_NEAR(first.y[2], 3.0, 1e-12);                     // 0.003 N in mN
+  EXPECT_NEAR(first.y[2], 3.0, 1e-12);                          // 0.003 N in mN
   EXPECT_NEAR(first.x[1], 0.1 * 180 / 3.14159265358979, 1e-9);  // degrees
   EXPECT_NEAR(f.panels[1].series[3].y[0], -2.0, 1e-12);
   // A speed's two strokes share a colour; the downstroke is dashed.

@@ -77,13 +77,14 @@ Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args
 Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
                        std::chrono::milliseconds delay) {
   const auto at = std::chrono::steady_clock::now() + delay;
-  return run_and_signal(dir, args, signal_number, [at] { return std::chrono::steady_clock::now() >= at; });
+  return run_and_signal(dir, args, signal_number,
+                        [at] { return std::chrono::steady_clock::now() >= at; });
 }
 
 // A long render, signalled once its first frame is on disk.
 Stopped render_and_signal(const fs::path& dir, int signal_number) {
-  return run_and_signal(dir, {"render", "--quiet", "--size", "160x90", "--output", "f_####.png"}, signal_number,
-                        [&dir] { return fs::exists(dir / "f_0000.png"); });
+  return run_and_signal(dir, {"render", "--quiet", "--size", "160x90", "--output", "f_####.png"},
+                        signal_number, [&dir] { return fs::exists(dir / "f_0000.png"); });
 }
 
 void expect_only_whole_frames(const fs::path& dir) {
@@ -120,9 +121,9 @@ TEST(SignalsGLTest, SigtermStopsTheRenderWithExit143) {
 TEST(SignalsGLTest, SighupStopsARenderLikeSigtermWithExit129) {
   expect_render_stops("sighup", SIGHUP, 129);
   const fs::path video_dir = fresh_folder("signals", "sighup_video");
-  const Stopped v = run_and_signal(
-      video_dir, {"render", "--quiet", "--size", "320x180", "--output", "h.mp4"}, SIGHUP,
-      std::chrono::milliseconds(1500));
+  const Stopped v =
+      run_and_signal(video_dir, {"render", "--quiet", "--size", "320x180", "--output", "h.mp4"},
+                     SIGHUP, std::chrono::milliseconds(1500));
   EXPECT_EQ(v.exit_code, 129);
   for (const auto& e : fs::directory_iterator(video_dir))
     EXPECT_EQ(e.path().filename().string(), "h.mp4") << "left behind";
@@ -174,11 +175,11 @@ TEST(SignalsGLTest, AFlocksRenderStopsWhileBakingAndWhileDrawing) {
   const fs::path dir = fresh_folder("signals", "flock_render");
   // Baking 300 members over 4 s takes about 1.5 s; then 241 frames to draw.
   for (const int delay_ms : {500, 4000}) {
-    const Stopped s = run_and_signal(dir,
-                                     {"render", "--set", "flock.count=300", "--set",
-                                      "simulation.duration_s=4", "--size", "320x180", "--output",
-                                      "f_#.png"},
-                                     SIGTERM, std::chrono::milliseconds(delay_ms));
+    const Stopped s =
+        run_and_signal(dir,
+                       {"render", "--set", "flock.count=300", "--set", "simulation.duration_s=4",
+                        "--size", "320x180", "--output", "f_#.png"},
+                       SIGTERM, std::chrono::milliseconds(delay_ms));
     EXPECT_EQ(s.exit_code, 143) << delay_ms << " ms";
     EXPECT_LT(s.seconds_to_exit, 1.0) << delay_ms << " ms";
     for (const std::string& name : names_in(dir)) {

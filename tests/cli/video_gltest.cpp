@@ -47,9 +47,9 @@ TEST(VideoGLTest, AnMp4HoldsTheFramesTheirRateAndTheirPictures) {
 TEST(VideoGLTest, FramesAndRateCarryIntoTheClip) {
   const fs::path dir = fresh_folder("video_cli", "frames");
   const std::string common = "render --quiet --size 320x180 --fps 30";
-  ASSERT_EQ(run_papilio(common + " --frames 150-164 --output " + (dir / "clip.webm").string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_papilio(common + " --frames 150-164 --output " + (dir / "clip.webm").string()).exit_code,
+      0);
   ASSERT_EQ(
       run_papilio(common + " --frames 157 --output " + (dir / "f_####.png").string()).exit_code, 0);
   const DecodedVideo v = decode_video(dir / "clip.webm");
@@ -90,8 +90,8 @@ TEST(VideoGLTest, WhatAVideoCannotBeIsExit2BeforeAnythingIsWritten) {
                                         (dir / "clip.mp4").string());
   EXPECT_EQ(crf.exit_code, 2);
   EXPECT_NE(crf.err.find("render.video_crf"), std::string::npos) << crf.err;
-  const CommandResult sidecar = run_papilio("render --quiet --sidecar --frames 0-2 --output " +
-                                            (dir / "clip.mp4").string());
+  const CommandResult sidecar =
+      run_papilio("render --quiet --sidecar --frames 0-2 --output " + (dir / "clip.mp4").string());
   EXPECT_EQ(sidecar.exit_code, 2);
   EXPECT_NE(sidecar.err.find("--sidecar clip"), std::string::npos) << sidecar.err;
   EXPECT_EQ(entries_in(dir), 0u);
@@ -103,13 +103,12 @@ TEST(VideoGLTest, WhatAVideoCannotBeIsExit2BeforeAnythingIsWritten) {
 TEST(VideoGLTest, AFullDiskIsExitOneNamedNotAnInternalError) {
   const fs::path dir = fresh_folder("video_cli", "full_disk");
   // ulimit -f 64: writes past 64 KB fail with EFBIG, as a full disk fails with ENOSPC.
-  const CommandResult r = run_command(
-      "bash -c 'trap \"\" XFSZ; ulimit -f 64; exec " + std::string(PAPILIO_BINARY_DIR) +
-      "/papilio render --quiet --size 320x180 --frames 0-59 --output " +
-      (dir / "clip.mov").string() + "'");
+  const CommandResult r =
+      run_command("bash -c 'trap \"\" XFSZ; ulimit -f 64; exec " + std::string(PAPILIO_BINARY_DIR) +
+                  "/papilio render --quiet --size 320x180 --frames 0-59 --output " +
+                  (dir / "clip.mov").string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("papilio: error: writing " + (dir / "clip.mov").string()),
-            std::string::npos)
+  EXPECT_NE(r.err.find("papilio: error: writing " + (dir / "clip.mov").string()), std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
   EXPECT_EQ(entries_in(dir), 0u) << "a temporary file was left behind";
@@ -122,8 +121,8 @@ TEST(VideoGLTest, AnOutputFolderRemovedMidRenderIsExitOneNamed) {
   const std::string log = (dir / "err.txt").string();
   const std::string command = "bash -c '" + std::string(PAPILIO_BINARY_DIR) +
                               "/papilio render --quiet --size 320x180 --frames 0-299 --output " +
-                              (out / "clip.mp4").string() + " 2>" + log +
-                              "; echo $? > " + (dir / "code.txt").string() + "' &";
+                              (out / "clip.mp4").string() + " 2>" + log + "; echo $? > " +
+                              (dir / "code.txt").string() + "' &";
   ASSERT_EQ(std::system(command.c_str()), 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   auto started = [&] {

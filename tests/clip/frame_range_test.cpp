@@ -39,9 +39,9 @@ TEST(FrameRange, ParsesASingleFrame) {
 }
 
 TEST(FrameRange, ErrorsNameTheValueAndTheAllowedForm) {
-  for (const std::string bad : {"", "5-2", "abc", "1-x", "0-10:0", "-5", "1--5", "1-2:", "1-2:-1",
-                                " 1-2", "1-2 ", "1:2", "1-2-3", "+3", "1.5", "0x10", "-",
-                                "99999999999999999999", "1-2:3:4"}) {
+  for (const std::string bad :
+       {"", "5-2", "abc", "1-x", "0-10:0", "-5", "1--5", "1-2:", "1-2:-1", " 1-2", "1-2 ", "1:2",
+        "1-2-3", "+3", "1.5", "0x10", "-", "99999999999999999999", "1-2:3:4"}) {
     const std::string message = error_for(bad);
     EXPECT_NE(message.find("\"" + bad + "\""), std::string::npos) << bad << ": " << message;
     EXPECT_NE(message.find("A-B"), std::string::npos) << bad << ": " << message;

@@ -91,7 +91,8 @@ TEST(ProgressReporter, TerminalRedrawsInPlaceAtMostTenTimesASecond) {
   progress.finish();  // redraws the final state the rate limit skipped, then ends the line
   const std::string all = out.str();
   EXPECT_NE(all.find("\rrender [############............] 100/200 50%  100.0 fps  0:01 left\n"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_EQ(all.back(), '\n');
   EXPECT_NE(all.find("render: 100 of 200 frames in 1.0 s (100.0 fps)\n"), std::string::npos) << all;
 }

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <string>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
 #include "export/blender_test_support.h"

@@ -50,8 +50,8 @@ std::string member(int k) {
 
 TEST(ExportFlock, EveryButterflyIsItsOwnNodeTreeWhereTheRendererDrawsIt) {
   const auto dir = fresh_folder("export", "flock_glb");
-  const CommandResult r = run_papilio("export --format glb --out " + (dir / "flock.glb").string() +
-                                      kSceneArgs);
+  const CommandResult r =
+      run_papilio("export --format glb --out " + (dir / "flock.glb").string() + kSceneArgs);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ExpectedFlock x;
   ASSERT_EQ(x.cast.members.size(), static_cast<std::size_t>(kMembers));
@@ -87,15 +87,16 @@ TEST(ExportFlock, EveryButterflyIsItsOwnNodeTreeWhereTheRendererDrawsIt) {
   }
   EXPECT_LT(worst, kTol);
   // The members differ: each flies its own flight.
-  EXPECT_GT(max_abs_diff(x.node_world(0, x.e.binding.body, 60), x.node_world(1, x.e.binding.body, 60)),
-            1e-3);
+  EXPECT_GT(
+      max_abs_diff(x.node_world(0, x.e.binding.body, 60), x.node_world(1, x.e.binding.body, 60)),
+      1e-3);
   std::filesystem::remove_all(dir);
 }
 
 TEST(ExportFlock, ChanWritesTheCameraAndEveryBody) {
   const auto dir = fresh_folder("export", "flock_chan");
-  const CommandResult r = run_papilio("export --format chan --out " + (dir / "f.chan").string() +
-                                      kSceneArgs);
+  const CommandResult r =
+      run_papilio("export --format chan --out " + (dir / "f.chan").string() + kSceneArgs);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ExpectedFlock x;
   EXPECT_TRUE(std::filesystem::exists(dir / "f_camera.chan"));
@@ -108,7 +109,8 @@ TEST(ExportFlock, ChanWritesTheCameraAndEveryBody) {
     const std::vector<io::ChanRow> rows = io::parse_chan(text.str());
     ASSERT_EQ(rows.size(), 61u);
     for (std::size_t k = 0; k < rows.size(); k += 10) {
-      const glm::dvec3 p = x.cast.members[static_cast<std::size_t>(m)].track.poses[k].body_position_m;
+      const glm::dvec3 p =
+          x.cast.members[static_cast<std::size_t>(m)].track.poses[k].body_position_m;
       EXPECT_NEAR(rows[k].translation_m.z, p.z, 1e-6);
       EXPECT_NEAR(rows[k].translation_m.y, p.y, 1e-6);
     }
@@ -140,8 +142,8 @@ TEST(ExportFlock, InstancesAreNodeTreesNamedAfterTheirTables) {
 
 TEST(ExportFlock, TooManyKeysInAllIsExitTwoAndWritesNothing) {
   const auto dir = fresh_folder("export", "flock_big");
-  const CommandResult r = run_papilio("export --format glb --set flock.count=400 --out " +
-                                      (dir / "f.glb").string());
+  const CommandResult r =
+      run_papilio("export --format glb --set flock.count=400 --out " + (dir / "f.glb").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("flock.count 400 x frames 0-1200 are 480400"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(dir));

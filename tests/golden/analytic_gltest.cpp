@@ -27,8 +27,8 @@
 
 #include <cmath>
 #include <functional>
-#include <iostream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <iostream>
 #include <numbers>
 
 #include "anim/bake.h"
@@ -457,8 +457,10 @@ TEST(WingStrokeGLTest, SideViewWingPixelsRiseAndFallWithTheta) {
     EXPECT_NEAR(measured.x_px, predicted.x_px, 1.0);
     const double min_offset_px = 0.25 * std::sin(theta) * 0.055 * px_per_m_at_body;
     const double offset_up_px = body_px.y - measured.y_px;  // image y grows downwards
-    if (up) EXPECT_GT(offset_up_px, min_offset_px) << "upstroke wing should be above the body";
-    else EXPECT_LT(offset_up_px, -min_offset_px) << "downstroke wing should be below the body";
+    if (up)
+      EXPECT_GT(offset_up_px, min_offset_px) << "upstroke wing should be above the body";
+    else
+      EXPECT_LT(offset_up_px, -min_offset_px) << "downstroke wing should be below the body";
     centroid_y[stroke] = measured.y_px;
   }
   EXPECT_LT(centroid_y[0], centroid_y[1]);

@@ -127,8 +127,7 @@ std::string recorded_renderer() {
 // Renders one frame of `scene_file` (or the default scene) with the case's
 // overrides through render_clip, then compares it with (or, in update
 // mode, stores it as) tests/golden/<name>.png.
-void check_golden(const std::string& name,
-                  const std::optional<fs::path>& scene_file = std::nullopt,
+void check_golden(const std::string& name, const std::optional<fs::path>& scene_file = std::nullopt,
                   bool allow_misses = false) {
   const GoldenCase& gc = golden_case(name);
   const fs::path out_dir = work_dir(name);

@@ -74,14 +74,14 @@ inline papilio::Image read_png(const fs::path& path) {
 // a real change in geometry, colour or camera moves far more pixels by far more.
 struct Tolerance {
   int max_channel_diff = 8;
-  int pixel_threshold = 2;              // a pixel "differs" when some channel is off by more
+  int pixel_threshold = 2;  // a pixel "differs" when some channel is off by more
   double max_differing_fraction = 0.005;
 };
 
 struct Comparison {
   bool same_size = false;
-  int max_channel_diff = 0;             // over every channel (alpha included) of every pixel
-  std::int64_t differing_pixels = 0;    // pixels with a channel off by more than the threshold
+  int max_channel_diff = 0;           // over every channel (alpha included) of every pixel
+  std::int64_t differing_pixels = 0;  // pixels with a channel off by more than the threshold
   std::int64_t pixels = 0;
   double differing_fraction() const {
     return pixels ? double(differing_pixels) / double(pixels) : 0.0;

@@ -49,9 +49,9 @@ TEST(Controls, APhasedConstantScheduleFliesAsTheStrokeDoes) {
   FlightParams p = paper_defaults();
   p.simulation.duration_s = 0.5;
   p.stroke.phase_rad = kTwoPi * 0.4;
-  const ControlSchedule c = constant_schedule(p.stroke, rad_to_deg(p.stroke.phi_up_rad),
-                                              rad_to_deg(p.stroke.phi_down_rad),
-                                              p.simulation.duration_s);
+  const ControlSchedule c =
+      constant_schedule(p.stroke, rad_to_deg(p.stroke.phi_up_rad),
+                        rad_to_deg(p.stroke.phi_down_rad), p.simulation.duration_s);
   EXPECT_EQ(static_cast<std::int64_t>(c.half_strokes.size()),
             half_stroke_count(p.stroke, p.simulation.duration_s));
   const State a = run_flight(make_flight_model(p), [](std::int64_t, double, const State&) {});

@@ -101,11 +101,12 @@ TEST(Flock, EveryMemberIsTrimmedToLevelFlightForItsOwnSize) {
   double worst = 0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     worst = std::max(worst, std::abs(runs[k].mean_climb_rate_m_s));
-    std::printf("member %zu: size %.3f, %.2f Hz, phi_up %.2f deg: climb %.2f cm/s, %.1f cm/s "
-                "forward\n",
-                k, members[k].size, members[k].params.stroke.frequency_hz,
-                rad_to_deg(members[k].params.stroke.phi_up_rad),
-                100 * runs[k].mean_climb_rate_m_s, 100 * runs[k].mean_forward_speed_m_s);
+    std::printf(
+        "member %zu: size %.3f, %.2f Hz, phi_up %.2f deg: climb %.2f cm/s, %.1f cm/s "
+        "forward\n",
+        k, members[k].size, members[k].params.stroke.frequency_hz,
+        rad_to_deg(members[k].params.stroke.phi_up_rad), 100 * runs[k].mean_climb_rate_m_s,
+        100 * runs[k].mean_forward_speed_m_s);
   }
   // Level (MODEL.md §7: within 1 cm/s over the second half), each at its own
   // size, frequency and phase (measured: within 0.3 cm/s).
@@ -113,7 +114,8 @@ TEST(Flock, EveryMemberIsTrimmedToLevelFlightForItsOwnSize) {
   // Untrimmed, the paper's φ_up does not hold them level.
   const std::vector<FlightSummary> raw = summarize_flock(make_flock(paper_defaults(), varied(10)));
   double raw_worst = 0;
-  for (const FlightSummary& s : raw) raw_worst = std::max(raw_worst, std::abs(s.mean_climb_rate_m_s));
+  for (const FlightSummary& s : raw)
+    raw_worst = std::max(raw_worst, std::abs(s.mean_climb_rate_m_s));
   EXPECT_GT(raw_worst, 0.1);
 }
 

@@ -47,8 +47,8 @@ TEST(FlightStep, StagedStepEqualsGenericRk4OnTheModel) {
   const State x{0.1, 0.2, -0.3, 2.5};
   const double t = 0.0123, h = 1.0 / 12000;
   const State a = step(m, t, h, x);
-  const State b = rk4_step([&m](double tt, const State& s) { return derivative(m, tt, s); }, t,
-                           h, x);
+  const State b =
+      rk4_step([&m](double tt, const State& s) { return derivative(m, tt, s); }, t, h, x);
   EXPECT_EQ(a.y_m, b.y_m);
   EXPECT_EQ(a.z_m, b.z_m);
   EXPECT_EQ(a.vy_m_s, b.vy_m_s);

@@ -25,8 +25,7 @@ MeanVelocity mean_velocity_10_to_20(const FlightModel& m) {
   const State end = run_flight(m, [&](std::int64_t i, double, const State& x) {
     if (i == 120000) at_10 = x;
   });
-  return {(end.x_m - at_10.x_m) / 10.0, (end.y_m - at_10.y_m) / 10.0,
-          (end.z_m - at_10.z_m) / 10.0};
+  return {(end.x_m - at_10.x_m) / 10.0, (end.y_m - at_10.y_m) / 10.0, (end.z_m - at_10.z_m) / 10.0};
 }
 
 TEST(Wind, StillAirIsThePapersFlightBitForBit) {
@@ -72,12 +71,12 @@ TEST(Wind, GustsAndSeriesAreTheirShapes) {
   w.series = {{1.0, {0.0, 0.0, 1.0}}, {3.0, {0.0, 0.0, 3.0}}};
   w.gusts = {{5.0, 2.0, {0.0, 2.0, 0.0}}};
   auto at = [&w](double t) { return wind_at(w, 0.0, 0.0, 0.0, t); };
-  EXPECT_DOUBLE_EQ(at(0.0).z_m_s, 1.0);  // held before the first key
-  EXPECT_DOUBLE_EQ(at(2.0).z_m_s, 2.0);  // linear between keys
-  EXPECT_DOUBLE_EQ(at(10.0).z_m_s, 3.0);  // held after the last
-  EXPECT_DOUBLE_EQ(at(2.0).x_m_s, 0.1);   // plus the constant
-  EXPECT_DOUBLE_EQ(at(5.0).y_m_s, 0.0);   // the 1 - cos gust: 0 at its ends,
-  EXPECT_DOUBLE_EQ(at(6.0).y_m_s, 2.0);   // its peak at the middle,
+  EXPECT_DOUBLE_EQ(at(0.0).z_m_s, 1.0);    // held before the first key
+  EXPECT_DOUBLE_EQ(at(2.0).z_m_s, 2.0);    // linear between keys
+  EXPECT_DOUBLE_EQ(at(10.0).z_m_s, 3.0);   // held after the last
+  EXPECT_DOUBLE_EQ(at(2.0).x_m_s, 0.1);    // plus the constant
+  EXPECT_DOUBLE_EQ(at(5.0).y_m_s, 0.0);    // the 1 - cos gust: 0 at its ends,
+  EXPECT_DOUBLE_EQ(at(6.0).y_m_s, 2.0);    // its peak at the middle,
   EXPECT_NEAR(at(5.5).y_m_s, 1.0, 1e-12);  // half at a quarter
   EXPECT_DOUBLE_EQ(at(7.0).y_m_s, 0.0);
 }
@@ -130,8 +129,10 @@ TEST(Wind, TurbulenceShakesTheFlightWithoutDrivingItOff) {
   // speed, but the eddies turn its heading (weathervaning into the moving
   // air), so it leaves the plane and wanders off its line.
   const double speed = std::hypot(v.x, v.z);
-  std::printf("turbulence 0.3 m/s: mean ground velocity (%.3f, %.3f, %.3f) m/s, still air "
-              "(%.3f, %.3f, %.3f)\n", v.x, v.y, v.z, still.x, still.y, still.z);
+  std::printf(
+      "turbulence 0.3 m/s: mean ground velocity (%.3f, %.3f, %.3f) m/s, still air "
+      "(%.3f, %.3f, %.3f)\n",
+      v.x, v.y, v.z, still.x, still.y, still.z);
   EXPECT_NEAR(speed, std::hypot(still.x, still.z), 0.35);
   EXPECT_GT(std::abs(v.x), 0.01);
 }

@@ -18,9 +18,9 @@ struct Closed {
   double s2, s3;
 };
 const Closed kClosed[] = {
-    {WingShape::narrowing, W * L * L * L / 12.0, W * L * L * L * L / 20.0},
-    {WingShape::widening, W * L * L * L / 4.0, W * L * L * L * L / 5.0},
-    {WingShape::rectangle, W * L * L * L / 6.0, W * L * L * L * L / 8.0},
+    {WingShape::narrowing, W* L* L* L / 12.0, W* L* L* L* L / 20.0},
+    {WingShape::widening, W* L* L* L / 4.0, W* L* L* L* L / 5.0},
+    {WingShape::rectangle, W* L* L* L / 6.0, W* L* L* L* L / 8.0},
 };
 
 TEST(SpanMoments, QuadratureMatchesClosedFormsToOneInABillion) {

@@ -52,9 +52,8 @@ Replayed replay(const std::vector<GroupMember>& members, const GroupPlan& g) {
   for (std::size_t k = 0; k < members.size(); ++k) {
     std::vector<glm::dvec3> p;
     physics::run_flight(
-        g.flights[k], [&](std::int64_t, double, const physics::State& x) {
-          p.push_back(body_position_m(x));
-        },
+        g.flights[k],
+        [&](std::int64_t, double, const physics::State& x) { p.push_back(body_position_m(x)); },
         members[k].start);
     r.positions.push_back(std::move(p));
   }
@@ -116,8 +115,7 @@ TEST(GroupPlanner, LineAbreastOnOneShiftedPathNeedsNoBend) {
     const double x = 0.35 * k;
     std::string name = "m";  // (not "m" + ...: GCC 12's false -Wrestrict)
     name += std::to_string(k);
-    members.push_back(member(name, {x, 0, 0}, 0,
-                             {at(x, 0.3, 4), at(x + 1, 0.3, 8)}));
+    members.push_back(member(name, {x, 0, 0}, 0, {at(x, 0.3, 4), at(x + 1, 0.3, 8)}));
   }
   GroupPlanOptions options;
   options.separation_m = 0.2;
@@ -204,8 +202,8 @@ TEST(GroupPlanner, AMemberWhosePathEndsFirstFliesOnAlongIt) {
   const std::size_t steps_2s = static_cast<std::size_t>(2.0 * 12000);
   const glm::dvec3 end = r.positions[0].back();
   const glm::dvec3 before = r.positions[0][r.positions[0].size() - 1 - steps_2s];
-  EXPECT_LT(std::abs(end.y - before.y), 0.05);   // level
-  EXPECT_GT(end.z - before.z, 2.0);              // and moving on, about its speed
+  EXPECT_LT(std::abs(end.y - before.y), 0.05);  // level
+  EXPECT_GT(end.z - before.z, 2.0);             // and moving on, about its speed
   EXPECT_LT(std::abs(end.x), 0.05);
 }
 

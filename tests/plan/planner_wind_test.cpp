@@ -30,8 +30,8 @@ PlanReport fly_in(const physics::WindField& wind, const PathSpec& path) {
 void print(const char* what, const PlanReport& r) {
   double worst = 0;
   for (const WaypointResult& w : r.waypoints) worst = std::max(worst, w.miss_m);
-  std::printf("%s: worst waypoint miss %.3f m, path deviation mean %.3f max %.3f m\n", what,
-              worst, r.mean_deviation_m, r.max_deviation_m);
+  std::printf("%s: worst waypoint miss %.3f m, path deviation mean %.3f max %.3f m\n", what, worst,
+              r.mean_deviation_m, r.max_deviation_m);
 }
 
 TEST(PlannerWind, ClimbsAgainstAHeadwindWithAnUpdraft) {

@@ -139,11 +139,11 @@ TEST(FrameBounds, TheGroundBoxHoldsEveryPixelThatSeesTheGroundAndLittleMore) {
   };
   const float g = -0.3f;
   const std::vector<View> views{
-      {{0, 1.5f, 4}, {0, 0.5f, 0}, {0, 1, 0}, 200},        // the follow camera's kind
-      {{0, 0.2f, 4}, {0, 0.6f, 0}, {0, 1, 0}, 200},        // looking up: a thin band
+      {{0, 1.5f, 4}, {0, 0.5f, 0}, {0, 1, 0}, 200},  // the follow camera's kind
+      {{0, 0.2f, 4}, {0, 0.6f, 0}, {0, 1, 0}, 200},  // looking up: a thin band
       {{1, 2, 3}, {0, 0, 0}, glm::normalize(glm::vec3(0.4f, 1, 0)), 200},  // rolled
-      {{0, 3, 0}, {2, 2.6f, -5}, {0, 1, 0}, 8},            // the far plane cuts the ground
-      {{0, 5, 0.01f}, {0, 0, 0}, {0, 1, 0}, 200},          // straight down: all ground
+      {{0, 3, 0}, {2, 2.6f, -5}, {0, 1, 0}, 8},    // the far plane cuts the ground
+      {{0, 5, 0.01f}, {0, 0, 0}, {0, 1, 0}, 200},  // straight down: all ground
   };
   for (std::size_t v = 0; v < views.size(); ++v) {
     SCOPED_TRACE("view " + std::to_string(v));
@@ -173,9 +173,10 @@ TEST(FrameBounds, TheGroundBoxHoldsEveryPixelThatSeesTheGroundAndLittleMore) {
 TEST(FrameBounds, ACameraLookingUpSeesNoGroundAndOneLookingDownSeesOnlyGround) {
   const FrameConstants up = camera_constants({0, 1, 0}, {0, 10, -1}, {0, 0, -1}, 0.9f, 0.05f, 200);
   EXPECT_TRUE(frame_bounds({}, frame_on_ground(0), up, kWidth, kHeight, kMap).ground.empty());
-  const FrameConstants down = camera_constants({0, 1, 0}, {0, -10, -1}, {0, 0, -1}, 0.9f, 0.05f, 200);
-  expect_box(frame_bounds({}, frame_on_ground(0), down, kWidth, kHeight, kMap).ground, 0, 0,
-             kWidth, kHeight);
+  const FrameConstants down =
+      camera_constants({0, 1, 0}, {0, -10, -1}, {0, 0, -1}, 0.9f, 0.05f, 200);
+  expect_box(frame_bounds({}, frame_on_ground(0), down, kWidth, kHeight, kMap).ground, 0, 0, kWidth,
+             kHeight);
 }
 
 TEST(FrameBounds, AGroundBoxOfNonFiniteInputIsTheWholeTarget) {

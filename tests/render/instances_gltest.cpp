@@ -51,7 +51,7 @@ TEST(InstancesGLTest, ACrowdIsOneDrawPerMeshAndLeavesOutWhatTheViewCannotSee) {
   const scene::FrameDrawList f = crowd(true);
   const glm::mat4 world_to_clip = f.camera.projection * f.camera.view;
   const auto groups = instances.fill(gpu, f, world_to_clip, 256);
-  ASSERT_EQ(groups.size(), 1u);  // one mesh, one winding: one instanced draw
+  ASSERT_EQ(groups.size(), 1u);     // one mesh, one winding: one instanced draw
   EXPECT_EQ(groups[0].count, 100);  // the 100 above the camera are culled
   EXPECT_EQ(groups[0].first, 0);
   // Squares whose centres lie just outside the view's edge but whose boxes
@@ -118,8 +118,8 @@ scene::Model grid_square_model(int n, glm::vec4 color_linear) {
   const auto at = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      for (std::uint32_t k : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
-                              at(i, j + 1)})
+      for (std::uint32_t k :
+           {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)})
         mesh.indices.push_back(k);
   return model;
 }

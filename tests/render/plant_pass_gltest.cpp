@@ -25,10 +25,9 @@ papilio::Image meadow_at_grass_height(int width_px, int height_px) {
   frame.camera.position_m = {0.3f, 0.12f, 0.1f};
   frame.camera.view = glm::lookAt(frame.camera.position_m, glm::vec3(0.3f, 0.12f, 5.0f),
                                   glm::vec3(0.0f, 1.0f, 0.0f));
-  frame.camera.projection =
-      glm::perspective(frame.camera.vertical_fov_rad,
-                       static_cast<float>(width_px) / static_cast<float>(height_px),
-                       frame.camera.near_m, frame.camera.far_m);
+  frame.camera.projection = glm::perspective(
+      frame.camera.vertical_fov_rad, static_cast<float>(width_px) / static_cast<float>(height_px),
+      frame.camera.near_m, frame.camera.far_m);
   Renderer renderer(*context, model, {width_px, height_px, 0});
   return renderer.render(frame);
 }

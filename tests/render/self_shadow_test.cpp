@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace papilio::render::detail {
 namespace {

@@ -23,7 +23,8 @@ scene::Mesh grid_sheet(int n) {
     for (int i = 0; i < n; ++i) {
       const float x = static_cast<float>(i) / static_cast<float>(n - 1);
       const float z = static_cast<float>(j) / static_cast<float>(n - 1);
-      m.vertices.push_back({{x, 0.0f, z}, {0.0f, 1.0f, 0.0f}, {0.5f * x + 0.25f, 0.5f * z + 0.25f}});
+      m.vertices.push_back(
+          {{x, 0.0f, z}, {0.0f, 1.0f, 0.0f}, {0.5f * x + 0.25f, 0.5f * z + 0.25f}});
     }
   for (int j = 0; j + 1 < n; ++j)
     for (int i = 0; i + 1 < n; ++i) {
@@ -55,7 +56,7 @@ scene::Material alpha_cut() {
 }
 
 TEST(FlatStandIn, IsTheSheetsQuadWithItsOwnUvsAndNormal) {
-  const scene::Mesh sheet = grid_sheet(9);  // 128 triangles
+  const scene::Mesh sheet = grid_sheet(9);          // 128 triangles
   const Image texture = alpha_box(16, 16, 48, 48);  // opaque exactly under the sheet's UVs
   const auto quad = flat_stand_in(sheet, alpha_cut(), &texture);
   ASSERT_TRUE(quad.has_value());
@@ -86,7 +87,8 @@ TEST(FlatStandIn, IsNotMadeWhereItWouldShowMoreThanTheMesh) {
   for (std::size_t t = 0; t < notched.indices.size(); t += 3) {
     const glm::vec3 p = (notched.vertices[notched.indices[t]].position +
                          notched.vertices[notched.indices[t + 1]].position +
-                         notched.vertices[notched.indices[t + 2]].position) / 3.0f;
+                         notched.vertices[notched.indices[t + 2]].position) /
+                        3.0f;
     if (p.x > 0.5f && p.z > 0.5f) continue;
     kept.insert(kept.end(), notched.indices.begin() + static_cast<std::ptrdiff_t>(t),
                 notched.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
@@ -97,7 +99,8 @@ TEST(FlatStandIn, IsNotMadeWhereItWouldShowMoreThanTheMesh) {
   // The same sheet with the notch cut out of the alpha too: exact again.
   Image cut = texture;
   for (int y = 32; y < 64; ++y)
-    for (int x = 32; x < 64; ++x) cut.rgba[(static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x)) * 4 + 3] = 0;
+    for (int x = 32; x < 64; ++x)
+      cut.rgba[(static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x)) * 4 + 3] = 0;
   EXPECT_TRUE(flat_stand_in(notched, alpha_cut(), &cut).has_value());
 }
 
@@ -140,7 +143,7 @@ TEST(ClusteredStandIn, KeepsTheShapeWithAFractionOfTheTriangles) {
   const auto far = clustered_stand_in(ball, 8);
   ASSERT_TRUE(far.has_value());
   EXPECT_LT(far->indices.size() * 4, ball.indices.size());  // under a quarter
-  EXPECT_GT(far->indices.size(), 3u * 40u);                  // still a closed-ish shape
+  EXPECT_GT(far->indices.size(), 3u * 40u);                 // still a closed-ish shape
   // Every new vertex is a mean of a cell's: within a cell's diagonal of the surface.
   const double cell_m = 0.02 / 8;
   for (const scene::Vertex& v : far->vertices) {

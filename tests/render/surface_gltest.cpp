@@ -96,8 +96,8 @@ ShadowOnItself square_over_square(bool shadows, bool transparent) {
   frame.environment.shadows = shadows;
   frame.environment.transparent = transparent;
   frame.items.push_back({0, glm::mat4(1.0f), scene::Surface::body});
-  frame.items.push_back({1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.2f, 0.0f)),
-                         scene::Surface::wing});
+  frame.items.push_back(
+      {1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.2f, 0.0f)), scene::Surface::wing});
   Renderer renderer(*context, model, {128, 128, 4});
   s.image = renderer.render(frame);
   return s;

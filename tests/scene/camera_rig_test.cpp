@@ -90,7 +90,8 @@ TEST(CameraRig, OnlyTheRenderedFramesAndTheirMotionNeighboursMustBeAimable) {
                       "the fixed"),
             std::string::npos)
       << back;
-  EXPECT_NE(unaimable_message(track, {11}, {1}).find("frame 11's motion passes"), std::string::npos);
+  EXPECT_NE(unaimable_message(track, {11}, {1}).find("frame 11's motion passes"),
+            std::string::npos);
   EXPECT_EQ(unaimable_message(track, {13, 14}, {1}), "");
   // Frame 12 rendered and frame 11's neighbour: named as itself.
   const std::string both = unaimable_message(track, {11, 12, 13}, {1});

@@ -32,7 +32,8 @@ TEST(Cast, OneButterflyDrawsAsBuildFrameDoes) {
   const Cast cast = single_cast(track);
   const FrameSettings s;
   const FrameDrawList a = build_cast_frame(toy_model(), kBinding, cast, 3, -1, s);
-  const FrameDrawList b = build_frame(toy_model(), kBinding, track, track.poses[3], track.poses[3], s);
+  const FrameDrawList b =
+      build_frame(toy_model(), kBinding, track, track.poses[3], track.poses[3], s);
   ASSERT_EQ(a.items.size(), b.items.size());
   for (std::size_t i = 0; i < a.items.size(); ++i) {
     EXPECT_EQ(a.items[i].model_to_world, b.items[i].model_to_world);
@@ -44,8 +45,10 @@ TEST(Cast, OneButterflyDrawsAsBuildFrameDoes) {
 
 TEST(Cast, AFlockIsEveryMemberSizedAndTintedWithTheCameraOnTheirMean) {
   std::vector<CastMember> members;
-  members.push_back({"flock_0000", straight_track({-1, 0, 0}, 1.0, 5), 1.0, glm::vec3(1.0f), std::nullopt});
-  members.push_back({"flock_0001", straight_track({1, 0.5, 0}, 3.0, 5), 2.0, glm::vec3(0.8f), std::nullopt});
+  members.push_back(
+      {"flock_0000", straight_track({-1, 0, 0}, 1.0, 5), 1.0, glm::vec3(1.0f), std::nullopt});
+  members.push_back(
+      {"flock_0001", straight_track({1, 0.5, 0}, 3.0, 5), 2.0, glm::vec3(0.8f), std::nullopt});
   const Cast cast = flock_cast(members);
   // The mean: x 0, y 0.25, z the mean of 1 and 3 m/s times t.
   const anim::Pose& mean = cast.camera().poses[4];

@@ -62,7 +62,8 @@ TEST(StudioLights, OnlyTheStudioHasThem) {
   for (const EnvironmentStyle style :
        {EnvironmentStyle::studio, EnvironmentStyle::meadow, EnvironmentStyle::checker}) {
     s.environment.style = style;
-    const FrameDrawList f = build_frame(testing::toy_model(), testing::kBinding, track, pose, pose, s);
+    const FrameDrawList f =
+        build_frame(testing::toy_model(), testing::kBinding, track, pose, pose, s);
     const bool studio = style == EnvironmentStyle::studio;
     EXPECT_EQ(f.extra_lights[1].radiance_linear.x > 0.0f, studio);
     EXPECT_EQ(f.sun.direction_to_sun == s.sun.direction_to_sun, !studio);

@@ -74,8 +74,12 @@ TEST(WingPlanform, AForeAndHindwingCountTheirOverlapOnce) {
   Model m = testing::toy_model();
   m.materials.push_back(Material{});
   auto square = [](float x0, float z0, float side) {
-    return triangles({{x0, 0, z0}, {x0 + side, 0, z0}, {x0 + side, 0, z0 + side},
-                      {x0, 0, z0}, {x0 + side, 0, z0 + side}, {x0, 0, z0 + side}});
+    return triangles({{x0, 0, z0},
+                      {x0 + side, 0, z0},
+                      {x0 + side, 0, z0 + side},
+                      {x0, 0, z0},
+                      {x0 + side, 0, z0 + side},
+                      {x0, 0, z0 + side}});
   };
   m.meshes[1] = square(0, 0, 0.02f);
   m.meshes.push_back(square(0, -0.01f, 0.02f));
@@ -102,9 +106,9 @@ TEST(WingPlanform, TheTexturesAlphaCutsTheOutline) {
     for (int x = 2; x < 4; ++x) t.rgba[(static_cast<std::size_t>(y) * 4 + x) * 4 + 3] = 0;
   m.textures.push_back(t);
   const std::vector<glm::vec2> uv = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
-  m.meshes[1] = triangles({{0, 0, 0}, {0.02f, 0, 0}, {0.02f, 0, 0.02f}, {0, 0, 0},
-                           {0.02f, 0, 0.02f}, {0, 0, 0.02f}},
-                          uv);
+  m.meshes[1] = triangles(
+      {{0, 0, 0}, {0.02f, 0, 0}, {0.02f, 0, 0.02f}, {0, 0, 0}, {0.02f, 0, 0.02f}, {0, 0, 0.02f}},
+      uv);
   m.meshes[2] = m.meshes[1];
   for (Vertex& v : m.meshes[2].vertices) v.position.x = -v.position.x;
   const WingPlanforms w = measure_wing_planforms(m, testing::kBinding);
@@ -114,12 +118,14 @@ TEST(WingPlanform, TheTexturesAlphaCutsTheOutline) {
 
 TEST(WingPlanform, AModelWithoutWingsIsRefusedNamingWhatIsMissing) {
   Model m = with_wings({{0, 0, 0}, {kL, 0, -kW / 2}, {kL, 0, kW / 2}});
-  EXPECT_NE(papilio::testing::input_error_of([&] { measure_wing_planforms(m, {1, -1, 3}); })
-                .find("bind both"),
+  EXPECT_NE(papilio::testing::input_error_of([&] {
+              measure_wing_planforms(m, {1, -1, 3});
+            }).find("bind both"),
             std::string::npos);
   m.meshes[1] = Mesh{};
-  EXPECT_NE(papilio::testing::input_error_of([&] { measure_wing_planforms(m, testing::kBinding); })
-                .find("the wing node 'wing_left' has no triangles"),
+  EXPECT_NE(papilio::testing::input_error_of([&] {
+              measure_wing_planforms(m, testing::kBinding);
+            }).find("the wing node 'wing_left' has no triangles"),
             std::string::npos);
 }
 

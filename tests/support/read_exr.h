@@ -42,7 +42,7 @@ inline ExrContents read_exr(const std::filesystem::path& file) {
   c.height = dw.max.y - dw.min.y + 1;
   c.compression = h.compression() == Imf::ZIP_COMPRESSION    ? "zip"
                   : h.compression() == Imf::DWAA_COMPRESSION ? "dwaa"
-                                                              : "other";
+                                                             : "other";
   Imf::FrameBuffer buffer;
   const std::size_t pixels = static_cast<std::size_t>(c.width) * c.height;
   for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {

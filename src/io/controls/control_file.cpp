@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "base/stop_request.h"
 #include "io/file/atomic_file.h"
 #include "io/file/csv_table.h"
-#include "base/number_text.h"
 #include "io/file/number_text.h"
 #include "io/file/text_file.h"
 

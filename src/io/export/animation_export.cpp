@@ -104,8 +104,10 @@ void add_camera(Json& doc, const AnimationExportInput& in) {
     Json kept = Json::array();
     for (const Json& child : node["children"])
       if (child.get<int>() != camera_node) kept.push_back(child);
-    if (kept.empty()) node.erase("children");
-    else node["children"] = kept;
+    if (kept.empty())
+      node.erase("children");
+    else
+      node["children"] = kept;
   }
   const int scene_index = doc.value("scene", 0);
   Json& scene = doc["scenes"][static_cast<std::size_t>(scene_index)];
@@ -200,8 +202,7 @@ void collect_butterfly_keys(const AnimationExportInput& in, const scene::ModelBi
     if (scale != 1.0) body.scales.push_back(b.scale);
     if (binding.left_wing >= 0)
       left.rotations.push_back(
-          decompose(wing_local_transform(model, binding.left_wing, pose.wing_theta_rad))
-              .rotation);
+          decompose(wing_local_transform(model, binding.left_wing, pose.wing_theta_rad)).rotation);
     if (binding.right_wing >= 0)
       right.rotations.push_back(
           decompose(wing_local_transform(model, binding.right_wing, -pose.wing_theta_rad))
@@ -261,7 +262,7 @@ void add_camera_to_scene(aiScene& scene, const AnimationExportInput& in) {
   cam->mClipPlaneNear = static_cast<float>(in.camera.near_m);
   cam->mClipPlaneFar = static_cast<float>(in.camera.far_m);
   scene.mNumCameras = 1;
-  scene.mCameras = new aiCamera*[1]{cam};
+  scene.mCameras = new aiCamera* [1] { cam };
 }
 
 // Stage 2b: the "flight" animation, keyed at the frames' own numbers.
@@ -284,7 +285,7 @@ void add_animation_to_scene(aiScene& scene, const AnimationExportInput& in,
   for (std::size_t i = 0; i < channels.size(); ++i)
     animation->mChannels[i] = to_node_anim(channels[i], frames);
   scene.mNumAnimations = 1;
-  scene.mAnimations = new aiAnimation*[1]{animation};
+  scene.mAnimations = new aiAnimation* [1] { animation };
 }
 
 // assimp finds nodes by name: a flock's copies (group NAME, nodes NAME_node)
@@ -298,7 +299,8 @@ void check_exported_names(const AnimationExportInput& in) {
       if (!names.insert(name).second)
         throw InputError("butterfly '" + b.name + "': its exported node '" + name +
                          "' has the name of another node, the camera or the animation; rename "
-                         "the butterfly (its nodes are named " + b.name + "_<model node>)");
+                         "the butterfly (its nodes are named " +
+                         b.name + "_<model node>)");
     };
     add(b.name);
     const scene::ModelBinding& own = b.binding ? *b.binding : in.binding;

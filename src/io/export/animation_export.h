@@ -57,9 +57,9 @@ struct AnimationExportInput {
   // mean); poses[i] is frame track->first_frame + i.
   const anim::Track* track = nullptr;
   std::vector<ExportedButterfly> flock;  // empty: the one butterfly of `track`
-  scene::CameraSettings camera;         // the scene's [camera], as render uses it
-  double aspect_ratio = 16.0 / 9.0;     // render width / height
-  double stroke_period_s = 0.1;         // 1 / stroke frequency (camera smoothing)
+  scene::CameraSettings camera;          // the scene's [camera], as render uses it
+  double aspect_ratio = 16.0 / 9.0;      // render width / height
+  double stroke_period_s = 0.1;          // 1 / stroke frequency (camera smoothing)
 };
 
 // Seconds at which frame `frame` is keyed (see the conventions above).

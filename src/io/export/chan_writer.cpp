@@ -38,7 +38,6 @@ ChanRow row_for(std::int64_t frame, const glm::dmat4& world) {
   return row;
 }
 
-
 }  // namespace
 
 glm::dvec3 euler_zxy_deg(const glm::dmat3& m) {
@@ -112,8 +111,8 @@ ChanPaths chan_paths_for(const std::filesystem::path& out,
   std::filesystem::path base = out;
   if (base.extension() == ".chan") base.replace_extension();
   const std::string stem = base.filename().string();
-  ChanPaths paths{base.parent_path() / (stem + "_camera.chan"),
-                  base.parent_path() / (stem + "_body.chan"), {}};
+  ChanPaths paths{
+      base.parent_path() / (stem + "_camera.chan"), base.parent_path() / (stem + "_body.chan"), {}};
   for (const ExportedButterfly& b : flock)
     paths.flock.push_back(base.parent_path() / (stem + "_" + b.name + ".chan"));
   return paths;
@@ -148,8 +147,7 @@ ChanPaths write_chan_files(const AnimationExportInput& in, const std::filesystem
   const ChanPaths paths = chan_paths_for(out, in.flock);
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   files.emplace_back(paths.camera, format_chan(camera_chan_rows(in)));
-  if (in.flock.empty())
-    files.emplace_back(paths.body, format_chan(body_chan_rows(in)));
+  if (in.flock.empty()) files.emplace_back(paths.body, format_chan(body_chan_rows(in)));
   for (std::size_t m = 0; m < in.flock.size(); ++m) {
     throw_if_stop_requested();
     files.emplace_back(paths.flock[m], format_chan(body_chan_rows(in, static_cast<int>(m))));

@@ -28,7 +28,7 @@ namespace papilio::io {
 struct ChanRow {
   std::int64_t frame = 0;
   glm::dvec3 translation_m{0.0};
-  glm::dvec3 rotation_deg{0.0};        // (rx, ry, rz), order ZXY
+  glm::dvec3 rotation_deg{0.0};  // (rx, ry, rz), order ZXY
   std::optional<double> vertical_fov_deg;
 };
 
@@ -42,7 +42,7 @@ std::vector<ChanRow> parse_chan(std::string_view text);
 
 struct ChanPaths {
   std::filesystem::path camera;
-  std::filesystem::path body;               // the one butterfly's (not written for a flock)
+  std::filesystem::path body;                // the one butterfly's (not written for a flock)
   std::vector<std::filesystem::path> flock;  // a flock's: NAME_flock_0007.chan each
 };
 // NAME.chan (or NAME) -> NAME_camera.chan, NAME_body.chan, and for a flock

@@ -42,26 +42,25 @@ FbxReport write_fbx(const AnimationExportInput& in, const std::filesystem::path&
   const anim::Track& track = *in.track;
   const std::int64_t first = track.first_frame;
   const std::int64_t last = track.first_frame + static_cast<std::int64_t>(track.poses.size()) - 1;
-  const std::vector<std::string> args = {
-      blender->string(),
-      "-b",
-      "--factory-startup",
-      "--python-exit-code",
-      "1",
-      "--python",
-      conversion_script.string(),
-      "--",
-      glb.string(),
-      staged.string(),
-      "--fps",
-      std::to_string(track.fps),
-      "--frame-start",
-      std::to_string(first),
-      "--frame-end",
-      std::to_string(last),
-      "--body=" + exported_body_name(in),
-      "--report",
-      report_file.string()};
+  const std::vector<std::string> args = {blender->string(),
+                                         "-b",
+                                         "--factory-startup",
+                                         "--python-exit-code",
+                                         "1",
+                                         "--python",
+                                         conversion_script.string(),
+                                         "--",
+                                         glb.string(),
+                                         staged.string(),
+                                         "--fps",
+                                         std::to_string(track.fps),
+                                         "--frame-start",
+                                         std::to_string(first),
+                                         "--frame-end",
+                                         std::to_string(last),
+                                         "--body=" + exported_body_name(in),
+                                         "--report",
+                                         report_file.string()};
   {
     const int status = run_program(args, log, work.path());  // its scratch files in there too
     if (status != 0 || !std::filesystem::is_regular_file(report_file, error)) {

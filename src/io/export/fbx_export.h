@@ -21,7 +21,7 @@ namespace papilio::io {
 
 struct FbxReport {
   std::size_t frames_expected = 0;
-  std::size_t body_keys = 0;         // keys per body transform curve found on re-import
+  std::size_t body_keys = 0;  // keys per body transform curve found on re-import
   double seconds = 0;
 };
 

@@ -18,8 +18,8 @@ namespace papilio::io::detail {
 
 struct GltfDocument {
   GltfFormat format = GltfFormat::glb;
-  nlohmann::ordered_json json;              // ordered: keeps assimp's key order, a stable file
-  std::vector<std::uint8_t> after_json;     // .glb: every chunk after the JSON chunk
+  nlohmann::ordered_json json;           // ordered: keeps assimp's key order, a stable file
+  std::vector<std::uint8_t> after_json;  // .glb: every chunk after the JSON chunk
 };
 
 // std::runtime_error when the file is not a glTF of that format.

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include <assimp/DefaultIOSystem.h>
-#include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 
 #include "base/input_error.h"
 #include "base/stop_request.h"

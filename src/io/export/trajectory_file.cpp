@@ -17,9 +17,9 @@ namespace papilio::io {
 namespace {
 
 // The planar columns of DESIGN.md first, then the 3D extension's (MODEL.md §8).
-constexpr std::array<const char*, 15> kColumns = {
-    "t", "y", "z", "vy", "vz", "theta", "omega", "phi", "fy", "fz",
-    "x", "vx", "heading", "bank", "fx"};
+constexpr std::array<const char*, 15> kColumns = {"t",     "y",     "z",       "vy",   "vz",
+                                                  "theta", "omega", "phi",     "fy",   "fz",
+                                                  "x",     "vx",    "heading", "bank", "fx"};
 
 std::array<double, 15> row_of(const physics::TrajectorySample& s) {
   return {s.t_s,
@@ -79,9 +79,10 @@ std::string trajectory_csv(const std::vector<physics::TrajectorySample>& samples
 std::string trajectory_json(const std::vector<physics::TrajectorySample>& samples) {
   // Column arrays keep the file compact and load straight into numpy/pandas.
   nlohmann::ordered_json j;
-  j["units"] = {{"t", "s"},     {"y", "m"},     {"z", "m"},     {"vy", "m/s"}, {"vz", "m/s"},
-                {"theta", "rad"}, {"omega", "rad/s"}, {"phi", "rad"}, {"fy", "N"},   {"fz", "N"},
-                {"x", "m"}, {"vx", "m/s"}, {"heading", "rad"}, {"bank", "rad"}, {"fx", "N"}};
+  j["units"] = {{"t", "s"},         {"y", "m"},       {"z", "m"},         {"vy", "m/s"},
+                {"vz", "m/s"},      {"theta", "rad"}, {"omega", "rad/s"}, {"phi", "rad"},
+                {"fy", "N"},        {"fz", "N"},      {"x", "m"},         {"vx", "m/s"},
+                {"heading", "rad"}, {"bank", "rad"},  {"fx", "N"}};
   for (const char* c : kColumns) j["columns"][c] = nlohmann::json::array();
   for (std::size_t n = 0; const auto& s : samples) {
     if ((n++ & 0xFFFF) == 0) throw_if_stop_requested();

@@ -19,7 +19,6 @@ namespace papilio::io {
 
 namespace {
 
-
 std::string error_text(int error) { return std::strerror(error); }
 
 // Errors that mean the user's output location is wrong, not that papilio failed.
@@ -40,7 +39,7 @@ std::string error_text(int error) { return std::strerror(error); }
       throw InputError("output path in " + where + " is too long (" + error_text(error) + ")");
     default:
       throw EnvironmentError("cannot create temporary file " + in_quotes(temporary) + ": " +
-                               error_text(error));
+                             error_text(error));
   }
 }
 
@@ -74,7 +73,7 @@ class TemporaryFile {
 [[noreturn]] void throw_write_error(int error, const std::filesystem::path& temporary) {
   if (error == ENOSPC || error == EDQUOT) {
     throw EnvironmentError("writing " + in_quotes(temporary) + ": " + error_text(error) +
-                             " (disk full or over quota)");
+                           " (disk full or over quota)");
   }
   throw EnvironmentError("writing " + in_quotes(temporary) + ": " + error_text(error));
 }
@@ -127,7 +126,7 @@ void write_file_atomically(const std::filesystem::path& target,
                          error_text(error) + ")");
       default:
         throw EnvironmentError("renaming " + in_quotes(temporary.path()) + " to " +
-                                 in_quotes(target) + ": " + error_text(error));
+                               in_quotes(target) + ": " + error_text(error));
     }
   }
   temporary.commit();

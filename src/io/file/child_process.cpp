@@ -45,8 +45,8 @@ int run_program(const std::vector<std::string>& args, const std::filesystem::pat
   std::vector<std::string> env_text;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string_view entry(*e);
-    if (temp_dir && (entry.starts_with("TMPDIR=") || entry.starts_with("TMP=") ||
-                     entry.starts_with("TEMP=")))
+    if (temp_dir &&
+        (entry.starts_with("TMPDIR=") || entry.starts_with("TMP=") || entry.starts_with("TEMP=")))
       continue;
     env_text.emplace_back(entry);
   }

@@ -29,8 +29,8 @@ std::vector<std::filesystem::path> missing_folders(const std::filesystem::path& 
       continue;
     }
     if (error) {
-      throw InputError("output folder " + in_quotes(folder) + " cannot be reached: " +
-                       in_quotes(p) + " " + error.message());
+      throw InputError("output folder " + in_quotes(folder) +
+                       " cannot be reached: " + in_quotes(p) + " " + error.message());
     }
     if (status.type() != std::filesystem::file_type::directory) {
       throw InputError("output folder " + in_quotes(folder) + " cannot be created: " +
@@ -50,8 +50,8 @@ void prepare_output_folder(const std::filesystem::path& folder) {
     for (const std::filesystem::path& p : missing) {
       std::error_code error;
       if (!std::filesystem::create_directory(p, error) && error) {
-        throw InputError("output folder " + in_quotes(folder) + " cannot be created: " +
-                         in_quotes(p) + " (" + error.message() + ")");
+        throw InputError("output folder " + in_quotes(folder) +
+                         " cannot be created: " + in_quotes(p) + " (" + error.message() + ")");
       }
       created.push_back(p);
     }

@@ -13,12 +13,12 @@ struct FormatEntry {
 };
 
 constexpr FormatEntry kFormats[] = {
-    {OutputFormat::png, "png", kFrames | kPlot},  {OutputFormat::exr, "exr", kFrames},
-    {OutputFormat::mp4, "mp4", kVideo},           {OutputFormat::webm, "webm", kVideo},
-    {OutputFormat::mov, "mov", kVideo},           {OutputFormat::glb, "glb", kAnimation},
-    {OutputFormat::gltf, "gltf", kAnimation},     {OutputFormat::fbx, "fbx", kAnimation},
-    {OutputFormat::chan, "chan", kAnimation},     {OutputFormat::csv, "csv", kTrajectory},
-    {OutputFormat::json, "json", kTrajectory},    {OutputFormat::svg, "svg", kPlot},
+    {OutputFormat::png, "png", kFrames | kPlot}, {OutputFormat::exr, "exr", kFrames},
+    {OutputFormat::mp4, "mp4", kVideo},          {OutputFormat::webm, "webm", kVideo},
+    {OutputFormat::mov, "mov", kVideo},          {OutputFormat::glb, "glb", kAnimation},
+    {OutputFormat::gltf, "gltf", kAnimation},    {OutputFormat::fbx, "fbx", kAnimation},
+    {OutputFormat::chan, "chan", kAnimation},    {OutputFormat::csv, "csv", kTrajectory},
+    {OutputFormat::json, "json", kTrajectory},   {OutputFormat::svg, "svg", kPlot},
 };
 
 }  // namespace

@@ -3,9 +3,9 @@
 #include <string>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "base/stop_request.h"
 #include "io/file/csv_table.h"
-#include "base/number_text.h"
 #include "io/file/number_text.h"
 
 namespace papilio::io {

@@ -19,7 +19,8 @@ FrameClaims::~FrameClaims() {
   for (const std::filesystem::path& path : placed_) {
     std::error_code error;
     // Still empty: never finished here. A finished frame replaced it with its PNG.
-    if (std::filesystem::file_size(path, error) == 0 && !error) std::filesystem::remove(path, error);
+    if (std::filesystem::file_size(path, error) == 0 && !error)
+      std::filesystem::remove(path, error);
   }
 }
 

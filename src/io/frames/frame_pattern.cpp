@@ -5,14 +5,12 @@
 
 namespace papilio::io {
 
-
 FramePattern::FramePattern(std::string pattern) : pattern_(std::move(pattern)) {
   if (pattern_.empty()) {
     throw InputError("output pattern is empty; give a path such as renders/x/frame_####.png");
   }
-  const std::size_t name_start = pattern_.find_last_of('/') == std::string::npos
-                                     ? 0
-                                     : pattern_.find_last_of('/') + 1;
+  const std::size_t name_start =
+      pattern_.find_last_of('/') == std::string::npos ? 0 : pattern_.find_last_of('/') + 1;
   if (name_start == pattern_.size()) {
     throw InputError("output pattern " + in_quotes(pattern_) +
                      " names a folder; add a file name such as frame_####.png");
@@ -33,8 +31,8 @@ std::filesystem::path FramePattern::path_for(std::int64_t frame) const {
 
 std::string FramePattern::frame_text(std::int64_t frame) const {
   // Magnitude via unsigned so INT64_MIN does not overflow.
-  const std::uint64_t magnitude = frame < 0 ? 0 - static_cast<std::uint64_t>(frame)
-                                            : static_cast<std::uint64_t>(frame);
+  const std::uint64_t magnitude =
+      frame < 0 ? 0 - static_cast<std::uint64_t>(frame) : static_cast<std::uint64_t>(frame);
   std::string digits = std::to_string(magnitude);
   if (digits.size() < run_length_) digits.insert(0, run_length_ - digits.size(), '0');
   if (frame < 0) digits.insert(0, 1, '-');

@@ -29,7 +29,7 @@ struct SidecarButterfly {
 
 struct FrameSidecar {
   std::int64_t frame = 0;
-  std::string image;             // file name of the frame's PNG
+  std::string image;  // file name of the frame's PNG
   int width_px = 0, height_px = 0;
   scene::CameraView camera;
   glm::mat4 body_to_world{1.0f};

@@ -24,11 +24,11 @@ FrameWriter::FrameWriter(FramePattern pattern, FrameWriterOptions options)
       with_alpha_(options.with_alpha),
       capacity_(options.queue_capacity == 0 ? 2 * std::size_t{thread_count(options.encode_threads)}
                                             : options.queue_capacity),
-      write_file_(options.write_file ? std::move(options.write_file)
-                                     : [](const std::filesystem::path& path,
-                                          std::span<const std::uint8_t> bytes) {
-                                         write_file_atomically(path, bytes);
-                                       }) {
+      write_file_(options.write_file
+                      ? std::move(options.write_file)
+                      : [](const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+                          write_file_atomically(path, bytes);
+                        }) {
   const unsigned threads = thread_count(options.encode_threads);
   workers_.reserve(threads);
   try {
@@ -49,7 +49,8 @@ FrameWriter::~FrameWriter() {
 
 void FrameWriter::submit(std::int64_t frame_number, Image&& image, std::string sidecar_text,
                          std::filesystem::path sidecar_path) {
-  enqueue(Job{frame_number, std::move(image), {}, std::move(sidecar_text), std::move(sidecar_path)});
+  enqueue(
+      Job{frame_number, std::move(image), {}, std::move(sidecar_text), std::move(sidecar_path)});
 }
 
 void FrameWriter::submit_encoded(std::int64_t frame_number,

@@ -30,9 +30,9 @@ namespace papilio::io {
 unsigned default_encode_threads();
 
 struct FrameWriterOptions {
-  bool with_alpha = false;           // PNG colour type, see png_writer.h
-  unsigned encode_threads = 0;       // 0: default_encode_threads()
-  std::size_t queue_capacity = 0;    // images waiting for a worker; 0: 2 x encode_threads
+  bool with_alpha = false;         // PNG colour type, see png_writer.h
+  unsigned encode_threads = 0;     // 0: default_encode_threads()
+  std::size_t queue_capacity = 0;  // images waiting for a worker; 0: 2 x encode_threads
   // Where encoded bytes go; empty means write_file_atomically. Tests put a
   // probe here. Called concurrently from the worker threads.
   std::function<void(const std::filesystem::path&, std::span<const std::uint8_t>)> write_file;
@@ -104,7 +104,7 @@ class FrameWriter {
   std::condition_variable not_full_;
   std::deque<Job> queue_;
   std::size_t max_queued_ = 0;
-  bool stopping_ = false;   // workers exit once the queue is empty
+  bool stopping_ = false;  // workers exit once the queue is empty
   bool cancelled_ = false;
   bool finished_ = false;
   std::exception_ptr error_;  // the first worker error

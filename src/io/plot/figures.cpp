@@ -29,8 +29,8 @@ PlotFigure forces_figure(const std::vector<physics::ForcePoint>& points) {
       // One colour per speed (in the order they come), the downstroke dashed.
       if (std::find(speeds.begin(), speeds.end(), p.vz_m_s) == speeds.end())
         speeds.push_back(p.vz_m_s);
-      const int color = 1 + static_cast<int>(
-                                std::find(speeds.begin(), speeds.end(), p.vz_m_s) - speeds.begin());
+      const int color =
+          1 + static_cast<int>(std::find(speeds.begin(), speeds.end(), p.vz_m_s) - speeds.begin());
       it->second = {{label, {}, {}, style, color}, {label, {}, {}, style, color}};
     }
     it->second.first.x.push_back(physics::rad_to_deg(p.phi_rad));
@@ -39,18 +39,20 @@ PlotFigure forces_figure(const std::vector<physics::ForcePoint>& points) {
     it->second.second.y.push_back(p.fz_n * 1e3);
   }
   PlotPanel fy{"F_y, the lift (paper Fig. 3, top)", "{/Symbol f} [deg]", "F_y [mN]", {}, false};
-  PlotPanel fz{"F_z, the thrust (paper Fig. 3, bottom)", "{/Symbol f} [deg]", "F_z [mN]", {},
-                   false};
+  PlotPanel fz{
+      "F_z, the thrust (paper Fig. 3, bottom)", "{/Symbol f} [deg]", "F_z [mN]", {}, false};
   for (const auto& key : keys) {
     fy.series.push_back(lines[key].first);
     fz.series.push_back(lines[key].second);
   }
   return {"Wing forces at {/Symbol q} = 0 against the tilt {/Symbol f}, both strokes",
-          {fy, fz}, 1000, 800};
+          {fy, fz},
+          1000,
+          800};
 }
 
 PlotFigure trajectory_figure(const std::vector<physics::TrajectorySample>& samples,
-                                 double stroke_period_s) {
+                             double stroke_period_s) {
   PlotSeries flight{"the body centre", {}, {}, PlotStyle::line};
   PlotSeries mean{"averaged over each stroke period", {}, {}, PlotStyle::dashed};
   for (const physics::TrajectorySample& s : samples) {
@@ -86,8 +88,8 @@ PlotFigure planform_figure(const physics::ButterflyParams& butterfly, int sample
   series(physics::chord_function(butterfly),
          "this scene's (" + std::string(physics::wing_shape_name(butterfly.wing_shape)) + ")",
          PlotStyle::line);
-  for (physics::WingShape shape : {physics::WingShape::rectangle, physics::WingShape::widening,
-                                   physics::WingShape::narrowing})
+  for (physics::WingShape shape :
+       {physics::WingShape::rectangle, physics::WingShape::widening, physics::WingShape::narrowing})
     if (shape != butterfly.wing_shape)
       series(physics::chord_function(shape, length_m, butterfly.wing_width_m),
              "the paper's " + std::string(physics::wing_shape_name(shape)), PlotStyle::dashed);
@@ -95,8 +97,8 @@ PlotFigure planform_figure(const physics::ButterflyParams& butterfly, int sample
 }
 
 PlotFigure plan_figure(const plan::PathSpec& path, const plan::ReferencePath& reference,
-                           const std::vector<physics::TrajectorySample>& flown,
-                           double stroke_period_s) {
+                       const std::vector<physics::TrajectorySample>& flown,
+                       double stroke_period_s) {
   PlotSeries curve_top{"the path", {}, {}, PlotStyle::dashed};
   PlotSeries curve_side = curve_top;
   for (const glm::dvec3& p : reference.curve_m) {
@@ -126,13 +128,17 @@ PlotFigure plan_figure(const plan::PathSpec& path, const plan::ReferencePath& re
     bank.x.push_back(s.t_s);
     bank.y.push_back(physics::rad_to_deg(s.forces.stroke.bank_rad));
   }
-  return {"Planned flight",
-          {{"from above (x to the butterfly's left)", "z [m]", "x [m]",
-            {curve_top, flown_top, marks_top}, true},
-           {"from the side", "z [m]", "y [m]", {curve_side, flown_side, marks_side}, false},
-           {"bank over time (left wing down positive)", "t [s]", "{/Symbol b} [deg]", {bank}, false}},
-          1000,
-          1100};
+  return {
+      "Planned flight",
+      {{"from above (x to the butterfly's left)",
+        "z [m]",
+        "x [m]",
+        {curve_top, flown_top, marks_top},
+        true},
+       {"from the side", "z [m]", "y [m]", {curve_side, flown_side, marks_side}, false},
+       {"bank over time (left wing down positive)", "t [s]", "{/Symbol b} [deg]", {bank}, false}},
+      1000,
+      1100};
 }
 
 }  // namespace papilio::io

@@ -18,7 +18,7 @@ PlotFigure forces_figure(const std::vector<physics::ForcePoint>& points);
 
 // Fig. 4: y against z, the flight and its path averaged over each stroke period.
 PlotFigure trajectory_figure(const std::vector<physics::TrajectorySample>& samples,
-                                 double stroke_period_s);
+                             double stroke_period_s);
 
 // c(x_s) of the scene's wing beside the paper's three shapes at its L and W.
 PlotFigure planform_figure(const physics::ButterflyParams& butterfly, int samples = 400);
@@ -26,7 +26,6 @@ PlotFigure planform_figure(const physics::ButterflyParams& butterfly, int sample
 // A planned flight: the path seen from above and from the side, with its
 // waypoints and the flown (beat-averaged) body centre, and the bank over time.
 PlotFigure plan_figure(const plan::PathSpec& path, const plan::ReferencePath& reference,
-                           const std::vector<physics::TrajectorySample>& flown,
-                           double stroke_period_s);
+                       const std::vector<physics::TrajectorySample>& flown, double stroke_period_s);
 
 }  // namespace papilio::io

@@ -81,7 +81,8 @@ void check_plot_path(const std::filesystem::path& out, const std::string& option
     if (static_cast<unsigned char>(c) < 0x20)
       throw InputError(option + ": the file name holds a control character");
   if (!find_program_on_path("gnuplot"))
-    throw InputError(option + " needs gnuplot, and `gnuplot` is not on PATH; install Debian's "
+    throw InputError(option +
+                     " needs gnuplot, and `gnuplot` is not on PATH; install Debian's "
                      "package: apt-get install gnuplot-nox");
 }
 
@@ -114,8 +115,8 @@ std::string gnuplot_script(const PlotFigure& figure, const std::filesystem::path
       const PlotSeries& series = panel.series[drawn[k]];
       g << (k ? ", \\\n     " : "") << quoted(data_file(data_folder, p, drawn[k]).string())
         << " using 1:2 " << style_of(series.style)
-        << (series.color > 0 ? " lc " + std::to_string(series.color) : std::string())
-        << " title " << quoted(series.label);
+        << (series.color > 0 ? " lc " + std::to_string(series.color) : std::string()) << " title "
+        << quoted(series.label);
     }
     g << "\n";
   }
@@ -127,8 +128,9 @@ void write_plot(const PlotFigure& figure, const std::filesystem::path& out) {
   check_plot_path(out, "plot");
   const std::optional<std::filesystem::path> gnuplot = find_program_on_path("gnuplot");
   if (!gnuplot)
-    throw InputError("a plot needs gnuplot, and `gnuplot` is not on PATH; install Debian's "
-                     "package: apt-get install gnuplot-nox");
+    throw InputError(
+        "a plot needs gnuplot, and `gnuplot` is not on PATH; install Debian's "
+        "package: apt-get install gnuplot-nox");
   const StagingFolder work(out);
   // Absolute, so no name in the script starts with '|' or '<' (gnuplot's pipes).
   const std::filesystem::path folder = std::filesystem::absolute(work.path());

@@ -33,7 +33,8 @@ struct ButterflyInstance {
 // render.passes: the layers of an EXR frame (docs/outputs.md).
 struct RenderPasses {
   bool beauty = true, depth = false, motion = false, cryptomatte = false;
-  bool vector = false;  // Blender's 4-channel Vector: motion from the previous frame and to the next
+  bool vector =
+      false;           // Blender's 4-channel Vector: motion from the previous frame and to the next
   bool given = false;  // set in the scene or by --set (only EXR output takes it)
 };
 
@@ -42,22 +43,22 @@ struct RenderConfig {
   int height_px = 720;
   double fps = 60;
   int msaa = 4;
-  double time_scale = 1;          // > 1: slow motion (4 shows the 10 Hz beat at 2.5 Hz)
+  double time_scale = 1;  // > 1: slow motion (4 shows the 10 Hz beat at 2.5 Hz)
   bool transparent = false;
   int motion_blur_samples = 0;    // 0 or 1: off
   double shutter_fraction = 0.5;  // of the frame interval
   double pitch_smoothing_s = 0;   // 0: φ switches sharply, as in the physics
   std::string output = "renders/default/frame_####.png";  // .mp4 .webm .mov: one video
-  int video_crf = 18;             // H.264 / VP9 constant quality (lower: better, larger)
-  bool video_crf_given = false;   // set by the scene or a flag: refused where nothing takes it
+  int video_crf = 18;            // H.264 / VP9 constant quality (lower: better, larger)
+  bool video_crf_given = false;  // set by the scene or a flag: refused where nothing takes it
   RenderPasses passes;
-  bool exr_dwaa = false;          // render.exr_compression: "zip" (lossless) or "dwaa"
+  bool exr_dwaa = false;  // render.exr_compression: "zip" (lossless) or "dwaa"
   bool exr_compression_given = false;
 };
 
 // [model]: which mesh, and which of its nodes the animation drives.
 struct ModelConfig {
-  std::string file;               // empty: the bundled assets/butterfly.glb
+  std::string file;  // empty: the bundled assets/butterfly.glb
   std::string body_node = "body";
   std::string left_wing_node = "wing_left";
   std::string right_wing_node = "wing_right";
@@ -67,8 +68,8 @@ struct SceneConfig {
   physics::FlightParams flight;
   RenderConfig render;
   ModelConfig model;
-  scene::FrameSettings frame;     // [camera] and [environment]
-  std::optional<bool> trail;      // unset: drawn for the side camera only
+  scene::FrameSettings frame;          // [camera] and [environment]
+  std::optional<bool> trail;           // unset: drawn for the side camera only
   std::optional<plan::PathSpec> path;  // [path]: a flight to plan (docs/planner.md)
   // [path] file (and node): a guide, read when the path is planned
   // (io/guide/guide_file.h); relative to source_dir.
@@ -85,7 +86,7 @@ struct SceneConfig {
   double flock_tint_variation = 0.15;
   // [[butterfly_instance]]: butterflies placed one by one (io/scene/scene_instances.h).
   std::vector<ButterflyInstance> instances;
-  std::string source_dir;         // folder of the scene file, for relative paths
+  std::string source_dir;  // folder of the scene file, for relative paths
 };
 
 }  // namespace papilio::io

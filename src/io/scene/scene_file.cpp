@@ -10,8 +10,8 @@
 #include "base/input_error.h"
 #include "base/number_text.h"
 #include "io/file/text_file.h"
-#include "io/scene/scene_keys.h"
 #include "io/scene/scene_instances.h"
+#include "io/scene/scene_keys.h"
 #include "io/scene/scene_path.h"
 
 namespace papilio::io {
@@ -92,8 +92,9 @@ void apply_table(const toml::table& root, std::string_view source, SceneConfig& 
                        nearest_key(section_name) + "'?)");
     // An empty section applies nothing, so a misspelt one would pass unseen.
     if (t->empty() && nearest_key(section_name).rfind(section_name + ".", 0) != 0)
-      throw InputError(toml_location(source, node) + ": unknown section [" + shortened(section_name) +
-                       "] (did you mean '" + nearest_key(section_name) + "'?)");
+      throw InputError(toml_location(source, node) + ": unknown section [" +
+                       shortened(section_name) + "] (did you mean '" + nearest_key(section_name) +
+                       "'?)");
     for (const auto& [key, value] : *t)
       apply_value(section_name + "." + std::string(key.str()), value, source, config);
   }
@@ -175,9 +176,11 @@ void check_above_ground(const SceneConfig& c, std::string_view source) {
   auto check_path = [&](const plan::PathSpec& path, const std::string& table) {
     for (std::size_t k = 0; k < path.waypoints.size(); ++k)
       if (!(path.waypoints[k].position_m.y > ground_m))
-        throw InputError(where + table + " waypoint " + std::to_string(k + 1) + " at y = " +
-                         message_number(path.waypoints[k].position_m.y) + " m is not above the "
-                         "ground (" + ground + "); raise it or lower the ground");
+        throw InputError(where + table + " waypoint " + std::to_string(k + 1) +
+                         " at y = " + message_number(path.waypoints[k].position_m.y) +
+                         " m is not above the "
+                         "ground (" +
+                         ground + "); raise it or lower the ground");
   };
   if (c.path) check_path(*c.path, "[path]");
   if (!c.instances.empty()) {
@@ -199,7 +202,8 @@ void check_above_ground(const SceneConfig& c, std::string_view source) {
     return;
   }
   if (ground_m < 0.0) return;
-  throw InputError(where + ground + " m is not below the butterfly's start at y = 0; the "
+  throw InputError(where + ground +
+                   " m is not below the butterfly's start at y = 0; the "
                    "ground must lie below it");
 }
 

@@ -27,10 +27,10 @@ std::string_view default_scene_toml();
 // One scene key set from the command line by a dedicated flag (`--fps 24`
 // sets render.fps), validated by the key's own rule like any other value.
 struct SceneOverride {
-  std::string key;          // "section.key"
-  std::string value;        // TOML value text (a bare word is a string), or the string itself
-  bool is_string = false;   // take `value` as a string as it is (paths), not as TOML
-  std::string origin;       // how the user gave it, for messages: "--fps 24"
+  std::string key;         // "section.key"
+  std::string value;       // TOML value text (a bare word is a string), or the string itself
+  bool is_string = false;  // take `value` as a string as it is (paths), not as TOML
+  std::string origin;      // how the user gave it, for messages: "--fps 24"
 };
 
 // Builds the scene: defaults, then the file (if any), then the `--set

@@ -15,20 +15,26 @@ struct Section {
 
 // What each table sets, in the order a scene usually gives them.
 constexpr Section kSections[] = {
-    {"air", "The air the butterfly flies in: MODEL.md's density, drag and gravity, and moving "
-            "air ([wind.md](wind.md))."},
-    {"butterfly", "The body and wings: MODEL.md's table; `wing_shape = \"mesh\"` measures the "
-                  "model's own wings ([cameras-and-look.md](cameras-and-look.md#your-own-wings))."},
+    {"air",
+     "The air the butterfly flies in: MODEL.md's density, drag and gravity, and moving "
+     "air ([wind.md](wind.md))."},
+    {"butterfly",
+     "The body and wings: MODEL.md's table; `wing_shape = \"mesh\"` measures the "
+     "model's own wings ([cameras-and-look.md](cameras-and-look.md#your-own-wings))."},
     {"stroke", "The wing beat and the body's tilt per half-stroke (MODEL.md)."},
     {"simulation", "The run: its length and the RK4 step (MODEL.md §6)."},
-    {"render", "Frames: size, rate, antialiasing, motion blur, exposure and the output "
-               "([outputs.md](outputs.md), [cameras-and-look.md](cameras-and-look.md))."},
-    {"camera", "Where the camera is and what it frames "
-               "([cameras-and-look.md](cameras-and-look.md#cameras))."},
-    {"environment", "The world drawn round the butterfly "
-                    "([cameras-and-look.md](cameras-and-look.md#environment))."},
-    {"model", "The butterfly mesh and which of its nodes the animation drives "
-              "([cameras-and-look.md](cameras-and-look.md#your-own-butterfly))."},
+    {"render",
+     "Frames: size, rate, antialiasing, motion blur, exposure and the output "
+     "([outputs.md](outputs.md), [cameras-and-look.md](cameras-and-look.md))."},
+    {"camera",
+     "Where the camera is and what it frames "
+     "([cameras-and-look.md](cameras-and-look.md#cameras))."},
+    {"environment",
+     "The world drawn round the butterfly "
+     "([cameras-and-look.md](cameras-and-look.md#environment))."},
+    {"model",
+     "The butterfly mesh and which of its nodes the animation drives "
+     "([cameras-and-look.md](cameras-and-look.md#your-own-butterfly))."},
     {"path", "Where to fly ([planner.md](planner.md))."},
     {"flock", "Many butterflies ([flocks.md](flocks.md))."},
 };
@@ -89,8 +95,7 @@ std::string scene_key_markdown() {
   for (const std::string& section : section_order()) {
     std::string rows;
     for (const SceneKey& k : scene_key_table())
-      if (section_of(k.name) == section)
-        rows += "| `" + k.name + "` | " + cell(k.allowed) + " |\n";
+      if (section_of(k.name) == section) rows += "| `" + k.name + "` | " + cell(k.allowed) + " |\n";
     if (rows.empty()) continue;
     out += "\n## [" + section + "]\n\n";
     if (const std::string_view a = about(section); !a.empty()) out += std::string(a) + "\n\n";

@@ -64,8 +64,7 @@ constexpr double kMaxCoordinateM = 1e5;
 
 SceneKey vec3_key(std::string name, std::string allowed, std::function<bool(glm::dvec3)> ok,
                   std::function<void(SceneConfig&, glm::dvec3)> set) {
-  return {std::move(name), std::move(allowed),
-          [ok, set](const toml::node& n, SceneConfig& c) {
+  return {std::move(name), std::move(allowed), [ok, set](const toml::node& n, SceneConfig& c) {
             const toml::array* a = n.as_array();
             if (!a || a->size() != 3) return false;
             glm::dvec3 v;
@@ -87,29 +86,30 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       int_key("render.width_px", 1, 16384, [](SceneConfig& c, int v) { c.render.width_px = v; }));
   k.push_back(
       int_key("render.height_px", 1, 16384, [](SceneConfig& c, int v) { c.render.height_px = v; }));
-  k.push_back(number_key("render.fps", "a number in [0.001, 10000]",
-                         [](double v) { return v >= 0.001 && v <= 10000; },
-                         [](SceneConfig& c, double v) { c.render.fps = v; }));
+  k.push_back(number_key(
+      "render.fps", "a number in [0.001, 10000]", [](double v) { return v >= 0.001 && v <= 10000; },
+      [](SceneConfig& c, double v) { c.render.fps = v; }));
   k.push_back(int_key("render.msaa", 0, 32, [](SceneConfig& c, int v) { c.render.msaa = v; }));
   // H.264's scale is 0..51, VP9's 0..63; the video writer checks the codec's own.
-  k.push_back(
-      int_key("render.video_crf", 0, 63, [](SceneConfig& c, int v) {
-        c.render.video_crf = v;
-        c.render.video_crf_given = true;
-      }));
-  k.push_back(number_key("render.time_scale", "a number in [0.001, 1000]",
-                         [](double v) { return v >= 0.001 && v <= 1000; },
-                         [](SceneConfig& c, double v) { c.render.time_scale = v; }));
+  k.push_back(int_key("render.video_crf", 0, 63, [](SceneConfig& c, int v) {
+    c.render.video_crf = v;
+    c.render.video_crf_given = true;
+  }));
+  k.push_back(number_key(
+      "render.time_scale", "a number in [0.001, 1000]",
+      [](double v) { return v >= 0.001 && v <= 1000; },
+      [](SceneConfig& c, double v) { c.render.time_scale = v; }));
   k.push_back(
       bool_key("render.transparent", [](SceneConfig& c, bool v) { c.render.transparent = v; }));
   k.push_back(int_key("render.motion_blur_samples", 0, 64,
                       [](SceneConfig& c, int v) { c.render.motion_blur_samples = v; }));
-  k.push_back(number_key("render.shutter_fraction", "a number in (0, 1]",
-                         [](double v) { return v > 0 && v <= 1; },
-                         [](SceneConfig& c, double v) { c.render.shutter_fraction = v; }));
-  k.push_back(number_key("render.pitch_smoothing_s", "a number >= 0 (0: sharp, as the physics)",
-                         [](double v) { return v >= 0; },
-                         [](SceneConfig& c, double v) { c.render.pitch_smoothing_s = v; }));
+  k.push_back(number_key(
+      "render.shutter_fraction", "a number in (0, 1]", [](double v) { return v > 0 && v <= 1; },
+      [](SceneConfig& c, double v) { c.render.shutter_fraction = v; }));
+  k.push_back(number_key(
+      "render.pitch_smoothing_s", "a number >= 0 (0: sharp, as the physics)",
+      [](double v) { return v >= 0; },
+      [](SceneConfig& c, double v) { c.render.pitch_smoothing_s = v; }));
   k.push_back(string_key("render.output",
                          "an output path pattern, e.g. \"renders/x/frame_####.png\"",
                          [](SceneConfig& c, const std::string& v) {
@@ -124,20 +124,21 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                            if (m) c.frame.camera.mode = *m;
                            return m.has_value();
                          }));
-  k.push_back(number_key("camera.vertical_fov_deg", "a number in (0, 179]",
-                         [](double v) { return v > 0 && v <= 179; },
-                         [](SceneConfig& c, double v) { c.frame.camera.vertical_fov_deg = v; }));
+  k.push_back(number_key(
+      "camera.vertical_fov_deg", "a number in (0, 179]", [](double v) { return v > 0 && v <= 179; },
+      [](SceneConfig& c, double v) { c.frame.camera.vertical_fov_deg = v; }));
   // lookAt needs the camera off the vertical through its target.
   k.push_back(vec3_key(
       "camera.follow_offset_m",
       "an array [x, y, z] of numbers within +-1e5 m, at least 1 mm off the vertical",
       [](glm::dvec3 v) { return std::hypot(v.x, v.z) >= 1e-3; },
       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.follow_offset_m = v; }));
-  k.push_back(number_key("camera.follow_lag_s", "a number >= 0", [](double v) { return v >= 0; },
-                         [](SceneConfig& c, double v) { c.frame.camera.follow_lag_s = v; }));
-  k.push_back(number_key("camera.side_distance_m", "a number in (0, 1e4]",
-                         [](double v) { return v > 0 && v <= 1e4; },
-                         [](SceneConfig& c, double v) { c.frame.camera.side_distance_m = v; }));
+  k.push_back(number_key(
+      "camera.follow_lag_s", "a number >= 0", [](double v) { return v >= 0; },
+      [](SceneConfig& c, double v) { c.frame.camera.follow_lag_s = v; }));
+  k.push_back(number_key(
+      "camera.side_distance_m", "a number in (0, 1e4]", [](double v) { return v > 0 && v <= 1e4; },
+      [](SceneConfig& c, double v) { c.frame.camera.side_distance_m = v; }));
   k.push_back(number_key(
       "camera.follow_screen_fraction",
       "a number in [0, 1] (the wingspan's share of the frame width; 0: follow_offset_m's length)",
@@ -194,47 +195,49 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "camera.orbit_elevation_deg", "a number in [-80, 80]",
       [](double v) { return v >= -80 && v <= 80; },
       [](SceneConfig& c, double v) { c.frame.camera.orbit_elevation_deg = v; }));
-  k.push_back(vec3_key("camera.fixed_position_m", "an array [x, y, z] of numbers within +-1e5 m",
-                       [](glm::dvec3) { return true; },
-                       [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.fixed_position_m = v; }));
+  k.push_back(vec3_key(
+      "camera.fixed_position_m", "an array [x, y, z] of numbers within +-1e5 m",
+      [](glm::dvec3) { return true; },
+      [](SceneConfig& c, glm::dvec3 v) { c.frame.camera.fixed_position_m = v; }));
   k.push_back(bool_key("camera.trail", [](SceneConfig& c, bool v) { c.trail = v; }));
-  k.push_back(number_key("camera.trail_length_s", "a number in (0, 1e4]",
-                         [](double v) { return v > 0 && v <= 1e4; },
-                         [](SceneConfig& c, double v) { c.frame.trail_length_s = v; }));
+  k.push_back(number_key(
+      "camera.trail_length_s", "a number in (0, 1e4]", [](double v) { return v > 0 && v <= 1e4; },
+      [](SceneConfig& c, double v) { c.frame.trail_length_s = v; }));
   // [environment]
-  k.push_back(number_key("environment.ground_height_m", "a number in [-1e4, 1e4] (metres)",
-                         [](double v) { return std::abs(v) <= 1e4; },
-                         [](SceneConfig& c, double v) {
-                           c.frame.environment.ground_height_m = static_cast<float>(v);
-                         }));
+  k.push_back(number_key(
+      "environment.ground_height_m", "a number in [-1e4, 1e4] (metres)",
+      [](double v) { return std::abs(v) <= 1e4; },
+      [](SceneConfig& c, double v) {
+        c.frame.environment.ground_height_m = static_cast<float>(v);
+      }));
   k.push_back(number_key(
       "environment.ground_tile_m", "a number in [0.001, 1e4]",
       [](double v) { return v >= 1e-3 && v <= 1e4; },
       [](SceneConfig& c, double v) { c.frame.environment.ground_tile_m = static_cast<float>(v); }));
   k.push_back({"render.passes",
-                "a list of 1 to 5 distinct names from \"beauty\", \"depth\", \"motion\", "
-                "\"vector\", \"cryptomatte\"",
-                [](const toml::node& n, SceneConfig& c) {
-                  const toml::array* a = n.as_array();
-                  if (!a || a->empty() || a->size() > 5) return false;
-                  RenderPasses p;
-                  p.beauty = false;
-                  p.given = true;
-                  for (const toml::node& item : *a) {
-                    const auto name = item.value_exact<std::string>();
-                    if (!name) return false;
-                    bool* flag = *name == "beauty"        ? &p.beauty
-                                 : *name == "depth"       ? &p.depth
-                                 : *name == "motion"      ? &p.motion
-                                 : *name == "vector"      ? &p.vector
-                                 : *name == "cryptomatte" ? &p.cryptomatte
-                                                          : nullptr;
-                    if (flag == nullptr || *flag) return false;  // unknown, or twice
-                    *flag = true;
-                  }
-                  c.render.passes = p;
-                  return true;
-                }});
+               "a list of 1 to 5 distinct names from \"beauty\", \"depth\", \"motion\", "
+               "\"vector\", \"cryptomatte\"",
+               [](const toml::node& n, SceneConfig& c) {
+                 const toml::array* a = n.as_array();
+                 if (!a || a->empty() || a->size() > 5) return false;
+                 RenderPasses p;
+                 p.beauty = false;
+                 p.given = true;
+                 for (const toml::node& item : *a) {
+                   const auto name = item.value_exact<std::string>();
+                   if (!name) return false;
+                   bool* flag = *name == "beauty"        ? &p.beauty
+                                : *name == "depth"       ? &p.depth
+                                : *name == "motion"      ? &p.motion
+                                : *name == "vector"      ? &p.vector
+                                : *name == "cryptomatte" ? &p.cryptomatte
+                                                         : nullptr;
+                   if (flag == nullptr || *flag) return false;  // unknown, or twice
+                   *flag = true;
+                 }
+                 c.render.passes = p;
+                 return true;
+               }});
   k.push_back(string_key("render.exr_compression",
                          "\"zip\" (lossless) or \"dwaa\" (lossy beauty, lossless data)",
                          [](SceneConfig& c, const std::string& v) {
@@ -270,12 +273,10 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
   }));
   k.push_back(bool_key("environment.shadows",
                        [](SceneConfig& c, bool v) { c.frame.environment.shadows = v; }));
-  k.push_back(vec3_key("environment.sun_direction",
-                       "an array [x, y, z] within +-1e5, not all 0 (towards the sun)",
-                       [](glm::dvec3 v) { return glm::length(v) > 1e-9; },
-                       [](SceneConfig& c, glm::dvec3 v) {
-    c.frame.sun.direction_to_sun = glm::vec3(v);
-  }));
+  k.push_back(vec3_key(
+      "environment.sun_direction", "an array [x, y, z] within +-1e5, not all 0 (towards the sun)",
+      [](glm::dvec3 v) { return glm::length(v) > 1e-9; },
+      [](SceneConfig& c, glm::dvec3 v) { c.frame.sun.direction_to_sun = glm::vec3(v); }));
   k.push_back(number_key(
       "environment.sun_intensity", "a number in [0, 1000]",
       [](double v) { return v >= 0 && v <= 1000; },
@@ -344,9 +345,8 @@ SceneKey range_key(std::string name, std::string allowed, double min, double max
 void add_flock_keys(std::vector<SceneKey>& k) {
   k.push_back(int_key("flock.count", 0, physics::kMaxFlockCount,
                       [](SceneConfig& c, int v) { c.flock.count = v; }));
-  k.push_back(int_key("flock.seed", 0, 2147483647, [](SceneConfig& c, int v) {
-    c.flock.seed = static_cast<std::uint64_t>(v);
-  }));
+  k.push_back(int_key("flock.seed", 0, 2147483647,
+                      [](SceneConfig& c, int v) { c.flock.seed = static_cast<std::uint64_t>(v); }));
   k.push_back(range_key("flock.size_range", "[lo, hi] with 0.2 <= lo <= hi <= 5 (scale factors)",
                         0.2, 5.0, [](SceneConfig& c, double lo, double hi) {
                           c.flock.size_min = lo;
@@ -362,21 +362,24 @@ void add_flock_keys(std::vector<SceneKey>& k) {
                           c.flock.phase_min = lo;
                           c.flock.phase_max = hi;
                         }));
-  k.push_back(vec3_key("flock.scatter_m", "an array [x, y, z] of numbers in [0, 1e4] (m)",
-                       [](glm::dvec3 v) { return v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x <= 1e4 &&
-                                                 v.y <= 1e4 && v.z <= 1e4; },
-                       [](SceneConfig& c, glm::dvec3 v) {
-                         c.flock.scatter_x_m = v.x;
-                         c.flock.scatter_y_m = v.y;
-                         c.flock.scatter_z_m = v.z;
-                       }));
-  k.push_back(number_key("flock.separation_m",
-                         "a number in [0, 100] (m; 0: members may pass through each other)",
-                         [](double v) { return v >= 0 && v <= 100; },
-                         [](SceneConfig& c, double v) { c.flock.separation_m = v; }));
-  k.push_back(number_key("flock.tint_variation", "a number in [0, 0.5] (0: every member alike)",
-                         [](double v) { return v >= 0 && v <= 0.5; },
-                         [](SceneConfig& c, double v) { c.flock_tint_variation = v; }));
+  k.push_back(vec3_key(
+      "flock.scatter_m", "an array [x, y, z] of numbers in [0, 1e4] (m)",
+      [](glm::dvec3 v) {
+        return v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x <= 1e4 && v.y <= 1e4 && v.z <= 1e4;
+      },
+      [](SceneConfig& c, glm::dvec3 v) {
+        c.flock.scatter_x_m = v.x;
+        c.flock.scatter_y_m = v.y;
+        c.flock.scatter_z_m = v.z;
+      }));
+  k.push_back(number_key(
+      "flock.separation_m", "a number in [0, 100] (m; 0: members may pass through each other)",
+      [](double v) { return v >= 0 && v <= 100; },
+      [](SceneConfig& c, double v) { c.flock.separation_m = v; }));
+  k.push_back(number_key(
+      "flock.tint_variation", "a number in [0, 0.5] (0: every member alike)",
+      [](double v) { return v >= 0 && v <= 0.5; },
+      [](SceneConfig& c, double v) { c.flock_tint_variation = v; }));
 }
 
 // The air's motion (MODEL.md §8 "Wind", physics/wind.h).
@@ -420,16 +423,18 @@ void add_wind_keys(std::vector<SceneKey>& k) {
     change(w.turbulence_params);
     w.turbulence = physics::make_turbulence(w.turbulence_params);
   };
-  k.push_back(number_key("air.turbulence_m_s", "a number in [0, 20] (m/s, RMS per axis)",
-                         [](double v) { return v >= 0 && v <= 20; },
-                         [turbulence](SceneConfig& c, double v) {
-                           turbulence(c, [v](physics::TurbulenceParams& p) { p.intensity_m_s = v; });
-                         }));
-  k.push_back(number_key("air.turbulence_scale_m", "a number in [0.001, 1e4] (m)",
-                         [](double v) { return v >= 1e-3 && v <= 1e4; },
-                         [turbulence](SceneConfig& c, double v) {
-                           turbulence(c, [v](physics::TurbulenceParams& p) { p.length_scale_m = v; });
-                         }));
+  k.push_back(number_key(
+      "air.turbulence_m_s", "a number in [0, 20] (m/s, RMS per axis)",
+      [](double v) { return v >= 0 && v <= 20; },
+      [turbulence](SceneConfig& c, double v) {
+        turbulence(c, [v](physics::TurbulenceParams& p) { p.intensity_m_s = v; });
+      }));
+  k.push_back(number_key(
+      "air.turbulence_scale_m", "a number in [0.001, 1e4] (m)",
+      [](double v) { return v >= 1e-3 && v <= 1e4; },
+      [turbulence](SceneConfig& c, double v) {
+        turbulence(c, [v](physics::TurbulenceParams& p) { p.length_scale_m = v; });
+      }));
   k.push_back(int_key("air.turbulence_seed", 0, 2147483647, [turbulence](SceneConfig& c, int v) {
     turbulence(c, [v](physics::TurbulenceParams& p) { p.seed = static_cast<std::uint64_t>(v); });
   }));

@@ -100,8 +100,8 @@ plan::PathSpec read_waypoint_path(const toml::table& section, const std::string&
     }
   }
   if (path.waypoints.empty())
-    throw InputError(toml_location(source, section) + ": [" + table +
-                     "] needs at least one [[" + table + ".waypoint]]");
+    throw InputError(toml_location(source, section) + ": [" + table + "] needs at least one [[" +
+                     table + ".waypoint]]");
   return path;
 }
 

@@ -81,8 +81,7 @@ struct VideoWriter::Encoder {
   // folder removed under the render), named with libav's cause: exit 1,
   // not an internal error.
   [[noreturn]] void fail(const std::string& what, int code) const {
-    throw EnvironmentError("writing " + target.string() + ": " + what + ": " +
-                           av_error_text(code));
+    throw EnvironmentError("writing " + target.string() + ": " + what + ": " + av_error_text(code));
   }
 
   void open() {
@@ -163,8 +162,7 @@ struct VideoWriter::Encoder {
     if (scaler == nullptr) throw std::runtime_error("swscale has no RGBA to YUV conversion");
     const int full_range = 1, studio_range = 0;
     sws_setColorspaceDetails(scaler, sws_getCoefficients(SWS_CS_DEFAULT), full_range,
-                             sws_getCoefficients(SWS_CS_ITU709), studio_range, 0, 1 << 16,
-                             1 << 16);
+                             sws_getCoefficients(SWS_CS_ITU709), studio_range, 0, 1 << 16, 1 << 16);
 
     r = avio_open(&muxer->pb, temp_path.c_str(), AVIO_FLAG_WRITE);
     if (r < 0) fail("creating " + temp_path.string(), r);

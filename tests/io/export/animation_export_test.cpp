@@ -4,8 +4,8 @@
 // whose body sits under a moved, turned parent.
 #include "io/export/animation_export.h"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/pose_transforms.h"
 
@@ -14,13 +14,15 @@ namespace {
 
 scene::Model nested_model() {
   scene::Model m;
-  m.nodes.push_back({"root", -1,
+  m.nodes.push_back({"root",
+                     -1,
                      glm::mat4(glm::translate(glm::dmat4(1.0), glm::dvec3(0.3, -0.2, 1.0)) *
                                glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0, 1, 0))),
                      {}});
   m.nodes.push_back(
       {"body", 0, glm::mat4(glm::translate(glm::dmat4(1.0), glm::dvec3(0.01, 0.02, -0.03))), {}});
-  m.nodes.push_back({"wing_left", 1,
+  m.nodes.push_back({"wing_left",
+                     1,
                      glm::mat4(glm::translate(glm::dmat4(1.0), glm::dvec3(0.002, 0.001, 0.0012)) *
                                glm::rotate(glm::dmat4(1.0), 0.1, glm::dvec3(0, 0, 1))),
                      {}});

@@ -1,7 +1,7 @@
 #include "io/export/chan_writer.h"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "base/input_error.h"
 

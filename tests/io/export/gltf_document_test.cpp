@@ -24,8 +24,9 @@ fs::path scratch(const std::string& name) {
 }
 
 void write(const fs::path& p, const std::vector<std::uint8_t>& bytes) {
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                           static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 TEST(GltfDocument, AGlbRoundTripsWithItsBinaryChunkAndAligned) {

@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("papilio_child_" + name + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("papilio_child_" + name + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -55,10 +56,10 @@ TEST(ChildProcess, AStopEndsTheChildAndWhatItStartedWithinASecond) {
     request_stop(SIGTERM);
   });
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_THROW(run_program({"/bin/sh", "-c", "sleep 30 & echo $! > " + (dir / "pid").string() +
-                                                 "; wait"},
-                           dir / "log"),
-               Interrupted);
+  EXPECT_THROW(
+      run_program({"/bin/sh", "-c", "sleep 30 & echo $! > " + (dir / "pid").string() + "; wait"},
+                  dir / "log"),
+      Interrupted);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stopper.join();

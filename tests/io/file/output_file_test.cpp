@@ -44,8 +44,7 @@ TEST_F(OutputFile, AFolderOfTheNameOrAFileOnTheWayIsNamed) {
       input_error_of([&] { check_output_file(dir_ / "file" / "sub" / "a.csv", "--out"); });
   std::string quoted(1, '"');  // appended: GCC 12 -O3 flags "\"" + text (-Wrestrict)
   quoted.append((dir_ / "file").string()).append("\" is a file, not a folder");
-  EXPECT_NE(file.find(quoted), std::string::npos)
-      << file;
+  EXPECT_NE(file.find(quoted), std::string::npos) << file;
 }
 
 TEST_F(OutputFile, AnOutputSetAppearsWholeOnCommit) {

@@ -23,8 +23,9 @@ TEST(OutputFormat, TheExtensionPicksAFormatOfTheKindsACommandWrites) {
 }
 
 TEST(OutputFormat, AnotherExtensionIsRefusedListingWhatTheCommandTakes) {
-  EXPECT_EQ(input_error_of([] { output_format_for("f_####.jpg", kFrames | kVideo, "render.output"); }),
-            "render.output 'f_####.jpg': the extension must be .png, .exr, .mp4, .webm or .mov");
+  EXPECT_EQ(
+      input_error_of([] { output_format_for("f_####.jpg", kFrames | kVideo, "render.output"); }),
+      "render.output 'f_####.jpg': the extension must be .png, .exr, .mp4, .webm or .mov");
   EXPECT_EQ(input_error_of([] { output_format_for("t", kTrajectory, "trajectory file"); }),
             "trajectory file 't': the extension must be .csv or .json");
   EXPECT_EQ(output_format_names(kAnimation), "glb, gltf, fbx or chan");

@@ -206,8 +206,7 @@ TEST_F(FrameWriterTest, WorkerErrorIsRethrownOnTheNextSubmit) {
 }
 
 TEST_F(FrameWriterTest, MissingOutputFolderSurfacesAsInputError) {
-  FrameWriter writer(FramePattern((dir_ / "gone" / "f_##.png").string()),
-                     one_thread());
+  FrameWriter writer(FramePattern((dir_ / "gone" / "f_##.png").string()), one_thread());
   writer.submit(0, frame_image(0));
   EXPECT_THROW(writer.finish(), InputError);
 }
@@ -227,9 +226,9 @@ TEST_F(FrameWriterTest, CancelDropsQueuedFramesAndUnblocksTheSubmitter) {
     for (int f = 0; f < 10; ++f) writer.submit(f, frame_image(f));
   });
   ASSERT_TRUE(eventually([&] { return gate.entered_count() == 1 && writer.queued() == 2; }));
-  writer.cancel();   // the producer, blocked on a full queue, must wake up
+  writer.cancel();  // the producer, blocked on a full queue, must wake up
   producer.join();
-  gate.release();    // the frame in flight completes
+  gate.release();  // the frame in flight completes
   writer.finish();
   EXPECT_EQ(writer.frames_written(), 1);
   EXPECT_EQ(written.load(), 1);

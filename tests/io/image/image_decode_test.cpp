@@ -35,8 +35,8 @@ TEST_F(ImageDecode, WhatTheEncoderWritesReadsBackToTheSamePixels) {
   for (int i = 0; i < 3 * 2 * 4; ++i) image.rgba.push_back(static_cast<std::uint8_t>(i * 10));
   for (const int level : {kFrameDeflateLevel, kTextureDeflateLevel}) {
     const std::vector<std::uint8_t> png = encode_png(image, /*with_alpha=*/true, level);
-    std::ofstream(dir_ / "t.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()),
-                                                          static_cast<std::streamsize>(png.size()));
+    std::ofstream(dir_ / "t.png", std::ios::binary)
+        .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     const Image back = read_image_file(dir_ / "t.png");
     EXPECT_EQ(back.width, 3);
     EXPECT_EQ(back.height, 2);

@@ -55,8 +55,8 @@ struct Decoded {
 
 Decoded decode(const std::vector<std::uint8_t>& png) {
   Decoded d;
-  unsigned char* pixels = stbi_load_from_memory(png.data(), int(png.size()), &d.width, &d.height,
-                                                &d.channels, 0);
+  unsigned char* pixels =
+      stbi_load_from_memory(png.data(), int(png.size()), &d.width, &d.height, &d.channels, 0);
   if (pixels == nullptr) throw std::runtime_error(std::string("decode: ") + stbi_failure_reason());
   d.pixels.assign(pixels, pixels + std::size_t(d.width) * d.height * d.channels);
   stbi_image_free(pixels);

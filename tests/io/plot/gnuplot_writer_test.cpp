@@ -18,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("papilio_plot_" + name + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("papilio_plot_" + name + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -44,7 +45,8 @@ PlotFigure sine_figure() {
     c.y.push_back(std::cos(i * 0.1));
   }
   a.series = {s, c};
-  PlotPanel b{"points", "x [m]", "z [m]", {{"marks", {0, 1, 2}, {0, 1, 0}, PlotStyle::points}}, true};
+  PlotPanel b{
+      "points", "x [m]", "z [m]", {{"marks", {0, 1, 2}, {0, 1, 0}, PlotStyle::points}}, true};
   f.panels = {a, b};
   return f;
 }

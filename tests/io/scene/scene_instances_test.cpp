@@ -49,8 +49,8 @@ TEST(SceneInstances, BadTablesNameTheTableKeyAndWhatIsAllowed) {
   EXPECT_NE(error_of("[[butterfly_instance]]\nmass = 1\n")
                 .find("unknown key 'butterfly_instance[1].mass' (an instance has name,"),
             std::string::npos);
-  for (const char* bad : {"a b", "-x", "camera", "render_camera", "flight",
-                          "a_name_of_thirty-three_bytes_xyz1"})
+  for (const char* bad :
+       {"a b", "-x", "camera", "render_camera", "flight", "a_name_of_thirty-three_bytes_xyz1"})
     EXPECT_NE(error_of("[[butterfly_instance]]\nname = \"" + std::string(bad) + "\"\n")
                   .find("must be 1 to 32 letters, digits, '_' or '-', starting with"),
               std::string::npos)
@@ -64,8 +64,9 @@ TEST(SceneInstances, BadTablesNameTheTableKeyAndWhatIsAllowed) {
                 .find("butterfly_instance[2] is named 'Lead' as an earlier one ('lead'); names "
                       "are unique, ignoring case"),
             std::string::npos);
-  EXPECT_NE(error_of("butterfly_instance = 3\n").find("must be tables, written [[butterfly_instance]]"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("butterfly_instance = 3\n").find("must be tables, written [[butterfly_instance]]"),
+      std::string::npos);
   EXPECT_NE(error_of("[[butterfly_instance]]\nstart_m = [0, 1e300, 0]\n").find("[-10000, 10000]"),
             std::string::npos);
   EXPECT_NE(error_of("[[butterfly_instance]]\nfrequency_hz = 0\n").find("[0.1, 1000]"),
@@ -118,8 +119,7 @@ TEST(SceneInstances, BadPathsNameTheKey) {
                      "position_m = [0, 0, 1e9]\n")
                 .find("key 'butterfly_instance[1].path.waypoint[1].position_m' must be a number"),
             std::string::npos);
-  EXPECT_NE(error_of("[flock]\nseparation_m = -1\n").find("flock.separation_m"),
-            std::string::npos);
+  EXPECT_NE(error_of("[flock]\nseparation_m = -1\n").find("flock.separation_m"), std::string::npos);
 }
 
 // "Silent nonsense" the probe found: butterflies that start, or are sent, under the ground.

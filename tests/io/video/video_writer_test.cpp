@@ -50,8 +50,7 @@ Image test_frame(int w, int h, int k) {
   return image;
 }
 
-fs::path write_clip(const std::string& name, bool transparent, int frames, int w = 96,
-                    int h = 64) {
+fs::path write_clip(const std::string& name, bool transparent, int frames, int w = 96, int h = 64) {
   const fs::path dir = testing::fresh_folder("video", name);
   const fs::path target = dir / name;
   const auto format = video_format_for(target, transparent);
@@ -102,7 +101,8 @@ TEST(VideoWriter, EachFormatPlaysBackItsFramesAtItsRate) {
     EXPECT_NEAR(v.duration_s, 0.5, 1e-3);
     ASSERT_EQ(v.frames.size(), 12u);
     for (int k : {0, 6, 11}) {
-      const double psnr = testing::psnr_rgb(v.frames[static_cast<std::size_t>(k)], test_frame(96, 64, k));
+      const double psnr =
+          testing::psnr_rgb(v.frames[static_cast<std::size_t>(k)], test_frame(96, 64, k));
       EXPECT_GT(psnr, 35.0) << "frame " << k;
     }
   }
@@ -214,9 +214,8 @@ TEST(VideoWriter, RefusesWhatTheFormatCannotCarry) {
   VideoWriterOptions odd;
   odd.width_px = 97;
   odd.height_px = 64;
-  const std::string msg = testing::input_error_of([&] {
-    check_video_options(*video_format_for("c.mp4", false), odd, "c.mp4");
-  });
+  const std::string msg = testing::input_error_of(
+      [&] { check_video_options(*video_format_for("c.mp4", false), odd, "c.mp4"); });
   EXPECT_NE(msg.find("97x64"), std::string::npos) << msg;
   EXPECT_NE(msg.find("even"), std::string::npos) << msg;
   EXPECT_NO_THROW(check_video_options(*video_format_for("c.mov", false), odd, "c.mov"));
