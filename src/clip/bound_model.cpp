@@ -4,6 +4,7 @@
 
 #include "base/input_error.h"
 #include "io/model/model_binding.h"
+#include "io/model/model_formats.h"
 #include "io/model/model_import.h"
 #include "scene/model_merge.h"
 
@@ -50,6 +51,8 @@ BoundModel load_bound_model(const io::SceneConfig& scene) {
   for (const io::ButterflyInstance& instance : scene.instances) {
     if (instance.model_file.empty()) continue;
     const std::filesystem::path file = instance_model_path(scene, instance);
+    io::check_model_extension(file, "butterfly_instance '" + instance.name + "' model_file",
+                              io::kDccExtensions);
     if (b.own_binding(file)) continue;
     if (file == scene_file) {  // the scene's own model, named again
       b.own_models.push_back({file, b.binding});

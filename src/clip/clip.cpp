@@ -5,7 +5,7 @@
 
 #include "base/input_error.h"
 #include "clip/cast.h"
-#include "io/export/camera_file.h"
+#include "io/model/camera_import.h"
 #include "io/scene/scene_file.h"
 #include "scene/camera_rig.h"
 #include "scene/model_span.h"

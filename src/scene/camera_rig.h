@@ -27,7 +27,7 @@ namespace papilio::scene {
 
 enum class CameraMode { follow, side, fixed, static_, orbit, file };
 
-// One key of a camera read from a DCC file (io/export/camera_file.h).
+// One key of a camera read from a DCC file (io/model/camera_import.h).
 struct CameraKey {
   double t_s = 0;                   // physics time (the clip's key time / time scale)
   glm::dmat4 camera_to_world{1.0};  // looks down its local -Z, +Y up

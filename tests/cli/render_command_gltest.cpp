@@ -61,7 +61,8 @@ TEST(InfoCommandGLTest, AFailedContextNamesBackendRequestAndMesasAnswer) {
                                 "/papilio info --gl osmesa");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("osmesa: OSMesaCreateContextAttribs(RGBA, core profile, GL 3.3)"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
   r = run_command("MESA_GL_VERSION_OVERRIDE=2.1 " + std::string(PAPILIO_BINARY_DIR) +
                   "/papilio info --gl egl");
   EXPECT_EQ(r.exit_code, 1);
@@ -184,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadRender{"--frames 0-99999 --output {}/f_#.png", "outside the clip"},
         BadRender{"--frames 0 --set model.file=" PAPILIO_SOURCE_DIR
                   "/README.md --output {}/f_#.png",
-                  "cannot be read by assimp"},
+                  "a model file is .glb"},
         BadRender{"--frames 0 --set model.body_node=Torso --output {}/f_#.png",
                   "has no node 'Torso'"},
         BadRender{"--fps 0 --output {}/f_#.png", "--fps"},

@@ -15,8 +15,10 @@
 #include "io/file/csv_table.h"
 #include "io/file/text_file.h"
 #include "io/file/timed_rows.h"
+#include "io/model/model_formats.h"
 #include "io/model/model_import.h"
 #include "io/model/node_animation.h"
+#include "io/model/scene_import.h"
 
 namespace papilio::io {
 namespace {
@@ -35,7 +37,7 @@ constexpr TimedRowsFormat kGuideFormat{
 };
 
 // What read_guide takes, by extension.
-constexpr std::array<std::string_view, 3> kModelExtensions = {".glb", ".gltf", ".fbx"};
+
 constexpr std::string_view kGuideFormats =
     ".csv (columns t,x,y,z), or .glb, .gltf or .fbx (a node's animated translation)";
 
@@ -59,12 +61,10 @@ std::vector<plan::GuideKey> read_guide_csv(const std::filesystem::path& file) {
 
 std::vector<plan::GuideKey> read_guide_node(const std::filesystem::path& file,
                                             const std::string& node_name) {
+  check_model_extension(file, "guide file", kDccExtensions);
   check_model_file(file, "guide file");
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
-  if (scene == nullptr || scene->mRootNode == nullptr)
-    throw InputError("guide file " + file.string() + " cannot be read by assimp: " +
-                     importer.GetErrorString() + " (expected .glb, .gltf or .fbx)");
+  // Where a stop request can abandon it: a hostile file may hang assimp.
+  const ImportedScene scene = import_scene(file, aiProcess_ValidateDataStructure, "guide file");
   const std::string where = guide_location(file, node_name);
   // The animated nodes, to name them when the asked one is missing or still.
   std::string animated;
@@ -98,6 +98,8 @@ std::vector<plan::GuideKey> read_guide_node(const std::filesystem::path& file,
                      " translation keys; at most " + std::to_string(plan::kMaxGuideKeys));
   if (!(animation->mTicksPerSecond > 0) || !std::isfinite(animation->mTicksPerSecond))
     throw InputError(where + ": its animation has no time base (ticks per second)");
+  // Before sampling: NaN or backward key times, zero quaternions (the probe's NaN read).
+  detail::check_node_keys(*animation, *node, file.string());
   std::vector<plan::GuideKey> keys;
   keys.reserve(guide->mNumPositionKeys);
   for (unsigned i = 0; i < guide->mNumPositionKeys; ++i) {
@@ -126,8 +128,7 @@ std::vector<plan::GuideKey> read_guide(const std::filesystem::path& file, const 
                        ": a CSV guide has no nodes; 'node' is for glTF/FBX guides");
     return read_guide_csv(file);
   }
-  if (std::find(kModelExtensions.begin(), kModelExtensions.end(), extension) ==
-      kModelExtensions.end())
+  if (std::find(kDccExtensions.begin(), kDccExtensions.end(), extension) == kDccExtensions.end())
     throw InputError("guide file " + file.string() + ": a guide's extension is " +
                      std::string(kGuideFormats) + "; got " +
                      (extension.empty() ? std::string("none") : "'" + extension + "'"));

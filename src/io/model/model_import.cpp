@@ -1,13 +1,14 @@
 #include "io/model/model_import.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <map>
+#include <memory>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <assimp/GltfMaterial.h>
 #include <assimp/material.h>
@@ -16,8 +17,9 @@
 #include <assimp/Importer.hpp>
 
 #include "base/input_error.h"
-#include "io/file/file_names.h"
 #include "io/image/image_decode.h"
+#include "io/model/abandonable_call.h"
+#include "io/model/scene_import.h"
 
 namespace papilio::io {
 namespace {
@@ -62,21 +64,29 @@ class Converter {
     if (model_.materials.empty()) model_.materials.push_back(default_material());
     for (unsigned i = 0; i < scene_.mNumMeshes; ++i)
       model_.meshes.push_back(mesh(*scene_.mMeshes[i]));
-    if (scene_.mRootNode != nullptr) add_node(*scene_.mRootNode, -1);
+    if (scene_.mRootNode != nullptr) add_nodes(*scene_.mRootNode);
     return std::move(model_);
   }
 
  private:
-  void add_node(const aiNode& node, int parent) {
-    const int index = static_cast<int>(model_.nodes.size());
-    scene::ModelNode out;
-    out.name = node.mName.C_Str();
-    out.parent = parent;
-    out.local_transform = to_glm(node.mTransformation);
-    for (unsigned i = 0; i < node.mNumMeshes; ++i)
-      out.meshes.push_back(static_cast<int>(node.mMeshes[i]));
-    model_.nodes.push_back(std::move(out));
-    for (unsigned i = 0; i < node.mNumChildren; ++i) add_node(*node.mChildren[i], index);
+  // Pre-order, parents before children, as a walk of the tree; a stack of its
+  // own, since an FBX node chain can be many aiNodes per Model deep.
+  void add_nodes(const aiNode& root) {
+    std::vector<std::pair<const aiNode*, int>> pending{{&root, -1}};  // node, parent index
+    while (!pending.empty()) {
+      const auto [node, parent] = pending.back();
+      pending.pop_back();
+      const int index = static_cast<int>(model_.nodes.size());
+      scene::ModelNode out;
+      out.name = node->mName.C_Str();
+      out.parent = parent;
+      out.local_transform = to_glm(node->mTransformation);
+      for (unsigned i = 0; i < node->mNumMeshes; ++i)
+        out.meshes.push_back(static_cast<int>(node->mMeshes[i]));
+      model_.nodes.push_back(std::move(out));
+      for (unsigned i = node->mNumChildren; i-- > 0;)
+        pending.emplace_back(node->mChildren[i], index);
+    }
   }
 
   static scene::Mesh mesh(const aiMesh& in) {
@@ -177,82 +187,27 @@ class Converter {
   std::map<std::string, int> texture_index_;
 };
 
-// A model file is large but bounded; a larger one is not a butterfly.
-constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
-
-// assimp 5.2 allocates what a GLB header claims before reading it: a 600-byte
-// file claiming a 2 GB JSON chunk ran out of memory (found by the fuzzer).
-// Check the header's lengths against the file first (glTF 2.0 §4.4).
-// A file whose content is not what its extension says is refused too: assimp
-// would then try every importer on it, and one of them reads past a buffer
-// on a 66-byte non-GLB named .glb (found by the fuzzer).
-void check_model_header(const std::filesystem::path& path, std::uintmax_t file_bytes,
-                        const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[20] = {};
-  in.read(reinterpret_cast<char*>(header), sizeof header);
-  const std::string extension = lowercase_ascii(path.extension().string());
-  const bool is_glb = in.gcount() >= 12 && std::memcmp(header, "glTF", 4) == 0;
-  if (extension == ".glb" && !is_glb) {
-    throw InputError(
-        what + " " + path.string() +
-        " is not a GLB (binary glTF starts with \"glTF\"); check the file or its extension");
-  }
-  if (extension == ".gltf") {
-    std::size_t first = 0;
-    while (first < static_cast<std::size_t>(in.gcount()) && std::isspace(header[first])) ++first;
-    if (first == static_cast<std::size_t>(in.gcount()) || header[first] != '{') {
-      throw InputError(what + " " + path.string() +
-                       " is not a glTF (a JSON object); check the file or its extension");
-    }
-  }
-  if (!is_glb) return;
-  auto u32 = [&header](std::size_t at) {
-    return std::uint32_t(header[at]) | std::uint32_t(header[at + 1]) << 8 |
-           std::uint32_t(header[at + 2]) << 16 | std::uint32_t(header[at + 3]) << 24;
-  };
-  const std::uintmax_t total = u32(8);
-  const std::uintmax_t json = in.gcount() >= 20 ? u32(12) : 0;
-  if (total > file_bytes || json + 20 > file_bytes) {
-    throw InputError(what + " " + path.string() + " is not a valid GLB: its header claims " +
-                     std::to_string(std::max(total, json + 20)) + " bytes, the file has " +
-                     std::to_string(file_bytes));
-  }
-}
-
 }  // namespace
-
-void check_model_file(const std::filesystem::path& path, const std::string& what) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw InputError(what + " " + path.string() + " does not exist or is not a regular file");
-  }
-  const std::uintmax_t file_bytes = std::filesystem::file_size(path, error);
-  if (error || file_bytes > kMaxModelFileBytes) {
-    throw InputError(what + " " + path.string() + " is " + std::to_string(file_bytes) +
-                     " bytes; a model file is at most " + std::to_string(kMaxModelFileBytes));
-  }
-  check_model_header(path, file_bytes, what);
-}
 
 scene::Model load_model(const std::filesystem::path& path) {
   check_model_file(path, "model file");
-  Assimp::Importer importer;
-  // Points and lines have no place in a shaded mesh: drop them during SortByPType.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // No PreTransformVertices / OptimizeGraph: the animation needs the body and wing nodes.
   const unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                          aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
                          aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path.string(), flags);
-  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 ||
-      scene->mRootNode == nullptr) {
+  const ImportedScene scene = import_scene(path, flags, "model file", [](Assimp::Importer& i) {
+    // Points and lines have no place in a shaded mesh: drop them during SortByPType.
+    i.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  });
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     throw InputError("model file " + path.string() +
-                     " cannot be read by assimp: " + importer.GetErrorString() +
-                     " (expected a model format assimp supports, e.g. .glb, .gltf, .fbx, .obj)");
+                     " cannot be read by assimp: it reads the file as incomplete (no mesh, "
+                     "or a mesh it could not finish)");
   }
-  return Converter(*scene, path).convert();
+  // Decoding textures takes a while too: on a worker that owns the scene.
+  auto model = std::make_shared<scene::Model>();
+  detail::run_abandonable([scene, path, model] { *model = Converter(*scene, path).convert(); });
+  return std::move(*model);
 }
 
 }  // namespace papilio::io

@@ -75,7 +75,7 @@ struct SceneConfig {
   // (io/guide/guide_file.h); relative to source_dir.
   std::string path_guide_file, path_guide_node;
   // [camera] file and node: an animated camera (camera.mode "file"), read by
-  // the clip set-up (io/export/camera_file.h); relative to source_dir.
+  // the clip set-up (io/model/camera_import.h); relative to source_dir.
   std::string camera_file, camera_node = "Camera";
   // air.wind_file: a wind time series (io/wind/wind_file.h), read into
   // flight.air.wind.series when the flight is set up; relative to source_dir.

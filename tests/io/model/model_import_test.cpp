@@ -1,13 +1,19 @@
 #include "io/model/model_import.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "base/input_error.h"
+#include "gltf_test_files.h"
+#include "io/model/model_formats.h"
+#include "io/model/model_limits.h"
 #include "support/input_error_of.h"
 #include "support/model_test_util.h"
 
@@ -152,6 +158,102 @@ TEST(ModelImport, AFileThatIsNotWhatItsExtensionSaysIsRefusedBeforeAssimpGuesses
   std::ofstream(not_json) << "glTF but not JSON";
   const std::string not_gltf = input_error_of([&] { load_model(not_json); });
   EXPECT_NE(not_gltf.find("is not a glTF"), std::string::npos) << not_gltf;
+}
+
+// The corpus's seeds: a first byte below the number of formats picks the extension
+// (kModelExtensions[byte]) the rest is written under, as the fuzz target does.
+std::filesystem::path seed_as_file(const std::string& name) {
+  std::ifstream in(fuzz_finding(name), std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string extension = ".glb";
+  if (!bytes.empty() && static_cast<unsigned char>(bytes[0]) < kModelExtensions.size()) {
+    extension = kModelExtensions[static_cast<unsigned char>(bytes[0])];
+    bytes.erase(0, 1);
+  }
+  const auto file = test::scratch_dir("seed_" + name) / (name + extension);
+  std::ofstream(file, std::ios::binary) << bytes;
+  return file;
+}
+
+TEST(ModelImport, EveryFormatTheReadersTakeImports) {
+  for (const char* seed : {"seed_triangle.glb", "seed_triangle_gltf", "seed_triangle_ascii_fbx",
+                           "seed_triangle_binary_fbx", "seed_triangle_dae", "seed_triangle_obj",
+                           "seed_triangle_ascii_ply", "seed_triangle_binary_ply",
+                           "seed_triangle_ascii_stl", "seed_triangle_binary_stl"}) {
+    const auto file = seed_as_file(seed);
+    const scene::Model model = load_model(file);
+    ASSERT_FALSE(model.meshes.empty()) << file;
+    EXPECT_EQ(model.meshes.front().indices.size(), 3u) << file;
+  }
+}
+
+TEST(ModelImport, AFormatOffTheListIsRefusedNamingTheOnesTaken) {
+  // A bad .ase took assimp 7 s and 1.25 GB (issue 22): only checked formats reach assimp.
+  const auto file = test::scratch_dir("import") / "x.ase";
+  std::ofstream(file) << "*3DSMAX_ASCIIEXPORT 200\n";
+  EXPECT_EQ(input_error_of([&] { load_model(file); }),
+            "model file " + file.string() +
+                " is a '.ase' file; a model file is .glb, .gltf, .fbx, .dae, .obj, .ply or .stl");
+}
+
+// Issue 22 section 4: inputs that crashed (exit 139) or hung assimp through load_model.
+TEST(ModelImport, ACycleOrADeepNestingIsRefusedBeforeAssimp) {
+  const auto dir = test::scratch_dir("hostile");
+  struct Case {
+    std::filesystem::path file;
+    std::string says;
+  };
+  std::vector<Case> cases;
+  cases.push_back(
+      {seed_as_file("regression_collada_self_instance"), "node 'a' is its own ancestor"});
+  cases.push_back({seed_as_file("regression_fbx_model_cycle"), "is its own ancestor"});
+  test::write_node_graph_gltf(dir / "chain.gltf", test::node_chain(20'000));
+  cases.push_back({dir / "chain.gltf", "nodes nested more than 1000 levels deep"});
+  {
+    std::ofstream out(dir / "nested.dae");
+    out << R"(<?xml version="1.0"?><COLLADA version="1.4.1"><library_visual_scenes>)"
+        << R"(<visual_scene id="s">)";
+    for (int i = 0; i < 100'000; ++i) out << "<node>";
+    for (int i = 0; i < 100'000; ++i) out << "</node>";
+    out << R"(</visual_scene></library_visual_scenes></COLLADA>)";
+  }
+  cases.push_back({dir / "nested.dae", "XML elements nested more than 1000 levels deep"});
+  {
+    std::ofstream out(dir / "nested.fbx");
+    out << "; FBX 7.4.0 project file\n";
+    for (int i = 0; i < 200'000; ++i) out << "A: {";
+    for (int i = 0; i < 200'000; ++i) out << "}";
+  }
+  cases.push_back({dir / "nested.fbx", "FBX records nested more than 1000 levels deep"});
+  for (const Case& c : cases) {
+    const std::string message = input_error_of([&] { load_model(c.file); });
+    EXPECT_NE(message.find("model file " + c.file.string()), std::string::npos) << message;
+    EXPECT_NE(message.find(c.says), std::string::npos) << message;
+  }
+}
+
+TEST(ModelImport, AChainWithinTheLimitStillImports) {
+  const auto file = test::scratch_dir("import") / "chain.gltf";
+  test::write_node_graph_gltf(file, test::node_chain(kMaxNodeDepth));
+  EXPECT_EQ(load_model(file).nodes.size(), kMaxNodeDepth);
+}
+
+TEST(ModelImport, APlyHeaderThatNeverEndsIsRefusedAtOnce) {
+  // Issue 22: these 38 bytes spun assimp forever and SIGTERM could not stop it.
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message =
+      input_error_of([] { load_model(seed_as_file("regression_ply_no_end_header")); });
+  EXPECT_NE(message.find("its PLY header has no end_header line"), std::string::npos) << message;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+TEST(ModelImport, AFaceWithoutVerticesIsRefusedNotAnAbortInAssimp) {
+  // The fuzzer's finding: a PLY face of no vertices passed assimp's validation as a polygon
+  // and its triangulation's assertion aborted the process.
+  const std::string message =
+      input_error_of([] { load_model(seed_as_file("regression_ply_face_without_vertices")); });
+  EXPECT_NE(message.find("cannot be read by assimp"), std::string::npos) << message;
+  EXPECT_NE(message.find("mNumIndices is 0"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -1,17 +1,23 @@
-#include "io/export/camera_file.h"
+#include "io/model/camera_import.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
-#include "io/export/gltf_document.h"
-#include "io/model/model_import.h"
+#include "io/file/file_names.h"
+#include "io/model/abandonable_call.h"
+#include "io/model/gltf_json.h"
+#include "io/model/mapped_file.h"
+#include "io/model/model_file_check.h"
+#include "io/model/model_formats.h"
 #include "io/model/node_animation.h"
+#include "io/model/scene_import.h"
 
 namespace papilio::io {
 namespace {
@@ -19,23 +25,15 @@ namespace {
 constexpr std::size_t kMaxCameraKeys = 1'000'000;
 constexpr double kMaxCoordinateM = 1e5;  // as camera.fixed_position_m
 
-std::string lowercase_extension(const std::filesystem::path& file) {
-  std::string e = file.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 // The glTF camera's vertical field of view on the node named `node`.
-double gltf_yfov_deg(const std::filesystem::path& file, GltfFormat format, const std::string& node,
+double gltf_yfov_deg(const std::filesystem::path& file, const std::string& node,
                      const std::string& where) {
-  detail::GltfDocument doc;
-  try {
-    doc = detail::read_gltf_document(file, format);
-  } catch (const std::exception& e) {
-    throw InputError(where + ": " + e.what());
-  }
-  const auto& json = doc.json;
+  const detail::MappedFile bytes(file, "camera file");
+  const std::string source = "camera file " + file.string();
+  const nlohmann::json json = nlohmann::json::parse(
+      detail::gltf_json_of(bytes.bytes(), lowercase_extension(file) == ".glb", source), nullptr,
+      false);
+  if (json.is_discarded()) throw InputError(source + " is not a glTF: its JSON does not parse");
   if (json.contains("nodes") && json["nodes"].is_array())
     for (const auto& n : json["nodes"]) {
       if (!n.is_object() || n.value("name", std::string()) != node || !n.contains("camera"))
@@ -63,15 +61,12 @@ double gltf_yfov_deg(const std::filesystem::path& file, GltfFormat format, const
 std::vector<scene::CameraKey> read_camera_file(const std::filesystem::path& file,
                                                const std::string& node_name) {
   const std::string extension = lowercase_extension(file);
-  if (extension != ".glb" && extension != ".gltf")
+  if (std::find(kCameraExtensions.begin(), kCameraExtensions.end(), extension) ==
+      kCameraExtensions.end())
     throw InputError("camera file " + file.string() +
                      ": a camera is read from glTF (.glb or .gltf), as Blender exports one");
   check_model_file(file, "camera file");
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
-  if (scene == nullptr || scene->mRootNode == nullptr)
-    throw InputError("camera file " + file.string() +
-                     " cannot be read by assimp: " + importer.GetErrorString());
+  const ImportedScene scene = import_scene(file, aiProcess_ValidateDataStructure, "camera file");
   const std::string where = file.string() + " node '" + node_name + "'";
   const aiNode* node = scene->mRootNode->FindNode(node_name.c_str());
   if (node == nullptr) {
@@ -84,8 +79,12 @@ std::vector<scene::CameraKey> read_camera_file(const std::filesystem::path& file
     throw InputError(where + ": no node of that name (cameras in the file: " +
                      (cameras.empty() ? std::string("none") : cameras) + ")");
   }
-  const double fov_deg = gltf_yfov_deg(
-      file, extension == ".glb" ? GltfFormat::glb : GltfFormat::gltf, node_name, where);
+  // The JSON of a large .gltf takes a while to parse: abandonable, as the import is.
+  auto fov_deg_read = std::make_shared<double>(0.0);
+  detail::run_abandonable([fov_deg_read, file, node_name, where] {
+    *fov_deg_read = gltf_yfov_deg(file, node_name, where);
+  });
+  const double fov_deg = *fov_deg_read;
   // The keys: the node's own channel, in the first animation that moves it.
   const aiAnimation* animation = nullptr;
   const aiNodeAnim* channel = nullptr;
@@ -96,6 +95,8 @@ std::vector<scene::CameraKey> read_camera_file(const std::filesystem::path& file
   if (channel != nullptr) {
     if (!(animation->mTicksPerSecond > 0) || !std::isfinite(animation->mTicksPerSecond))
       throw InputError(where + ": its animation has no time base (ticks per second)");
+    // Before any sampling: a NaN time or a zero rotation would pass as a wrong camera.
+    detail::check_node_keys(*animation, *node, file.string());
     const bool moves = channel->mNumPositionKeys >= channel->mNumRotationKeys;
     const unsigned count = moves ? channel->mNumPositionKeys : channel->mNumRotationKeys;
     if (count > kMaxCameraKeys)

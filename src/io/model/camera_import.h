@@ -15,7 +15,9 @@
 namespace papilio::io {
 
 // Key times in the file's seconds (a DCC tool's clip time). InputError naming
-// the file and node, and what is allowed.
+// the file and node (and the key, for a bad key: a time that is not finite or
+// not ascending, a zero rotation quaternion), and what is allowed;
+// Interrupted on a stop request, even inside assimp.
 std::vector<scene::CameraKey> read_camera_file(const std::filesystem::path& file,
                                                const std::string& node);
 
