@@ -31,8 +31,8 @@ packages=(
   blender python3-numpy nodejs
   # farm tests: GNU parallel runs render chunks at once; a single-node Slurm cluster
   parallel slurm-wlm munge
-  # fuzzing: clang's libFuzzer (its runtime is in libclang-rt)
-  clang libclang-rt-14-dev
+  # fuzzing: clang's libFuzzer (its runtime is in libclang-rt); the layout check: clang-format
+  clang libclang-rt-14-dev clang-format
   # --plot figures: gnuplot, driven as a program (io/plot/gnuplot_writer.h)
   gnuplot-nox
 )
@@ -83,6 +83,15 @@ if [[ "$mode" == render ]]; then
   # The paper's flight, 20 s at 60 fps, into renders/default/frame_####.png.
   "$build_dir/papilio" render
 else
+  # The layout first, before minutes of building: every C++ file of src/ and
+  # tests/ as .clang-format has it (clang-format -i FILE mends one).
+  mapfile -t sources < <(git ls-files 'src/*.cpp' 'src/*.h' 'tests/*.cpp' 'tests/*.h' 2>/dev/null ||
+                         find src tests -name '*.cpp' -o -name '*.h')
+  if ! clang-format --dry-run --Werror "${sources[@]}"; then
+    echo "papilio setup: these files are not formatted as .clang-format says; run clang-format -i on them" >&2
+    exit 1
+  fi
+  echo "papilio setup: ${#sources[@]} C++ files formatted as .clang-format says" >&2
   cmake --build "$build_dir" -j"$(nproc)"
   # The Khronos glTF validator for the export tests, into the build folder.
   if [[ ! -f "$build_dir/npm/node_modules/gltf-validator/package.json" ]]; then
