@@ -39,7 +39,8 @@ fs::path render_one_frame(const fs::path& dir) {
   job.scene.render.height_px = 720;
   job.scene.render.msaa = 4;
   job.scene.render.output = (dir / "f_####.exr").string();
-  job.scene.render.passes = papilio::io::RenderPasses{.beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
+  job.scene.render.passes = papilio::io::RenderPasses{
+      .beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
   job.frames = "120";
   job.quiet = true;
   papilio::clip::render_clip(job);

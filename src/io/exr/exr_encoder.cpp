@@ -5,6 +5,7 @@
 
 #include <Imath/half.h>
 #include <ImfChannelList.h>
+#include <ImfFloatAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfIO.h>
@@ -12,7 +13,6 @@
 #include <ImfOutputFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
-#include <ImfFloatAttribute.h>
 
 namespace papilio::io {
 namespace {
@@ -66,18 +66,18 @@ std::vector<std::uint8_t> encode_exr(const ExrFrame& frame, ExrCompression compr
     for (const ExrChannel& c : frame.channels) {
       header.channels().insert(c.name, Imf::Channel(c.full_float ? Imf::FLOAT : Imf::HALF));
       if (c.full_float) {
-        buffer.insert(c.name,
-                      Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.first)),
-                                 sizeof(float) * c.pixel_stride,
-                                 sizeof(float) * c.pixel_stride *
-                                     static_cast<std::size_t>(frame.width)));
+        buffer.insert(
+            c.name,
+            Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.first)),
+                       sizeof(float) * c.pixel_stride,
+                       sizeof(float) * c.pixel_stride * static_cast<std::size_t>(frame.width)));
         continue;
       }
       std::vector<Imath::half>& h = halves.emplace_back(pixels);
       for (std::size_t i = 0; i < pixels; ++i) h[i] = Imath::half(c.first[i * c.pixel_stride]);
-      buffer.insert(c.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(h.data()),
-                                       sizeof(Imath::half),
-                                       sizeof(Imath::half) * static_cast<std::size_t>(frame.width)));
+      buffer.insert(c.name,
+                    Imf::Slice(Imf::HALF, reinterpret_cast<char*>(h.data()), sizeof(Imath::half),
+                               sizeof(Imath::half) * static_cast<std::size_t>(frame.width)));
     }
     for (const auto& [name, value] : frame.strings)
       header.insert(name, Imf::StringAttribute(value));

@@ -19,7 +19,7 @@ enum class ExrCompression { zip, dwaa };
 
 struct ExrChannel {
   std::string name;
-  bool full_float = false;     // FLOAT (32 bit) in the file; else HALF
+  bool full_float = false;       // FLOAT (32 bit) in the file; else HALF
   const float* first = nullptr;  // the value at pixel (0, 0), top row first
   std::size_t pixel_stride = 1;  // floats from one pixel to the next in a row
 };

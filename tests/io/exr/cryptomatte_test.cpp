@@ -21,7 +21,8 @@ TEST(Cryptomatte, MurmurHash3MatchesItsReferenceValues) {
 }
 
 TEST(Cryptomatte, IdsAreNeverDenormalInfiniteOrNan) {
-  for (const std::uint32_t hash : {0x00000001u, 0x007fffffu, 0x7f800000u, 0xff812345u, 0x3f800000u}) {
+  for (const std::uint32_t hash :
+       {0x00000001u, 0x007fffffu, 0x7f800000u, 0xff812345u, 0x3f800000u}) {
     const float id = cryptomatte_id_float(hash);
     EXPECT_TRUE(std::isnormal(id) || id == 0.0f) << std::hex << hash;
     std::uint32_t bits;
@@ -45,12 +46,12 @@ TEST(Cryptomatte, HeaderNamesTheLayerTheHashAndEveryObject) {
   char body[16];
   std::snprintf(body, sizeof body, "%08x", murmur3_32("body"));
   EXPECT_EQ(header[3].first, prefix + "manifest");
-  EXPECT_EQ(header[3].second,
-            "{\"body\":\"" + std::string(body) + "\",\"wing \\\"left\\\"\":\"" + [] {
-              char h[16];
-              std::snprintf(h, sizeof h, "%08x", murmur3_32("wing \"left\""));
-              return std::string(h);
-            }() + "\"}");
+  EXPECT_EQ(
+      header[3].second, "{\"body\":\"" + std::string(body) + "\",\"wing \\\"left\\\"\":\"" + [] {
+        char h[16];
+        std::snprintf(h, sizeof h, "%08x", murmur3_32("wing \"left\""));
+        return std::string(h);
+      }() + "\"}");
 }
 
 // The manifest holds the float ids' bits, which differ from the raw hash for

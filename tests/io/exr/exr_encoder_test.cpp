@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 fs::path written(const std::string& name, const std::vector<std::uint8_t>& bytes) {
   const fs::path file = testing::fresh_folder("exr", name) / "f.exr";
   std::ofstream(file, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
   return file;
 }
 
@@ -40,8 +41,10 @@ ExrFrame frame_of(const std::vector<float>& v) {
   ExrFrame f;
   f.width = 8;
   f.height = 4;
-  f.channels = {{"R", false, v.data(), 4}, {"Z", true, v.data() + 1, 4},
-                {"CryptoObject00.R", true, v.data() + 2, 4}, {"A", false, v.data() + 3, 4}};
+  f.channels = {{"R", false, v.data(), 4},
+                {"Z", true, v.data() + 1, 4},
+                {"CryptoObject00.R", true, v.data() + 2, 4},
+                {"A", false, v.data() + 3, 4}};
   f.strings = {{"cryptomatte/abcdef0/name", "CryptoObject"}};
   f.floats = {{"focalLength_mm", 35.5f}};
   glm::mat4 m(1.0f);
