@@ -40,8 +40,9 @@ TEST(CsvTable, AColumnLookedUpTwiceNamesBothPlaces) {
 }
 
 TEST(CsvTable, AMissingColumnShowsAShortenedHeader) {
-  const std::string header = "t," + std::string(5000, 'q');
-  const CsvTable table = parse_csv(header + "\n", "m.csv", 10);
+  // The table's fields are views into the text, which must outlive it.
+  const std::string text = "t," + std::string(5000, 'q') + "\n";
+  const CsvTable table = parse_csv(text, "m.csv", 10);
   const std::string message = input_error_of([&] { csv_column(table, "x", "m.csv", "t,x"); });
   EXPECT_NE(message.find("m.csv: the header has no column 'x' (t,x; the header is 't,qqq"),
             std::string::npos)
