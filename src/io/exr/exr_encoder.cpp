@@ -5,6 +5,7 @@
 
 #include <Imath/half.h>
 #include <ImfChannelList.h>
+#include <ImfCompression.h>
 #include <ImfFloatAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -47,15 +48,51 @@ Imath::M44f to_imath(const glm::mat4& m) {
   return out;
 }
 
+Imf::Compression to_imf(ExrCompression compression) {
+  switch (compression) {
+    case ExrCompression::dwaa:
+      return Imf::DWAA_COMPRESSION;
+    case ExrCompression::piz:
+      return Imf::PIZ_COMPRESSION;
+    case ExrCompression::rle:
+      return Imf::RLE_COMPRESSION;
+    case ExrCompression::zips:
+      return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::none:
+      return Imf::NO_COMPRESSION;
+    case ExrCompression::zip:
+      break;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
 }  // namespace
+
+const char* exr_compression_name(ExrCompression compression) {
+  switch (compression) {
+    case ExrCompression::dwaa:
+      return "dwaa";
+    case ExrCompression::piz:
+      return "piz";
+    case ExrCompression::rle:
+      return "rle";
+    case ExrCompression::zips:
+      return "zips";
+    case ExrCompression::none:
+      return "none";
+    case ExrCompression::zip:
+      break;
+  }
+  return "zip";
+}
 
 std::vector<std::uint8_t> encode_exr(const ExrFrame& frame, ExrCompression compression) {
   try {
     Imf::Header header(frame.width, frame.height);
-    header.compression() =
-        compression == ExrCompression::dwaa ? Imf::DWAA_COMPRESSION : Imf::ZIP_COMPRESSION;
-    // zlib's fastest level: the frames are smooth, and the encode pool keeps
-    // pace with the renderer only if compression is cheap (docs/outputs.md).
+    header.compression() = to_imf(compression);
+    // zlib's fastest level (ZIP and ZIPS): the frames are smooth, and the
+    // encode pool keeps pace with the renderer only if compression is cheap
+    // (docs/outputs.md).
     header.zipCompressionLevel() = 1;
     Imf::FrameBuffer buffer;
     // A file's channel and its slice must share a type: half channels get

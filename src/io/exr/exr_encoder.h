@@ -15,7 +15,15 @@
 
 namespace papilio::io {
 
-enum class ExrCompression { zip, dwaa };
+// zip (zlib over 16 scanlines) is the default; dwaa is lossy on the half
+// colour channels only. The other lossless codecs of OpenEXR 3.1, for
+// comparison (tests/bench/exr_encode_bench.cpp, docs/performance.md#exr-codecs):
+// piz (wavelet + Huffman over 32 scanlines), rle (run lengths), zips (zlib
+// over one scanline) and none (stored as is).
+enum class ExrCompression { zip, dwaa, piz, rle, zips, none };
+
+// OpenEXR's own name of each ("zip", "dwaa", "piz", "rle", "zips", "none").
+const char* exr_compression_name(ExrCompression compression);
 
 struct ExrChannel {
   std::string name;

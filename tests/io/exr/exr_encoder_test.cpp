@@ -2,9 +2,15 @@
 #include "io/exr/exr_encoder.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
+
+#include <Imath/half.h>
+#include <ImfCompression.h>
+#include <ImfInputFile.h>
 
 #include <gtest/gtest.h>
 
@@ -82,6 +88,72 @@ TEST(ExrEncoder, ChannelsTypesValuesAndHeaderSurviveTheRoundTrip) {
     EXPECT_FLOAT_EQ(w[3][1], 2.0f);
     EXPECT_FLOAT_EQ(w[3][2], 3.0f);
   }
+}
+
+// The lossless codecs on a frame bigger than their blocks (PIZ's 32 rows,
+// ZIP's 16) and not a multiple of them, with noise that no codec shrinks:
+// the float channels come back bit for bit, the half ones exactly as the
+// half they were rounded to.
+TEST(ExrEncoder, TheLosslessCodecsGiveBackEveryBit) {
+  const int w = 61, h = 45;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<float> v(4 * n);
+  std::mt19937 random(22);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int x = static_cast<int>(i) % w, y = static_cast<int>(i) / w;
+    v[4 * i] = 0.013f * static_cast<float>(x) - 0.4f + 1e-3f * static_cast<float>(random() % 100);
+    v[4 * i + 1] = y < h / 2 ? 1e10f : 2.0f + std::ldexp(static_cast<float>(random() % 4096), -10);
+    // Any bits a Cryptomatte id can have: every exponent but 0 and 255.
+    std::uint32_t bits = static_cast<std::uint32_t>(random());
+    if (((bits >> 23) & 255u) == 0 || ((bits >> 23) & 255u) == 255) bits ^= 1u << 23;
+    std::memcpy(&v[4 * i + 2], &bits, sizeof bits);
+    v[4 * i + 3] = x < w / 3 ? 0.0f : 1.0f;
+  }
+  ExrFrame f;
+  f.width = w;
+  f.height = h;
+  f.channels = {{"R", false, v.data(), 4},
+                {"Z", true, v.data() + 1, 4},
+                {"CryptoObject00.R", true, v.data() + 2, 4},
+                {"A", false, v.data() + 3, 4}};
+  const std::pair<ExrCompression, Imf::Compression> codecs[] = {
+      {ExrCompression::zip, Imf::ZIP_COMPRESSION},
+      {ExrCompression::piz, Imf::PIZ_COMPRESSION},
+      {ExrCompression::rle, Imf::RLE_COMPRESSION},
+      {ExrCompression::zips, Imf::ZIPS_COMPRESSION},
+      {ExrCompression::none, Imf::NO_COMPRESSION}};
+  for (const auto& [compression, imf] : codecs) {
+    const std::string name = exr_compression_name(compression);
+    SCOPED_TRACE(name);
+    const fs::path file = written("lossless_" + name, encode_exr(f, compression));
+    EXPECT_EQ(Imf::InputFile(file.c_str()).header().compression(), imf);
+    const testing::ExrContents c = testing::read_exr(file);
+    ASSERT_EQ(c.width, w);
+    ASSERT_EQ(c.height, h);
+    ASSERT_EQ(c.channels.size(), 4u);
+    EXPECT_TRUE(c.full_float.at("Z"));
+    EXPECT_TRUE(c.full_float.at("CryptoObject00.R"));
+    EXPECT_FALSE(c.full_float.at("R"));
+    int wrong = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int x = static_cast<int>(i) % w, y = static_cast<int>(i) / w;
+      const float z = c.at("Z", x, y), id = c.at("CryptoObject00.R", x, y);
+      wrong += std::memcmp(&z, &v[4 * i + 1], sizeof z) != 0;
+      wrong += std::memcmp(&id, &v[4 * i + 2], sizeof id) != 0;
+      wrong += c.at("R", x, y) != static_cast<float>(Imath::half(v[4 * i]));
+      wrong += c.at("A", x, y) != v[4 * i + 3];
+    }
+    EXPECT_EQ(wrong, 0);
+  }
+}
+
+TEST(ExrEncoder, EachCodecHasOpenExrsName) {
+  EXPECT_STREQ(exr_compression_name(ExrCompression::zip), "zip");
+  EXPECT_STREQ(exr_compression_name(ExrCompression::dwaa), "dwaa");
+  EXPECT_STREQ(exr_compression_name(ExrCompression::piz), "piz");
+  EXPECT_STREQ(exr_compression_name(ExrCompression::rle), "rle");
+  EXPECT_STREQ(exr_compression_name(ExrCompression::zips), "zips");
+  EXPECT_STREQ(exr_compression_name(ExrCompression::none), "none");
 }
 
 }  // namespace
