@@ -12,19 +12,13 @@
 #include <unistd.h>
 
 #include "io/model/model_import.h"
+#include "support/model_test_util.h"
 #include "tools/butterfly_model.h"
 
 namespace papilio::tools {
 namespace {
 
-std::filesystem::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("papilio_make_butterfly_" + std::to_string(::getpid()) + "_" + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch_dir() { return test::scratch_dir("make_butterfly"); }
 
 int run(const std::string& arguments) {
   const int status =

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "base/environment_error.h"
+#include "support/model_test_util.h"
 
 namespace papilio::io::detail {
 namespace {
@@ -17,9 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("papilio_gltf_document_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  static const fs::path dir = test::scratch_dir("gltf_document");
   return dir / name;
 }
 
@@ -58,7 +57,6 @@ TEST(GltfDocument, AFileCutShortIsAnEnvironmentErrorNamingTheDisk) {
   } catch (const EnvironmentError& e) {
     EXPECT_NE(std::string(e.what()).find("disk full"), std::string::npos) << e.what();
   }
-  fs::remove_all(scratch("").parent_path());
 }
 
 }  // namespace
