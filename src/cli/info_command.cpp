@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "io/model/library_versions.h"
+#include "io/model/assimp_version.h"
 #include "render/gl_context.h"
 
 namespace papilio::cli {

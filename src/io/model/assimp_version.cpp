@@ -1,4 +1,4 @@
-#include "io/model/library_versions.h"
+#include "io/model/assimp_version.h"
 
 #include <assimp/version.h>
 

@@ -1,5 +1,6 @@
 #pragma once
-// Versions of the libraries io/ wraps, for `papilio info`.
+// The version of assimp papilio is linked with, for `papilio info`: only
+// io/ includes assimp.
 
 #include <string>
 
