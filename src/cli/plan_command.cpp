@@ -49,6 +49,7 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const clip::Plann
   j["mean_deviation_m"] = r.mean_deviation_m;
   j["rms_deviation_m"] = r.rms_deviation_m;
   j["max_deviation_m"] = r.max_deviation_m;
+  j["max_deviation_s"] = r.max_deviation_s;
   j["mean_time_error_m"] = r.mean_time_error_m;
   j["max_time_error_m"] = r.max_time_error_m;
   j["max_bank_deg"] = r.max_bank_deg;
@@ -81,7 +82,7 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
   const std::int64_t steps = physics::step_count(replay.params.simulation);
   if (!o.trajectory.empty()) io::check_trajectory_samples(steps, o.stride, "--trajectory");
   const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
-  if (!o.allow_misses) clip::check_waypoint_misses(planned.path, report);
+  if (!o.allow_misses) clip::check_plan_misses(planned.path, report);
   io::OutputSet outputs;
   io::write_control_schedule(outputs.staged(o.out), planned.plan.schedule, config.flight.stroke);
   if (!o.trajectory.empty())

@@ -16,7 +16,10 @@
 namespace papilio::clip {
 namespace {
 
-// A waypoint missed by more than this is an error, unless --allow-misses.
+// A waypoint missed by more than this is an error, unless --allow-misses; so
+// is a guide strayed from by more (beat-averaged flight against the
+// beat-averaged guide: within a beat the body swings some 6 cm, which is the
+// physics). Following its own exported flight, papilio stays within 1.7 cm.
 constexpr double kWaypointToleranceM = 0.05;
 
 // The planner flies one butterfly, until it keeps a flock apart.
@@ -34,7 +37,14 @@ void refuse_flock(const io::SceneConfig& scene) {
 
 }  // namespace
 
-void check_waypoint_misses(const plan::PathSpec& path, const plan::PlanReport& report) {
+void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& report) {
+  if (!path.guide.empty() && report.max_deviation_m > kWaypointToleranceM)
+    throw InputError(
+        path.source + ": the flight strays " + plan::number(report.max_deviation_m * 100) +
+        " cm from the guide at t = " + plan::number(report.max_deviation_s) +
+        " s (both averaged over a wing beat); at most " + plan::number(kWaypointToleranceM * 100) +
+        " cm (widen the guide's tight turns or slow it there, or accept it with "
+        "--allow-misses)");
   for (std::size_t k = 0; k < report.waypoints.size(); ++k) {
     const double miss_m = report.waypoints[k].miss_m;
     if (!(miss_m > kWaypointToleranceM)) continue;
@@ -98,8 +108,8 @@ physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string&
     const PlannedFlight planned = plan_scene_flight(scene, bound, quiet);
     physics::FlightModel flight = physics::make_flight_model(planned.flight, planned.plan.schedule);
     if (!allow_misses)
-      check_waypoint_misses(planned.path,
-                            plan::evaluate_plan(flight, planned.path, planned.plan.reference));
+      check_plan_misses(planned.path,
+                        plan::evaluate_plan(flight, planned.path, planned.plan.reference));
     return flight;
   }
   const physics::FlightParams params = scene_flight_params(scene, bound);

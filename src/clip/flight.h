@@ -38,13 +38,14 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
 // controls_file given: that schedule. Otherwise a scene with a [path] is planned
 // first, and a scene without one is the paper's flight. Otherwise the schedule, checked
 // against the scene's stroke and time step (InputError naming the file).
-// A planned flight that misses a waypoint by more than 5 cm is an
-// InputError naming it, unless allow_misses.
+// A planned flight that misses a waypoint, or strays from a guide, by more
+// than 5 cm is an InputError naming it, unless allow_misses.
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
                                 const BoundModel* bound = nullptr, bool quiet = true,
                                 bool allow_misses = false);
 
-// InputError naming the first waypoint `report` has missed by more than 5 cm.
-void check_waypoint_misses(const plan::PathSpec& path, const plan::PlanReport& report);
+// InputError naming the first waypoint `report` has missed by more than 5 cm,
+// or, for a guide, the time the flight strays from it furthest, past 5 cm.
+void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& report);
 
 }  // namespace papilio::clip

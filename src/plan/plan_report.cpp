@@ -148,7 +148,10 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
     sum += d;
     sum_squares += d * d;
     ++count;
-    report.max_deviation_m = std::max(report.max_deviation_m, d);
+    if (d > report.max_deviation_m) {
+      report.max_deviation_m = d;
+      report.max_deviation_s = s[i].t_s;
+    }
     const double late = glm::length(mean[i] - reference.position_at(s[i].t_s));
     time_sum += late;
     report.max_time_error_m = std::max(report.max_time_error_m, late);

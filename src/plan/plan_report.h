@@ -24,6 +24,7 @@ struct PlanReport {
   double mean_deviation_m = 0;
   double rms_deviation_m = 0;
   double max_deviation_m = 0;
+  double max_deviation_s = 0;  // when the largest is
   // The same centre against where the reference is at that time (a guide's keys
   // are timed, so are waypoints with time_s): how far behind or ahead it flies.
   double mean_time_error_m = 0;

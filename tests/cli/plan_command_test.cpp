@@ -1,6 +1,7 @@
 // papilio plan from the outside: the schedule it writes replays to its own
 // trajectory exactly, its JSON report, and its exit-2 cases.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -180,6 +181,43 @@ TEST(PlanCommand, AMissedWaypointIsExitTwoUnlessAllowed) {
     EXPECT_NE(r.err.find("--allow-misses"), std::string::npos) << r.err;
     EXPECT_EQ(run_papilio(command + " --quiet --allow-misses").exit_code, 0) << command;
   }
+}
+
+// The probe's case: a guide circling at 10 cm radius (here at 1.2 m/s, a
+// turn within the bank limit) that no beat-averaged flight can hold: it
+// strayed 23.5 cm from it, and now is exit 2 unless allowed.
+TEST(PlanCommand, AGuideTheFlightStraysFromIsExitTwoUnlessAllowed) {
+  const fs::path dir = fresh_folder("cli", "plan_guide_strays");
+  {
+    std::ofstream csv(dir / "circle.csv");
+    csv << "t,x,y,z\n";
+    const double radius_m = 0.1, speed_m_s = 1.2;
+    for (int i = 0; i <= 600; ++i) {
+      const double t = 0.01 * i, angle = speed_m_s * t / radius_m;
+      csv << t << "," << radius_m * (1 - std::cos(angle)) << ",0," << radius_m * std::sin(angle)
+          << "\n";
+    }
+  }
+  std::ofstream(dir / "circle.toml") << "[path]\nfile = \"circle.csv\"\n";
+  const std::string plan =
+      "plan --scene " + (dir / "circle.toml").string() + " --out " + (dir / "c.csv").string();
+  const CommandResult refused = run_papilio(plan);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  for (const char* part :
+       {"circle.csv", "cm from the guide at t = ", "at most 5 cm", "--allow-misses"})
+    EXPECT_NE(refused.err.find(part), std::string::npos) << part << "\n" << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  const CommandResult allowed = run_papilio(plan + " --allow-misses --json");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.err;
+  const auto report = nlohmann::json::parse(allowed.out);
+  EXPECT_GT(report["max_deviation_m"].get<double>(), 0.05);
+  EXPECT_GT(report["max_deviation_s"].get<double>(), 0.0);
+  // render plans it too, and says so before drawing a frame.
+  const CommandResult render = run_papilio("render --scene " + (dir / "circle.toml").string() +
+                                           " --frames 0 --output " + (dir / "f_####.png").string());
+  EXPECT_EQ(render.exit_code, 2) << render.err;
+  EXPECT_NE(render.err.find("cm from the guide"), std::string::npos) << render.err;
+  EXPECT_FALSE(fs::exists(dir / "f_0000.png"));
 }
 
 TEST(PlanCommand, EveryOutputIsCheckedBeforePlanningAndWrittenAllOrNone) {
