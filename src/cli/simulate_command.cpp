@@ -97,9 +97,9 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                      ": simulate reports the group; --controls, --out and --plot fly one "
                      "butterfly so far");
   std::optional<clip::CastSetup> setup;
-  clip::check_flock_size(
-      config, 0,
-      clip::clip_flight(config, "", nullptr, &setup, quiet).params.simulation.duration_s);
+  clip::check_flock_size(config, 0,
+                         clip::clip_flight(config, "", nullptr, &setup, quiet, o.allow_misses)
+                             .params.simulation.duration_s);
   const clip::CastFlights cast = clip::fly_cast(config, setup, quiet);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {

@@ -73,6 +73,7 @@ physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string
                      ": --controls replays one butterfly's schedule; a flock is planned from "
                      "its [path] or cruises");
   CastSetup setup = set_up_cast(scene, bound);
+  setup.allow_misses = allow_misses;
   physics::FlightParams p = setup.base;
   p.simulation.duration_s = setup.end_s;
   if (cast) *cast = std::move(setup);
@@ -285,6 +286,7 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
   std::vector<plan::GroupMember>& members = cast.members;
   plan::GroupPlanOptions group;
   group.separation_m = scene.flock.separation_m;
+  group.report = !setup.allow_misses;
   // Before any trim: bound what keeping them apart would hold.
   plan::check_group_size(members.size(), setup.end_s, base.simulation.time_step_s, group);
   // Cruisers are trimmed level for their own parameters (a flock's from a shared grid).
@@ -305,6 +307,10 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     PhaseProgress plans("plan", "butterflies", quiet);
     group.progress = plans.callback();
     plan::GroupPlan planned = plan::plan_group(members, group);
+    // A member that gave way has no report: it leaves its path on purpose.
+    for (std::size_t k = 0; k < members.size(); ++k)
+      if (planned.reports[k])
+        check_plan_misses(*members[k].path, *planned.reports[k], members[k].name);
     cast.flights = std::move(planned.flights);
     cast.closest_m = planned.closest_m;
     cast.bent = planned.bent;

@@ -37,6 +37,7 @@ struct CastSetup {
   std::vector<plan::GroupMember> members;
   std::vector<double> scales;  // each member's size
   double end_s = 0;            // plan::group_end_s(members, the scene's duration)
+  bool allow_misses = false;   // a planned member may miss its waypoints (fly_cast)
 };
 CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
 

@@ -37,10 +37,12 @@ void refuse_flock(const io::SceneConfig& scene) {
 
 }  // namespace
 
-void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& report) {
+void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& report,
+                       const std::string& who) {
+  const std::string lead = who.empty() ? "" : "'" + who + "': ";
   if (!path.guide.empty() && report.max_deviation_m > kWaypointToleranceM)
     throw InputError(
-        path.source + ": the flight strays " + plan::number(report.max_deviation_m * 100) +
+        lead + path.source + ": the flight strays " + plan::number(report.max_deviation_m * 100) +
         " cm from the guide at t = " + plan::number(report.max_deviation_s) +
         " s (both averaged over a wing beat); at most " + plan::number(kWaypointToleranceM * 100) +
         " cm (widen the guide's tight turns or slow it there, or accept it with "
@@ -48,7 +50,7 @@ void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& repor
   for (std::size_t k = 0; k < report.waypoints.size(); ++k) {
     const double miss_m = report.waypoints[k].miss_m;
     if (!(miss_m > kWaypointToleranceM)) continue;
-    throw InputError("waypoint " + std::to_string(k + 1) + " at " +
+    throw InputError(lead + "waypoint " + std::to_string(k + 1) + " at " +
                      plan::vector_text(path.waypoints[k].position_m) + " m is missed by " +
                      plan::number(miss_m * 100) + " cm; at most " +
                      plan::number(kWaypointToleranceM * 100) +

@@ -46,6 +46,8 @@ physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string&
 
 // InputError naming the first waypoint `report` has missed by more than 5 cm,
 // or, for a guide, the time the flight strays from it furthest, past 5 cm.
-void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& report);
+// `who` (a flock member's or instance's name, when given) leads the message.
+void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& report,
+                       const std::string& who = "");
 
 }  // namespace papilio::clip

@@ -63,6 +63,18 @@ physics::FlightModel planned_flight(const GroupMember& m, Plan& plan, double end
   return physics::make_flight_model(m.params, plan.schedule);
 }
 
+// A sampled flight as evaluate_flown reads it: sample k at the time the
+// integrator gave it, step k * stride.
+FlownPositions flown_positions(const SampledFlight& f, double time_step_s) {
+  const std::int64_t stride = std::llround(f.dt_s / time_step_s);
+  FlownPositions flown;
+  flown.body_m = f.position_m;
+  flown.t_s.resize(f.position_m.size());
+  for (std::size_t k = 0; k < flown.t_s.size(); ++k)
+    flown.t_s[k] = static_cast<double>(static_cast<std::int64_t>(k) * stride) * time_step_s;
+  return flown;
+}
+
 }  // namespace
 
 namespace {
@@ -134,6 +146,7 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
   plan_options.end_s = group.end_s;
   plan_options.progress = {};  // members plan in parallel: the group reports them
   std::atomic<std::int64_t> planned{0};
+  group.reports.resize(members.size());
 
   // Each on its own, in parallel.
   std::vector<MemberWork> work(members.size());
@@ -146,12 +159,18 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
       plan_along_reference(m.params, planar_path(m.params, *m.path, m.start), plan_options, m.start,
                            plan);
       w.flight = planned_flight(m, plan, group.end_s);
+      if (keep_apart) w.samples = sample_flight(w.flight, m.start, kSampleS);
+      // Kept apart, its samples are the flight already flown.
+      if (options.report)
+        group.reports[k] = keep_apart ? evaluate_flown(w.flight, flown_positions(w.samples, h),
+                                                       *m.path, plan.reference)
+                                      : evaluate_plan(w.flight, *m.path, plan.reference, m.start);
     } else {
       physics::FlightParams p = m.params;
       p.simulation.duration_s = group.end_s;
       w.flight = physics::make_flight_model(p);
+      if (keep_apart) w.samples = sample_flight(w.flight, m.start, kSampleS);
     }
-    if (keep_apart) w.samples = sample_flight(w.flight, m.start, kSampleS);
     if (options.progress) options.progress(++planned, static_cast<std::int64_t>(members.size()));
   });
 
@@ -226,6 +245,7 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
                                    "the planner could not bend '" + members[k].name +
                                        "' round it; space their paths further apart"));
         ++group.bent;
+        group.reports[k].reset();
       }
       done.push_back(k);
     }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "physics/flight.h"
+#include "plan/plan_report.h"
 #include "plan/planner.h"
 
 namespace papilio::plan {
@@ -37,6 +38,9 @@ struct GroupPlanOptions {
   PlanOptions plan;
   unsigned threads = 0;       // 0: one per core; the result is the same for any count
   ProgressCallback progress;  // hears of each member planned or flown (plan.progress is unused)
+  // Also measure how each member with a path flies it (GroupPlan::reports):
+  // one more run of its flight.
+  bool report = false;
 };
 
 struct GroupPlan {
@@ -46,6 +50,10 @@ struct GroupPlan {
   // separation + 1 m (+inf otherwise; NaN when not checked).
   double closest_m = 0;
   int bent = 0;  // members whose reference was bent to keep apart
+  // With GroupPlanOptions::report, member k's evaluate_plan of its own path;
+  // empty for a member with no path or one bent to give way (it leaves its
+  // path on purpose).
+  std::vector<std::optional<PlanReport>> reports;
 };
 
 // The common end: the latest path's end plus 0.3 s of settling, on a time

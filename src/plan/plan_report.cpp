@@ -79,50 +79,70 @@ std::pair<std::size_t, std::size_t> samples_between(std::size_t count, double in
 
 }  // namespace
 
-std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::TrajectorySample>& s,
-                                                double period_s) {
-  std::vector<glm::dvec3> prefix(s.size() + 1, glm::dvec3(0.0));
-  for (std::size_t i = 0; i < s.size(); ++i)
-    prefix[i + 1] = prefix[i] + body_position_m(s[i].state);
-  const double interval = s.size() > 1 ? s[1].t_s - s[0].t_s : 1.0;
-  const auto half = static_cast<std::size_t>(std::lround(0.5 * period_s / interval));
-  std::vector<glm::dvec3> mean(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const std::size_t a = i >= half ? i - half : 0, b = std::min(s.size(), i + half);
+std::vector<glm::dvec3> beat_averaged_positions(const std::vector<glm::dvec3>& body_m,
+                                                double interval_s, double period_s) {
+  std::vector<glm::dvec3> prefix(body_m.size() + 1, glm::dvec3(0.0));
+  for (std::size_t i = 0; i < body_m.size(); ++i) prefix[i + 1] = prefix[i] + body_m[i];
+  const auto half = static_cast<std::size_t>(std::lround(0.5 * period_s / interval_s));
+  std::vector<glm::dvec3> mean(body_m.size());
+  for (std::size_t i = 0; i < body_m.size(); ++i) {
+    const std::size_t a = i >= half ? i - half : 0, b = std::min(body_m.size(), i + half);
     mean[i] = (prefix[b] - prefix[a]) / static_cast<double>(b - a);
   }
   return mean;
+}
+
+std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::TrajectorySample>& s,
+                                                double period_s) {
+  std::vector<glm::dvec3> body_m(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) body_m[i] = body_position_m(s[i].state);
+  return beat_averaged_positions(body_m, s.size() > 1 ? s[1].t_s - s[0].t_s : 1.0, period_s);
 }
 
 PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
                          const ReferencePath& reference, const physics::State& start) {
   const double h = replay.params.simulation.time_step_s;
   const auto stride = std::max<std::int64_t>(1, std::llround(1e-3 / h));  // every ~1 ms
-  const std::vector<physics::TrajectorySample> s = physics::record_flight(replay, stride, start);
-  const double interval = static_cast<double>(stride) * h;
+  const std::int64_t n = physics::step_count(replay.params.simulation);
+  FlownPositions flown;
+  physics::run_flight(
+      replay,
+      [&](std::int64_t i, double t, const physics::State& x) {
+        if (i % stride != 0 && i != n) return;
+        flown.t_s.push_back(t);
+        flown.body_m.push_back(body_position_m(x));
+      },
+      start);
+  return evaluate_flown(replay, flown, path, reference);
+}
+
+PlanReport evaluate_flown(const physics::FlightModel& replay, const FlownPositions& flown,
+                          const PathSpec& path, const ReferencePath& reference) {
+  const std::vector<double>& t_s = flown.t_s;
+  const std::vector<glm::dvec3>& body_m = flown.body_m;
+  const double interval = t_s.size() > 1 ? t_s[1] - t_s[0] : 1.0;
   const double period = 1.0 / replay.params.stroke.frequency_hz;
-  const std::vector<glm::dvec3> mean = beat_averaged_positions(s, period);
+  const std::vector<glm::dvec3> mean = beat_averaged_positions(body_m, interval, period);
   PlanReport report;
   for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
     const Waypoint& w = path.waypoints[k];
     WaypointResult r;
     if (w.time_s) {
       const auto i =
-          std::min(s.size() - 1, static_cast<std::size_t>(std::lround(*w.time_s / interval)));
-      r.reached_s = s[i].t_s;
-      r.miss_m = glm::length(body_position_m(s[i].state) - w.position_m);
+          std::min(t_s.size() - 1, static_cast<std::size_t>(std::lround(*w.time_s / interval)));
+      r.reached_s = t_s[i];
+      r.miss_m = glm::length(body_m[i] - w.position_m);
     } else {
       // Near the reference's own arrival: a figure of eight passes its centre twice.
       r.miss_m = std::numeric_limits<double>::infinity();
       const double from = reference.arrival_s[k] - 1.5, to = reference.departure_s[k] + 1.5;
-      const auto [first, end] = samples_between(s.size(), interval, from, to);
+      const auto [first, end] = samples_between(t_s.size(), interval, from, to);
       for (std::size_t i = first; i < end; ++i) {
-        const auto& sample = s[i];
-        if (sample.t_s < from || sample.t_s > to) continue;
-        const double d = glm::length(body_position_m(sample.state) - w.position_m);
+        if (t_s[i] < from || t_s[i] > to) continue;
+        const double d = glm::length(body_m[i] - w.position_m);
         if (d < r.miss_m) {
           r.miss_m = d;
-          r.reached_s = sample.t_s;
+          r.reached_s = t_s[i];
         }
       }
     }
@@ -130,9 +150,9 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
       r.hover_max_deviation_m = 0;
       const double from = reference.arrival_s[k] + 0.5 * period;
       const double to = reference.departure_s[k] - 0.5 * period;
-      const auto [first, end] = samples_between(s.size(), interval, from, to);
+      const auto [first, end] = samples_between(t_s.size(), interval, from, to);
       for (std::size_t i = first; i < end; ++i)
-        if (s[i].t_s >= from && s[i].t_s <= to)
+        if (t_s[i] >= from && t_s[i] <= to)
           r.hover_max_deviation_m =
               std::max(r.hover_max_deviation_m, glm::length(mean[i] - w.position_m));
     }
@@ -142,17 +162,17 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
   int count = 0;
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(0.01 / interval)));
   const CurveIndex curve(reference.curve_m);
-  for (std::size_t i = 0; i < s.size(); i += every) {
-    if (s[i].t_s > reference.end_s) break;
+  for (std::size_t i = 0; i < t_s.size(); i += every) {
+    if (t_s[i] > reference.end_s) break;
     const double d = curve.distance(mean[i]);
     sum += d;
     sum_squares += d * d;
     ++count;
     if (d > report.max_deviation_m) {
       report.max_deviation_m = d;
-      report.max_deviation_s = s[i].t_s;
+      report.max_deviation_s = t_s[i];
     }
-    const double late = glm::length(mean[i] - reference.position_at(s[i].t_s));
+    const double late = glm::length(mean[i] - reference.position_at(t_s[i]));
     time_sum += late;
     report.max_time_error_m = std::max(report.max_time_error_m, late);
   }

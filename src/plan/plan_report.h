@@ -35,9 +35,23 @@ struct PlanReport {
 PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
                          const ReferencePath& reference, const physics::State& start = {});
 
+// The body centre of a flight, sampled at a constant interval from t = 0
+// (the last sample may be nearer).
+struct FlownPositions {
+  std::vector<double> t_s;
+  std::vector<glm::dvec3> body_m;
+};
+
+// evaluate_plan of `replay` already flown (every ~1 ms): the group planner
+// has sampled its members to keep them apart.
+PlanReport evaluate_flown(const physics::FlightModel& replay, const FlownPositions& flown,
+                          const PathSpec& path, const ReferencePath& reference);
+
 // The body centre averaged over one stroke period centred on each recorded sample
 // (samples at a constant interval); near the ends the window is cut to fit.
 std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::TrajectorySample>& s,
                                                 double period_s);
+std::vector<glm::dvec3> beat_averaged_positions(const std::vector<glm::dvec3>& body_m,
+                                                double interval_s, double period_s);
 
 }  // namespace papilio::plan

@@ -181,6 +181,15 @@ TEST(PlanCommand, AMissedWaypointIsExitTwoUnlessAllowed) {
     EXPECT_NE(r.err.find("--allow-misses"), std::string::npos) << r.err;
     EXPECT_EQ(run_papilio(command + " --quiet --allow-misses").exit_code, 0) << command;
   }
+  // So does a flock on the path, naming the member (each flies it shifted).
+  for (const std::string& command : {"simulate --summary" + scene + " --set flock.count=3",
+                                     "export --format chan --out " + (dir / "flock.chan").string() +
+                                         scene + " --set flock.count=3"}) {
+    const CommandResult r = run_papilio(command);
+    EXPECT_EQ(r.exit_code, 2) << command << r.err;
+    EXPECT_NE(r.err.find("'flock_0000': waypoint "), std::string::npos) << r.err;
+    EXPECT_EQ(run_papilio(command + " --quiet --allow-misses").exit_code, 0) << command;
+  }
 }
 
 // The probe's case: a guide circling at 10 cm radius (here at 1.2 m/s, a
@@ -218,6 +227,16 @@ TEST(PlanCommand, AGuideTheFlightStraysFromIsExitTwoUnlessAllowed) {
   EXPECT_EQ(render.exit_code, 2) << render.err;
   EXPECT_NE(render.err.find("cm from the guide"), std::string::npos) << render.err;
   EXPECT_FALSE(fs::exists(dir / "f_0000.png"));
+  // An instance on the scene's path is held to it too, by name.
+  std::ofstream(dir / "instances.toml") << "[path]\nfile = \"circle.csv\"\n"
+                                        << "[[butterfly_instance]]\nname = \"red\"\n"
+                                        << "path = \"scene\"\n";
+  const std::string simulate = "simulate --summary --scene " + (dir / "instances.toml").string();
+  const CommandResult instance = run_papilio(simulate);
+  EXPECT_EQ(instance.exit_code, 2) << instance.err;
+  EXPECT_NE(instance.err.find("'red': "), std::string::npos) << instance.err;
+  EXPECT_NE(instance.err.find("cm from the guide"), std::string::npos) << instance.err;
+  EXPECT_EQ(run_papilio(simulate + " --quiet --allow-misses").exit_code, 0);
 }
 
 TEST(PlanCommand, EveryOutputIsCheckedBeforePlanningAndWrittenAllOrNone) {
