@@ -1,5 +1,7 @@
 #include "clip/render_clip.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -36,6 +38,19 @@
 
 namespace papilio::clip {
 namespace {
+
+// A frame's pixels (3.7 MB at 720p) are freed on an encode thread while the
+// next frame's are made. Left to glibc's sliding thresholds, the heap top was
+// given back and faulted in again every frame: 300 page faults a frame, 5 %
+// of a 720p render's wall time. Fixed thresholds keep it: buffers up to
+// 32 MB (glibc's largest) come from the heap, trimmed only past 256 MB free.
+void keep_frame_buffers_on_the_heap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  });
+}
 
 io::VideoWriterOptions video_options(const io::RenderConfig& rc) {
   io::VideoWriterOptions v;
@@ -372,6 +387,7 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
 
 RenderResult render_clip(const RenderOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  keep_frame_buffers_on_the_heap();
   const io::RenderConfig& rc = o.scene.render;
 
   // Stage 1: check every input, and the GL limits (size, samples, memory)
