@@ -35,6 +35,8 @@ packages=(
   clang libclang-rt-14-dev clang-format
   # --plot figures: gnuplot, driven as a program (io/plot/gnuplot_writer.h)
   gnuplot-nox
+  # the set's geometry queries: Embree 3's closest points and rays (src/world/)
+  libembree-dev
 )
 # npm ships inside some nodejs builds (NodeSource); Debian's own is a separate
 # package that conflicts with those, so it is added only where it fits.

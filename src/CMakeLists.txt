@@ -2,6 +2,6 @@
 # arrows: base <- physics <- anim <- scene <- render, io's parts use
 # physics/anim/scene, clip assembles a clip from them all, cli parses options
 # and calls clip.
-foreach(layer base physics plan anim scene io render clip cli tools)
+foreach(layer base physics world plan anim scene io render clip cli tools)
   add_subdirectory(${layer})
 endforeach()

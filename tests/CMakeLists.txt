@@ -32,7 +32,7 @@ function(papilio_add_test_folder prefix)
   endif()
 endfunction()
 
-foreach(layer base physics plan anim scene io render clip cli tools golden export farm fuzz bench)
+foreach(layer base physics world plan anim scene io render clip cli tools golden export farm fuzz bench)
   add_subdirectory(${layer})
 endforeach()
 

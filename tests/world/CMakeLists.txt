@@ -1,0 +1,1 @@
+papilio_add_test_folder(papilio_world LIBS papilio_world)
