@@ -184,8 +184,18 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   outputs.commit();
   if (!o.out.empty() && !common.quiet)
     std::cerr << "papilio: wrote " << samples_written << " samples to " << o.out << "\n";
+  const clip::FlightContact contact = clip::flight_contact(config, model);
+  if (!contact.text.empty()) std::cerr << "papilio: warning: " << contact.text << "\n";
   if (o.summary) {
-    std::cout << summary_json(s).dump(2) << "\n";
+    nlohmann::ordered_json j = summary_json(s);
+    j["first_contact_s"] = nullptr;
+    if (contact.contact) {
+      j["first_contact_s"] = contact.contact->t_s;
+      j["first_contact_surface"] = contact.contact->surface;
+      const glm::dvec3 p = contact.contact->point_m;
+      j["first_contact_point_m"] = {p.x, p.y, p.z};
+    }
+    std::cout << j.dump(2) << "\n";
   } else if (o.out.empty()) {
     std::cout << "simulated " << s.final_t_s << " s in " << s.steps << " RK4 steps\n"
               << "mean forward speed (second half): " << s.mean_forward_speed_m_s * 100 << " cm/s\n"

@@ -13,16 +13,25 @@
 #include "base/stop_request.h"
 #include "clip/flight.h"
 #include "clip/progress.h"
+#include "clip/scene_set.h"
 #include "physics/flock.h"
 #include "physics/parallel_for.h"
 #include "physics/simulation.h"
 #include "physics/trim.h"
 #include "plan/body_position.h"
+#include "plan/clearance.h"
 #include "plan/group_planner.h"
 #include "scene/wing_planform.h"
 
 namespace papilio::clip {
 namespace {
+
+bool any_path(const std::vector<plan::GroupMember>& members) {
+  for (const plan::GroupMember& m : members)
+    if (m.path) return true;
+  return false;
+}
+
 // Every member's run in all: ~7 minutes on two cores at most.
 constexpr double kMaxFlockSteps = 1e10;
 constexpr double kMaxFlockPoseBytes = 4e9;
@@ -59,6 +68,13 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
   s.members = cast_members(scene, s.base, &s.scales, bound);
   // Every member flies until the latest path's end (each planned flight settles after it).
   s.end_s = plan::group_end_s(s.members, s.base.simulation.duration_s);
+  if (any_path(s.members)) {
+    std::optional<BoundModel> loaded;
+    const BoundModel& model =
+        bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
+    s.world = scene_world(scene);
+    s.reach_m = butterfly_reach_m(model, s.base);
+  }
   return s;
 }
 
@@ -211,12 +227,6 @@ void share_clock(std::vector<plan::GroupMember>& members, const std::vector<bool
     }
 }
 
-bool any_path(const std::vector<plan::GroupMember>& members) {
-  for (const plan::GroupMember& m : members)
-    if (m.path) return true;
-  return false;
-}
-
 }  // namespace
 
 std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
@@ -303,9 +313,23 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     physics::trim_flock(flock, scene.flock, 0, trims.callback());
     for (std::size_t k = 0; k < flock.size(); ++k) members[k].params = flock[k].params;
   }
+  // A member on a path starts clear and is planned clear (plan/clearance.h).
+  auto clearance_of = [&](std::size_t k) {
+    return plan::Clearance{setup.world.get(), setup.reach_m * cast.scales[k],
+                           members[k].path->clearance_m};
+  };
+  for (std::size_t k = 0; k < members.size(); ++k)
+    if (members[k].path && setup.world) {
+      plan::PathSpec named = *members[k].path;
+      named.source = "'" + members[k].name + "': " + named.source;
+      plan::check_path_clear(named, clearance_of(k));
+    }
   if (any_path(members) || scene.flock.separation_m > 0) {
     PhaseProgress plans("plan", "butterflies", quiet);
     group.progress = plans.callback();
+    if (setup.world)
+      for (std::size_t k = 0; k < members.size(); ++k)
+        group.clearances.push_back(members[k].path ? clearance_of(k) : plan::Clearance{});
     plan::GroupPlan planned = plan::plan_group(members, group);
     // A member that gave way has no report: it leaves its path on purpose.
     for (std::size_t k = 0; k < members.size(); ++k)
@@ -314,6 +338,13 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     cast.flights = std::move(planned.flights);
     cast.closest_m = planned.closest_m;
     cast.bent = planned.bent;
+    for (std::size_t k = 0; k < members.size(); ++k)
+      if (planned.contacts[k])
+        throw InputError("'" + members[k].name + "': " + members[k].path->source +
+                         ": the planned flight " +
+                         plan::contact_text(*planned.contacts[k], clearance_of(k)) +
+                         "; the planner does not route round a set yet: move the path's "
+                         "waypoints, or add some, so it passes clear");
   } else {
     for (const plan::GroupMember& m : members)
       cast.flights.push_back(physics::make_flight_model(m.params));

@@ -4,6 +4,7 @@
 // flight and baked on every core (physics/flock.h, scene/cast.h).
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "physics/flight.h"
 #include "plan/group_planner.h"
 #include "scene/cast.h"
+#include "world/solid_world.h"
 
 namespace papilio::clip {
 
@@ -38,6 +40,10 @@ struct CastSetup {
   std::vector<double> scales;  // each member's size
   double end_s = 0;            // plan::group_end_s(members, the scene's duration)
   bool allow_misses = false;   // a planned member may miss its waypoints (fly_cast)
+  // With a member on a path: the set and the ground it is kept clear of, and
+  // how far the base butterfly reaches (scaled by each member's size).
+  std::shared_ptr<const world::SolidWorld> world;
+  double reach_m = 0;
 };
 CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
 

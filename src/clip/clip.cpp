@@ -1,10 +1,12 @@
 #include "clip/clip.h"
 
 #include <algorithm>
+#include <iostream>
 #include <sstream>
 
 #include "base/input_error.h"
 #include "clip/cast.h"
+#include "clip/flight.h"
 #include "io/model/camera_import.h"
 #include "io/scene/scene_file.h"
 #include "scene/camera_rig.h"
@@ -122,6 +124,12 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   std::optional<CastSetup> cast_setup;
   clip.flight = clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet,
                             request.allow_misses);
+  // A planned flight is kept clear (clip/flight.h); a replay is the model's
+  // flight as it is, said once when it meets the world.
+  if (cast_count(scene) == 0 && (!request.controls_file.empty() || !scene.path)) {
+    const FlightContact contact = flight_contact(scene, clip.flight, &clip.bound);
+    if (!contact.text.empty()) std::cerr << "papilio: warning: " << contact.text << "\n";
+  }
   const std::int64_t clip_count =
       anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);
   if (request.one_range)

@@ -6,11 +6,13 @@
 
 #include "base/input_error.h"
 #include "clip/progress.h"
+#include "clip/scene_set.h"
 #include "io/controls/control_file.h"
 #include "io/guide/guide_file.h"
 #include "io/wind/wind_file.h"
 #include "plan/number_text.h"
 #include "plan/plan_report.h"
+#include "scene/pose_transforms.h"
 #include "scene/wing_planform.h"
 
 namespace papilio::clip {
@@ -89,18 +91,60 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene) {
   return path;
 }
 
+double butterfly_reach_m(const BoundModel& bound, const physics::FlightParams& flight) {
+  const scene::Model& m = bound.model;
+  const scene::ModelBinding& b = bound.binding;
+  const std::vector<glm::mat4> world = scene::rest_world_transforms(m);
+  const glm::mat4 to_body = glm::inverse(world[static_cast<std::size_t>(b.body)]);
+  double reach = 0;
+  for (int wing : {b.left_wing, b.right_wing}) {
+    const glm::vec3 hinge(to_body * world[static_cast<std::size_t>(wing)][3]);
+    reach = std::max(reach, glm::length(glm::dvec3(hinge)) + flight.butterfly.wing_length_m);
+  }
+  for (int mesh : m.nodes[static_cast<std::size_t>(b.body)].meshes)
+    for (const scene::Vertex& v : m.meshes[static_cast<std::size_t>(mesh)].vertices)
+      reach = std::max(reach, glm::length(glm::dvec3(v.position)));
+  return reach;
+}
+
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound, bool quiet) {
   refuse_flock(scene);
   PlannedFlight p;
-  p.flight = scene_flight_params(scene, bound);
+  std::optional<BoundModel> loaded;
+  const BoundModel& model =
+      bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
+  p.flight = scene_flight_params(scene, &model);
   p.path = scene_path_spec(scene);
+  p.world = scene_world(scene);
+  p.reach_m = butterfly_reach_m(model, p.flight);
+  const plan::Clearance clear{p.world.get(), p.reach_m, p.path.clearance_m};
+  plan::check_path_clear(p.path, clear);
   const auto start = std::chrono::steady_clock::now();
   PhaseProgress progress("plan", "wing beats", quiet);
   plan::PlanOptions options;
   options.progress = progress.callback();
   p.plan = plan::plan_flight(p.flight, p.path, options);
   p.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const physics::FlightModel flown = physics::make_flight_model(p.flight, p.plan.schedule);
+  if (const auto contact = plan::first_contact(flown, {}, clear))
+    throw InputError(p.path.source + ": the planned flight " + plan::contact_text(*contact, clear) +
+                     "; the planner does not route round a set yet: move the waypoints, or add "
+                     "some, so the path passes clear of it");
   return p;
+}
+
+FlightContact flight_contact(const io::SceneConfig& scene, const physics::FlightModel& flight,
+                             const BoundModel* bound) {
+  std::optional<BoundModel> loaded;
+  const BoundModel& model =
+      bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
+  const std::shared_ptr<const world::SolidWorld> world = scene_world(scene);
+  // Touching, not the planner's clearance: what the replay does is no choice of ours.
+  const plan::Clearance clear{world.get(), butterfly_reach_m(model, flight.params), 0.0};
+  FlightContact c;
+  c.contact = plan::first_contact(flight, {}, clear);
+  if (c.contact) c.text = "the flight " + plan::contact_text(*c.contact, clear);
+  return c;
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,

@@ -147,6 +147,14 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
   plan_options.progress = {};  // members plan in parallel: the group reports them
   std::atomic<std::int64_t> planned{0};
   group.reports.resize(members.size());
+  group.contacts.resize(members.size());
+  // A watch for member k when it has a path and a world; it rides along the
+  // runs the group makes anyway, or a run of its own.
+  auto watch_for = [&](std::size_t k) -> std::optional<ContactWatch> {
+    if (!members[k].path || k >= options.clearances.size() || !options.clearances[k].world)
+      return std::nullopt;
+    return ContactWatch(options.clearances[k]);
+  };
 
   // Each on its own, in parallel.
   std::vector<MemberWork> work(members.size());
@@ -159,12 +167,23 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
       plan_along_reference(m.params, planar_path(m.params, *m.path, m.start), plan_options, m.start,
                            plan);
       w.flight = planned_flight(m, plan, group.end_s);
-      if (keep_apart) w.samples = sample_flight(w.flight, m.start, kSampleS);
+      std::optional<ContactWatch> watch = watch_for(k);
+      ContactWatch* watching = watch ? &*watch : nullptr;
+      if (keep_apart) w.samples = sample_flight(w.flight, m.start, kSampleS, watching);
       // Kept apart, its samples are the flight already flown.
       if (options.report)
-        group.reports[k] = keep_apart ? evaluate_flown(w.flight, flown_positions(w.samples, h),
-                                                       *m.path, plan.reference)
-                                      : evaluate_plan(w.flight, *m.path, plan.reference, m.start);
+        group.reports[k] =
+            keep_apart
+                ? evaluate_flown(w.flight, flown_positions(w.samples, h), *m.path, plan.reference)
+                : evaluate_plan(w.flight, *m.path, plan.reference, m.start, watching);
+      else if (!keep_apart && watch)
+        physics::run_flight(
+            w.flight,
+            [&](std::int64_t, double t, const physics::State& x) {
+              watch->observe(t, body_position_m(x));
+            },
+            m.start);
+      if (watch) group.contacts[k] = watch->first();
     } else {
       physics::FlightParams p = m.params;
       p.simulation.duration_s = group.end_s;
@@ -237,7 +256,10 @@ GroupPlan plan_group(const std::vector<GroupMember>& members, const GroupPlanOpt
                                        members[k].path->source);
           plan_along_reference(members[k].params, false, plan_options, members[k].start, plan);
           work[k].flight = planned_flight(members[k], plan, group.end_s);
-          work[k].samples = sample_flight(work[k].flight, members[k].start, kSampleS);
+          std::optional<ContactWatch> watch = watch_for(k);
+          work[k].samples =
+              sample_flight(work[k].flight, members[k].start, kSampleS, watch ? &*watch : nullptr);
+          if (watch) group.contacts[k] = watch->first();
           found = conflicts(sep);
         }
         if (!found.empty())

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "physics/flight.h"
+#include "plan/clearance.h"
 #include "plan/plan_report.h"
 #include "plan/planner.h"
 
@@ -39,8 +40,11 @@ struct GroupPlanOptions {
   unsigned threads = 0;       // 0: one per core; the result is the same for any count
   ProgressCallback progress;  // hears of each member planned or flown (plan.progress is unused)
   // Also measure how each member with a path flies it (GroupPlan::reports):
-  // one more run of its flight.
+  // one more run of its flight, unless it is kept apart.
   bool report = false;
+  // Member k's world to keep clear of (empty, or a null world: none), watched
+  // on every step of its planned flight (GroupPlan::contacts).
+  std::vector<Clearance> clearances;
 };
 
 struct GroupPlan {
@@ -54,6 +58,9 @@ struct GroupPlan {
   // empty for a member with no path or one bent to give way (it leaves its
   // path on purpose).
   std::vector<std::optional<PlanReport>> reports;
+  // With GroupPlanOptions::clearances, member k's first step nearer a surface
+  // than its clearance, on the flight it flies in the end.
+  std::vector<std::optional<SurfaceContact>> contacts;
 };
 
 // The common end: the latest path's end plus 0.3 s of settling, on a time

@@ -29,6 +29,9 @@ struct PathSpec {
   std::vector<Waypoint> waypoints;
   std::vector<GuideKey> guide;    // times increasing, the first at the flight's start
   double cruise_speed_m_s = 2.0;  // between waypoints that set no speed or time
+  // Kept between the butterfly's extent and any surface, the ground's and the
+  // set's (docs/set.md).
+  double clearance_m = 0.01;
   std::string source = "[path]";  // where the path came from, for messages
 };
 

@@ -100,7 +100,8 @@ std::vector<glm::dvec3> beat_averaged_positions(const std::vector<physics::Traje
 }
 
 PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
-                         const ReferencePath& reference, const physics::State& start) {
+                         const ReferencePath& reference, const physics::State& start,
+                         ContactWatch* watch) {
   const double h = replay.params.simulation.time_step_s;
   const auto stride = std::max<std::int64_t>(1, std::llround(1e-3 / h));  // every ~1 ms
   const std::int64_t n = physics::step_count(replay.params.simulation);
@@ -108,6 +109,7 @@ PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& pat
   physics::run_flight(
       replay,
       [&](std::int64_t i, double t, const physics::State& x) {
+        if (watch) watch->observe(t, body_position_m(x));
         if (i % stride != 0 && i != n) return;
         flown.t_s.push_back(t);
         flown.body_m.push_back(body_position_m(x));

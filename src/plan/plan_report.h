@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "physics/simulation.h"
+#include "plan/clearance.h"
 #include "plan/path.h"
 #include "plan/reference_path.h"
 
@@ -32,8 +33,10 @@ struct PlanReport {
   double max_bank_deg = 0;
 };
 
+// `watch` (when given) sees every step of the replay on the way.
 PlanReport evaluate_plan(const physics::FlightModel& replay, const PathSpec& path,
-                         const ReferencePath& reference, const physics::State& start = {});
+                         const ReferencePath& reference, const physics::State& start = {},
+                         ContactWatch* watch = nullptr);
 
 // The body centre of a flight, sampled at a constant interval from t = 0
 // (the last sample may be nearer).

@@ -35,8 +35,8 @@ glm::dvec3 SampledFlight::at(double t_s) const {
   return position_m[i] + (position_m[i + 1] - position_m[i]) * f;
 }
 
-SampledFlight sample_flight(const physics::FlightModel& m, const physics::State& start,
-                            double dt_s) {
+SampledFlight sample_flight(const physics::FlightModel& m, const physics::State& start, double dt_s,
+                            ContactWatch* watch) {
   const double h = m.params.simulation.time_step_s;
   const std::int64_t stride = std::max<std::int64_t>(1, std::llround(dt_s / h));
   SampledFlight f;
@@ -45,7 +45,8 @@ SampledFlight sample_flight(const physics::FlightModel& m, const physics::State&
       static_cast<std::size_t>(physics::step_count(m.params.simulation) / stride + 1));
   physics::run_flight(
       m,
-      [&](std::int64_t i, double, const physics::State& x) {
+      [&](std::int64_t i, double t, const physics::State& x) {
+        if (watch) watch->observe(t, body_position_m(x));
         if (i % stride == 0) f.position_m.push_back(body_position_m(x));
       },
       start);

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "physics/flight.h"
+#include "plan/clearance.h"
 #include "plan/reference_path.h"
 
 namespace papilio::plan {
@@ -28,9 +29,10 @@ struct SampledFlight {
   glm::dvec3 at(double t_s) const;
 };
 
-// The flight from `start`, sampled every round(dt_s / h) steps (at least one).
-SampledFlight sample_flight(const physics::FlightModel& m, const physics::State& start,
-                            double dt_s);
+// The flight from `start`, sampled every round(dt_s / h) steps (at least one);
+// `watch` (when given) sees every step on the way.
+SampledFlight sample_flight(const physics::FlightModel& m, const physics::State& start, double dt_s,
+                            ContactWatch* watch = nullptr);
 
 struct CloseApproach {
   double t_s = 0;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -237,6 +238,98 @@ TEST(PlanCommand, AGuideTheFlightStraysFromIsExitTwoUnlessAllowed) {
   EXPECT_NE(instance.err.find("'red': "), std::string::npos) << instance.err;
   EXPECT_NE(instance.err.find("cm from the guide"), std::string::npos) << instance.err;
   EXPECT_EQ(run_papilio(simulate + " --quiet --allow-misses").exit_code, 0);
+}
+
+// A wall 2 m wide and 1.5 m tall across the path, as an OBJ box.
+void write_wall(const fs::path& file) {
+  std::ofstream obj(file);
+  obj << "o wall\n";
+  for (int k = 0; k < 8; ++k)
+    obj << "v " << (k & 1 ? 1.0 : -1.0) << " " << (k & 2 ? 1.5 : -1.0) << " " << (k & 4 ? 3.1 : 2.9)
+        << "\n";
+  for (const char* face : {"1 3 2", "2 3 4", "5 6 7", "6 8 7", "1 2 5", "2 6 5", "3 7 4", "4 7 8",
+                           "1 5 3", "3 5 7", "2 4 6", "4 8 6"})
+    obj << "f " << face << "\n";
+}
+
+TEST(PlanCommand, AWaypointInsideTheSetNearItOrBelowTheGroundIsExitTwo) {
+  const fs::path dir = fresh_folder("cli", "plan_set");
+  write_wall(dir / "wall.obj");
+  struct Case {
+    const char* waypoint;
+    std::vector<const char*> said;
+  };
+  const std::vector<Case> cases = {
+      {"[0.0, 0.0, 3.0]", {"waypoint 1 at [0, 0, 3] m is inside 'wall'", "nearest free point"}},
+      // its reach (5.77 cm) 5 mm from the wall's face
+      {"[0.0, 0.0, 2.8373]", {"waypoint 1 at [0, 0, 2.84] m is", "from 'wall'", "nearest free"}},
+      {"[3.0, -0.0, 3.0]\n[[path.waypoint]]\nposition_m = [3.0, -5.0, 6.0]",
+       {"waypoint 2", "ground"}},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(dir / "scene.toml") << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\n"
+                                      << "position_m = " << c.waypoint << "\n";
+    const CommandResult r = run_papilio("plan --scene " + (dir / "scene.toml").string() +
+                                        " --out " + (dir / "c.csv").string());
+    EXPECT_EQ(r.exit_code, 2) << c.waypoint << r.err;
+    for (const char* part : c.said)
+      EXPECT_NE(r.err.find(part), std::string::npos) << part << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  }
+  // Straight through the wall: refused until the planner routes round a set.
+  std::ofstream(dir / "scene.toml") << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\n"
+                                    << "position_m = [0.0, 0.0, 6.0]\n";
+  const CommandResult through = run_papilio("plan --scene " + (dir / "scene.toml").string() +
+                                            " --out " + (dir / "c.csv").string());
+  EXPECT_EQ(through.exit_code, 2) << through.err;
+  EXPECT_NE(through.err.find("the planned flight comes within"), std::string::npos) << through.err;
+  EXPECT_NE(through.err.find("of 'wall' at t = "), std::string::npos) << through.err;
+  EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  // Round its end, clear: planned.
+  std::ofstream(dir / "scene.toml") << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\n"
+                                    << "position_m = [1.6, 0.0, 2.0]\n[[path.waypoint]]\n"
+                                    << "position_m = [2.0, 0.0, 6.0]\n";
+  const CommandResult beside = run_papilio("plan --scene " + (dir / "scene.toml").string() +
+                                           " --out " + (dir / "c.csv").string());
+  EXPECT_EQ(beside.exit_code, 0) << beside.err;
+  // A flock on the path through it, and an instance on a waypoint inside it,
+  // are held to the set too, by name.
+  const std::string set_and_path =
+      "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\nposition_m = [0.0, 0.0, 6.0]\n";
+  std::ofstream(dir / "flock.toml") << set_and_path << "[flock]\ncount = 3\n";
+  const CommandResult flock =
+      run_papilio("simulate --summary --scene " + (dir / "flock.toml").string());
+  EXPECT_EQ(flock.exit_code, 2) << flock.err;
+  EXPECT_NE(flock.err.find("'flock_0000': "), std::string::npos) << flock.err;
+  EXPECT_NE(flock.err.find("of 'wall' at t = "), std::string::npos) << flock.err;
+  std::ofstream(dir / "instance.toml")
+      << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n"
+      << "[[butterfly_instance]]\nname = \"red\"\npath = \"scene\"\n";
+  const CommandResult instance =
+      run_papilio("simulate --summary --scene " + (dir / "instance.toml").string());
+  EXPECT_EQ(instance.exit_code, 2) << instance.err;
+  EXPECT_NE(instance.err.find("'red': "), std::string::npos) << instance.err;
+  EXPECT_NE(instance.err.find("is inside 'wall'"), std::string::npos) << instance.err;
+}
+
+TEST(PlanCommand, AReplayThatMeetsTheGroundIsReportedNotChanged) {
+  // The paper's flight sinks 3 m over 20 s: with the ground at -1 m it meets it.
+  const CommandResult low = run_papilio("simulate --summary --set environment.ground_height_m=-1");
+  ASSERT_EQ(low.exit_code, 0) << low.err;
+  const auto j = nlohmann::json::parse(low.out);
+  ASSERT_TRUE(j["first_contact_s"].is_number()) << low.out;
+  EXPECT_GT(j["first_contact_s"].get<double>(), 0.0);
+  EXPECT_EQ(j["first_contact_surface"], "ground");
+  EXPECT_DOUBLE_EQ(j["first_contact_point_m"][1].get<double>(), -1.0);
+  EXPECT_NE(low.err.find("warning: the flight meets the ground at t = "), std::string::npos)
+      << low.err;
+  // The flight itself is the paper's either way.
+  const CommandResult deep = run_papilio("simulate --summary");
+  ASSERT_EQ(deep.exit_code, 0);
+  const auto k = nlohmann::json::parse(deep.out);
+  EXPECT_TRUE(k["first_contact_s"].is_null());
+  EXPECT_EQ(j["final"], k["final"]);
+  EXPECT_EQ(deep.err, "");
 }
 
 TEST(PlanCommand, EveryOutputIsCheckedBeforePlanningAndWrittenAllOrNone) {

@@ -64,6 +64,16 @@ struct ModelConfig {
   std::string right_wing_node = "wing_right";
 };
 
+// [set]: the artist's set (docs/set.md), solid to the planner; its file is
+// read when the clip is set up, relative to source_dir.
+struct SetConfig {
+  std::string file;                // empty: no set
+  std::vector<std::string> nodes;  // empty: every node; else these and what lies below them
+  glm::dvec3 offset_m{0.0};        // placed: scaled, turned by yaw_deg about +y, then offset
+  double yaw_deg = 0;
+  double scale = 1;
+};
+
 struct SceneConfig {
   physics::FlightParams flight;
   RenderConfig render;
@@ -86,6 +96,7 @@ struct SceneConfig {
   double flock_tint_variation = 0.15;
   // [[butterfly_instance]]: butterflies placed one by one (io/scene/scene_instances.h).
   std::vector<ButterflyInstance> instances;
+  SetConfig set;
   std::string source_dir;  // folder of the scene file, for relative paths
 };
 

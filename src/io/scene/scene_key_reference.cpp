@@ -37,6 +37,7 @@ constexpr Section kSections[] = {
      "([cameras-and-look.md](cameras-and-look.md#your-own-butterfly))."},
     {"path", "Where to fly ([planner.md](planner.md))."},
     {"flock", "Many butterflies ([flocks.md](flocks.md))."},
+    {"set", "The artist's set, solid to the planner ([set.md](set.md))."},
 };
 
 std::string_view section_of(std::string_view key) { return key.substr(0, key.find('.')); }

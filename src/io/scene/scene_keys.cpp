@@ -1,5 +1,6 @@
 #include "io/scene/scene_keys.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -440,6 +441,43 @@ void add_wind_keys(std::vector<SceneKey>& k) {
   }));
 }
 
+// [set] (docs/set.md).
+constexpr std::size_t kMaxSetNodes = 4096;
+
+void add_set_keys(std::vector<SceneKey>& k) {
+  k.push_back(string_key("set.file",
+                         "a non-empty path: a .glb or .gltf (or another format the [model] "
+                         "reader takes), relative to the scene file",
+                         [](SceneConfig& c, const std::string& v) {
+                           c.set.file = v;
+                           return !v.empty();
+                         }));
+  k.push_back({"set.nodes", "a list of 1 to 4096 distinct non-empty node names",
+               [](const toml::node& n, SceneConfig& c) {
+                 const toml::array* a = n.as_array();
+                 if (!a || a->empty() || a->size() > kMaxSetNodes) return false;
+                 std::vector<std::string> names;
+                 for (const toml::node& item : *a) {
+                   const auto name = item.value_exact<std::string>();
+                   if (!name || name->empty()) return false;
+                   if (std::find(names.begin(), names.end(), *name) != names.end()) return false;
+                   names.push_back(*name);
+                 }
+                 c.set.nodes = std::move(names);
+                 return true;
+               }});
+  k.push_back(vec3_key(
+      "set.offset_m", "an array [x, y, z] of numbers within +-1e5 m",
+      [](glm::dvec3) { return true; }, [](SceneConfig& c, glm::dvec3 v) { c.set.offset_m = v; }));
+  k.push_back(number_key(
+      "set.yaw_deg", "a number in [-360, 360] (degrees about +y)",
+      [](double v) { return std::abs(v) <= 360; },
+      [](SceneConfig& c, double v) { c.set.yaw_deg = v; }));
+  k.push_back(number_key(
+      "set.scale", "a number in [1e-4, 1e4]", [](double v) { return v >= 1e-4 && v <= 1e4; },
+      [](SceneConfig& c, double v) { c.set.scale = v; }));
+}
+
 }  // namespace
 
 const std::vector<SceneKey>& scene_key_table() {
@@ -489,6 +527,7 @@ const std::vector<SceneKey>& scene_key_table() {
     k.push_back(number_key("simulation.time_step_s", pos, positive,
                            [](SceneConfig& c, double v) { c.flight.simulation.time_step_s = v; }));
     add_presentation_keys(k);
+    add_set_keys(k);
     return k;
   }();
   return table;

@@ -91,12 +91,14 @@ plan::PathSpec read_waypoint_path(const toml::table& section, const std::string&
     const std::string k(key.str());
     if (k == "cruise_speed_m_s") {
       path.cruise_speed_m_s = number(value, table + ".cruise_speed_m_s", 0, 100, source, true);
+    } else if (k == "clearance_m") {
+      path.clearance_m = number(value, table + ".clearance_m", 0, 1, source, false);
     } else if (k == "waypoint") {
       path.waypoints = read_waypoints(value, table, source);
     } else {
       throw InputError(toml_location(source, value) + ": unknown key '" + table + "." + k +
-                       "' (an instance's own path has cruise_speed_m_s and [[" + table +
-                       ".waypoint]])");
+                       "' (an instance's own path has cruise_speed_m_s, clearance_m and [[" +
+                       table + ".waypoint]])");
     }
   }
   if (path.waypoints.empty())
@@ -121,6 +123,8 @@ void apply_path_section(const toml::table& section, std::string_view source, Sce
     const std::string k(key.str());
     if (k == "cruise_speed_m_s") {
       path.cruise_speed_m_s = number(value, "path.cruise_speed_m_s", 0, 100, source, true);
+    } else if (k == "clearance_m") {
+      path.clearance_m = number(value, "path.clearance_m", 0, 1, source, false);
     } else if (k == "file" || k == "node") {
       const std::optional<std::string> text = value.value<std::string>();
       if (!text || text->empty() || text->size() > kMaxNameBytes)
@@ -135,7 +139,8 @@ void apply_path_section(const toml::table& section, std::string_view source, Sce
       path.waypoints = read_waypoints(value, "path", source);
     } else {
       throw InputError(toml_location(source, value) + ": unknown key 'path." + k +
-                       "' ([path] has cruise_speed_m_s and [[path.waypoint]], or file and node)");
+                       "' ([path] has cruise_speed_m_s, clearance_m and [[path.waypoint]], or file "
+                       "and node)");
     }
     if (k == "cruise_speed_m_s") has_speed = true;
   }

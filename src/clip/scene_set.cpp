@@ -1,0 +1,97 @@
+#include "clip/scene_set.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "base/input_error.h"
+#include "base/number_text.h"
+#include "io/model/model_import.h"
+#include "physics/params.h"
+#include "scene/pose_transforms.h"
+
+namespace papilio::clip {
+namespace {
+
+// Node indices to keep: every node, or the named ones and all below them.
+std::vector<bool> kept_nodes(const scene::Model& model, const io::SetConfig& set,
+                             const std::filesystem::path& file) {
+  std::vector<bool> keep(model.nodes.size(), set.nodes.empty());
+  for (const std::string& name : set.nodes) {
+    const auto found = std::find_if(model.nodes.begin(), model.nodes.end(),
+                                    [&](const scene::ModelNode& n) { return n.name == name; });
+    if (found == model.nodes.end()) {
+      std::string names;
+      for (std::size_t k = 0; k < model.nodes.size() && k < 20; ++k)
+        names += (k ? ", " : "") + ("'" + model.nodes[k].name + "'");
+      if (model.nodes.size() > 20) names += ", ...";
+      throw InputError(file.string() + ": set.nodes names '" + name +
+                       "', which the file does not have (its nodes: " + names + ")");
+    }
+    const int root = static_cast<int>(found - model.nodes.begin());
+    for (std::size_t n = 0; n < model.nodes.size(); ++n)
+      if (scene::is_under(model, static_cast<int>(n), root)) keep[n] = true;
+  }
+  return keep;
+}
+
+// Scale, then yaw about +y, then offset (the [set] keys).
+glm::dmat4 placement(const io::SetConfig& set) {
+  const double yaw = physics::deg_to_rad(set.yaw_deg);
+  glm::dmat4 m(1.0);
+  m[0] = glm::dvec4(std::cos(yaw), 0, -std::sin(yaw), 0) * set.scale;
+  m[1] = glm::dvec4(0, 1, 0, 0) * set.scale;
+  m[2] = glm::dvec4(std::sin(yaw), 0, std::cos(yaw), 0) * set.scale;
+  m[3] = glm::dvec4(set.offset_m, 1.0);
+  return m;
+}
+
+}  // namespace
+
+std::filesystem::path set_path(const io::SceneConfig& scene) {
+  if (scene.set.file.empty()) return {};
+  std::filesystem::path p = scene.set.file;
+  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
+  return p;
+}
+
+SceneSet load_scene_set(const io::SceneConfig& scene) {
+  SceneSet s;
+  s.file = set_path(scene);
+  if (s.file.empty()) return s;
+  s.model = io::load_model(s.file);
+  const std::vector<bool> keep = kept_nodes(s.model, scene.set, s.file);
+  const std::vector<glm::mat4> world = scene::rest_world_transforms(s.model);
+  const glm::dmat4 place = placement(scene.set);
+  for (std::size_t n = 0; n < s.model.nodes.size(); ++n) {
+    if (!keep[n]) continue;
+    const glm::dmat4 to_world = place * glm::dmat4(world[n]);
+    for (int mesh_index : s.model.nodes[n].meshes) {
+      const scene::Mesh& mesh = s.model.meshes[static_cast<std::size_t>(mesh_index)];
+      s.triangles += mesh.indices.size() / 3;
+      if (s.triangles > kMaxSetTriangles)
+        throw InputError(s.file.string() + ": more than " + message_number(kMaxSetTriangles) +
+                         " triangles in the set's kept nodes; a set has at most that many "
+                         "(keep fewer with set.nodes, or decimate it)");
+      world::SolidMesh solid;
+      solid.name = s.model.nodes[n].name;
+      solid.positions_m.reserve(mesh.vertices.size());
+      for (const scene::Vertex& v : mesh.vertices)
+        solid.positions_m.emplace_back(
+            glm::dvec3(to_world * glm::dvec4(glm::dvec3(v.position), 1)));
+      solid.indices = mesh.indices;
+      s.solids.push_back(std::move(solid));
+    }
+  }
+  return s;
+}
+
+std::shared_ptr<const world::SolidWorld> scene_world(const io::SceneConfig& scene,
+                                                     const SceneSet* set) {
+  const double ground_m = scene.frame.environment.ground_height_m;
+  if (set) return std::make_shared<const world::SolidWorld>(set->solids, ground_m);
+  if (scene.set.file.empty())
+    return std::make_shared<const world::SolidWorld>(std::vector<world::SolidMesh>{}, ground_m);
+  return std::make_shared<const world::SolidWorld>(load_scene_set(scene).solids, ground_m);
+}
+
+}  // namespace papilio::clip

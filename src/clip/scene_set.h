@@ -1,0 +1,43 @@
+#pragma once
+// The scene's [set] (docs/set.md): the artist's geometry, read through the
+// model reader (io/model, every check of a [model] file), kept to its
+// `nodes`, placed by scale, yaw and offset, and made solid with the ground
+// (world/solid_world.h).
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/scene/scene_config.h"
+#include "scene/model.h"
+#include "world/solid_world.h"
+
+namespace papilio::clip {
+
+// At most this many triangles in a set: a garden of 1 M is a real one, and
+// 5 M keep Embree's BVH and the draw within a few hundred MB.
+inline constexpr std::size_t kMaxSetTriangles = 5'000'000;
+
+struct SceneSet {
+  std::filesystem::path file;
+  scene::Model model;
+  std::vector<world::SolidMesh> solids;  // each kept mesh, placed in the world
+  std::size_t triangles = 0;
+};
+
+// The set file a scene names, resolved against the scene's folder; empty without one.
+std::filesystem::path set_path(const io::SceneConfig& scene);
+
+// Reads and places the scene's set. InputError naming the file for a file the
+// model reader refuses, a `nodes` name it lacks (with the names it has), or
+// more than kMaxSetTriangles.
+SceneSet load_scene_set(const io::SceneConfig& scene);
+
+// The solid world of a scene: its set (loaded now when `set` is null and the
+// scene names one) and the ground at environment.ground_height_m.
+std::shared_ptr<const world::SolidWorld> scene_world(const io::SceneConfig& scene,
+                                                     const SceneSet* set = nullptr);
+
+}  // namespace papilio::clip

@@ -1,0 +1,84 @@
+// The scene's [set] read and placed: kept nodes, scale, yaw and offset
+// against positions worked out here, and the refusals that name the file.
+#include "clip/scene_set.h"
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "base/input_error.h"
+#include "support/model_test_util.h"
+
+namespace papilio::clip {
+namespace {
+
+// Two one-triangle objects; OBJ's `o` lines are the nodes assimp makes.
+std::filesystem::path two_objects(const std::filesystem::path& dir) {
+  const auto file = dir / "set.obj";
+  std::ofstream(file) << "o stone\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n"
+                      << "o fence\nv 2 0 0\nv 2 1 0\nv 2 0 1\nf 4 5 6\n";
+  return file;
+}
+
+io::SceneConfig scene_with_set(const std::filesystem::path& dir) {
+  io::SceneConfig s;
+  s.source_dir = dir.string();
+  s.set.file = "set.obj";
+  return s;
+}
+
+TEST(SceneSet, KeepsTheNamedNodesAndPlacesThemByScaleYawAndOffset) {
+  const auto dir = test::scratch_dir("scene_set");
+  two_objects(dir);
+  io::SceneConfig scene = scene_with_set(dir);
+  const SceneSet all = load_scene_set(scene);
+  ASSERT_EQ(all.solids.size(), 2u);
+  EXPECT_EQ(all.triangles, 2u);
+  scene.set.nodes = {"fence"};
+  scene.set.scale = 2;
+  scene.set.yaw_deg = 90;  // +z turns to +x: (x, y, z) -> (z, y, -x)
+  scene.set.offset_m = {0.0, -1.0, 5.0};
+  const SceneSet placed = load_scene_set(scene);
+  ASSERT_EQ(placed.solids.size(), 1u);
+  EXPECT_EQ(placed.solids[0].name, "fence");
+  const std::vector<glm::vec3> expected = {{0, -1, 1}, {0, 1, 1}, {2, -1, 1}};
+  ASSERT_EQ(placed.solids[0].positions_m.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_LT(glm::length(placed.solids[0].positions_m[k] - expected[k]), 1e-5f) << k;
+  const auto world = scene_world(scene, &placed);
+  EXPECT_EQ(world->triangle_count(), 1u);
+  EXPECT_EQ(world->nearest({1.0, 0.0, 3.0}).name, "fence");
+}
+
+TEST(SceneSet, ANodeTheFileLacksIsRefusedNamingThoseItHas) {
+  const auto dir = test::scratch_dir("scene_set");
+  two_objects(dir);
+  io::SceneConfig scene = scene_with_set(dir);
+  scene.set.nodes = {"gate"};
+  try {
+    load_scene_set(scene);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const char* part : {"set.obj", "'gate'", "'stone'", "'fence'"})
+      EXPECT_NE(m.find(part), std::string::npos) << part << "\n" << m;
+  }
+}
+
+TEST(SceneSet, AMissingFileIsRefusedNamingIt) {
+  const auto dir = test::scratch_dir("scene_set");
+  io::SceneConfig scene = scene_with_set(dir);
+  try {
+    scene_world(scene);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("set.obj"), std::string::npos) << e.what();
+  }
+  io::SceneConfig none;
+  EXPECT_EQ(scene_world(none)->triangle_count(), 0u);  // only the ground
+}
+
+}  // namespace
+}  // namespace papilio::clip
