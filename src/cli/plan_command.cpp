@@ -37,8 +37,9 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const clip::Plann
   j["waypoints"] = nlohmann::json::array();
   for (std::size_t k = 0; k < r.waypoints.size(); ++k) {
     const plan::Waypoint& w = path.waypoints[k];
+    if (w.routed) continue;  // the router's, not the user's (route_points below)
     nlohmann::ordered_json wj;
-    wj["index"] = k + 1;
+    wj["index"] = plan::user_waypoint_number(path.waypoints, k);
     wj["position_m"] = {w.position_m.x, w.position_m.y, w.position_m.z};
     wj["reached_s"] = r.waypoints[k].reached_s;
     wj["miss_m"] = r.waypoints[k].miss_m;
@@ -57,6 +58,14 @@ nlohmann::ordered_json report_json(const plan::PathSpec& path, const clip::Plann
   j["half_strokes"] = p.plan.schedule.half_strokes.size();
   j["half_strokes_simulated"] = p.plan.half_strokes_simulated;
   j["duration_s"] = p.plan.schedule.end_s;
+  // Round the set (docs/set.md): the curve flown against the one through the
+  // user's waypoints alone, and the points the router added.
+  j["route_length_m"] = p.route.route_length_m;
+  j["straight_length_m"] = p.route.straight_length_m;
+  j["legs_routed"] = p.route.legs_routed;
+  j["route_points"] = nlohmann::json::array();
+  for (const plan::Waypoint& w : path.waypoints)
+    if (w.routed) j["route_points"].push_back({w.position_m.x, w.position_m.y, w.position_m.z});
   return j;
 }
 

@@ -343,7 +343,7 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
         throw InputError("'" + members[k].name + "': " + members[k].path->source +
                          ": the planned flight " +
                          plan::contact_text(*planned.contacts[k], clearance_of(k)) +
-                         "; the planner does not route round a set yet: move the path's "
+                         "; a flock's or instance's path is not yet routed round a set: move its "
                          "waypoints, or add some, so it passes clear");
   } else {
     for (const plan::GroupMember& m : members)

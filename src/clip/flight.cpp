@@ -51,13 +51,13 @@ void check_plan_misses(const plan::PathSpec& path, const plan::PlanReport& repor
         "--allow-misses)");
   for (std::size_t k = 0; k < report.waypoints.size(); ++k) {
     const double miss_m = report.waypoints[k].miss_m;
-    if (!(miss_m > kWaypointToleranceM)) continue;
-    throw InputError(lead + "waypoint " + std::to_string(k + 1) + " at " +
-                     plan::vector_text(path.waypoints[k].position_m) + " m is missed by " +
-                     plan::number(miss_m * 100) + " cm; at most " +
-                     plan::number(kWaypointToleranceM * 100) +
-                     " cm (space the waypoints further apart, slow the path, or accept it "
-                     "with --allow-misses)");
+    if (path.waypoints[k].routed || !(miss_m > kWaypointToleranceM)) continue;
+    throw InputError(
+        lead + "waypoint " + std::to_string(plan::user_waypoint_number(path.waypoints, k)) +
+        " at " + plan::vector_text(path.waypoints[k].position_m) + " m is missed by " +
+        plan::number(miss_m * 100) + " cm; at most " + plan::number(kWaypointToleranceM * 100) +
+        " cm (space the waypoints further apart, slow the path, or accept it "
+        "with --allow-misses)");
   }
 }
 
@@ -119,17 +119,22 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
   p.reach_m = butterfly_reach_m(model, p.flight);
   const plan::Clearance clear{p.world.get(), p.reach_m, p.path.clearance_m};
   plan::check_path_clear(p.path, clear);
+  const bool guided = !p.path.guide.empty();
   const auto start = std::chrono::steady_clock::now();
   PhaseProgress progress("plan", "wing beats", quiet);
   plan::PlanOptions options;
   options.progress = progress.callback();
-  p.plan = plan::plan_flight(p.flight, p.path, options);
+  plan::RoutedPlan routed = plan::plan_clear_of_world(p.flight, p.path, clear, options);
   p.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const physics::FlightModel flown = physics::make_flight_model(p.flight, p.plan.schedule);
-  if (const auto contact = plan::first_contact(flown, {}, clear))
+  p.route = std::move(routed.route);
+  p.path = p.route.path;
+  p.plan = std::move(routed.plan);
+  if (const auto& contact = routed.contact)
     throw InputError(p.path.source + ": the planned flight " + plan::contact_text(*contact, clear) +
-                     "; the planner does not route round a set yet: move the waypoints, or add "
-                     "some, so the path passes clear of it");
+                     (!guided ? "; no route the tracker could hold was found: move the waypoints, "
+                                "or add some, so the path passes further from it"
+                              : "; a guide is followed, not bent round the set: move the guide "
+                                "clear of it"));
   return p;
 }
 

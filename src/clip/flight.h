@@ -12,6 +12,7 @@
 #include "plan/clearance.h"
 #include "plan/plan_report.h"
 #include "plan/planner.h"
+#include "plan/route.h"
 #include "world/solid_world.h"
 
 namespace papilio::clip {
@@ -29,6 +30,7 @@ struct PlannedFlight {
   double planning_s = 0;                           // wall-clock time of the search
   std::shared_ptr<const world::SolidWorld> world;  // the set and the ground it kept clear of
   double reach_m = 0;                              // butterfly_reach_m of the model flown
+  plan::RoutedPath route;  // `path` is route.path: the user's, with routed points round the set
 };
 
 // How far the butterfly reaches from its body centre (plan/clearance.h): the

@@ -16,7 +16,19 @@ struct Waypoint {
   std::optional<double> time_s;     // when to be there
   std::optional<double> speed_m_s;  // speed through the point
   double hover_s = 0;               // hold here this long (the last one: a landing spot)
+  // Added by the router round the set (plan/route.h), not the user's: not
+  // held to the 5 cm, and numbered by the user's waypoint before it.
+  bool routed = false;
 };
+
+// The user's number (1-based) of waypoint k, not counting routed points: a
+// routed point has its user waypoint before it's number (0 before the first).
+inline int user_waypoint_number(const std::vector<Waypoint>& w, std::size_t k) {
+  int n = 0;
+  for (std::size_t i = 0; i <= k && i < w.size(); ++i)
+    if (!w[i].routed) ++n;
+  return n;
+}
 
 // A guide: where to be when, as a DCC tool keys it (docs/planner.md).
 struct GuideKey {

@@ -30,8 +30,14 @@ constexpr double kMaxTrackedBankRad = physics::deg_to_rad(30.0);
 std::string waypoint_name(const PathSpec& path, std::size_t k) {
   const glm::dvec3& p = path.waypoints[k].position_m;
   std::ostringstream s;
-  s << path.source << " waypoint " << k + 1 << " (position_m = [" << p.x << ", " << p.y << ", "
-    << p.z << "])";
+  const int number = user_waypoint_number(path.waypoints, k);
+  if (path.waypoints[k].routed)
+    s << path.source << " the route round the set after "
+      << (number == 0 ? std::string("the start") : "waypoint " + std::to_string(number)) << " (at ["
+      << p.x << ", " << p.y << ", " << p.z << "])";
+  else
+    s << path.source << " waypoint " << number << " (position_m = [" << p.x << ", " << p.y << ", "
+      << p.z << "])";
   return s.str();
 }
 

@@ -276,15 +276,19 @@ TEST(PlanCommand, AWaypointInsideTheSetNearItOrBelowTheGroundIsExitTwo) {
       EXPECT_NE(r.err.find(part), std::string::npos) << part << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir / "c.csv"));
   }
-  // Straight through the wall: refused until the planner routes round a set.
+  // Straight at the wall: routed round it, and the detour reported.
   std::ofstream(dir / "scene.toml") << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\n"
                                     << "position_m = [0.0, 0.0, 6.0]\n";
-  const CommandResult through = run_papilio("plan --scene " + (dir / "scene.toml").string() +
-                                            " --out " + (dir / "c.csv").string());
-  EXPECT_EQ(through.exit_code, 2) << through.err;
-  EXPECT_NE(through.err.find("the planned flight comes within"), std::string::npos) << through.err;
-  EXPECT_NE(through.err.find("of 'wall' at t = "), std::string::npos) << through.err;
-  EXPECT_FALSE(fs::exists(dir / "c.csv"));
+  const CommandResult routed = run_papilio("plan --scene " + (dir / "scene.toml").string() +
+                                           " --json --out " + (dir / "c.csv").string());
+  ASSERT_EQ(routed.exit_code, 0) << routed.err;
+  const auto j = nlohmann::json::parse(routed.out);
+  EXPECT_EQ(j["legs_routed"], 1);
+  EXPECT_GT(j["route_length_m"].get<double>(), j["straight_length_m"].get<double>());
+  EXPECT_FALSE(j["route_points"].empty());
+  ASSERT_EQ(j["waypoints"].size(), 1u);  // the user's only
+  EXPECT_EQ(j["waypoints"][0]["index"], 1);
+  EXPECT_LT(j["waypoints"][0]["miss_m"].get<double>(), 0.05);
   // Round its end, clear: planned.
   std::ofstream(dir / "scene.toml") << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\n"
                                     << "position_m = [1.6, 0.0, 2.0]\n[[path.waypoint]]\n"
@@ -292,6 +296,19 @@ TEST(PlanCommand, AWaypointInsideTheSetNearItOrBelowTheGroundIsExitTwo) {
   const CommandResult beside = run_papilio("plan --scene " + (dir / "scene.toml").string() +
                                            " --out " + (dir / "c.csv").string());
   EXPECT_EQ(beside.exit_code, 0) << beside.err;
+  // A guide through it is refused, not bent: the time and the node.
+  {
+    std::ofstream csv(dir / "guide.csv");
+    csv << "t,x,y,z\n";
+    for (int i = 0; i <= 30; ++i) csv << 0.1 * i << ",0,0," << 0.2 * i << "\n";
+  }
+  std::ofstream(dir / "guided.toml")
+      << "[set]\nfile = \"wall.obj\"\n[path]\nfile = \"guide.csv\"\n";
+  const CommandResult guided = run_papilio("plan --scene " + (dir / "guided.toml").string() +
+                                           " --out " + (dir / "c.csv").string());
+  EXPECT_EQ(guided.exit_code, 2) << guided.err;
+  EXPECT_NE(guided.err.find("the guide at t = "), std::string::npos) << guided.err;
+  EXPECT_NE(guided.err.find("'wall'"), std::string::npos) << guided.err;
   // A flock on the path through it, and an instance on a waypoint inside it,
   // are held to the set too, by name.
   const std::string set_and_path =
