@@ -13,23 +13,13 @@
 #include "physics/params.h"
 #include "physics/simulation.h"
 #include "plan/body_position.h"
+#include "support/box_mesh.h"
 
 namespace papilio::plan {
 namespace {
 
-world::SolidMesh box_mesh(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
-  world::SolidMesh m;
-  m.name = name;
-  for (int k = 0; k < 8; ++k)
-    m.positions_m.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
-  m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-               2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-  return m;
-}
-
-double box_distance(glm::dvec3 p, glm::dvec3 lo, glm::dvec3 hi) {
-  return glm::length(glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0)));
-}
+using test::box_distance;
+using test::box_mesh;
 
 // The paper's flight (it sinks about 3 m over 20 s) and every step's body centre.
 struct Recorded {

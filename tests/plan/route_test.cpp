@@ -15,6 +15,7 @@
 #include "plan/body_position.h"
 #include "plan/plan_report.h"
 #include "plan/planner.h"
+#include "support/box_mesh.h"
 #include "test_paths.h"
 
 namespace papilio::plan {
@@ -29,21 +30,10 @@ constexpr double kGroundM = -1.0;
 struct Box {
   std::string name;
   glm::dvec3 lo, hi;
-  double distance(const glm::dvec3& p) const {
-    return glm::length(glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0)));
-  }
+  double distance(const glm::dvec3& p) const { return test::box_distance(p, lo, hi); }
 };
 
-world::SolidMesh mesh_of(const Box& b) {
-  world::SolidMesh m;
-  m.name = b.name;
-  for (int k = 0; k < 8; ++k)
-    m.positions_m.push_back(
-        glm::vec3(k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z));
-  m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-               2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-  return m;
-}
+world::SolidMesh mesh_of(const Box& b) { return test::box_mesh(b.name, b.lo, b.hi); }
 
 struct Flown {
   RoutedPath route;

@@ -9,25 +9,16 @@
 #include <gtest/gtest.h>
 
 #include "base/input_error.h"
+#include "support/box_mesh.h"
 
 namespace papilio::world {
 namespace {
 
-// An axis-aligned box as 12 outward triangles.
-SolidMesh box_mesh(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
-  SolidMesh m;
-  m.name = name;
-  for (int k = 0; k < 8; ++k)
-    m.positions_m.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
-  m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-               2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-  return m;
-}
+using test::box_mesh;
 
 // The distance from p to the box's surface, from either side.
 double box_surface_distance(glm::dvec3 p, glm::dvec3 lo, glm::dvec3 hi) {
-  const glm::dvec3 outside = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
-  if (glm::length(outside) > 0) return glm::length(outside);
+  if (const double outside = test::box_distance(p, lo, hi); outside > 0) return outside;
   const glm::dvec3 in = glm::min(p - lo, hi - p);
   return std::min({in.x, in.y, in.z});
 }
