@@ -329,6 +329,42 @@ TEST(PlanCommand, AWaypointInsideTheSetNearItOrBelowTheGroundIsExitTwo) {
   EXPECT_NE(instance.err.find("is inside 'wall'"), std::string::npos) << instance.err;
 }
 
+// README's "Round the set": the worked scene threads its fence's gap.
+TEST(PlanCommand, TheWorkedFenceSceneThreadsItsGap) {
+  const fs::path dir = fresh_folder("cli", "plan_fence");
+  const CommandResult r =
+      run_papilio("plan --json --scene " + std::string(PAPILIO_SOURCE_DIR) +
+                  "/docs/scenes/fence_gap.toml --out " + (dir / "c.csv").string() +
+                  " --trajectory " + (dir / "t.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["legs_routed"], 1);
+  // Where the flight crosses the fence's middle (z = 3.05), it is in the gap.
+  std::ifstream csv(dir / "t.csv");
+  std::string line;
+  std::getline(csv, line);
+  const auto column = [&](const std::string& name) {
+    std::istringstream h(line);
+    std::string c;
+    for (int i = 0; std::getline(h, c, ','); ++i)
+      if (c == name) return i;
+    return -1;
+  };
+  const int xc = column("x"), zc = column("z");
+  ASSERT_GE(xc, 0) << line;
+  ASSERT_GE(zc, 0) << line;
+  bool crossed = false;
+  while (std::getline(csv, line) && !crossed) {
+    std::vector<double> v;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) v.push_back(std::stod(c));
+    if (v[static_cast<std::size_t>(zc)] < 3.05) continue;
+    crossed = true;
+    EXPECT_LT(std::abs(v[static_cast<std::size_t>(xc)]), 0.15) << line;
+  }
+  EXPECT_TRUE(crossed);
+}
+
 TEST(PlanCommand, AReplayThatMeetsTheGroundIsReportedNotChanged) {
   // The paper's flight sinks 3 m over 20 s: with the ground at -1 m it meets it.
   const CommandResult low = run_papilio("simulate --summary --set environment.ground_height_m=-1");
