@@ -17,3 +17,8 @@ add_executable(papilio_exr_encode_bench exr_encode_bench.cpp)
 target_include_directories(papilio_exr_encode_bench PRIVATE ${PAPILIO_SOURCE_DIR}/tests)
 target_link_libraries(papilio_exr_encode_bench PRIVATE papilio_clip papilio_io_exr
                       PkgConfig::OPENEXR papilio_options)
+
+# Planning round a generated set, end to end (file, BVH, route, plan, every
+# step checked): build/tests/bench/papilio_set_plan_bench [--reps N]
+add_executable(papilio_set_plan_bench set_plan_bench.cpp)
+target_link_libraries(papilio_set_plan_bench PRIVATE papilio_clip papilio_io_export papilio_options)
