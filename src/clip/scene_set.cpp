@@ -12,6 +12,19 @@
 namespace papilio::clip {
 namespace {
 
+// As the scene's own coordinates (io/scene/scene_keys.cpp): exact in float.
+constexpr double kMaxSetCoordinateM = 1e5;
+
+std::string vector_text(const glm::dvec3& p) {
+  std::string t(1, '[');  // appended: GCC 12 -O3 warns falsely on "[" + a string
+  t += message_number(p.x);
+  t += ", ";
+  t += message_number(p.y);
+  t += ", ";
+  t += message_number(p.z);
+  return t += ']';
+}
+
 // Node indices to keep: every node, or the named ones and all below them.
 std::vector<bool> kept_nodes(const scene::Model& model, const io::SetConfig& set,
                              const std::filesystem::path& file) {
@@ -75,9 +88,15 @@ SceneSet load_scene_set(const io::SceneConfig& scene) {
       world::SolidMesh solid;
       solid.name = s.model.nodes[n].name;
       solid.positions_m.reserve(mesh.vertices.size());
-      for (const scene::Vertex& v : mesh.vertices)
-        solid.positions_m.emplace_back(
-            glm::dvec3(to_world * glm::dvec4(glm::dvec3(v.position), 1)));
+      for (const scene::Vertex& v : mesh.vertices) {
+        const glm::dvec3 p(to_world * glm::dvec4(glm::dvec3(v.position), 1));
+        // Embree builds its BVH in float: a NaN or a far vertex would break it.
+        if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::dvec3(kMaxSetCoordinateM)))))
+          throw InputError(s.file.string() + ": node '" + solid.name + "' has a vertex at " +
+                           vector_text(p) + " m once placed; a set lies within +-" +
+                           message_number(kMaxSetCoordinateM) + " m of the origin");
+        solid.positions_m.emplace_back(p);
+      }
       solid.indices = mesh.indices;
       s.solids.push_back(std::move(solid));
     }

@@ -67,6 +67,24 @@ TEST(SceneSet, ANodeTheFileLacksIsRefusedNamingThoseItHas) {
   }
 }
 
+TEST(SceneSet, AVertexFarOutIsRefusedNamingTheNode) {
+  const auto dir = test::scratch_dir("scene_set");
+  io::SceneConfig scene = scene_with_set(dir);
+  std::ofstream(dir / "set.obj") << "o rock\nv 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
+  scene.set.scale = 1e4;
+  scene.set.offset_m = {0.0, 0.0, 9.5e4};  // the vertex at z = 1 lands at 1.05e5
+  try {
+    load_scene_set(scene);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const char* part : {"set.obj", "'rock'", "105000", "+-100000 m"})
+      EXPECT_NE(m.find(part), std::string::npos) << part << "\n" << m;
+  }
+  scene.set.offset_m = {0.0, 0.0, 8e4};
+  EXPECT_EQ(load_scene_set(scene).triangles, 1u);
+}
+
 TEST(SceneSet, AMissingFileIsRefusedNamingIt) {
   const auto dir = test::scratch_dir("scene_set");
   io::SceneConfig scene = scene_with_set(dir);
