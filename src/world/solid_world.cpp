@@ -103,7 +103,11 @@ SolidWorld::SolidWorld(std::vector<SolidMesh> meshes, double ground_height_m)
     auto* ix = static_cast<std::uint32_t*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                 3 * sizeof(std::uint32_t), m.indices.size() / 3));
-    embree_->check("setting up a mesh");
+    if (!v || !ix) {
+      rtcReleaseGeometry(g);
+      embree_->check("setting up a mesh");
+      throw EnvironmentError("Embree, setting up a mesh: no buffer");
+    }
     for (std::size_t i = 0; i < m.positions_m.size(); ++i) {
       v[3 * i] = m.positions_m[i].x;
       v[3 * i + 1] = m.positions_m[i].y;
@@ -154,12 +158,22 @@ NearestSurface SolidWorld::nearest(const glm::dvec3& p, double within_m) const {
 std::string SolidWorld::inside_of(const glm::dvec3& p) const {
   if (p.y < ground_height_m_) return "ground";
   if (meshes_.empty()) return "";
-  std::vector<char> odd_every_way(meshes_.size(), 1);
+  // Parity per node, not per mesh: assimp splits a node's mesh by material,
+  // and each piece alone is open.
+  std::vector<std::size_t> node_of(meshes_.size());
+  std::vector<std::string> nodes;
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    const auto found = std::find(nodes.begin(), nodes.end(), meshes_[k].name);
+    node_of[k] = static_cast<std::size_t>(found - nodes.begin());
+    if (found == nodes.end()) nodes.push_back(meshes_[k].name);
+  }
+  std::vector<char> odd_every_way(nodes.size(), 1);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   for (const glm::dvec3& axis : kInsideAxes)
     for (const double sign : {1.0, -1.0}) {
-      std::vector<char> odd(meshes_.size(), 0);
+      std::vector<char> odd(nodes.size(), 0);
+      bool ended = false;
       const glm::dvec3 dir = axis * sign;
       float from = 0;
       for (int crossings = 0; crossings < kMaxCrossings; ++crossings) {
@@ -178,16 +192,20 @@ std::string SolidWorld::inside_of(const glm::dvec3& p) const {
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(embree_->scene, &context, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
-        odd[rh.hit.geomID] ^= 1;
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+          ended = true;
+          break;
+        }
+        odd[node_of[rh.hit.geomID]] ^= 1;
         // On past this crossing, by a step float can tell at that distance.
         from = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity()) +
                1e-6f * std::max(1.0f, rh.ray.tfar);
       }
-      for (std::size_t k = 0; k < meshes_.size(); ++k) odd_every_way[k] &= odd[k];
+      if (!ended) return "";  // a ray that crosses too much: not inside, as said
+      for (std::size_t k = 0; k < nodes.size(); ++k) odd_every_way[k] &= odd[k];
     }
-  for (std::size_t k = 0; k < meshes_.size(); ++k)
-    if (odd_every_way[k]) return meshes_[k].name;
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    if (odd_every_way[k]) return nodes[k];
   return "";
 }
 

@@ -38,9 +38,10 @@ class SolidWorld {
   // The closest surface point, the ground's included, within `within_m`.
   NearestSurface nearest(const glm::dvec3& p, double within_m = 1e30) const;
 
-  // Below the ground, or inside a closed mesh: every ray out of it, both ways
-  // along three skew axes, crosses that mesh an odd number of times (so an
-  // open sheet, a leaf or a fence board, has no inside).
+  // Below the ground, or inside a closed node: every ray out of it, both ways
+  // along three skew axes, crosses that node's meshes (those of one name) an
+  // odd number of times (so an open sheet, a leaf or a fence board, has no
+  // inside).
   bool inside(const glm::dvec3& p) const;
   // The mesh `p` is inside ("ground" below it); empty when free.
   std::string inside_of(const glm::dvec3& p) const;

@@ -68,6 +68,18 @@ TEST(SolidWorld, InsideAClosedMeshOrBelowTheGroundButNotBehindASheet) {
   EXPECT_FALSE(world.inside({0, 2.0, 0}));
 }
 
+TEST(SolidWorld, ANodeSplitIntoMeshesByMaterialStillHasAnInside) {
+  // assimp splits a node's mesh by material: the box's top apart from the rest.
+  SolidMesh box = box_mesh("crate", {0, 0, 0}, {1, 1, 1});
+  SolidMesh top = box;
+  box.indices.erase(box.indices.begin() + 18, box.indices.begin() + 24);  // faces 6-7: y = 1
+  top.indices.assign(top.indices.begin() + 18, top.indices.begin() + 24);
+  const SolidWorld world({box, top}, -10.0);
+  EXPECT_EQ(world.inside_of({0.5, 0.5, 0.5}), "crate");
+  const SolidWorld alone({box}, -10.0);  // open at the top: no inside
+  EXPECT_EQ(alone.inside_of({0.5, 0.5, 0.5}), "");
+}
+
 TEST(SolidWorld, RefusesIndicesPastTheVertices) {
   SolidMesh bad;
   bad.name = "torn";
