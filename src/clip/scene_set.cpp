@@ -30,9 +30,11 @@ std::vector<bool> kept_nodes(const scene::Model& model, const io::SetConfig& set
                              const std::filesystem::path& file) {
   std::vector<bool> keep(model.nodes.size(), set.nodes.empty());
   for (const std::string& name : set.nodes) {
-    const auto found = std::find_if(model.nodes.begin(), model.nodes.end(),
-                                    [&](const scene::ModelNode& n) { return n.name == name; });
-    if (found == model.nodes.end()) {
+    // Every node of that name: files often repeat one ("fence", "Cube").
+    std::vector<int> roots;
+    for (std::size_t n = 0; n < model.nodes.size(); ++n)
+      if (model.nodes[n].name == name) roots.push_back(static_cast<int>(n));
+    if (roots.empty()) {
       std::string names;
       for (std::size_t k = 0; k < model.nodes.size() && k < 20; ++k)
         names += (k ? ", " : "") + ("'" + model.nodes[k].name + "'");
@@ -40,9 +42,9 @@ std::vector<bool> kept_nodes(const scene::Model& model, const io::SetConfig& set
       throw InputError(file.string() + ": set.nodes names '" + name +
                        "', which the file does not have (its nodes: " + names + ")");
     }
-    const int root = static_cast<int>(found - model.nodes.begin());
     for (std::size_t n = 0; n < model.nodes.size(); ++n)
-      if (scene::is_under(model, static_cast<int>(n), root)) keep[n] = true;
+      for (int root : roots)
+        if (scene::is_under(model, static_cast<int>(n), root)) keep[n] = true;
   }
   return keep;
 }

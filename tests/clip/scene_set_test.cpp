@@ -100,3 +100,34 @@ TEST(SceneSet, AMissingFileIsRefusedNamingIt) {
 
 }  // namespace
 }  // namespace papilio::clip
+
+namespace papilio::clip {
+namespace {
+
+TEST(SceneSet, ANameSeveralNodesShareKeepsThemAll) {
+  // glTF allows a name twice (OBJ's reader merges them, papilio's writer
+  // makes them unique): fence, gate, fence, each with one triangle.
+  const auto dir = test::scratch_dir("scene_set");
+  // Three float vertices (0,0,0) (1,0,0) (0,1,0) and the indices 0 1 2, base64.
+  const std::string buffer = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA=";
+  std::ofstream(dir / "set.gltf")
+      << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2]}],)"
+      << R"("nodes":[{"name":"fence","mesh":0},{"name":"gate","mesh":0,"translation":[2,0,0]},)"
+      << R"({"name":"fence","mesh":0,"translation":[4,0,0]}],)"
+      << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+      << R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+      << R"("min":[0,0,0],"max":[1,1,0]},{"bufferView":1,"componentType":5123,"count":3,)"
+      << R"("type":"SCALAR"}],"bufferViews":[{"buffer":0,"byteLength":36},)"
+      << R"({"buffer":0,"byteOffset":36,"byteLength":6}],)"
+      << R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,)" << buffer
+      << R"("}]})";
+  io::SceneConfig scene = scene_with_set(dir);
+  scene.set.file = "set.gltf";
+  scene.set.nodes = {"fence"};
+  const SceneSet s = load_scene_set(scene);
+  EXPECT_EQ(s.triangles, 2u);
+  for (const world::SolidMesh& m : s.solids) EXPECT_EQ(m.name, "fence");
+}
+
+}  // namespace
+}  // namespace papilio::clip

@@ -168,6 +168,19 @@ void apply_override(const SceneOverride& o, SceneConfig& config) {
   apply_value(o.key, *t.get("v"), shortened(o.origin), config);
 }
 
+// [set]'s placing keys place a file: without one they would do nothing.
+void check_set_keys(const SceneConfig& c, std::string_view source) {
+  if (!c.set.file.empty()) return;
+  const char* given = !c.set.nodes.empty()                ? "set.nodes"
+                      : c.set.offset_m != glm::dvec3(0.0) ? "set.offset_m"
+                      : c.set.yaw_deg != 0                ? "set.yaw_deg"
+                      : c.set.scale != 1                  ? "set.scale"
+                                                          : nullptr;
+  if (given)
+    throw InputError(std::string(source) + ": " + given +
+                     " places a set, but set.file is not given (add set.file = \"garden.glb\")");
+}
+
 // Every butterfly starts above the ground, and every waypoint is above it.
 void check_above_ground(const SceneConfig& c, std::string_view source) {
   const double ground_m = c.frame.environment.ground_height_m;
@@ -209,6 +222,7 @@ void check_above_ground(const SceneConfig& c, std::string_view source) {
 
 void validate_whole(const SceneConfig& c, std::string_view source) {
   check_above_ground(c, source);
+  check_set_keys(c, source);
   const auto& s = c.flight.simulation;
   const double steps = s.duration_s / s.time_step_s;
   // Counts are bounded in double, before any conversion to an integer.

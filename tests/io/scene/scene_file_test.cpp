@@ -191,3 +191,36 @@ TEST(SceneFile, ToneCurveAndExposureKeys) {
 
 }  // namespace
 }  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+TEST(SceneFile, SetKeysAreReadAndPlacingWithoutAFileIsRefused) {
+  const SceneConfig c = parse_scene(
+      "[set]\nfile = \"garden.glb\"\nnodes = [\"fence\", \"rose\"]\noffset_m = [1, -4, 2]\n"
+      "yaw_deg = 30\nscale = 0.5\n[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n"
+      "[path]\nclearance_m = 0.02\n",
+      "test.toml");
+  EXPECT_EQ(c.set.file, "garden.glb");
+  EXPECT_EQ(c.set.nodes, (std::vector<std::string>{"fence", "rose"}));
+  EXPECT_EQ(c.set.offset_m, glm::dvec3(1, -4, 2));
+  EXPECT_EQ(c.set.yaw_deg, 30);
+  EXPECT_EQ(c.set.scale, 0.5);
+  EXPECT_EQ(c.path->clearance_m, 0.02);
+  for (const char* key : {"set.scale=2", "set.yaw_deg=10", "set.nodes=[\"a\"]"}) {
+    const std::string e = error_of_set({key});
+    EXPECT_NE(e.find(std::string(key).substr(0, std::string(key).find('='))), std::string::npos)
+        << e;
+    EXPECT_NE(e.find("set.file is not given"), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of("[set]\nnodes = [\"a\", \"a\"]\nfile = \"g.glb\"\n").find("distinct"),
+            std::string::npos);
+  EXPECT_NE(error_of("[set]\nscale = 0\nfile = \"g.glb\"\n").find("[1e-4, 1e4]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n[path]\nclearance_m = 2\n")
+                .find("path.clearance_m"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace papilio::io
