@@ -322,6 +322,8 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     if (members[k].path && setup.world) {
       plan::PathSpec named = *members[k].path;
       named.source = "'" + members[k].name + "': " + named.source;
+      plan::check_point_clear(plan::body_position_m(members[k].start), named.source + ": its start",
+                              clearance_of(k));
       plan::check_path_clear(named, clearance_of(k));
     }
   if (any_path(members) || scene.flock.separation_m > 0) {

@@ -118,6 +118,7 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
   p.world = scene_world(scene);
   p.reach_m = butterfly_reach_m(model, p.flight);
   const plan::Clearance clear{p.world.get(), p.reach_m, p.path.clearance_m};
+  plan::check_point_clear(glm::dvec3(0.0), p.path.source + ": the start", clear);
   plan::check_path_clear(p.path, clear);
   const bool guided = !p.path.guide.empty();
   const auto start = std::chrono::steady_clock::now();

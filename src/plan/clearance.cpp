@@ -30,30 +30,35 @@ glm::dvec3 nearest_free_point(const glm::dvec3& p, const world::NearestSurface& 
   return n.point_m + out / std::max(len, 1e-9) * keep;
 }
 
-void check_point(const glm::dvec3& p, const std::string& what, const Clearance& c) {
+}  // namespace
+
+void check_point_clear(const glm::dvec3& p, const std::string& what, const Clearance& c) {
   const world::SolidWorld& w = *c.world;
   const std::string inside = w.inside_of(p);
   const world::NearestSurface n = w.nearest(p);
   const std::string rule = "; the butterfly reaches " + cm(c.reach_m) +
                            " from its centre and keeps path.clearance_m = " + cm(c.clearance_m) +
                            " from every surface";
-  if (!inside.empty()) {
-    const world::NearestSurface of = inside == "ground" ? world::NearestSurface{} : n;
+  // A suggestion only where it is free itself: the nearest surface of a point
+  // inside one node may be another's.
+  auto suggestion = [&](const glm::dvec3& q) {
+    const bool free =
+        w.inside_of(q).empty() && w.nearest(q).distance_m >= c.reach_m + c.clearance_m;
+    return free ? "; the nearest free point is " + vector_text(q) + " m"
+                : std::string("; no free point was found next to it");
+  };
+  if (!inside.empty())
     throw InputError(what + " at " + vector_text(p) + " m is " +
                      (inside == "ground" ? std::string("below the ground")
                                          : "inside '" + inside + "' (the set)") +
-                     "; the nearest free point is " +
-                     vector_text(nearest_free_point(p, inside == "ground" ? of : n, true, c)) +
-                     " m" + rule);
-  }
+                     suggestion(nearest_free_point(
+                         p, inside == "ground" ? world::NearestSurface{} : n, true, c)) +
+                     rule);
   if (n.distance_m < c.reach_m + c.clearance_m)
     throw InputError(what + " at " + vector_text(p) + " m is " + cm(n.distance_m) + " from " +
                      (n.name == "ground" ? std::string("the ground") : "'" + n.name + "'") +
-                     "; the nearest free point is " +
-                     vector_text(nearest_free_point(p, n, false, c)) + " m" + rule);
+                     suggestion(nearest_free_point(p, n, false, c)) + rule);
 }
-
-}  // namespace
 
 void ContactWatch::observe(double t_s, const glm::dvec3& body_m) {
   if (first_) return;
@@ -62,9 +67,10 @@ void ContactWatch::observe(double t_s, const glm::dvec3& body_m) {
   const world::NearestSurface n = c_.world->nearest(body_m, keep + kLookAheadM);
   asked_at_ = body_m;
   const double gap = n.name.empty() ? keep + kLookAheadM : n.distance_m;
-  // Inside a closed mesh, the nearest surface may be far: what matters is
-  // that the body is in it.
-  const std::string inside = gap >= keep ? "" : c_.world->inside_of(body_m);
+  // Deep inside a closed mesh the nearest surface may be far: asked once, at
+  // the first step; after it, a body clear of every surface moves into one
+  // only through its surface, which the distance sees.
+  const std::string inside = free_m_ < 0 ? c_.world->inside_of(body_m) : "";
   if (gap < keep || !inside.empty()) {
     first_ = SurfaceContact{t_s, body_m, n.point_m, inside.empty() ? n.name : inside,
                             inside.empty() ? gap - c_.reach_m : -(gap + c_.reach_m)};
@@ -87,10 +93,11 @@ std::optional<SurfaceContact> first_contact(const physics::FlightModel& flight,
 
 void check_path_clear(const PathSpec& path, const Clearance& c) {
   for (std::size_t k = 0; k < path.waypoints.size(); ++k)
-    check_point(path.waypoints[k].position_m, path.source + " waypoint " + std::to_string(k + 1),
-                c);
+    check_point_clear(path.waypoints[k].position_m,
+                      path.source + " waypoint " + std::to_string(k + 1), c);
   for (const GuideKey& key : path.guide)
-    check_point(key.position_m, path.source + ": the guide at t = " + number(key.t_s) + " s", c);
+    check_point_clear(key.position_m, path.source + ": the guide at t = " + number(key.t_s) + " s",
+                      c);
 }
 
 std::string contact_text(const SurfaceContact& contact, const Clearance& c) {

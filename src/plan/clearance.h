@@ -60,6 +60,9 @@ std::optional<SurfaceContact> first_contact(const physics::FlightModel& flight,
 // naming it, the surface and the nearest free point.
 void check_path_clear(const PathSpec& path, const Clearance& c);
 
+// The same for one point, `what` naming it ("the start").
+void check_point_clear(const glm::dvec3& p, const std::string& what, const Clearance& c);
+
 // "comes within 0.4 cm of 'wall' at t = 1.23 s (body at [...] m)": for messages.
 std::string contact_text(const SurfaceContact& contact, const Clearance& c);
 

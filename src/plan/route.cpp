@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "base/stop_request.h"
 #include "plan/number_text.h"
 #include "plan/smooth_curve.h"
@@ -21,33 +22,48 @@ constexpr double kSearchPadM = 2.0;  // how far round a leg's ends the search ma
 constexpr std::size_t kMaxCells = 4'000'000;
 constexpr int kMaxRefinements = 8;
 
-// Free space for the butterfly's centre: at least `keep_m` from every surface.
+// Within this of a leg's ends the margin eases to nothing: a waypoint may
+// lie anywhere the clearance allows, nearer than the margin.
+constexpr double kEndRampM = 0.3;
+
+// Free space for the butterfly's centre on one leg: at least base_m (reach +
+// clearance) from every surface, and extra_m more away from the leg's ends.
 struct FreeSpace {
   const Clearance& clear;
-  double keep_m;
+  double base_m, extra_m;
+  glm::dvec3 a{0.0}, b{0.0};  // the leg's ends
 
-  double gap(const glm::dvec3& p) const {
-    const world::NearestSurface n = clear.world->nearest(p, keep_m + 1.0);
-    return (n.name.empty() ? keep_m + 1.0 : n.distance_m) - keep_m;
+  double keep(const glm::dvec3& p) const {
+    const double d = std::min(glm::length(p - a), glm::length(p - b));
+    return base_m + extra_m * std::clamp(d / kEndRampM, 0.0, 1.0);
   }
-  // Marches a to b by the free distance (sphere tracing): the distance to the
-  // world changes no faster than the point moves, so no surface is skipped.
-  // From a free point, so a closed mesh is entered only through its surface.
-  bool segment_free(const glm::dvec3& a, const glm::dvec3& b) const {
-    const double length = glm::length(b - a);
+  double gap(const glm::dvec3& p) const {
+    const double k = keep(p);
+    const world::NearestSurface n = clear.world->nearest(p, k + 1.0);
+    return (n.name.empty() ? k + 1.0 : n.distance_m) - k;
+  }
+  // Marches a to b by the free distance (sphere tracing): the gap changes no
+  // faster than (1 + extra_m / kEndRampM) times the point moves, so no
+  // surface is skipped. From a free point, so a closed mesh is entered only
+  // through its surface.
+  bool segment_free(const glm::dvec3& from, const glm::dvec3& to) const {
+    const double length = glm::length(to - from);
+    const double rate = 1.0 + extra_m / kEndRampM;
     double s = 0;
     while (true) {
-      const glm::dvec3 p = length > 0 ? a + (b - a) * (s / length) : a;
+      const glm::dvec3 p = length > 0 ? from + (to - from) * (s / length) : from;
       const double g = gap(p);
       if (g < 0) return false;
       if (s >= length) return true;
-      s = std::min(length, s + std::max(g, 0.005));
+      s = std::min(length, s + std::max(g / rate, 0.005));
     }
   }
-  bool polyline_free(const std::vector<glm::dvec3>& p, std::size_t from, std::size_t to) const {
+  // The first point of p[from..to] that is not free; to + 1 when all are.
+  std::size_t first_blocked(const std::vector<glm::dvec3>& p, std::size_t from,
+                            std::size_t to) const {
     for (std::size_t i = from; i < to; ++i)
-      if (!segment_free(p[i], p[i + 1])) return false;
-    return true;
+      if (!segment_free(p[i], p[i + 1])) return gap(p[i]) < 0 ? i : i + 1;
+    return to + 1;
   }
 };
 
@@ -70,10 +86,15 @@ std::string leg_name(const PathSpec& path, std::size_t leg) {
          " to waypoint " + std::to_string(from + 1);
 }
 
-// A* over cells of kCellM from a to b, 26-connected, each cell's freeness
-// asked once; the cells' centres from a to b, or empty when none is found
-// within the search box and kMaxCells.
-std::vector<glm::dvec3> search(const FreeSpace& space, const glm::dvec3& a, const glm::dvec3& b) {
+// A* over cells of kCellM from a to b, 26-connected, each cell's gap asked
+// once. A cell within a cell of the keep costs up to 3 times as much to
+// cross, so the route keeps room where there is room, and still threads a
+// gap where there is not. The cells' centres from a to b; empty when none is
+// found within the search box, with `exhausted` set when it stopped at
+// kMaxCells.
+std::vector<glm::dvec3> search(const FreeSpace& space, const glm::dvec3& a, const glm::dvec3& b,
+                               bool& exhausted) {
+  exhausted = false;
   const glm::dvec3 lo = glm::min(a, b) - kSearchPadM, hi = glm::max(a, b) + kSearchPadM;
   const glm::ivec3 lo_cell(glm::floor((lo - a) / kCellM)), hi_cell(glm::ceil((hi - a) / kCellM));
   const glm::ivec3 goal(glm::round((b - a) / kCellM));
@@ -82,12 +103,12 @@ std::vector<glm::dvec3> search(const FreeSpace& space, const glm::dvec3& a, cons
     return part(c.x) << 42 | part(c.y) << 21 | part(c.z);
   };
   auto centre = [&](const glm::ivec3& c) { return a + glm::dvec3(c) * kCellM; };
-  std::unordered_map<std::uint64_t, char> free_cell;
-  auto is_free = [&](const glm::ivec3& c) {
-    if (c == glm::ivec3(0) || c == goal) return true;
-    const auto [it, added] = free_cell.try_emplace(key(c), 0);
-    if (added) it->second = space.gap(centre(c)) >= 0 ? 1 : 0;
-    return it->second == 1;
+  std::unordered_map<std::uint64_t, float> gap_of;
+  auto cell_gap = [&](const glm::ivec3& c) -> double {
+    if (c == glm::ivec3(0) || c == goal) return kCellM;
+    const auto [it, added] = gap_of.try_emplace(key(c), 0.0f);
+    if (added) it->second = static_cast<float>(space.gap(centre(c)));
+    return it->second;
   };
   struct Node {
     double f;
@@ -104,7 +125,10 @@ std::vector<glm::dvec3> search(const FreeSpace& space, const glm::dvec3& a, cons
     const Node n = open.top();
     open.pop();
     if ((++popped & 0xFFF) == 0) throw_if_stop_requested();
-    if (free_cell.size() > kMaxCells) break;
+    if (gap_of.size() > kMaxCells) {
+      exhausted = true;
+      break;
+    }
     const double g = best[key(n.cell)].first;
     if (n.f > g + h(n.cell) + 1e-9) continue;  // a better way here was found since
     if (n.cell == goal) {
@@ -123,8 +147,11 @@ std::vector<glm::dvec3> search(const FreeSpace& space, const glm::dvec3& a, cons
           const glm::ivec3 m = n.cell + glm::ivec3(dx, dy, dz);
           if (glm::any(glm::lessThan(m, lo_cell)) || glm::any(glm::greaterThan(m, hi_cell)))
             continue;
-          if (!is_free(m)) continue;
-          const double cost = g + glm::length(glm::dvec3(dx, dy, dz)) * kCellM;
+          const double free_m = cell_gap(m);
+          if (free_m < 0) continue;
+          const double crowding = std::max(0.0, (kCellM - free_m) / kCellM);
+          const double cost =
+              g + glm::length(glm::dvec3(dx, dy, dz)) * kCellM * (1.0 + 2.0 * crowding);
           const auto it = best.find(key(m));
           if (it != best.end() && it->second.first <= cost) continue;
           best[key(m)] = {cost, n.cell};
@@ -166,43 +193,57 @@ RoutedPath route_path(const PathSpec& path, const glm::dvec3& start, const Clear
   r.straight_length_m = polyline_length(straight);
   r.route_length_m = r.straight_length_m;
   if (!clear.world || !path.guide.empty() || path.waypoints.empty()) return r;
-  const FreeSpace space{clear, clear.reach_m + clear.clearance_m + margin_m};
-  // The search keeps a cell further off than the curve must, so the curve
-  // through its corners has room to round them.
-  const FreeSpace search_space{clear, space.keep_m + kCellM};
+  const double base_m = clear.reach_m + clear.clearance_m;
+  // The leg from a to b: the margin kept on its curve; the search and its
+  // corners keep a cell more where they can, so the curve has room to round them.
+  auto leg_space = [&](const glm::dvec3& a, const glm::dvec3& b, double extra_m) {
+    FreeSpace f{clear, base_m, extra_m};
+    f.a = a;
+    f.b = b;
+    return f;
+  };
   std::vector<bool> searched(path.waypoints.size(), false);  // leg k ends at waypoint k
   for (int round = 0; round <= kMaxRefinements; ++round) {
     const std::vector<glm::dvec3> pts = points_of(r.path, start);
     const std::vector<glm::dvec3> curve = sample_smooth_curve(pts, kSamplesPerLeg);
-    std::vector<std::size_t> blocked;
+    std::vector<std::pair<std::size_t, glm::dvec3>> blocked;  // leg, where
     for (std::size_t leg = 0; leg + 1 < pts.size(); ++leg) {
-      const std::size_t from = leg * kSamplesPerLeg;
-      if (!space.polyline_free(curve, from, from + kSamplesPerLeg)) blocked.push_back(leg);
+      const std::size_t from = leg * kSamplesPerLeg, to = from + kSamplesPerLeg;
+      const std::size_t at =
+          leg_space(pts[leg], pts[leg + 1], margin_m).first_blocked(curve, from, to);
+      if (at <= to) blocked.push_back({leg, curve[at]});
     }
     if (blocked.empty()) {
       r.route_length_m = polyline_length(curve);
       return r;
     }
+    auto blocker = [&](const glm::dvec3& p) {
+      const world::NearestSurface n = clear.world->nearest(p);
+      return (n.name == "ground" ? std::string("the ground") : "'" + n.name + "'") + " near " +
+             vector_text(n.point_m) + " m";
+    };
     if (round == kMaxRefinements)
-      throw InputError(leg_name(r.path, blocked.front()) +
+      throw InputError(leg_name(r.path, blocked.front().first) +
                        ": no smooth route clear of the set was found (the curve through the "
-                       "routed points still passes too near); move or add waypoints");
+                       "routed points still passes too near " +
+                       blocker(blocked.front().second) + "); move or add waypoints");
     // From the last, so earlier legs keep their indices.
     for (auto it = blocked.rbegin(); it != blocked.rend(); ++it) {
-      const std::size_t leg = *it;
+      const std::size_t leg = it->first;
       const glm::dvec3 a = pts[leg], b = pts[leg + 1];
       std::vector<glm::dvec3> inserted;
       if (!searched[leg]) {
         searched[leg] = true;
-        const std::vector<glm::dvec3> cells = search(search_space, a, b);
-        if (cells.empty()) {
-          const world::NearestSurface n = clear.world->nearest(0.5 * (a + b));
-          throw InputError(leg_name(r.path, leg) + ": no route clear of the set within " +
-                           number(kSearchPadM) + " m of it; it is blocked by " +
-                           (n.name == "ground" ? std::string("the ground") : "'" + n.name + "'") +
-                           " near " + vector_text(n.point_m) + " m");
-        }
-        inserted = corners(search_space, cells);
+        bool exhausted = false;
+        const std::vector<glm::dvec3> cells = search(leg_space(a, b, margin_m), a, b, exhausted);
+        if (cells.empty())
+          throw InputError(leg_name(r.path, leg) +
+                           (exhausted ? ": the search round the set gave up after " +
+                                            message_number(kMaxCells) + " cells"
+                                      : ": no route clear of the set within " +
+                                            number(kSearchPadM) + " m of it") +
+                           "; it is blocked by " + blocker(it->second));
+        inserted = corners(leg_space(a, b, margin_m + kCellM), cells);
         ++r.legs_routed;
       }
       // A leg whose straight line is clear but whose curve is not: pull the
@@ -224,10 +265,21 @@ RoutedPath route_path(const PathSpec& path, const glm::dvec3& start, const Clear
 RoutedPlan plan_clear_of_world(const physics::FlightParams& params, const PathSpec& path,
                                const Clearance& clear, const PlanOptions& options) {
   RoutedPlan r;
+  bool first = true;
   for (const double margin_m : {0.03, 0.06, 0.12}) {
-    r.route = route_path(path, glm::dvec3(0.0), clear, margin_m);
-    r.plan = plan_flight(params, r.route.path, options);
-    r.contact = first_contact(physics::make_flight_model(params, r.plan.schedule), {}, clear);
+    RoutedPlan next;
+    try {
+      next.route = route_path(path, glm::dvec3(0.0), clear, margin_m);
+      next.plan = plan_flight(params, next.route.path, options);
+    } catch (const InputError&) {
+      // A wider margin that closes a gap the first one passed: the first
+      // one's flight, and its contact, are the answer.
+      if (first) throw;
+      break;
+    }
+    next.contact = first_contact(physics::make_flight_model(params, next.plan.schedule), {}, clear);
+    r = std::move(next);
+    first = false;
     if (!r.contact || !path.guide.empty()) break;
   }
   return r;

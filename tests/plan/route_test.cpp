@@ -106,14 +106,29 @@ TEST(Route, AWallAcrossAStraightPathIsFlownOverOrRoundEveryStepClear) {
 TEST(Route, AThirtyCentimetreGapInAFenceIsThreaded) {
   // A fence 6 m wide and 3 m tall with a 30 cm gap, the path aimed past it:
   // round or over is more than 2 m off, beyond the search, so it must thread.
-  const std::vector<Box> fence = {{"fence_left", {0.15, kGroundM, 3.0}, {3.0, 2.0, 3.1}},
-                                  {"fence_right", {-3.0, kGroundM, 3.0}, {-0.15, 2.0, 3.1}}};
-  const Flown f = fly_round(fence, straight_to(0.5, 0, 6));
-  EXPECT_EQ(f.route.legs_routed, 1);
+  // The gap's centre on the search grid's line, and off it by half a cell.
+  for (const double shift_m : {0.0, 0.02, -0.013}) {
+    const std::vector<Box> fence = {
+        {"fence_left", {0.15 + shift_m, kGroundM, 3.0}, {3.0, 2.0, 3.1}},
+        {"fence_right", {-3.0, kGroundM, 3.0}, {-0.15 + shift_m, 2.0, 3.1}}};
+    const Flown f = fly_round(fence, straight_to(0.5, 0, 6));
+    EXPECT_EQ(f.route.legs_routed, 1) << shift_m;
+    EXPECT_GE(f.closest_gap_m, kClearanceM) << shift_m;
+    expect_waypoints_met(f);
+    const glm::dvec3 in_gap = crossing(f, 3.05);
+    EXPECT_LT(std::abs(in_gap.x - shift_m), 0.15 - kReachM) << shift_m << " " << in_gap.x;
+  }
+}
+
+TEST(Route, AWaypointNearerASurfaceThanTheMarginIsStillFlown) {
+  // 9 cm over the ground: clear of it by the reach and the clearance (6.8 cm),
+  // inside the 3 cm margin the route keeps elsewhere.
+  PathSpec path = straight_to(0, kGroundM + 0.09, 4);
+  path.waypoints[0].hover_s = 1.0;
+  const Flown f = fly_round({}, path);
+  EXPECT_EQ(f.route.legs_routed, 0);
   EXPECT_GE(f.closest_gap_m, kClearanceM);
   expect_waypoints_met(f);
-  const glm::dvec3 in_gap = crossing(f, 3.05);
-  EXPECT_LT(std::abs(in_gap.x), 0.15 - kReachM) << in_gap.x;
 }
 
 TEST(Route, ASlalomRoundThreeBoardsFromAlternateSides) {
