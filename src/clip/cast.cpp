@@ -70,10 +70,16 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
   s.end_s = plan::group_end_s(s.members, s.base.simulation.duration_s);
   if (any_path(s.members)) {
     std::optional<BoundModel> loaded;
-    const BoundModel& model =
-        bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
+    const BoundModel& model = bound ? *bound : loaded.emplace(load_bound_model(scene));
     s.world = scene_world(scene);
-    s.reach_m = butterfly_reach_m(model, s.base);
+    for (std::size_t k = 0; k < s.members.size(); ++k) {
+      const scene::ModelBinding* binding = &model.binding;
+      if (k < scene.instances.size() && !scene.instances[k].model_file.empty())
+        if (const auto* own = model.own_binding(instance_model_path(scene, scene.instances[k])))
+          binding = own;
+      s.reach_m.push_back(butterfly_reach_m(
+          model.model, *binding, s.members[k].params.butterfly.wing_length_m, s.scales[k]));
+    }
   }
   return s;
 }
@@ -315,8 +321,7 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
   }
   // A member on a path starts clear and is planned clear (plan/clearance.h).
   auto clearance_of = [&](std::size_t k) {
-    return plan::Clearance{setup.world.get(), setup.reach_m * cast.scales[k],
-                           members[k].path->clearance_m};
+    return plan::Clearance{setup.world.get(), setup.reach_m[k], members[k].path->clearance_m};
   };
   for (std::size_t k = 0; k < members.size(); ++k)
     if (members[k].path && setup.world) {

@@ -41,9 +41,9 @@ struct CastSetup {
   double end_s = 0;            // plan::group_end_s(members, the scene's duration)
   bool allow_misses = false;   // a planned member may miss its waypoints (fly_cast)
   // With a member on a path: the set and the ground it is kept clear of, and
-  // how far the base butterfly reaches (scaled by each member's size).
+  // how far each member reaches: its own model's and wings', at its size.
   std::shared_ptr<const world::SolidWorld> world;
-  double reach_m = 0;
+  std::vector<double> reach_m;  // each member's (clip::butterfly_reach_m), with a world
 };
 CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
 

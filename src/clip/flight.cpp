@@ -91,20 +91,23 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene) {
   return path;
 }
 
-double butterfly_reach_m(const BoundModel& bound, const physics::FlightParams& flight) {
-  const scene::Model& m = bound.model;
-  const scene::ModelBinding& b = bound.binding;
+double butterfly_reach_m(const scene::Model& m, const scene::ModelBinding& b, double wing_length_m,
+                         double scale) {
   const std::vector<glm::mat4> world = scene::rest_world_transforms(m);
   const glm::mat4 to_body = glm::inverse(world[static_cast<std::size_t>(b.body)]);
   double reach = 0;
   for (int wing : {b.left_wing, b.right_wing}) {
     const glm::vec3 hinge(to_body * world[static_cast<std::size_t>(wing)][3]);
-    reach = std::max(reach, glm::length(glm::dvec3(hinge)) + flight.butterfly.wing_length_m);
+    reach = std::max(reach, glm::length(glm::dvec3(hinge)) * scale + wing_length_m);
   }
   for (int mesh : m.nodes[static_cast<std::size_t>(b.body)].meshes)
     for (const scene::Vertex& v : m.meshes[static_cast<std::size_t>(mesh)].vertices)
-      reach = std::max(reach, glm::length(glm::dvec3(v.position)));
+      reach = std::max(reach, glm::length(glm::dvec3(v.position)) * scale);
   return reach;
+}
+
+double butterfly_reach_m(const BoundModel& bound, const physics::FlightParams& flight) {
+  return butterfly_reach_m(bound.model, bound.binding, flight.butterfly.wing_length_m, 1.0);
 }
 
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound, bool quiet) {

@@ -37,6 +37,10 @@ struct PlannedFlight {
 // wing disc's rim, hinge offset + L (`flight`'s wing length), or the body's
 // farthest vertex, whichever is further.
 double butterfly_reach_m(const BoundModel& bound, const physics::FlightParams& flight);
+// The same for one binding of `model` drawn `scale` times its size, whose
+// wings span wing_length_m (a flock member's, an instance's own model's).
+double butterfly_reach_m(const scene::Model& model, const scene::ModelBinding& binding,
+                         double wing_length_m, double scale);
 
 // The scene's [path] with its guide file's keys read in (InputError naming the
 // file when it is bad).
