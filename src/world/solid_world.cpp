@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <unordered_map>
 
 #include "base/environment_error.h"
 #include "base/input_error.h"
@@ -87,6 +88,14 @@ SolidWorld::SolidWorld(std::vector<SolidMesh> meshes, double ground_height_m)
                          std::to_string(m.positions_m.size()) + " vertices");
     triangles_ += m.indices.size() / 3;
   }
+  // Parity per node, not per mesh (inside_of): assimp splits a node's mesh
+  // by material, and each piece alone is open.
+  std::unordered_map<std::string, std::size_t> index_of;
+  for (const SolidMesh& m : meshes_) {
+    const auto [it, added] = index_of.try_emplace(m.name, node_names_.size());
+    if (added) node_names_.push_back(m.name);
+    node_of_mesh_.push_back(it->second);
+  }
   embree_->device = rtcNewDevice(nullptr);
   if (!embree_->device)
     throw EnvironmentError(std::string("Embree: no device (") +
@@ -158,15 +167,8 @@ NearestSurface SolidWorld::nearest(const glm::dvec3& p, double within_m) const {
 std::string SolidWorld::inside_of(const glm::dvec3& p) const {
   if (p.y < ground_height_m_) return "ground";
   if (meshes_.empty()) return "";
-  // Parity per node, not per mesh: assimp splits a node's mesh by material,
-  // and each piece alone is open.
-  std::vector<std::size_t> node_of(meshes_.size());
-  std::vector<std::string> nodes;
-  for (std::size_t k = 0; k < meshes_.size(); ++k) {
-    const auto found = std::find(nodes.begin(), nodes.end(), meshes_[k].name);
-    node_of[k] = static_cast<std::size_t>(found - nodes.begin());
-    if (found == nodes.end()) nodes.push_back(meshes_[k].name);
-  }
+  const std::vector<std::size_t>& node_of = node_of_mesh_;
+  const std::vector<std::string>& nodes = node_names_;
   std::vector<char> odd_every_way(nodes.size(), 1);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -53,6 +53,8 @@ class SolidWorld {
  private:
   struct Embree;
   std::vector<SolidMesh> meshes_;
+  std::vector<std::string> node_names_;    // each name once, in the meshes' order
+  std::vector<std::size_t> node_of_mesh_;  // index into node_names_ of mesh k
   double ground_height_m_ = 0;
   std::size_t triangles_ = 0;
   std::unique_ptr<Embree> embree_;
