@@ -90,7 +90,7 @@ int run_plan(const PlanCommandOptions& o, const CommonOptions& common) {
       physics::make_flight_model(planned.flight, planned.plan.schedule);
   const std::int64_t steps = physics::step_count(replay.params.simulation);
   if (!o.trajectory.empty()) io::check_trajectory_samples(steps, o.stride, "--trajectory");
-  const plan::PlanReport report = plan::evaluate_plan(replay, planned.path, planned.plan.reference);
+  const plan::PlanReport& report = planned.report;
   if (!o.allow_misses) clip::check_plan_misses(planned.path, report);
   io::OutputSet outputs;
   io::write_control_schedule(outputs.staged(o.out), planned.plan.schedule, config.flight.stroke);

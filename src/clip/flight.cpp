@@ -133,6 +133,7 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
   p.route = std::move(routed.route);
   p.path = p.route.path;
   p.plan = std::move(routed.plan);
+  p.report = std::move(routed.report);
   if (const auto& contact = routed.contact)
     throw InputError(p.path.source + ": the planned flight " + plan::contact_text(*contact, clear) +
                      (!guided ? "; no route the tracker could hold was found: move the waypoints, "
@@ -162,9 +163,7 @@ physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string&
   if (controls_file.empty() && scene.path) {
     const PlannedFlight planned = plan_scene_flight(scene, bound, quiet);
     physics::FlightModel flight = physics::make_flight_model(planned.flight, planned.plan.schedule);
-    if (!allow_misses)
-      check_plan_misses(planned.path,
-                        plan::evaluate_plan(flight, planned.path, planned.plan.reference));
+    if (!allow_misses) check_plan_misses(planned.path, planned.report);
     return flight;
   }
   const physics::FlightParams params = scene_flight_params(scene, bound);

@@ -31,6 +31,7 @@ struct PlannedFlight {
   std::shared_ptr<const world::SolidWorld> world;  // the set and the ground it kept clear of
   double reach_m = 0;                              // butterfly_reach_m of the model flown
   plan::RoutedPath route;  // `path` is route.path: the user's, with routed points round the set
+  plan::PlanReport report;  // how the planned flight flies `path` (plan/plan_report.h)
 };
 
 // How far the butterfly reaches from its body centre (plan/clearance.h): the

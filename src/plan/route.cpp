@@ -11,6 +11,7 @@
 #include "base/number_text.h"
 #include "base/stop_request.h"
 #include "plan/number_text.h"
+#include "plan/plan_report.h"
 #include "plan/smooth_curve.h"
 
 namespace papilio::plan {
@@ -277,7 +278,11 @@ RoutedPlan plan_clear_of_world(const physics::FlightParams& params, const PathSp
       if (first) throw;
       break;
     }
-    next.contact = first_contact(physics::make_flight_model(params, next.plan.schedule), {}, clear);
+    // One replay measures the plan and watches every step.
+    ContactWatch watch(clear);
+    next.report = evaluate_plan(physics::make_flight_model(params, next.plan.schedule),
+                                next.route.path, next.plan.reference, {}, &watch);
+    next.contact = watch.first();
     r = std::move(next);
     first = false;
     if (!r.contact || !path.guide.empty()) break;

@@ -12,6 +12,7 @@
 #include "physics/params.h"
 #include "plan/clearance.h"
 #include "plan/path.h"
+#include "plan/plan_report.h"
 #include "plan/planner.h"
 
 namespace papilio::plan {
@@ -32,6 +33,7 @@ RoutedPath route_path(const PathSpec& path, const glm::dvec3& start, const Clear
 struct RoutedPlan {
   RoutedPath route;
   Plan plan;
+  PlanReport report;                      // evaluate_plan of the flight planned
   std::optional<SurfaceContact> contact;  // set: no margin gave a flight clear on every step
 };
 
