@@ -30,7 +30,8 @@ struct PlannedFlight {
   double planning_s = 0;                           // wall-clock time of the search
   std::shared_ptr<const world::SolidWorld> world;  // the set and the ground it kept clear of
   double reach_m = 0;                              // butterfly_reach_m of the model flown
-  plan::RoutedPath route;  // `path` is route.path: the user's, with routed points round the set
+  // `path` is route.path: the user's, with routed points round the set.
+  plan::RoutedPath route;
   plan::PlanReport report;  // how the planned flight flies `path` (plan/plan_report.h)
 };
 
