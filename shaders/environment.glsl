@@ -6,7 +6,7 @@
 // no overdraw: the same pixels a ground quad clipped to the view frustum plus
 // a far-plane sky would give.
 //
-// STYLE (environment.style: 0 checker, 1 meadow, 2 studio) is a #define, one
+// STYLE (environment.style: 0 checker, 1 meadow, 2 studio, 3 none) is a #define, one
 // program a style: llvmpipe runs both sides of every branch under a mask, so
 // a uniform's branches would cost every style's code on every pixel.
 noperspective in vec4 v_near_h;  // environment.vert
@@ -108,7 +108,7 @@ vec3 background(vec3 dir) {
   return studio_wall() * mix(1.0, 0.3, clamp(1.5 * dir.y, 0.0, 1.0));
 #else
   vec3 sky = sky_color(dir);
-#if STYLE == 1
+#if STYLE == 1 || STYLE == 3
   float c = dot(dir, u_sun_dir);
   sky += u_sun_radiance * (0.02 * pow(max(c, 0.0), 64.0) + 8.0 * smoothstep(0.99985, 0.99995, c));
 #endif

@@ -19,11 +19,35 @@ uniform sampler2DShadow u_self_shadow_map;
 uniform float u_self_texel_uv;
 uniform float u_self_offset_m;  // lookup pushed this far off the surface, sunwards
 
+// The sun's map over the ground and the set (render/mesh_pass.h): for the
+// set every caster's depth, for a butterfly the set's alone.
+uniform bool u_sun_shadow;
+uniform mat4 u_world_to_sun_uv;
+uniform sampler2DShadow u_sun_shadow_map;
+uniform float u_sun_texel_uv;
+uniform float u_sun_offset_m;
+uniform vec4 u_sun_region_uv;  // the texels drawn this frame; lit outside them
+
+// 1 where the sun's map sees this point, 0 where something nearer the sun hides it.
+float set_visibility(vec3 sunward) {
+  if (!u_sun_shadow) return 1.0;
+  vec3 s = (u_world_to_sun_uv * vec4(v_world_m + sunward * u_sun_offset_m, 1.0)).xyz;
+  if (any(lessThan(s.xy, u_sun_region_uv.xy)) || any(greaterThan(s.xy, u_sun_region_uv.zw)))
+    return 1.0;
+  float t = 0.5 * u_sun_texel_uv;
+  float lit = texture(u_sun_shadow_map, vec3(s.xy + vec2(-t, -t), s.z));
+  lit += texture(u_sun_shadow_map, vec3(s.xy + vec2(t, -t), s.z));
+  lit += texture(u_sun_shadow_map, vec3(s.xy + vec2(-t, t), s.z));
+  lit += texture(u_sun_shadow_map, vec3(s.xy + vec2(t, t), s.z));
+  return 0.25 * lit;
+}
+
 // 1 where the sun reaches this point, 0 where the model itself hides it.
 float sun_visibility(vec3 n) {
-  if (!u_self_shadow) return 1.0;
   // Off the sheet on the sun's side, so a wing does not shadow its own far face.
   vec3 sunward = dot(n, u_sun_dir) >= 0.0 ? n : -n;
+  float set = set_visibility(sunward);
+  if (!u_self_shadow) return set;
   vec3 s = (u_world_to_self_uv * vec4(v_world_m + sunward * u_self_offset_m, 1.0)).xyz;
   // 4 bilinear compare taps = a smooth 3x3-texel PCF footprint, as on the ground.
   float t = 0.5 * u_self_texel_uv;
@@ -31,7 +55,7 @@ float sun_visibility(vec3 n) {
   lit += texture(u_self_shadow_map, vec3(s.xy + vec2(t, -t), s.z));
   lit += texture(u_self_shadow_map, vec3(s.xy + vec2(-t, t), s.z));
   lit += texture(u_self_shadow_map, vec3(s.xy + vec2(t, t), s.z));
-  return 0.25 * lit;
+  return set * (0.25 * lit);
 }
 
 // Beyond shade()'s Lambert and sky: n faces the viewer, v points to it.

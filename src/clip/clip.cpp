@@ -121,6 +121,7 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   // The model first: wing_shape = "mesh" flies its measured wings, so the
   // flight reads them from the one load.
   clip.bound = load_bound_model(scene);
+  if (request.with_set) clip.set = load_scene_set(scene);
   std::optional<CastSetup> cast_setup;
   clip.flight = clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet,
                             request.allow_misses);

@@ -13,6 +13,7 @@
 #include "anim/bake.h"
 #include "clip/bound_model.h"
 #include "clip/frame_range.h"
+#include "clip/scene_set.h"
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
 #include "scene/cast.h"
@@ -55,6 +56,7 @@ struct ClipRequest {
   bool next_frame = false;            // and the one after (the motion passes)
   bool quiet = true;                  // false: each long phase's progress on stderr
   bool allow_misses = false;          // a planned [path] may miss a waypoint by more than 5 cm
+  bool with_set = false;              // render: the [set] read to be drawn (Clip::set)
   std::function<void(const ClipOutline&)> check;  // may be empty
 };
 
@@ -66,6 +68,7 @@ struct Clip {
   // clip has them; each is checked against the camera.
   scene::Cast cast;
   scene::FrameSettings settings;  // frame_settings(): a camera file is read once
+  SceneSet set;                   // request.with_set: the scene's [set] (none: no pieces)
 };
 
 // The model, then the flight (planned, replayed or a flock's), the frames

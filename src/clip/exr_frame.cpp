@@ -1,6 +1,7 @@
 #include "clip/exr_frame.h"
 
 #include <cmath>
+#include <unordered_set>
 
 #include "io/exr/cryptomatte.h"
 
@@ -14,12 +15,15 @@ const std::string& part_name(const MatteNames& m, scene::ModelPart part) {
     case scene::ModelPart::right_wing:
       return m.right_wing;
     case scene::ModelPart::body:
+    case scene::ModelPart::set:
       break;
   }
   return m.body;
 }
 
 std::string name_of(const MatteNames& m, const scene::DrawItem& item) {
+  if (item.part == scene::ModelPart::set)
+    return m.set_nodes.at(static_cast<std::size_t>(item.set_node));
   const std::string& part = part_name(m, item.part);
   if (m.butterflies.empty()) return part;
   return m.butterflies[static_cast<std::size_t>(item.butterfly)] + "/" + part;
@@ -30,12 +34,16 @@ float matte_id(const std::string& name) { return io::cryptomatte_id_float(io::mu
 }  // namespace
 
 std::vector<std::string> MatteNames::all() const {
-  if (butterflies.empty()) return {body, left_wing, right_wing, ground};
   std::vector<std::string> names;
+  if (butterflies.empty()) names = {body, left_wing, right_wing};
   for (const std::string& b : butterflies)
     for (const std::string* part : {&body, &left_wing, &right_wing})
       names.push_back(b + "/" + *part);
+  names.insert(names.end(), set_nodes.begin(), set_nodes.end());
   names.push_back(ground);
+  // A set's node may share a name with a part or the ground: one matte, one manifest key.
+  std::unordered_set<std::string> seen;
+  std::erase_if(names, [&seen](const std::string& n) { return !seen.insert(n).second; });
   return names;
 }
 

@@ -19,11 +19,13 @@
 
 namespace papilio::clip {
 
-// The matte names: the bound nodes' names (as a DCC shows them) and "ground".
-// A flock's butterflies each have their own: "flock_0007/" before the node's name.
+// The matte names: the bound nodes' names (as a DCC shows them), the set's
+// node names and "ground". A flock's butterflies each have their own:
+// "flock_0007/" before the node's name.
 struct MatteNames {
   std::string body, left_wing, right_wing, ground = "ground";
   std::vector<std::string> butterflies;  // a flock's member names; empty: one butterfly
+  std::vector<std::string> set_nodes;    // SceneSet::node_names, by DrawItem::set_node
   std::vector<std::string> all() const;
 };
 

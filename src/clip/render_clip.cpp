@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -30,10 +31,12 @@
 #include "io/video/video_format.h"
 #include "io/video/video_writer.h"
 #include "render/gl_context.h"
+#include "render/gl_memory.h"
 #include "render/renderer.h"
 #include "scene/camera_rig.h"
 #include "scene/cast.h"
 #include "scene/frame_builder.h"
+#include "scene/model_merge.h"
 #include "scene/pose_transforms.h"
 
 namespace papilio::clip {
@@ -169,8 +172,43 @@ CheckedJob check_job(const RenderOptions& o) {
     check_output_paths(o, pattern, video.has_value(), outline.frames);
     check_flock_frames(sc, outline.bound, outline.frames.size(), o.sidecar == SidecarMode::clip);
   };
+  request.with_set = true;
   Clip clip = prepare_clip(sc, request);
   return {std::move(clip), std::move(pattern), std::move(video), exr};
+}
+
+// The set's meshes and textures count in the GL memory check with the
+// render's own buffers (render/gl_memory.h).
+void check_set_memory(const SceneSet& set, const render::RenderSettings& s) {
+  if (set.pieces.empty()) return;
+  const double buffers =
+      render::gl_buffer_bytes({s.width, s.height, s.msaa, s.linear_output, s.data_pass_samples});
+  const double model = set_gl_bytes(set);
+  if (buffers + model > render::kMaxGlBufferBytes)
+    throw InputError(
+        set.file.string() + ": the set's meshes and textures need about " +
+        message_number(std::round(model / (1 << 20))) + " MB of GL memory beside the render's " +
+        message_number(std::round(buffers / (1 << 20))) + " MB; at most " +
+        message_number(render::kMaxGlBufferBytes / (1 << 20)) +
+        " MB in all: keep fewer nodes (set.nodes), smaller textures, or a smaller render");
+}
+
+// What the renderer uploads: the cast's model, then the set's (empty without one).
+scene::Model drawn_model(const Clip& clip) {
+  if (clip.set.pieces.empty()) return {};
+  scene::Model model = clip.bound.model;
+  scene::append_model(model, clip.set.model, {});
+  return model;
+}
+
+// The set in every frame, its meshes after the cast's, and the sun's map
+// wide enough to cast the whole set's shadows (up to 12 m about the focus:
+// past that its texels would blur the butterfly's own).
+void add_set(scene::FrameSettings& frame, const Clip& clip) {
+  frame.set_items = set_draw_items(clip.set, static_cast<int>(clip.bound.model.meshes.size()));
+  const double diagonal_m = glm::length(clip.set.max_m - clip.set.min_m);
+  frame.shadow_radius_m =
+      static_cast<float>(std::max<double>(frame.shadow_radius_m, std::min(diagonal_m, 12.0)));
 }
 
 // Where finished frames go: the PNG encode pool, or one video's encoder.
@@ -361,6 +399,7 @@ std::shared_ptr<ExrFrameData> render_exr_frame(ExrFramePool& pool, render::Rende
   if (job.clip.cast.flock)
     for (const scene::CastMember& m : job.clip.cast.members)
       data->mattes.butterflies.push_back(m.name);
+  data->mattes.set_nodes = job.clip.set.node_names;
   if (rc.passes.beauty)
     render_linear_frame(renderer, job.clip.bound, job.clip.cast, index, draw, frame, data->beauty);
   if (rc.passes.depth || rc.passes.motion || rc.passes.vector || rc.passes.cryptomatte) {
@@ -403,9 +442,18 @@ RenderResult render_clip(const RenderOptions& o) {
       !job.exr                ? 0
       : rc.passes.cryptomatte ? std::max(1, rc.msaa)
                               : (rc.passes.depth || rc.passes.motion || rc.passes.vector ? 1 : 0);
+  const render::RenderSettings settings{rc.width_px,
+                                        rc.height_px,
+                                        rc.msaa,
+                                        job.exr,
+                                        data_pass_samples,
+                                        job.clip.cast.flock,
+                                        static_cast<int>(job.clip.bound.model.meshes.size())};
+  check_set_memory(job.clip.set, settings);
+  const scene::Model set_and_cast = drawn_model(job.clip);
+  if (!job.clip.set.pieces.empty()) add_set(frame, job.clip);
   render::Renderer renderer(
-      *context, job.clip.bound.model,
-      {rc.width_px, rc.height_px, rc.msaa, job.exr, data_pass_samples, job.clip.cast.flock});
+      *context, job.clip.set.pieces.empty() ? job.clip.bound.model : set_and_cast, settings);
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <unordered_map>
 
 #include "base/input_error.h"
 #include "base/number_text.h"
@@ -74,13 +76,30 @@ SceneSet load_scene_set(const io::SceneConfig& scene) {
   s.file = set_path(scene);
   if (s.file.empty()) return s;
   s.model = io::load_model(s.file);
+  for (std::size_t t = 0; t < s.model.textures.size(); ++t) {
+    const Image& texture = s.model.textures[t];
+    if (texture.width > kMaxSetTexturePx || texture.height > kMaxSetTexturePx)
+      throw InputError(s.file.string() + ": texture " + std::to_string(t) + " is " +
+                       std::to_string(texture.width) + "x" + std::to_string(texture.height) +
+                       " px; a set's textures have at most " + std::to_string(kMaxSetTexturePx) +
+                       " px a side");
+  }
   const std::vector<bool> keep = kept_nodes(s.model, scene.set, s.file);
   const std::vector<glm::mat4> world = scene::rest_world_transforms(s.model);
   const glm::dmat4 place = placement(scene.set);
+  std::unordered_map<std::string, int> node_of_name;
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (std::size_t n = 0; n < s.model.nodes.size(); ++n) {
     if (!keep[n]) continue;
     const glm::dmat4 to_world = place * glm::dmat4(world[n]);
+    if (s.model.nodes[n].meshes.empty()) continue;
+    const std::string& name = s.model.nodes[n].name;
+    const auto [named, added] =
+        node_of_name.try_emplace(name, static_cast<int>(s.node_names.size()));
+    if (added) s.node_names.push_back(name);
+    const int node = named->second;
     for (int mesh_index : s.model.nodes[n].meshes) {
+      s.pieces.push_back({mesh_index, glm::mat4(to_world), node});
       const scene::Mesh& mesh = s.model.meshes[static_cast<std::size_t>(mesh_index)];
       s.triangles += mesh.indices.size() / 3;
       if (s.triangles > kMaxSetTriangles)
@@ -97,13 +116,44 @@ SceneSet load_scene_set(const io::SceneConfig& scene) {
           throw InputError(s.file.string() + ": node '" + solid.name + "' has a vertex at " +
                            vector_text(p) + " m once placed; a set lies within +-" +
                            message_number(kMaxSetCoordinateM) + " m of the origin");
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
         solid.positions_m.emplace_back(p);
       }
       solid.indices = mesh.indices;
       s.solids.push_back(std::move(solid));
     }
   }
+  if (lo.x <= hi.x) {
+    s.min_m = lo;
+    s.max_m = hi;
+  }
   return s;
+}
+
+std::vector<scene::DrawItem> set_draw_items(const SceneSet& set, int first_mesh) {
+  std::vector<scene::DrawItem> items;
+  items.reserve(set.pieces.size());
+  for (const SetPiece& piece : set.pieces) {
+    scene::DrawItem item;
+    item.mesh = first_mesh + piece.mesh;
+    item.model_to_world = piece.model_to_world;
+    item.part = scene::ModelPart::set;
+    item.set_node = piece.node;
+    items.push_back(item);
+  }
+  return items;
+}
+
+double set_gl_bytes(const SceneSet& set) {
+  double bytes = 0;
+  for (const scene::Mesh& mesh : set.model.meshes)
+    bytes += static_cast<double>(mesh.vertices.size()) * sizeof(scene::Vertex) +
+             static_cast<double>(mesh.indices.size()) * sizeof(std::uint32_t);
+  // sRGB RGBA8 with its mip chain (a third more).
+  for (const Image& texture : set.model.textures)
+    bytes += 4.0 / 3.0 * 4.0 * texture.width * static_cast<double>(texture.height);
+  return bytes;
 }
 
 std::shared_ptr<const world::SolidWorld> scene_world(const io::SceneConfig& scene,

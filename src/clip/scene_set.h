@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/scene/scene_config.h"
+#include "scene/draw_list.h"
 #include "scene/model.h"
 #include "world/solid_world.h"
 
@@ -20,11 +21,25 @@ namespace papilio::clip {
 // 5 M keep Embree's BVH and the draw within a few hundred MB.
 inline constexpr std::size_t kMaxSetTriangles = 5'000'000;
 
+// Texture sides in a set: an 8K texture is a hero asset's; past it the GL
+// upload alone would be a quarter of the memory budget.
+inline constexpr int kMaxSetTexturePx = 8192;
+
+// One kept mesh where the set places it: what a frame draws.
+struct SetPiece {
+  int mesh = 0;  // into SceneSet::model.meshes
+  glm::mat4 model_to_world{1.0f};
+  int node = 0;  // into SceneSet::node_names
+};
+
 struct SceneSet {
   std::filesystem::path file;
   scene::Model model;
   std::vector<world::SolidMesh> solids;  // each kept mesh, placed in the world
+  std::vector<SetPiece> pieces;          // the same meshes, to draw
+  std::vector<std::string> node_names;   // the kept nodes' names, each once: the mattes
   std::size_t triangles = 0;
+  glm::dvec3 min_m{0.0}, max_m{0.0};  // the placed vertices' bounds (none: both 0)
 };
 
 // The set file a scene names, resolved against the scene's folder; empty without one.
@@ -34,6 +49,13 @@ std::filesystem::path set_path(const io::SceneConfig& scene);
 // model reader refuses, a `nodes` name it lacks (with the names it has), or
 // more than kMaxSetTriangles.
 SceneSet load_scene_set(const io::SceneConfig& scene);
+
+// The set's pieces as draw items (part = set), their meshes numbered from
+// `first_mesh`: where the set's model follows the cast's in the renderer's.
+std::vector<scene::DrawItem> set_draw_items(const SceneSet& set, int first_mesh);
+
+// The GL memory the set's meshes and mipmapped textures take once uploaded, in bytes.
+double set_gl_bytes(const SceneSet& set);
 
 // The solid world of a scene: its set (loaded now when `set` is null and the
 // scene names one) and the ground at environment.ground_height_m.

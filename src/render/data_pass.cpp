@@ -108,7 +108,9 @@ void DataPass::draw(const GpuModel& model, const scene::FrameDrawList& frame,
 
   // The plants stand on the ground, so none is behind it: they need no
   // ground depth to test against.
-  const bool ground = !frame.environment.transparent;  // no ground in a transparent render
+  // No ground in a transparent render, nor with style none.
+  const bool ground =
+      !frame.environment.transparent && frame.environment.style != scene::EnvironmentStyle::none;
   if (ground && frame.environment.style == scene::EnvironmentStyle::meadow)
     plants.draw_data(frame, constants, {width_px_, height_px_}, input.previous_world_to_clip,
                      input.next_world_to_clip, input.ground_matte_id);

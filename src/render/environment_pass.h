@@ -57,7 +57,7 @@ class EnvironmentPass {
   const StylePrograms& programs(scene::EnvironmentStyle style) const;
 
   GlObject empty_vertex_array_;  // core profile needs a VAO bound even without attributes
-  mutable std::array<std::unique_ptr<StylePrograms>, 3> styles_;
+  mutable std::array<std::unique_ptr<StylePrograms>, 4> styles_;
 
   ShaderProgram composite_;
   ShaderProgram composite_ms_;

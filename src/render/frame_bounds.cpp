@@ -270,10 +270,11 @@ FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDr
                          int shadow_map_size_px) {
   FrameBounds b;
   b.screen = {0, 0, width_px, height_px};
-  b.ground = ground_view_box(frame.environment.ground_height_m, constants, width_px, height_px);
+  if (constants.ground)
+    b.ground = ground_view_box(frame.environment.ground_height_m, constants, width_px, height_px);
   // Stage 1: the model layer on screen.
   b.layer = layer_box(meshes, frame, constants, width_px, height_px);
-  if (!constants.shadows) return b;
+  if (!constants.sun_map()) return b;
 
   // Stage 2: the shadow map's part the casters touch, grown by what PCF reads.
   const int n = shadow_map_size_px;
@@ -288,6 +289,7 @@ FrameBounds frame_bounds(std::span<const PlacedBox> meshes, const scene::FrameDr
                 static_cast<float>(region.x1) * inv_n, static_cast<float>(region.y1) * inv_n);
 
   // Stage 3: where that ground region lies on screen.
+  if (!constants.shadows) return b;
   b.shadow_screen = ground_screen_box(b.shadow_region_uv, frame.environment.ground_height_m,
                                       constants, width_px, height_px);
   return b;

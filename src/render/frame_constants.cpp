@@ -1,5 +1,6 @@
 #include "render/frame_constants.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -71,9 +72,16 @@ FrameConstants prepare_frame(const scene::FrameDrawList& frame, int mesh_count,
   c.clip_to_world = glm::inverse(c.world_to_clip);
   c.sun_dir = glm::normalize(frame.sun.direction_to_sun);
   c.sun_radiance = frame.sun.color_linear * frame.sun.intensity;
-  // Shadows fall on the ground only, and there is no ground when transparent.
-  c.shadows = !frame.environment.transparent && frame.environment.shadows && !frame.items.empty();
-  if (c.shadows) {
+  // Shadows fall on the ground and the set; there is no ground when
+  // transparent or with style none.
+  c.ground =
+      !frame.environment.transparent && frame.environment.style != scene::EnvironmentStyle::none;
+  c.shadows = c.ground && frame.environment.shadows && !frame.items.empty();
+  c.set_shadows = frame.environment.shadows &&
+                  std::any_of(frame.items.begin(), frame.items.end(), [](const scene::DrawItem& i) {
+                    return i.part == scene::ModelPart::set;
+                  });
+  if (c.sun_map()) {
     c.world_to_light_clip = sun_world_to_clip(frame, c.sun_dir, shadow_map_size_px);
     const glm::mat4 to_uv = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) *
                             glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));

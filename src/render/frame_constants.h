@@ -16,7 +16,11 @@ struct FrameConstants {
   glm::mat4 world_to_shadow_uv{1.0f};  // light clip remapped to [0,1]^3
   glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};
   glm::vec3 sun_radiance{0.0f};
-  bool shadows = false;  // ground receives a shadow this frame
+  bool ground = false;       // the ground is drawn (not transparent, not style none)
+  bool shadows = false;      // ground receives a shadow this frame
+  bool set_shadows = false;  // the frame has set items, which receive the sun's map too
+  // The sun's map is drawn: something receives it.
+  bool sun_map() const { return shadows || set_shadows; }
 };
 
 // Throws InputError for values no frame can be drawn with (mesh index out of

@@ -122,13 +122,16 @@ GpuMesh upload_mesh(const scene::Mesh& mesh) {
 
 }  // namespace
 
-GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px, bool far_stand_ins)
+GpuModel::GpuModel(const scene::Model& model, GLint max_texture_size_px, bool far_stand_ins,
+                   int far_stand_in_meshes)
     : materials_(model.materials) {
   validate(model, max_texture_size_px);
   for (const Image& tex : model.textures) textures_.push_back(upload_texture(tex));
   for (const scene::Mesh& mesh : model.meshes) {
     meshes_.push_back(upload_mesh(mesh));
-    if (!far_stand_ins) continue;
+    if (!far_stand_ins || (far_stand_in_meshes >= 0 &&
+                           meshes_.size() > static_cast<std::size_t>(far_stand_in_meshes)))
+      continue;
     throw_if_stop_requested();  // a stand-in checks the texture: up to ~0.1 s a mesh
     const scene::Material& material = materials_[static_cast<std::size_t>(mesh.material)];
     const Image* texture = material.texture >= 0

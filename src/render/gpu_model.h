@@ -34,8 +34,10 @@ struct GpuMesh {
 
 class GpuModel {
  public:
-  // `far_stand_ins`: also make each mesh's far stand-in where it has one.
-  GpuModel(const scene::Model& model, GLint max_texture_size_px, bool far_stand_ins = false);
+  // `far_stand_ins`: also make each mesh's far stand-in where it has one,
+  // of the first `far_stand_in_meshes` (-1: of all).
+  GpuModel(const scene::Model& model, GLint max_texture_size_px, bool far_stand_ins = false,
+           int far_stand_in_meshes = -1);
 
   int mesh_count() const { return static_cast<int>(meshes_.size()); }
   const GpuMesh& mesh(int index) const { return meshes_[static_cast<std::size_t>(index)]; }

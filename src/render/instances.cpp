@@ -94,18 +94,21 @@ const GpuMesh& InstanceBuffer::mesh_of(const GpuModel& model, const InstanceGrou
 
 std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
                                                     const scene::FrameDrawList& frame,
-                                                    const glm::mat4& world_to_clip, int height_px) {
+                                                    const glm::mat4& world_to_clip, int height_px,
+                                                    ItemFilter filter) {
   groups_.clear();
   group_of_item_.assign(frame.items.size(), -1);
   // Pass 1: each visible item's group, and the groups' sizes.
   for (std::size_t i = 0; i < frame.items.size(); ++i) {
     const scene::DrawItem& item = frame.items[i];
+    const bool set = item.part == scene::ModelPart::set;
+    if ((filter == ItemFilter::set && !set) || (filter == ItemFilter::cast && set)) continue;
     const GpuMesh& mesh = model.mesh(item.mesh);
     if (mesh.index_count == 0 ||
         !box_in_view(mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world, world_to_clip))
       continue;
     const bool mirrored = glm::determinant(glm::mat3(item.model_to_world)) < 0.0f;
-    const bool far = frame.far_stand_ins && mesh.far >= 0 &&
+    const bool far = frame.far_stand_ins && !set && mesh.far >= 0 &&
                      projected_radius_px(mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world,
                                          world_to_clip, height_px) < mesh.far_radius_px;
     int g = 0;
@@ -115,7 +118,7 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
              o.far == far;
     };
     while (g < groups && !same(groups_[static_cast<std::size_t>(g)])) ++g;
-    if (g == groups) groups_.push_back({item.mesh, item.surface, mirrored, far, 0, 0});
+    if (g == groups) groups_.push_back({item.mesh, item.surface, set, mirrored, far, false, 0, 0});
     ++groups_[static_cast<std::size_t>(g)].count;
     group_of_item_[i] = g;
   }

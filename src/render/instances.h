@@ -24,6 +24,7 @@ namespace papilio::render::detail {
 struct InstanceGroup {
   int mesh = 0;
   scene::Surface surface = scene::Surface::plain;
+  bool set = false;       // the set's (scene::ModelPart::set), not a butterfly's
   bool mirrored = false;  // the transform reflects: front faces turn clockwise
   bool far = false;       // drawn as the mesh's far stand-in (GpuModel::far_mesh)
   bool batched = false;   // far, and in the frame's batch (bounded; else instanced)
@@ -44,6 +45,9 @@ float projected_radius_px(const glm::vec3& min_m, const glm::vec3& max_m,
                           const glm::mat4& model_to_world, const glm::mat4& world_to_clip,
                           int height_px);
 
+// Which of a frame's items a pass draws.
+enum class ItemFilter { all, set, cast };
+
 class InstanceBuffer {
  public:
   InstanceBuffer();
@@ -53,8 +57,10 @@ class InstanceBuffer {
   // crowd (frame.far_stand_ins) an item whose mesh has a far stand-in is drawn
   // as it where the mesh's bounding sphere is under GpuMesh::far_radius_px
   // (kFarRadiusPx or less) on a target `height_px` high.
+  // `filter` keeps the set's items, the cast's, or both.
   std::span<const InstanceGroup> fill(const GpuModel& model, const scene::FrameDrawList& frame,
-                                      const glm::mat4& world_to_clip, int height_px);
+                                      const glm::mat4& world_to_clip, int height_px,
+                                      ItemFilter filter = ItemFilter::all);
   // The mesh a group draws, its far stand-in or itself.
   static const GpuMesh& mesh_of(const GpuModel& model, const InstanceGroup& group);
   // Points `mesh`'s vertex array at the group's instances (binds the array).

@@ -4,6 +4,7 @@ namespace papilio::render::detail {
 namespace {
 constexpr int kAlbedoUnit = 0;
 constexpr int kSelfShadowUnit = 1;
+constexpr int kSunShadowUnit = 2;
 // Slope-scaled depth offset of the self-shadow map, in GL's polygon-offset
 // units (factor x depth slope + units x the smallest depth step).
 constexpr float kSelfOffsetFactor = 1.5f, kSelfOffsetUnits = 4.0f;
@@ -50,6 +51,11 @@ MeshPass::MeshPass()
       world_to_self_uv_(lit_.uniform("u_world_to_self_uv")),
       self_texel_uv_(lit_.uniform("u_self_texel_uv")),
       self_offset_m_(lit_.uniform("u_self_offset_m")),
+      sun_shadow_(lit_.uniform("u_sun_shadow")),
+      world_to_sun_uv_(lit_.uniform("u_world_to_sun_uv")),
+      sun_texel_uv_(lit_.uniform("u_sun_texel_uv")),
+      sun_offset_m_(lit_.uniform("u_sun_offset_m")),
+      sun_region_uv_(lit_.uniform("u_sun_region_uv")),
       shadow_("shadow",
               {{GL_VERTEX_SHADER, {"shadow.vert"}}, {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
       shadow_world_to_light_(shadow_.uniform("u_world_to_light_clip")),
@@ -59,6 +65,7 @@ MeshPass::MeshPass()
   lit_.use();
   set_uniform(lit_.uniform("u_albedo"), kAlbedoUnit);
   set_uniform(lit_.uniform("u_self_shadow_map"), kSelfShadowUnit);
+  set_uniform(lit_.uniform("u_sun_shadow_map"), kSunShadowUnit);
   shadow_.use();
   set_uniform(shadow_.uniform("u_albedo"), kAlbedoUnit);
   glUseProgram(0);
@@ -66,7 +73,7 @@ MeshPass::MeshPass()
 
 void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDrawList& frame,
                                    const glm::mat4& world_to_light_clip, int map_size_px,
-                                   bool self_map) {
+                                   bool self_map, ItemFilter filter) {
   shadow_.use();
   set_uniform(shadow_world_to_light_, world_to_light_clip);
   if (self_map) {
@@ -76,7 +83,7 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
   // Both faces cast: wings are thin and seen by the sun from either side.
   glDisable(GL_CULL_FACE);
   for (const InstanceGroup& group :
-       shadow_instances_.fill(model, frame, world_to_light_clip, map_size_px)) {
+       shadow_instances_.fill(model, frame, world_to_light_clip, map_size_px, filter)) {
     const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     set_uniform(shadow_base_alpha_, material.base_color.a);
@@ -90,7 +97,7 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
 
 void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
                         const FrameConstants& constants, const SelfShadowMap* self_shadow,
-                        int target_height_px) {
+                        const SetShadowMaps* set_shadow, int target_height_px) {
   lit_.use();
   lighting_.set(frame, constants);
   set_uniform(self_shadow_, self_shadow != nullptr ? 1 : 0);
@@ -101,10 +108,28 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     glActiveTexture(GL_TEXTURE0 + kSelfShadowUnit);
     glBindTexture(GL_TEXTURE_2D, self_shadow->depth_texture);
   }
+  set_uniform(sun_shadow_, 0);
+  if (set_shadow != nullptr) {
+    set_uniform(world_to_sun_uv_, set_shadow->world_to_uv);
+    set_uniform(sun_texel_uv_, 1.0f / static_cast<float>(set_shadow->size_px));
+    set_uniform(sun_offset_m_, kSelfNormalOffsetTexels * set_shadow->texel_m);
+    set_uniform(sun_region_uv_, set_shadow->region_uv);
+  }
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(camera_, frame.camera.position_m);
+  GLuint bound_sun_map = 0;
   for (const InstanceGroup& group :
        lit_instances_.fill(model, frame, constants.world_to_clip, target_height_px)) {
+    if (set_shadow != nullptr) {
+      // The set receives every caster's shadow; a butterfly the set's (its own is the self map's).
+      const GLuint map = group.set ? set_shadow->world : set_shadow->set_only;
+      if (map != bound_sun_map) {
+        set_uniform(sun_shadow_, 1);
+        glActiveTexture(GL_TEXTURE0 + kSunShadowUnit);
+        glBindTexture(GL_TEXTURE_2D, map);
+        bound_sun_map = map;
+      }
+    }
     const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     if (material.double_sided) {

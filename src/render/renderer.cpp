@@ -34,15 +34,18 @@ struct Renderer::Impl {
   Impl(const scene::Model& model, const RenderSettings& settings)
       : targets(settings.width, settings.height, settings.msaa, settings.linear_output,
                 settings.data_pass_samples),
-        gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE), settings.far_stand_ins),
+        gpu_model(model, detail::get_gl_int(GL_MAX_TEXTURE_SIZE), settings.far_stand_ins,
+                  settings.far_stand_in_meshes),
         shadow_map(kShadowMapSizePx),
+        set_shadow_map(kShadowMapSizePx),
         self_shadow_map(kSelfShadowMapSizePx) {
     detail::check_gl("building the renderer");
   }
 
   detail::RenderTargets targets;
   detail::GpuModel gpu_model;
-  detail::ShadowMap shadow_map;
+  detail::ShadowMap shadow_map;      // the sun's over the ground and the set: every caster
+  detail::ShadowMap set_shadow_map;  // the same texels, the set's casters alone
   detail::ShadowMap self_shadow_map;
   detail::PlantPass plants;
   detail::MeshPass meshes;
@@ -137,12 +140,15 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
       detail::prepare_frame(frame, r.gpu_model.mesh_count(), kShadowMapSizePx);
   // Boxes outside which a pass changes nothing (frame_bounds.h): llvmpipe
   // pays per pixel touched, and the butterfly covers a few % of the frame.
-  std::vector<detail::PlacedBox> drawn;
+  // The set's boxes count for the layer and the sun's map, not for the
+  // butterfly's map on itself.
+  std::vector<detail::PlacedBox> drawn, cast;
   drawn.reserve(frame.items.size());
   for (const scene::DrawItem& item : frame.items) {
     const detail::GpuMesh& mesh = r.gpu_model.mesh(item.mesh);
-    if (mesh.index_count > 0)
-      drawn.push_back({mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world});
+    if (mesh.index_count == 0) continue;
+    drawn.push_back({mesh.bounds_min_m, mesh.bounds_max_m, item.model_to_world});
+    if (item.part != scene::ModelPart::set) cast.push_back(drawn.back());
   }
   const detail::FrameBounds bounds =
       detail::frame_bounds(drawn, frame, constants, width, height, kShadowMapSizePx);
@@ -155,12 +161,29 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
 
-  if (constants.shadows && bounds.shadow) {
+  std::optional<detail::SetShadowMaps> set_shadow;
+  if (constants.sun_map() && bounds.shadow) {
     glDisable(GL_FRAMEBUFFER_SRGB);
     const detail::PixelBox& c = bounds.shadow_clear;
     r.shadow_map.begin(c.x0, c.y0, c.width(), c.height());
-    r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip,
-                                 kShadowMapSizePx, false);
+    if (constants.set_shadows) {
+      // The set first, offset by its slope as the self map is (it shadows
+      // itself), kept apart for the butterflies; then the cast over it.
+      r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip,
+                                   kShadowMapSizePx, true, detail::ItemFilter::set);
+      r.shadow_map.copy_to(r.set_shadow_map, c.x0, c.y0, c.width(), c.height());
+      r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip,
+                                   kShadowMapSizePx, false, detail::ItemFilter::cast);
+      set_shadow = detail::SetShadowMaps{constants.world_to_shadow_uv,
+                                         r.shadow_map.depth_texture(),
+                                         r.set_shadow_map.depth_texture(),
+                                         kShadowMapSizePx,
+                                         2.0f * frame.shadow_radius_m / kShadowMapSizePx,
+                                         bounds.shadow_region_uv};
+    } else {
+      r.meshes.draw_shadow_casters(r.gpu_model, frame, constants.world_to_light_clip,
+                                   kShadowMapSizePx, false);
+    }
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the shadow pass");
   }
@@ -168,11 +191,11 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
   // crowd: one map over a whole flock would give each wing a texel or two.
   std::optional<detail::SelfShadowMap> self_shadow;
   if (frame.environment.shadows && !frame.far_stand_ins && !bounds.layer.empty()) {
-    if (const auto view = detail::fit_self_shadow(drawn, constants.sun_dir, kSelfShadowMapSizePx)) {
+    if (const auto view = detail::fit_self_shadow(cast, constants.sun_dir, kSelfShadowMapSizePx)) {
       glDisable(GL_FRAMEBUFFER_SRGB);
       r.self_shadow_map.begin(0, 0, kSelfShadowMapSizePx, kSelfShadowMapSizePx);
       r.meshes.draw_shadow_casters(r.gpu_model, frame, view->world_to_light_clip,
-                                   kSelfShadowMapSizePx, true);
+                                   kSelfShadowMapSizePx, true, detail::ItemFilter::cast);
       glDisable(GL_SCISSOR_TEST);
       detail::check_gl("the self-shadow pass");
       self_shadow =
@@ -196,7 +219,8 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_SCISSOR_TEST);
-    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr, height);
+    r.meshes.draw_lit(r.gpu_model, frame, constants, self_shadow ? &*self_shadow : nullptr,
+                      set_shadow ? &*set_shadow : nullptr, height);
     r.trail.draw(frame, constants, width, height);
     glDisable(GL_SCISSOR_TEST);
     detail::check_gl("the model layer");

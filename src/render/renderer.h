@@ -30,6 +30,9 @@ struct RenderSettings {
   // Frames will show a crowd (FrameDrawList::far_stand_ins): make the meshes'
   // far stand-ins at start-up (render/instances.h). Off, none is made.
   bool far_stand_ins = false;
+  // Only the model's first this many meshes get one (the cast's; a set's,
+  // after them, is never small on screen); -1: all of them.
+  int far_stand_in_meshes = -1;
 };
 
 class Renderer {

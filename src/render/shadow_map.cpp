@@ -40,4 +40,12 @@ void ShadowMap::begin(int x0, int y0, int width, int height) const {
   glClear(GL_DEPTH_BUFFER_BIT);
 }
 
+void ShadowMap::copy_to(const ShadowMap& to, int x0, int y0, int width, int height) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.fbo_.id());
+  glBlitFramebuffer(x0, y0, x0 + width, y0 + height, x0, y0, x0 + width, y0 + height,
+                    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+}
+
 }  // namespace papilio::render::detail

@@ -16,6 +16,9 @@ class ShadowMap {
   // that box so the casters draw into it alone (the caller turns it off).
   // Texels outside the box keep older contents: sample only inside it.
   void begin(int x0, int y0, int width, int height) const;
+  // Copies the box's depths into `to` (of the same size), then binds this
+  // map's FBO again: the set's depths kept before the cast's are drawn over them.
+  void copy_to(const ShadowMap& to, int x0, int y0, int width, int height) const;
   GLuint depth_texture() const { return depth_.id(); }
   int size_px() const { return size_px_; }
 

@@ -83,15 +83,16 @@ FrameDrawList build_cast_frame(const Model& model, const ModelBinding& binding, 
   // The camera, lights and shadow focus of the mean; then every member.
   FrameDrawList f = build_frame(model, binding, cast.flock_mean,
                                 pose_of(cast.flock_mean, index, sub), camera_pose, settings);
-  const std::size_t per_butterfly = f.items.size();
+  const std::size_t per_butterfly = f.items.size() - settings.set_items.size();
   f.items.clear();
-  f.items.reserve(cast.members.size() * per_butterfly);
+  f.items.reserve(cast.members.size() * per_butterfly + settings.set_items.size());
   f.far_stand_ins = true;
   for (std::size_t m = 0; m < cast.members.size(); ++m) {
     const CastMember& member = cast.members[m];
     append_butterfly(f, model, member.binding_or(binding), pose_of(member.track, index, sub),
                      member.scale, member.tint, static_cast<int>(m));
   }
+  f.items.insert(f.items.end(), settings.set_items.begin(), settings.set_items.end());
   return f;
 }
 

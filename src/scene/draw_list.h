@@ -28,12 +28,14 @@ struct SunLight {
   float ambient = 0.35f;   // sky fill, multiplies the sky colour
 };
 
-// environment.style: where the butterfly flies.
-enum class EnvironmentStyle { checker, meadow, studio };
+// environment.style: where the butterfly flies. `none`: the sky alone, for a
+// set (docs/set.md) that brings its own ground.
+enum class EnvironmentStyle { checker, meadow, studio, none };
 
 struct Environment {
   // meadow (grass, a sun in the sky, haze), studio (a grey seamless floor and
-  // backdrop), or checker (tiles that show motion, for reference and tests).
+  // backdrop), checker (tiles that show motion, for reference and tests), or
+  // none (the meadow's sky, no ground drawn).
   EnvironmentStyle style = EnvironmentStyle::meadow;
   std::uint32_t seed = 1;    // meadow: where its tufts and flowers grow
   bool transparent = false;  // no sky, no ground, straight alpha out
@@ -53,8 +55,9 @@ struct Environment {
 // is furred (its rim brightens).
 enum class Surface { plain, wing, body };
 
-// Which bound node a mesh hangs under: the object a compositor's matte picks.
-enum class ModelPart { body, left_wing, right_wing };
+// Which bound node a mesh hangs under, or the set's (its DrawItem::set_node):
+// the object a compositor's matte picks.
+enum class ModelPart { body, left_wing, right_wing, set };
 
 struct DrawItem {
   int mesh = 0;  // index into Model::meshes
@@ -64,6 +67,7 @@ struct DrawItem {
   // Multiplies the material's colour: a flock's butterflies differ a little.
   glm::vec3 tint{1.0f};
   int butterfly = 0;  // which of the cast's butterflies (scene/cast.h) it belongs to
+  int set_node = -1;  // part == set: its node's index among the set's node names
 };
 
 struct Trail {

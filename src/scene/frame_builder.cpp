@@ -83,6 +83,7 @@ FrameDrawList build_frame(const Model& model, const ModelBinding& binding, const
     for (std::size_t i = first; i <= last; ++i) f.trail.points_m.emplace_back(track.path_m[i]);
     f.trail.points_m.emplace_back(pose.body_position_m);
   }
+  f.items.insert(f.items.end(), s.set_items.begin(), s.set_items.end());
   return f;
 }
 

@@ -21,6 +21,9 @@ struct FrameSettings {
   double stroke_period_s = 0.1;  // 1 / stroke frequency
   // The ground shadow map's reach about its focus (a flock's is wider).
   float shadow_radius_m = 3.0f;
+  // Drawn in every frame after the cast: the set's meshes, placed
+  // (clip/scene_set.h); their mesh indices are the renderer's model's.
+  std::vector<DrawItem> set_items;
 };
 
 // Every node's world transform for a butterfly at `pose`, `scale` times the

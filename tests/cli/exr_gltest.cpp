@@ -313,6 +313,54 @@ TEST(ExrGLTest, MattesCoverEveryPixelOnceAndNameTheFourObjects) {
             io::cryptomatte_id_float(io::murmur3_32("body")));
 }
 
+// The set in the data passes (docs/set.md): the fence's two nodes are
+// mattes by their names, Z is the distance to the fence's face, and its
+// motion is the camera's alone (the set stands still).
+TEST(ExrGLTest, TheSetIsInTheMattesDepthAndMotionByItsNodeNames) {
+  const fs::path dir = fresh_folder("exr_cli", "set");
+  const std::string common =
+      "render --quiet --size 320x180 --scene " PAPILIO_SOURCE_DIR "/docs/scenes/fence_gap.toml ";
+  ASSERT_EQ(run_papilio(common + "--frames 40 " + kAllPasses + " --output " +
+                        (dir / "f_####.exr").string())
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run_papilio(common + "--frames 40,41 --sidecar --output " + (dir / "p_####.png").string())
+          .exit_code,
+      0);
+  const ExrContents e = read_exr(dir / "f_0040.exr");
+  const nlohmann::json now = nlohmann::json::parse(file_text(dir / "p_0040.json"));
+  const nlohmann::json next = nlohmann::json::parse(file_text(dir / "p_0041.json"));
+  std::string manifest;
+  for (const auto& [name, value] : e.strings)
+    if (name.size() > 9 && name.substr(name.size() - 9) == "/manifest") manifest = value;
+  const nlohmann::json m = nlohmann::json::parse(manifest);
+  for (const char* object :
+       {"body", "wing_left", "wing_right", "fence_left", "fence_right", "ground"})
+    EXPECT_TRUE(m.contains(object)) << manifest;
+  // The fence's near face is the plane z = 3 (docs/scenes/fence.obj):
+  // fence_right spans x -3..-0.15, y -1..2, and fills the left of frame 40
+  // beside the gap (fence_left is out of the follow camera's view).
+  int seen = 0;
+  for (const glm::dvec3 point : {glm::dvec3(-0.5, -0.3, 3.0), glm::dvec3(-0.8, -0.6, 3.0),
+                                 glm::dvec3(-0.3, 0.3, 3.0), glm::dvec3(-0.8, 0.3, 3.0)}) {
+    const char* node = "fence_right";
+    const glm::dvec2 at = project_to_pixel(now, point);
+    const int x = static_cast<int>(at.x), y = static_cast<int>(at.y);
+    if (x < 0 || y < 0 || x >= e.width || y >= e.height) continue;
+    ++seen;
+    EXPECT_EQ(e.at("CryptoObject00.R", x, y), io::cryptomatte_id_float(io::murmur3_32(node)))
+        << node << " at " << x << "," << y;
+    // Z along the pixel centre's ray: within 2 cm of the point half a pixel away.
+    const double distance = glm::distance(camera_position(now), point);
+    EXPECT_NEAR(e.at("Z", x, y), distance, 0.02) << node;
+    const glm::dvec2 moved = project_to_pixel(next, point) - at;
+    EXPECT_NEAR(e.at("motion.u", x, y), moved.x, 0.25) << node;
+    EXPECT_NEAR(e.at("motion.v", x, y), -moved.y, 0.25) << node;
+  }
+  EXPECT_EQ(seen, 4);
+}
+
 TEST(ExrGLTest, PassesAreForExrAndNamedOnce) {
   const fs::path dir = fresh_folder("exr_cli", "refused");
   const CommandResult png = run_papilio(std::string("render --quiet --frames 0 ") + kAllPasses +

@@ -26,6 +26,7 @@ FrameConstants constants(bool shadows) {
   c.world_to_shadow_uv[3][0] = 0.5f;
   c.world_to_shadow_uv[3][1] = 0.5f;
   c.world_to_shadow_uv[3][3] = 1.0f;
+  c.ground = true;
   c.shadows = shadows;
   return c;
 }

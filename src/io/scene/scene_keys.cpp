@@ -256,7 +256,9 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
       "render.exposure_ev", "a number in [-10, 10] (stops before the filmic tone curve)",
       [](double v) { return v >= -10 && v <= 10; },
       [](SceneConfig& c, double v) { c.frame.environment.exposure_ev = static_cast<float>(v); }));
-  k.push_back(string_key("environment.style", "one of \"meadow\", \"studio\", \"checker\"",
+  k.push_back(string_key("environment.style",
+                         "one of \"meadow\", \"studio\", \"checker\", \"none\" (the sky alone, "
+                         "for a set with its own ground)",
                          [](SceneConfig& c, const std::string& v) {
                            using scene::EnvironmentStyle;
                            if (v == "meadow")
@@ -265,6 +267,8 @@ void add_presentation_keys(std::vector<SceneKey>& k) {
                              c.frame.environment.style = EnvironmentStyle::studio;
                            else if (v == "checker")
                              c.frame.environment.style = EnvironmentStyle::checker;
+                           else if (v == "none")
+                             c.frame.environment.style = EnvironmentStyle::none;
                            else
                              return false;
                            return true;

@@ -1,0 +1,291 @@
+// The set drawn (issue "A world to fly in"): a box and a plate of the set, a
+// quad standing for the butterfly. Every answer comes from an analytic ray
+// cast in the test (slabs and planes), never from the renderer: where the box
+// covers the image, where its shadow falls on the ground, where the
+// butterfly's falls on the set and the set's on the butterfly, and that
+// style none draws no ground.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include <gtest/gtest.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+namespace papilio::render {
+namespace {
+
+using testing::pixel;
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+const glm::vec3 kSunDir = glm::normalize(glm::vec3(0.6f, 1.0f, 0.5f));
+
+struct Box {
+  glm::vec3 lo, hi;
+};
+
+// Distance along the ray to the box (slab test), or none.
+std::optional<float> hit_box(const glm::vec3& origin, const glm::vec3& dir, const Box& b) {
+  float t0 = 0.0f, t1 = 1e9f;
+  for (int k = 0; k < 3; ++k) {
+    if (std::fabs(dir[k]) < 1e-9f) {
+      if (origin[k] < b.lo[k] || origin[k] > b.hi[k]) return std::nullopt;
+      continue;
+    }
+    float a = (b.lo[k] - origin[k]) / dir[k], c = (b.hi[k] - origin[k]) / dir[k];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  if (t0 > t1) return std::nullopt;
+  return t0;
+}
+
+Box grown(const Box& b, float by_m) { return {b.lo - glm::vec3(by_m), b.hi + glm::vec3(by_m)}; }
+
+// A box's 24 vertices with face normals, 12 triangles, outward.
+scene::Mesh box_mesh(const Box& b, int material) {
+  scene::Mesh mesh;
+  mesh.name = "box";
+  mesh.material = material;
+  const glm::vec3 c = 0.5f * (b.lo + b.hi), h = 0.5f * (b.hi - b.lo);
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign = -1; sign <= 1; sign += 2) {
+      glm::vec3 n(0.0f);
+      n[axis] = static_cast<float>(sign);
+      const glm::vec3 u(axis == 1 ? 1.0f : 0.0f, axis == 1 ? 0.0f : 1.0f, 0.0f);
+      const glm::vec3 v = glm::cross(n, u);
+      const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+      for (int k = 0; k < 4; ++k) {
+        const float su = k == 1 || k == 2 ? 1.0f : -1.0f, sv = k >= 2 ? 1.0f : -1.0f;
+        mesh.vertices.push_back({c + (n + su * u + sv * v) * h, n, {0.0f, 0.0f}});
+      }
+      mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+  return mesh;
+}
+
+// The set's red box on the ground (mesh 0), a grey butterfly quad (mesh 1,
+// 0.3 m square, normal up) and the set's grey plate (mesh 2, 0.8 m square).
+const Box kBox{{-0.5f, 0.0f, -0.5f}, {0.5f, 1.0f, 0.5f}};
+scene::Model set_model() {
+  scene::Model model;
+  scene::Material red;
+  red.base_color = {0.8f, 0.08f, 0.08f, 1.0f};
+  scene::Material grey;
+  grey.base_color = {0.5f, 0.5f, 0.5f, 1.0f};
+  grey.double_sided = true;
+  model.materials = {red, grey};
+  model.meshes.push_back(box_mesh(kBox, 0));
+  model.meshes.push_back(testing::square_mesh(0.3f, 1));
+  model.meshes.push_back(testing::square_mesh(0.8f, 1));
+  return model;
+}
+
+scene::DrawItem set_item(int mesh, const glm::mat4& to_world) {
+  scene::DrawItem item{mesh, to_world};
+  item.part = scene::ModelPart::set;
+  item.set_node = 0;
+  return item;
+}
+
+scene::FrameDrawList base_frame() {
+  scene::FrameDrawList f;
+  f.camera.position_m = {2.5f, 2.0f, -3.0f};
+  f.camera.view = glm::lookAt(f.camera.position_m, glm::vec3(0.0f, 0.4f, 0.0f), glm::vec3(0, 1, 0));
+  f.camera.vertical_fov_rad = 0.8f;
+  f.camera.projection = glm::perspective(0.8f, static_cast<float>(kWidth) / kHeight, 0.05f, 50.0f);
+  f.environment.style = scene::EnvironmentStyle::checker;
+  f.environment.filmic = false;
+  f.environment.ground_height_m = 0.0f;
+  f.environment.ground_linear_a = f.environment.ground_linear_b = glm::vec3(0.3f);
+  f.sun.direction_to_sun = kSunDir;
+  f.shadow_focus_m = glm::vec3(0.0f);
+  f.shadow_radius_m = 3.0f;
+  return f;
+}
+
+// The ray through pixel (x, y) (y down from the top), from the frame's camera.
+struct Ray {
+  glm::vec3 origin, dir;
+};
+Ray pixel_ray(const scene::FrameDrawList& f, int x, int y) {
+  const glm::mat4 inverse = glm::inverse(f.camera.projection * f.camera.view);
+  const float nx = (static_cast<float>(x) + 0.5f) / kWidth * 2.0f - 1.0f;
+  const float ny = 1.0f - (static_cast<float>(y) + 0.5f) / kHeight * 2.0f;
+  glm::vec4 far = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
+  far /= far.w;
+  return {f.camera.position_m, glm::normalize(glm::vec3(far) - f.camera.position_m)};
+}
+
+Image draw(const scene::Model& model, const scene::FrameDrawList& frame) {
+  auto context = create_gl_context(GlBackend::osmesa);
+  Renderer renderer(*context, model, {kWidth, kHeight, 4});
+  return renderer.render(frame);
+}
+
+bool reddish(const std::uint8_t* p) { return p[0] > 2 * p[1] && p[0] > 2 * p[2]; }
+
+double luminance(const std::uint8_t* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
+
+TEST(SetDrawGLTest, TheBoxCoversThePixelsItsGeometryProjectsTo) {
+  const scene::Model model = set_model();
+  scene::FrameDrawList f = base_frame();
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  const Image image = draw(model, f);
+  // A pixel is judged where a 1.5 px grown and shrunk box agree (edges are antialiased).
+  int covered = 0, wrong = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const Ray r = pixel_ray(f, x, y);
+      const float px_m = 2.0f * std::tan(0.4f) / kHeight * 1.5f * 6.0f;  // 1.5 px at 6 m
+      const bool inner = hit_box(r.origin, r.dir, grown(kBox, -px_m)).has_value();
+      const bool outer = hit_box(r.origin, r.dir, grown(kBox, px_m)).has_value();
+      if (inner != outer) continue;
+      covered += inner;
+      if (reddish(pixel(image, x, y)) != inner) ++wrong;
+    }
+  std::printf("box: %d pixels covered, %d judged wrong\n", covered, wrong);
+  EXPECT_GT(covered, 3000);
+  EXPECT_EQ(wrong, 0);
+}
+
+// Pixels whose ray meets the ground at a point the sun sees past `occluder`
+// (sure: the occluder shrunk by 3 cm hides the sun; sure lit: grown by 3 cm
+// it does not), and that no surface in `in_view` hides from the camera.
+struct ShadowSplit {
+  std::vector<std::pair<int, int>> shadowed, lit;
+};
+ShadowSplit split_ground(const scene::FrameDrawList& f, const Box& occluder,
+                         const std::vector<Box>& in_view, float receiver_y_m,
+                         const Box* receiver = nullptr) {
+  ShadowSplit s;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const Ray r = pixel_ray(f, x, y);
+      if (!(r.dir.y < -1e-4f)) continue;
+      const float t = (receiver_y_m - r.origin.y) / r.dir.y;
+      const glm::vec3 p = r.origin + t * r.dir;
+      // On the receiver's top, 3 cm from its edges.
+      if (receiver && (p.x < receiver->lo.x + 0.03f || p.x > receiver->hi.x - 0.03f ||
+                       p.z < receiver->lo.z + 0.03f || p.z > receiver->hi.z - 0.03f))
+        continue;
+      bool hidden = false;
+      for (const Box& b : in_view) {
+        const auto h = hit_box(r.origin, r.dir, grown(b, 0.02f));
+        hidden = hidden || (h && *h < t - 0.02f);
+      }
+      if (hidden) continue;
+      const glm::vec3 lifted = p + 1e-3f * kSunDir;
+      if (hit_box(lifted, kSunDir, grown(occluder, -0.03f)))
+        s.shadowed.push_back({x, y});
+      else if (!hit_box(lifted, kSunDir, grown(occluder, 0.03f)))
+        s.lit.push_back({x, y});
+    }
+  return s;
+}
+
+// Each shadowed pixel at most `dark` of its unshadowed twin, each lit one within 2 %.
+void expect_shadow(const Image& with, const Image& without, const ShadowSplit& s, double dark,
+                   const char* what) {
+  int too_light = 0, changed = 0;
+  for (auto [x, y] : s.shadowed)
+    if (luminance(pixel(with, x, y)) > dark * luminance(pixel(without, x, y))) ++too_light;
+  for (auto [x, y] : s.lit) {
+    const double a = luminance(pixel(with, x, y)), b = luminance(pixel(without, x, y));
+    if (std::fabs(a - b) > 0.02 * b + 1.0) ++changed;
+  }
+  std::printf("%s: %zu shadowed pixels (%d too light), %zu lit (%d changed)\n", what,
+              s.shadowed.size(), too_light, s.lit.size(), changed);
+  EXPECT_GT(s.shadowed.size(), 100u) << what;
+  EXPECT_GT(s.lit.size(), 100u) << what;
+  EXPECT_EQ(too_light, 0) << what;
+  EXPECT_EQ(changed, 0) << what;
+}
+
+TEST(SetDrawGLTest, TheBoxShadowsTheGroundWhereTheSunCastsIt) {
+  const scene::Model model = set_model();
+  scene::FrameDrawList f = base_frame();
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  scene::FrameDrawList unshadowed = f;
+  unshadowed.environment.shadows = false;
+  const ShadowSplit s = split_ground(f, kBox, {kBox}, 0.0f);
+  expect_shadow(draw(model, f), draw(model, unshadowed), s, 0.6, "the box on the ground");
+}
+
+TEST(SetDrawGLTest, TheButterflyShadowsTheSetAndTheSetTheButterfly) {
+  const scene::Model model = set_model();
+  // The butterfly's quad (0.6 m) 0.4 m over the box's top: its shadow on the top.
+  const glm::vec3 quad_at(0.0f, 1.4f, 0.0f);
+  const Box quad{quad_at - glm::vec3(0.3f, 0.001f, 0.3f), quad_at + glm::vec3(0.3f, 0.001f, 0.3f)};
+  scene::FrameDrawList f = base_frame();
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  scene::FrameDrawList without = f;
+  f.items.push_back({1, glm::scale(glm::translate(glm::mat4(1.0f), quad_at), glm::vec3(2.0f))});
+  const ShadowSplit on_top = split_ground(f, quad, {quad}, kBox.hi.y, &kBox);
+  expect_shadow(draw(model, f), draw(model, without), on_top, 0.6, "the butterfly on the set");
+  // A crowd's butterflies have no map of their own: the sun's map alone shadows the set.
+  f.far_stand_ins = without.far_stand_ins = true;
+  expect_shadow(draw(model, f), draw(model, without), on_top, 0.6,
+                "the butterfly on the set, in a crowd");
+
+  // The set's plate (1 m) 0.7 m over the butterfly (0.75 m), towards the
+  // sun: the butterfly in its shadow.
+  const glm::vec3 low(-1.4f, 0.3f, 0.0f);
+  const glm::vec3 plate_at = low + kSunDir * (0.7f / kSunDir.y);
+  const Box plate{plate_at - glm::vec3(0.5f, 0.001f, 0.5f),
+                  plate_at + glm::vec3(0.5f, 0.001f, 0.5f)};
+  const Box butterfly{low - glm::vec3(0.375f, 0.001f, 0.375f),
+                      low + glm::vec3(0.375f, 0.001f, 0.375f)};
+  scene::FrameDrawList g = base_frame();
+  g.items.push_back({1, glm::scale(glm::translate(glm::mat4(1.0f), low), glm::vec3(2.5f))});
+  scene::FrameDrawList bare = g;
+  g.items.push_back(
+      set_item(2, glm::scale(glm::translate(glm::mat4(1.0f), plate_at), glm::vec3(1.25f))));
+  const ShadowSplit on_butterfly = split_ground(g, plate, {plate}, low.y, &butterfly);
+  // The whole quad is under the plate: no lit pixel on it to compare.
+  int too_light = 0;
+  const Image with = draw(model, g), plain = draw(model, bare);
+  for (auto [x, y] : on_butterfly.shadowed)
+    if (luminance(pixel(with, x, y)) > 0.6 * luminance(pixel(plain, x, y))) ++too_light;
+  std::printf("the set on the butterfly: %zu shadowed pixels (%d too light)\n",
+              on_butterfly.shadowed.size(), too_light);
+  EXPECT_GT(on_butterfly.shadowed.size(), 100u);
+  EXPECT_EQ(too_light, 0);
+}
+
+TEST(SetDrawGLTest, StyleNoneDrawsTheSkyWhereTheGroundWouldBe) {
+  const scene::Model model = set_model();
+  scene::FrameDrawList f = base_frame();
+  f.environment.style = scene::EnvironmentStyle::none;
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  const Image image = draw(model, f);
+  // Below the horizon and off the box: the sky's horizon colour, bluish,
+  // with no ground (grey, r = g = b) and no shadow on it.
+  int ground = 0, sky = 0, box = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const Ray r = pixel_ray(f, x, y);
+      if (hit_box(r.origin, r.dir, grown(kBox, 0.05f))) {
+        box += reddish(pixel(image, x, y));
+        continue;
+      }
+      if (!(r.dir.y < -0.01f)) continue;
+      ++ground;
+      const std::uint8_t* p = pixel(image, x, y);
+      sky += p[2] > p[0] + 10;
+    }
+  std::printf("style none: %d pixels below the horizon, %d of them sky; %d of the box\n", ground,
+              sky, box);
+  EXPECT_GT(ground, 10000);
+  EXPECT_EQ(sky, ground);
+  EXPECT_GT(box, 3000);
+}
+
+}  // namespace
+}  // namespace papilio::render
