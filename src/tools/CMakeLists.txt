@@ -5,3 +5,9 @@ target_link_libraries(papilio_butterfly_asset PUBLIC papilio_scene papilio_optio
 
 add_executable(make_butterfly make_butterfly.cpp)
 target_link_libraries(make_butterfly PRIVATE papilio_butterfly_asset papilio_io_export papilio_options)
+
+add_library(papilio_garden_asset STATIC garden_model.cpp)
+target_link_libraries(papilio_garden_asset PUBLIC papilio_scene papilio_options)
+
+add_executable(make_garden make_garden.cpp)
+target_link_libraries(make_garden PRIVATE papilio_garden_asset papilio_io_export papilio_options)

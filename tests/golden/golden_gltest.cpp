@@ -38,6 +38,7 @@ constexpr int kUpstrokeFrame = 120;       // t = 2.0 s: θ = 0, ω = ω_max (mid
 constexpr int kFixedUpstrokeFrame = 612;  // t = 10.2 s: the same phase, near the fixed camera
 constexpr int kMeadowFrame = 240;         // t = 4 s: mid-upstroke, the orbit camera in front
 constexpr int kTurnBankFrame = 234;       // t = 3.9 s: mid-upstroke, mid-turn
+constexpr int kGardenFrame = 60;          // t = 1 s: the garden's bed, flowers and fence ahead
 
 struct GoldenCase {
   std::string name;  // golden file is tests/golden/<name>.png
@@ -84,6 +85,11 @@ const std::vector<GoldenCase>& golden_cases() {
        "user scene file: [path] a 270° left turn of radius 1.2 m at 2 m/s, planned; heading "
        "about 180°, bank 18.5°, seen from behind; --camera follow --transparent",
        {"camera.mode=\"follow\"", "render.transparent=true"}},
+      {"garden_set",
+       kGardenFrame,
+       "docs/scenes/garden.toml: the shipped garden set (assets/garden.glb) drawn, lit and "
+       "shadowing, the planned flight threading it; --camera follow, environment.style studio",
+       {"camera.mode=\"follow\"", "environment.style=\"studio\""}},
       {"flock_cruise",
        kUpstrokeFrame,
        "default scene, [flock] count 40 (seed 1: sizes 0.9-1.1, frequencies +-5 %, phases and "
@@ -202,6 +208,12 @@ TEST(GoldenGLTest, FixedCameraMidUpstroke) { check_golden("fixed_upstroke"); }
 TEST(GoldenGLTest, AFlockCruising) { check_golden("flock_cruise"); }
 
 TEST(GoldenGLTest, MeadowBackLitFromTheOrbitCamera) { check_golden("meadow_backlit"); }
+
+// The set drawn where its geometry projects, with its shadows (the analytic
+// checks are tests/render/set_draw_gltest.cpp); this guards the whole look.
+TEST(GoldenGLTest, TheGardenSet) {
+  check_golden("garden_set", fs::path(PAPILIO_SOURCE_DIR) / "docs/scenes/garden.toml");
+}
 
 TEST(GoldenGLTest, StudioFollowCamera) { check_golden("studio_follow"); }
 

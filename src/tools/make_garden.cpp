@@ -1,0 +1,73 @@
+// make_garden: writes the shipped set (assets/garden.glb, docs/set.md).
+// Deterministic: the same options give the same bytes, so the committed
+// asset can be regenerated and checked.
+//
+//   make_garden [--out assets/garden.glb] [--seed 7]
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "base/input_error.h"
+#include "io/export/gltf_writer.h"
+#include "tools/garden_model.h"
+
+namespace {
+
+struct Options {
+  std::filesystem::path out = "assets/garden.glb";
+  papilio::tools::GardenOptions garden;
+};
+
+std::uint64_t parse_seed(std::string_view text) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size())
+    throw papilio::InputError("--seed " + std::string(text) +
+                              " is not allowed; give a whole number 0..18446744073709551615");
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    const auto value = [&]() -> std::string_view {
+      if (i + 1 >= argc) throw papilio::InputError(std::string(arg) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--out") {
+      options.out = std::string(value());
+    } else if (arg == "--seed") {
+      options.garden.seed = parse_seed(value());
+    } else if (arg == "--help" || arg == "-h") {
+      std::puts("usage: make_garden [--out assets/garden.glb] [--seed 7]");
+      std::exit(0);
+    } else {
+      throw papilio::InputError("unknown option '" + std::string(arg) +
+                                "'; allowed: --out, --seed");
+    }
+  }
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parse(argc, argv);
+    const papilio::io::GltfFormat format = papilio::io::gltf_format_for_path(options.out);
+    papilio::io::write_gltf(papilio::tools::make_garden_model(options.garden), options.out, format);
+    return 0;
+  } catch (const papilio::InputError& e) {
+    std::fprintf(stderr, "make_garden: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_garden: internal error: %s\n", e.what());
+    return 1;
+  }
+}
