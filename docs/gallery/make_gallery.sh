@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Remakes the README's gallery: one still of the default clip per camera (in
-# the default meadow) and per environment (from the follow camera), at
-# 400x225, into docs/gallery/ (or the folder given second).
+# the default meadow) and per environment (from the follow camera), and one
+# of the garden set's scene, at 400x225, into docs/gallery/ (or the folder
+# given second).
 #   bash docs/gallery/make_gallery.sh [PAPILIO_BINARY] [OUT_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,4 +22,5 @@ still static 612 --camera static
 still orbit 240 --camera orbit --set camera.orbit_elevation_deg=-10
 still studio 300 --camera follow --set environment.style=studio
 still checker 300 --camera follow --set environment.style=checker
+still garden 60 --camera follow --scene "$here/../scenes/garden.toml"
 echo "make_gallery: wrote $(ls "$out"/*.png | wc -l) stills to $out"
