@@ -9,7 +9,8 @@ target_link_libraries(papilio_physics_bench PRIVATE papilio_physics papilio_plan
 # End-to-end render throughput and peak memory (plain program, not Google
 # Benchmark): build/tests/bench/papilio_render_bench [--reps N] [--no-long]
 add_executable(papilio_render_bench render_bench.cpp)
-target_link_libraries(papilio_render_bench PRIVATE papilio_clip papilio_options)
+target_link_libraries(papilio_render_bench PRIVATE papilio_clip papilio_io_export papilio_options)
+target_compile_definitions(papilio_render_bench PRIVATE PAPILIO_SOURCE_DIR="${PAPILIO_SOURCE_DIR}")
 
 # The EXR encoder alone, the ceiling of an all-passes EXR render:
 # build/tests/bench/papilio_exr_encode_bench [--reps N]

@@ -36,6 +36,8 @@
 #include <vector>
 
 #include "clip/render_clip.h"
+#include "generated_sets.h"
+#include "io/export/gltf_writer.h"
 #include "io/scene/scene_file.h"
 
 namespace {
@@ -49,8 +51,11 @@ struct Case {
   std::string frames = "0-239";
   std::string output = "frame_####.png";  // clip.mp4: one H.264 video
   bool all_passes = false;                // EXR: beauty, depth, motion and cryptomatte
-  int flock = 0;           // [flock] count: the physics of every member is in the time
-  double duration_s = 20;  // simulation.duration_s (a flock's physics runs all of it)
+  int flock = 0;                // [flock] count: the physics of every member is in the time
+  double duration_s = 20;       // simulation.duration_s (a flock's physics runs all of it)
+  std::string scene_file = {};  // a scene of its own (its fps, path and set), or the default
+  std::string set_file = {};    // a [set] file for the default scene, set.offset_m below
+  glm::dvec3 set_offset_m{0.0};
 };
 
 struct Figures {
@@ -87,7 +92,12 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   fs::remove_all(dir);
   fs::create_directories(dir);
   papilio::clip::RenderOptions job;
-  job.scene = papilio::io::load_scene(std::nullopt);
+  job.scene = papilio::io::load_scene(c.scene_file.empty() ? std::nullopt
+                                                           : std::optional<fs::path>(c.scene_file));
+  if (!c.set_file.empty()) {
+    job.scene.set.file = c.set_file;
+    job.scene.set.offset_m = c.set_offset_m;
+  }
   job.scene.render.width_px = c.width;
   job.scene.render.height_px = c.height;
   job.scene.render.msaa = c.msaa;
@@ -96,7 +106,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
     job.scene.render.passes = papilio::io::RenderPasses{
         .beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
   job.scene.flock.count = c.flock;
-  job.scene.flight.simulation.duration_s = c.duration_s;
+  if (c.scene_file.empty()) job.scene.flight.simulation.duration_s = c.duration_s;
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;
@@ -210,6 +220,7 @@ int main(int argc, char** argv) {
   unsigned encode_threads = 0;
   bool run_long = true;
   bool run_flocks = true, flocks_only = false;
+  bool run_sets = true, sets_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -235,10 +246,14 @@ int main(int argc, char** argv) {
       flocks_only = true;
     else if (a == "--no-flocks")
       run_flocks = false;
+    else if (a == "--sets-only")
+      sets_only = true;
+    else if (a == "--no-sets")
+      run_sets = false;
     else {
-      std::cerr
-          << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
-             "[--gl osmesa|egl] [--encode-threads N] [--no-long] [--no-flocks|--flocks-only]\n";
+      std::cerr << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
+                   "[--gl osmesa|egl] [--encode-threads N] [--no-long] [--no-flocks|--flocks-only] "
+                   "[--no-sets|--sets-only]\n";
       return 2;
     }
   }
@@ -252,6 +267,27 @@ int main(int argc, char** argv) {
       sysconf(_SC_NPROCESSORS_ONLN), reps);
   std::fflush(stdout);
   try {
+    if (run_sets || sets_only) {
+      // Issue 23's sets: the shipped garden's worked scene (its 21 s path
+      // planned through the set, then drawn at 60 fps: the first 4 s), and
+      // a generated 1 M-triangle wall beside the paper's flight.
+      Case garden{1280, 720, 4, "0-239"};
+      garden.scene_file = PAPILIO_SOURCE_DIR "/docs/scenes/garden.toml";
+      print_row("720p garden", garden, reps, measure(garden, reps, gl, encode_threads), 15.0,
+                400.0);
+      const fs::path wall = fs::temp_directory_path() /
+                            ("papilio_render_bench_wall_" + std::to_string(getpid()) + ".glb");
+      papilio::io::write_gltf(papilio::bench::dense_wall(1'000'000), wall,
+                              papilio::io::GltfFormat::glb);
+      Case million{1280, 720, 4, "0-59"};
+      million.set_file = wall.string();
+      million.set_offset_m = {2.0, -3.0, 0.0};  // x 0.5..3.5 m, clear of the flight
+      // Planned-for memory: Embree's BVH, the set's mesh in GL and ours.
+      print_row("720p 1M-tri set", million, 1, measure(million, 1, gl, encode_threads), 5.0,
+                1500.0);
+      fs::remove(wall);
+    }
+    if (sets_only) return 0;
     if (run_flocks) {
       // Issue 12's flocks, end to end: make and trim every member, fly and
       // bake them (20 s of physics for a 1201-frame clip is what a user

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "clip/flight.h"
+#include "generated_sets.h"
 #include "io/export/gltf_writer.h"
 #include "io/scene/scene_file.h"
 #include "plan/path.h"
@@ -31,40 +32,10 @@ using papilio::plan::Waypoint;
 
 namespace {
 
-// A box's 8 corners and 12 triangles, appended to `mesh`.
-void add_box(papilio::scene::Mesh& mesh, glm::vec3 lo, glm::vec3 hi) {
-  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  for (int k = 0; k < 8; ++k) {
-    papilio::scene::Vertex v;
-    v.position = {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
-    mesh.vertices.push_back(v);
-  }
-  for (std::uint32_t i : {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-                          2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5})
-    mesh.indices.push_back(base + i);
-}
-
-void add_node(papilio::scene::Model& model, const std::string& name, papilio::scene::Mesh mesh) {
-  mesh.name = name;
-  model.meshes.push_back(std::move(mesh));
-  papilio::scene::ModelNode node;
-  node.name = name;
-  node.meshes = {static_cast<int>(model.meshes.size()) - 1};
-  model.nodes.push_back(node);
-}
-
-papilio::scene::Model empty_model() {
-  papilio::scene::Model m;
-  papilio::scene::Material material;
-  material.name = "set";
-  m.materials.push_back(material);
-  return m;
-}
-
 // A garden's worth of obstacles along a 40 m winding path: posts (stems)
 // and low walls (beds), seeded, none within 0.5 m of a waypoint.
 papilio::scene::Model garden(const std::vector<glm::dvec3>& waypoints) {
-  papilio::scene::Model m = empty_model();
+  papilio::scene::Model m = papilio::bench::empty_model();
   std::mt19937 random(11);
   std::uniform_real_distribution<float> x(-4, 4), z(1, 40);
   int posts = 0, walls = 0;
@@ -76,37 +47,15 @@ papilio::scene::Model garden(const std::vector<glm::dvec3>& waypoints) {
     if (near) continue;
     papilio::scene::Mesh mesh;
     if (posts < 60) {
-      add_box(mesh, at - glm::vec3(0.02f, 0, 0.02f), at + glm::vec3(0.02f, 1.6f, 0.02f));
-      add_node(m, "stem_" + std::to_string(++posts), std::move(mesh));
+      papilio::bench::add_box(mesh, at - glm::vec3(0.02f, 0, 0.02f),
+                              at + glm::vec3(0.02f, 1.6f, 0.02f));
+      papilio::bench::add_node(m, "stem_" + std::to_string(++posts), std::move(mesh));
     } else {
-      add_box(mesh, at - glm::vec3(0.6f, 0, 0.05f), at + glm::vec3(0.6f, 0.5f, 0.05f));
-      add_node(m, "bed_" + std::to_string(++walls), std::move(mesh));
+      papilio::bench::add_box(mesh, at - glm::vec3(0.6f, 0, 0.05f),
+                              at + glm::vec3(0.6f, 0.5f, 0.05f));
+      papilio::bench::add_node(m, "bed_" + std::to_string(++walls), std::move(mesh));
     }
   }
-  return m;
-}
-
-// One wall of `triangles` across the path: a grid of quads, 3 m wide and 2 m
-// tall, standing on the ground at z = 4.
-papilio::scene::Model dense_wall(std::size_t triangles) {
-  papilio::scene::Model m = empty_model();
-  papilio::scene::Mesh mesh;
-  const auto columns = static_cast<std::uint32_t>(std::sqrt(triangles / 2.0 * 1.5));
-  const auto rows = static_cast<std::uint32_t>(triangles / 2 / columns);
-  for (std::uint32_t r = 0; r <= rows; ++r)
-    for (std::uint32_t c = 0; c <= columns; ++c) {
-      papilio::scene::Vertex v;
-      v.position = {-1.5f + 3.0f * static_cast<float>(c) / static_cast<float>(columns),
-                    -1.0f + 2.0f * static_cast<float>(r) / static_cast<float>(rows), 4.0f};
-      v.normal = {0, 0, -1};
-      mesh.vertices.push_back(v);
-    }
-  for (std::uint32_t r = 0; r < rows; ++r)
-    for (std::uint32_t c = 0; c < columns; ++c) {
-      const std::uint32_t a = r * (columns + 1) + c, b = a + 1, d = a + columns + 1, e = d + 1;
-      for (std::uint32_t i : {a, b, d, b, e, d}) mesh.indices.push_back(i);
-    }
-  add_node(m, "wall", std::move(mesh));
   return m;
 }
 
@@ -143,7 +92,7 @@ int main(int argc, char** argv) {
                                            {0.0, 0.0, 40.0}};
   std::vector<Case> cases;
   cases.push_back({"garden, 40 m (~20 s)", garden(winding), winding, 2.0});
-  cases.push_back({"1 M triangles", dense_wall(1'000'000), {{0.0, 0.0, 8.0}}, 5.0});
+  cases.push_back({"1 M triangles", papilio::bench::dense_wall(1'000'000), {{0.0, 0.0, 8.0}}, 5.0});
   std::printf("papilio_set_plan_bench: clip::plan_scene_flight end to end, median of %d\n", reps);
   for (Case& c : cases) {
     const fs::path file = dir / "set.glb";
