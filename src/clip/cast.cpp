@@ -21,6 +21,7 @@
 #include "plan/body_position.h"
 #include "plan/clearance.h"
 #include "plan/group_planner.h"
+#include "plan/route.h"
 #include "scene/wing_planform.h"
 
 namespace papilio::clip {
@@ -337,7 +338,42 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     if (setup.world)
       for (std::size_t k = 0; k < members.size(); ++k)
         group.clearances.push_back(members[k].path ? clearance_of(k) : plan::Clearance{});
+    // A member on a path of its own is routed round the set as one butterfly
+    // is (plan/route.h), again with a wider margin while its flight still
+    // comes too near (separation may have bent it). Members sharing a path's
+    // clock fly one path shifted, so theirs is not bent member by member.
+    const std::vector<double> margins_m = {0.03, 0.06, 0.12};
+    std::vector<std::size_t> margin(members.size(), 0);
+    std::vector<std::optional<plan::PathSpec>> users(members.size());
+    auto routable = [&](std::size_t k) {
+      return setup.world && members[k].path && members[k].clock < 0 &&
+             members[k].path->guide.empty();
+    };
+    auto route = [&](std::size_t k) {
+      plan::PathSpec named = *users[k];
+      named.source = "'" + members[k].name + "': " + named.source;
+      plan::PathSpec routed = plan::route_path(named, plan::body_position_m(members[k].start),
+                                               clearance_of(k), margins_m[margin[k]])
+                                  .path;
+      routed.source = users[k]->source;
+      members[k].path = std::move(routed);
+    };
+    for (std::size_t k = 0; k < members.size(); ++k)
+      if (routable(k)) {
+        users[k] = members[k].path;
+        route(k);
+      }
     plan::GroupPlan planned = plan::plan_group(members, group);
+    for (bool again = true; again;) {
+      again = false;
+      for (std::size_t k = 0; k < members.size(); ++k)
+        if (planned.contacts[k] && routable(k) && margin[k] + 1 < margins_m.size()) {
+          ++margin[k];
+          route(k);
+          again = true;
+        }
+      if (again) planned = plan::plan_group(members, group);
+    }
     // A member that gave way has no report: it leaves its path on purpose.
     for (std::size_t k = 0; k < members.size(); ++k)
       if (planned.reports[k])
@@ -347,11 +383,13 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     cast.bent = planned.bent;
     for (std::size_t k = 0; k < members.size(); ++k)
       if (planned.contacts[k])
-        throw InputError("'" + members[k].name + "': " + members[k].path->source +
-                         ": the planned flight " +
-                         plan::contact_text(*planned.contacts[k], clearance_of(k)) +
-                         "; a flock's or instance's path is not yet routed round a set: move its "
-                         "waypoints, or add some, so it passes clear");
+        throw InputError(
+            "'" + members[k].name + "': " + members[k].path->source + ": the planned flight " +
+            plan::contact_text(*planned.contacts[k], clearance_of(k)) +
+            (routable(k) ? "; no route the tracker could hold was found: move its waypoints, or "
+                           "add some, so the path passes further from it"
+                         : "; a path several members share (or a guide) is not bent round a "
+                           "set: move its waypoints, or add some, so it passes clear"));
   } else {
     for (const plan::GroupMember& m : members)
       cast.flights.push_back(physics::make_flight_model(m.params));

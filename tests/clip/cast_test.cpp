@@ -2,12 +2,20 @@
 // wings, for keeping it clear of the set (plan/clearance.h).
 #include "clip/cast.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "clip/flight.h"
 #include "io/export/gltf_writer.h"
 #include "io/model/model_import.h"
 #include "io/scene/scene_file.h"
+#include "physics/simulation.h"
+#include "plan/body_position.h"
+#include "support/box_mesh.h"
 #include "support/model_test_util.h"
 
 namespace papilio::clip {
@@ -36,6 +44,59 @@ TEST(Cast, EachMemberReachesAsItsOwnModelAndWingsDo) {
   EXPECT_DOUBLE_EQ(s.reach_m[0], butterfly_reach_m(own, scene.flight));
   EXPECT_GT(s.reach_m[1], s.reach_m[0]);          // the big model's hinges and body
   EXPECT_GT(s.reach_m[2], s.reach_m[0] + 0.025);  // 3 cm longer wings
+}
+
+// An instance on a path of its own through a wall is routed round it as one
+// butterfly is; every RK4 step of its flight measured against the wall's box
+// here, and its waypoint still met. Its neighbour, clear, flies straight.
+TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
+  const auto dir = test::scratch_dir("cast_routed");
+  const glm::dvec3 lo(-1.0, -1.0, 2.9), hi(1.0, 0.6, 3.1);
+  scene::Model wall;
+  wall.materials.push_back({});
+  world::SolidMesh solid = test::box_mesh("wall", lo, hi);
+  scene::Mesh mesh;
+  for (const glm::vec3& p : solid.positions_m) mesh.vertices.push_back({p});
+  mesh.indices = solid.indices;
+  wall.meshes.push_back(mesh);
+  scene::ModelNode node;
+  node.name = "wall";
+  node.meshes = {0};
+  wall.nodes.push_back(node);
+  io::write_gltf(wall, dir / "wall.glb", io::GltfFormat::glb);
+  io::SceneConfig scene = io::parse_scene(
+      "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n"
+      "[[butterfly_instance]]\nname = \"red\"\n[butterfly_instance.path]\n"
+      "[[butterfly_instance.path.waypoint]]\nposition_m = [0.0, 0.0, 6.0]\n"
+      "[[butterfly_instance]]\nname = \"blue\"\nstart_m = [3.0, 0.0, 0.0]\n"
+      "[butterfly_instance.path]\n"
+      "[[butterfly_instance.path.waypoint]]\nposition_m = [3.0, 0.0, 6.0]\n",
+      "test.toml");
+  scene.source_dir = dir.string();
+  const CastFlights flown = fly_cast(scene);
+  ASSERT_EQ(flown.flights.size(), 2u);
+  const double reach_m = 0.0577, clearance_m = 0.01;
+  for (std::size_t k = 0; k < 2; ++k) {
+    double closest_m = 1e9, end_miss_m = 1e9;
+    const glm::dvec3 start = plan::body_position_m(flown.members[k].start);
+    const glm::dvec3 goal(3.0 * static_cast<double>(k), 0.0, 6.0);
+    std::optional<glm::dvec3> crossing;
+    physics::run_flight(flown.flights[k], [&](std::int64_t, double, const physics::State& x) {
+      const glm::dvec3 p = start + plan::body_position_m(x);
+      closest_m = std::min({closest_m, test::box_distance(p, lo, hi), p.y + 1.0});
+      end_miss_m = std::min(end_miss_m, glm::distance(p, goal));
+      if (!crossing && p.z >= 3.0) crossing = p;
+    });
+    ASSERT_TRUE(crossing) << flown.members[k].name;
+    std::printf("%s: closest %.4f m, waypoint missed by %.4f m, passes z = 3 at (%.2f, %.2f)\n",
+                flown.members[k].name.c_str(), closest_m - reach_m, end_miss_m, crossing->x,
+                crossing->y);
+    EXPECT_GE(closest_m - reach_m, clearance_m - 1e-4) << flown.members[k].name;
+    EXPECT_LT(end_miss_m, 0.05) << flown.members[k].name;
+    if (k == 0) {  // round the wall's end or over its top, with room for the wings
+      EXPECT_TRUE(std::fabs(crossing->x) > 1.0 + reach_m || crossing->y > 0.6 + reach_m);
+    }
+  }
 }
 
 }  // namespace
