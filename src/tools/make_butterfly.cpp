@@ -15,6 +15,7 @@
 #include "base/input_error.h"
 #include "io/export/gltf_writer.h"
 #include "tools/butterfly_model.h"
+#include "tools/tool_options.h"
 
 namespace {
 
@@ -36,24 +37,14 @@ double parse_length(std::string_view text) {
 
 Options parse(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const auto value = [&]() -> std::string_view {
-      if (i + 1 >= argc) throw papilio::InputError(std::string(arg) + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out") {
-      options.out = std::string(value());
-    } else if (arg == "--wing-length-m") {
-      options.butterfly.wing_length_m = parse_length(value());
-    } else if (arg == "--help" || arg == "-h") {
-      std::puts("usage: make_butterfly [--out assets/butterfly.glb] [--wing-length-m 0.055]");
-      std::exit(0);
-    } else {
-      throw papilio::InputError("unknown option '" + std::string(arg) +
-                                "'; allowed: --out, --wing-length-m");
-    }
-  }
+  papilio::tools::parse_tool_options(
+      argc, argv, "usage: make_butterfly [--out assets/butterfly.glb] [--wing-length-m 0.055]",
+      {"--out", "--wing-length-m"}, [&](std::string_view name, std::string_view value) {
+        if (name == "--out")
+          options.out = std::string(value);
+        else
+          options.butterfly.wing_length_m = parse_length(value);
+      });
   return options;
 }
 

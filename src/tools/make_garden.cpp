@@ -15,6 +15,7 @@
 #include "base/input_error.h"
 #include "io/export/gltf_writer.h"
 #include "tools/garden_model.h"
+#include "tools/tool_options.h"
 
 namespace {
 
@@ -34,24 +35,14 @@ std::uint64_t parse_seed(std::string_view text) {
 
 Options parse(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const auto value = [&]() -> std::string_view {
-      if (i + 1 >= argc) throw papilio::InputError(std::string(arg) + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out") {
-      options.out = std::string(value());
-    } else if (arg == "--seed") {
-      options.garden.seed = parse_seed(value());
-    } else if (arg == "--help" || arg == "-h") {
-      std::puts("usage: make_garden [--out assets/garden.glb] [--seed 7]");
-      std::exit(0);
-    } else {
-      throw papilio::InputError("unknown option '" + std::string(arg) +
-                                "'; allowed: --out, --seed");
-    }
-  }
+  papilio::tools::parse_tool_options(
+      argc, argv, "usage: make_garden [--out assets/garden.glb] [--seed 7]", {"--out", "--seed"},
+      [&](std::string_view name, std::string_view value) {
+        if (name == "--out")
+          options.out = std::string(value);
+        else
+          options.garden.seed = parse_seed(value);
+      });
   return options;
 }
 
