@@ -369,8 +369,16 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
       for (std::size_t k = 0; k < members.size(); ++k)
         if (planned.contacts[k] && routable(k) && margin[k] + 1 < margins_m.size()) {
           ++margin[k];
-          route(k);
-          again = true;
+          // A wider margin may close the gap the narrower one found: then
+          // the member keeps that route, and its contact is the report.
+          const plan::PathSpec narrower = *members[k].path;
+          try {
+            route(k);
+            again = true;
+          } catch (const InputError&) {
+            members[k].path = narrower;
+            margin[k] = margins_m.size() - 1;
+          }
         }
       if (again) planned = plan::plan_group(members, group);
     }

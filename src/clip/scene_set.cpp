@@ -62,6 +62,48 @@ glm::dmat4 placement(const io::SetConfig& set) {
   return m;
 }
 
+// The model cut to the pieces' meshes, their materials and textures: what
+// is drawn, uploaded and counted. A kept texture past kMaxSetTexturePx is
+// InputError naming the file and the material.
+void keep_only_pieces(SceneSet& s) {
+  scene::Model kept;
+  std::vector<int> mesh_to(s.model.meshes.size(), -1);
+  std::vector<int> material_to(s.model.materials.size(), -1);
+  std::vector<int> texture_to(s.model.textures.size(), -1);
+  for (SetPiece& piece : s.pieces) {
+    int& mesh = mesh_to[static_cast<std::size_t>(piece.mesh)];
+    if (mesh < 0) {
+      mesh = static_cast<int>(kept.meshes.size());
+      kept.meshes.push_back(std::move(s.model.meshes[static_cast<std::size_t>(piece.mesh)]));
+      int& material = material_to[static_cast<std::size_t>(kept.meshes.back().material)];
+      if (material < 0) {
+        material = static_cast<int>(kept.materials.size());
+        kept.materials.push_back(
+            s.model.materials[static_cast<std::size_t>(kept.meshes.back().material)]);
+        int& texture_index = kept.materials.back().texture;
+        if (texture_index >= 0) {
+          int& texture = texture_to[static_cast<std::size_t>(texture_index)];
+          if (texture < 0) {
+            Image& image = s.model.textures[static_cast<std::size_t>(texture_index)];
+            if (image.width > kMaxSetTexturePx || image.height > kMaxSetTexturePx)
+              throw InputError(s.file.string() + ": material '" + kept.materials.back().name +
+                               "' has a texture of " + std::to_string(image.width) + "x" +
+                               std::to_string(image.height) +
+                               " px; a set's textures have at most " +
+                               std::to_string(kMaxSetTexturePx) + " px a side");
+            texture = static_cast<int>(kept.textures.size());
+            kept.textures.push_back(std::move(image));
+          }
+          texture_index = texture;
+        }
+      }
+      kept.meshes.back().material = material;
+    }
+    piece.mesh = mesh;
+  }
+  s.model = std::move(kept);
+}
+
 }  // namespace
 
 std::filesystem::path set_path(const io::SceneConfig& scene) {
@@ -76,14 +118,6 @@ SceneSet load_scene_set(const io::SceneConfig& scene) {
   s.file = set_path(scene);
   if (s.file.empty()) return s;
   s.model = io::load_model(s.file);
-  for (std::size_t t = 0; t < s.model.textures.size(); ++t) {
-    const Image& texture = s.model.textures[t];
-    if (texture.width > kMaxSetTexturePx || texture.height > kMaxSetTexturePx)
-      throw InputError(s.file.string() + ": texture " + std::to_string(t) + " is " +
-                       std::to_string(texture.width) + "x" + std::to_string(texture.height) +
-                       " px; a set's textures have at most " + std::to_string(kMaxSetTexturePx) +
-                       " px a side");
-  }
   const std::vector<bool> keep = kept_nodes(s.model, scene.set, s.file);
   const std::vector<glm::mat4> world = scene::rest_world_transforms(s.model);
   const glm::dmat4 place = placement(scene.set);
@@ -128,6 +162,7 @@ SceneSet load_scene_set(const io::SceneConfig& scene) {
     s.min_m = lo;
     s.max_m = hi;
   }
+  keep_only_pieces(s);
   return s;
 }
 

@@ -34,7 +34,7 @@ struct SetPiece {
 
 struct SceneSet {
   std::filesystem::path file;
-  scene::Model model;
+  scene::Model model;  // the kept pieces' meshes, materials and textures alone (no nodes)
   std::vector<world::SolidMesh> solids;  // each kept mesh, placed in the world
   std::vector<SetPiece> pieces;          // the same meshes, to draw
   std::vector<std::string> node_names;   // the kept nodes' names, each once: the mattes

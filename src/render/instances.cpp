@@ -114,8 +114,8 @@ std::span<const InstanceGroup> InstanceBuffer::fill(const GpuModel& model,
     int g = 0;
     const int groups = static_cast<int>(groups_.size());
     auto same = [&](const InstanceGroup& o) {
-      return o.mesh == item.mesh && o.surface == item.surface && o.mirrored == mirrored &&
-             o.far == far;
+      return o.mesh == item.mesh && o.surface == item.surface && o.set == set &&
+             o.mirrored == mirrored && o.far == far;
     };
     while (g < groups && !same(groups_[static_cast<std::size_t>(g)])) ++g;
     if (g == groups) groups_.push_back({item.mesh, item.surface, set, mirrored, far, false, 0, 0});

@@ -100,7 +100,6 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
                         const SetShadowMaps* set_shadow, int target_height_px) {
   lit_.use();
   lighting_.set(frame, constants);
-  set_uniform(self_shadow_, self_shadow != nullptr ? 1 : 0);
   if (self_shadow != nullptr) {
     set_uniform(world_to_self_uv_, self_shadow->view.world_to_uv);
     set_uniform(self_texel_uv_, 1.0f / static_cast<float>(self_shadow->size_px));
@@ -118,10 +117,19 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
   set_uniform(world_to_clip_, constants.world_to_clip);
   set_uniform(camera_, frame.camera.position_m);
   GLuint bound_sun_map = 0;
+  int bound_self = -1;
   for (const InstanceGroup& group :
        lit_instances_.fill(model, frame, constants.world_to_clip, target_height_px)) {
+    // The self map is the butterflies' alone: on the set it would darken
+    // their shadow twice (the sun's map has it).
+    const int self = self_shadow != nullptr && !group.set ? 1 : 0;
+    if (self != bound_self) {
+      set_uniform(self_shadow_, self);
+      bound_self = self;
+    }
     if (set_shadow != nullptr) {
-      // The set receives every caster's shadow; a butterfly the set's (its own is the self map's).
+      // The set receives every caster's shadow from the sun's map; a
+      // butterfly the set's, its own from the self map.
       const GLuint map = group.set ? set_shadow->world : set_shadow->set_only;
       if (map != bound_sun_map) {
         set_uniform(sun_shadow_, 1);
