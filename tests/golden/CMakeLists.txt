@@ -13,4 +13,4 @@ add_test(NAME GalleryGLTest.MakeGalleryRemakesEveryStill
          COMMAND bash ${PAPILIO_SOURCE_DIR}/docs/gallery/make_gallery.sh $<TARGET_FILE:papilio>
                  ${PROJECT_BINARY_DIR}/test_scratch/gallery)
 set_tests_properties(GalleryGLTest.MakeGalleryRemakesEveryStill PROPERTIES
-  LABELS gl PASS_REGULAR_EXPRESSION "wrote 7 stills")
+  LABELS gl PASS_REGULAR_EXPRESSION "wrote 8 stills")
