@@ -70,37 +70,39 @@ void keep_only_pieces(SceneSet& s) {
   std::vector<int> mesh_to(s.model.meshes.size(), -1);
   std::vector<int> material_to(s.model.materials.size(), -1);
   std::vector<int> texture_to(s.model.textures.size(), -1);
-  for (SetPiece& piece : s.pieces) {
-    int& mesh = mesh_to[static_cast<std::size_t>(piece.mesh)];
-    if (mesh < 0) {
-      mesh = static_cast<int>(kept.meshes.size());
-      kept.meshes.push_back(std::move(s.model.meshes[static_cast<std::size_t>(piece.mesh)]));
-      int& material = material_to[static_cast<std::size_t>(kept.meshes.back().material)];
-      if (material < 0) {
-        material = static_cast<int>(kept.materials.size());
-        kept.materials.push_back(
-            s.model.materials[static_cast<std::size_t>(kept.meshes.back().material)]);
-        int& texture_index = kept.materials.back().texture;
-        if (texture_index >= 0) {
-          int& texture = texture_to[static_cast<std::size_t>(texture_index)];
-          if (texture < 0) {
-            Image& image = s.model.textures[static_cast<std::size_t>(texture_index)];
-            if (image.width > kMaxSetTexturePx || image.height > kMaxSetTexturePx)
-              throw InputError(s.file.string() + ": material '" + kept.materials.back().name +
-                               "' has a texture of " + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) +
-                               " px; a set's textures have at most " +
-                               std::to_string(kMaxSetTexturePx) + " px a side");
-            texture = static_cast<int>(kept.textures.size());
-            kept.textures.push_back(std::move(image));
-          }
-          texture_index = texture;
-        }
-      }
-      kept.meshes.back().material = material;
-    }
-    piece.mesh = mesh;
-  }
+  // Each keeps its source once and answers its index in `kept`.
+  auto keep_texture = [&](int t, const std::string& material) {
+    int& to = texture_to[static_cast<std::size_t>(t)];
+    if (to >= 0) return to;
+    Image& image = s.model.textures[static_cast<std::size_t>(t)];
+    if (image.width > kMaxSetTexturePx || image.height > kMaxSetTexturePx)
+      throw InputError(s.file.string() + ": material '" + material + "' has a texture of " +
+                       std::to_string(image.width) + "x" + std::to_string(image.height) +
+                       " px; a set's textures have at most " + std::to_string(kMaxSetTexturePx) +
+                       " px a side");
+    to = static_cast<int>(kept.textures.size());
+    kept.textures.push_back(std::move(image));
+    return to;
+  };
+  auto keep_material = [&](int m) {
+    int& to = material_to[static_cast<std::size_t>(m)];
+    if (to >= 0) return to;
+    scene::Material material = s.model.materials[static_cast<std::size_t>(m)];
+    if (material.texture >= 0) material.texture = keep_texture(material.texture, material.name);
+    to = static_cast<int>(kept.materials.size());
+    kept.materials.push_back(std::move(material));
+    return to;
+  };
+  auto keep_mesh = [&](int m) {
+    int& to = mesh_to[static_cast<std::size_t>(m)];
+    if (to >= 0) return to;
+    scene::Mesh mesh = std::move(s.model.meshes[static_cast<std::size_t>(m)]);
+    mesh.material = keep_material(mesh.material);
+    to = static_cast<int>(kept.meshes.size());
+    kept.meshes.push_back(std::move(mesh));
+    return to;
+  };
+  for (SetPiece& piece : s.pieces) piece.mesh = keep_mesh(piece.mesh);
   s.model = std::move(kept);
 }
 

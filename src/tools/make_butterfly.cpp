@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -51,18 +50,11 @@ Options parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return papilio::tools::run_tool("make_butterfly", [&] {
     const Options options = parse(argc, argv);
     const papilio::io::GltfFormat format =
         papilio::io::gltf_format_for_path(options.out);  // fail fast
     const papilio::scene::Model model = papilio::tools::make_butterfly_model(options.butterfly);
     papilio::io::write_gltf(model, options.out, format);
-    return 0;
-  } catch (const papilio::InputError& e) {
-    std::fprintf(stderr, "make_butterfly: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "make_butterfly: internal error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -6,7 +6,6 @@
 
 #include <charconv>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -48,16 +47,9 @@ Options parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return papilio::tools::run_tool("make_garden", [&] {
     const Options options = parse(argc, argv);
     const papilio::io::GltfFormat format = papilio::io::gltf_format_for_path(options.out);
     papilio::io::write_gltf(papilio::tools::make_garden_model(options.garden), options.out, format);
-    return 0;
-  } catch (const papilio::InputError& e) {
-    std::fprintf(stderr, "make_garden: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "make_garden: internal error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -1,10 +1,12 @@
 #pragma once
 // The asset tools' command lines (make_butterfly, make_garden): `--name
-// value` pairs and --help, each value handed to the tool's own parser.
+// value` pairs and --help, each value handed to the tool's own parser, and
+// the exit codes of their mains.
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <functional>
 #include <initializer_list>
 #include <string>
@@ -32,6 +34,21 @@ inline void parse_tool_options(
     }
     if (i + 1 >= argc) throw InputError(std::string(arg) + " needs a value");
     take(arg, argv[++i]);
+  }
+}
+
+// A tool's main: `body` run, InputError exit 2 and any other error exit 1,
+// each said on stderr after `tool`'s name.
+inline int run_tool(const char* tool, const std::function<void()>& body) {
+  try {
+    body();
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", tool, e.what());
+    return 1;
   }
 }
 
