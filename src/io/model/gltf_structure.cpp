@@ -1,11 +1,13 @@
 #include "io/model/gltf_structure.h"
 
+#include <cstring>
 #include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "io/model/external_files.h"
 #include "io/model/model_limits.h"
 #include "io/model/node_graph.h"
 
@@ -21,8 +23,9 @@ class GltfScan : public nlohmann::json_sax<nlohmann::json> {
   std::size_t node_count = 0;
   std::optional<std::string> version;
   bool too_deep = false;
-  bool too_many = false;  // more nodes than kMaxExpandedNodes
-  std::string error;      // the parser's, when the JSON does not parse
+  bool too_many = false;               // more nodes than kMaxExpandedNodes
+  std::vector<ExternalFile> external;  // buffers' and images' uris, but data: URIs
+  std::string error;                   // the parser's, when the JSON does not parse
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -32,6 +35,13 @@ class GltfScan : public nlohmann::json_sax<nlohmann::json> {
   bool string(string_t& text) override {
     if (at({"asset", "version"})) version = text;
     if (const auto node = member_of_node("name")) name(*node) = text.substr(0, 64);
+    for (const char* table : {"buffers", "images"})
+      if (const auto index = uri_of(table); index && text.rfind("data:", 0) != 0) {
+        external.push_back(
+            {std::string(table, std::strlen(table) - 1) + " " + std::to_string(*index), text});
+        // One more than the bound is enough to refuse it.
+        if (external.size() > kMaxExternalFiles) return false;
+      }
     return value();
   }
   bool binary(binary_t&) override { return value(); }
@@ -72,6 +82,13 @@ class GltfScan : public nlohmann::json_sax<nlohmann::json> {
   // Reading nodes[i].<key>: the node's index i, else nullopt.
   std::optional<std::uint64_t> member_of_node(const char* key) const {
     if (stack_.size() != 3 || !in_nodes() || stack_[2].array || stack_[2].key != key)
+      return std::nullopt;
+    return stack_[1].next;
+  }
+  // Reading <table>[i].uri: the index i, else nullopt.
+  std::optional<std::uint64_t> uri_of(const char* table) const {
+    if (stack_.size() != 3 || stack_[0].array || stack_[0].key != table || !stack_[1].array ||
+        stack_[2].array || stack_[2].key != "uri")
       return std::nullopt;
     return stack_[1].next;
   }
@@ -121,7 +138,7 @@ class GltfScan : public nlohmann::json_sax<nlohmann::json> {
 
 }  // namespace
 
-void check_gltf_structure(std::string_view json, const std::string& source) {
+std::vector<ExternalFile> check_gltf_structure(std::string_view json, const std::string& source) {
   // A GLB's JSON chunk may be padded with NULs, which end assimp's JSON too.
   while (!json.empty() && json.back() == '\0') json.remove_suffix(1);
   GltfScan scan;
@@ -133,6 +150,9 @@ void check_gltf_structure(std::string_view json, const std::string& source) {
   if (scan.too_many)
     throw InputError(source + ": more than " + std::to_string(kMaxExpandedNodes) +
                      " nodes; at most " + std::to_string(kMaxExpandedNodes));
+  if (scan.external.size() > kMaxExternalFiles)
+    throw InputError(source + " names more than " + std::to_string(kMaxExternalFiles) +
+                     " buffer and image files; at most " + std::to_string(kMaxExternalFiles));
   if (!scan.error.empty())
     throw InputError(source + " is not a glTF: its JSON does not parse (" + scan.error + ")");
   if (!scan.version || scan.version->substr(0, 2) != "2.")
@@ -148,6 +168,7 @@ void check_gltf_structure(std::string_view json, const std::string& source) {
       if (child < scan.node_count)  // assimp refuses an index past the nodes
         graph.link(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(child));
   check_node_graph(graph, source);
+  return std::move(scan.external);
 }
 
 }  // namespace papilio::io::detail

@@ -6,13 +6,17 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "io/model/external_files.h"
 
 namespace papilio::io::detail {
 
 // InputError "<source> ..." unless `json` parses, nests at most
 // kMaxNestingDepth levels, says asset.version "2.x", and its node children
 // form trees within the node limits (model_limits.h). Streams the JSON: a
-// 1 GiB .gltf is not held twice.
-void check_gltf_structure(std::string_view json, const std::string& source);
+// 1 GiB .gltf is not held twice. Returns the files its buffers and images
+// name (data: URIs aside), at most kMaxExternalFiles.
+std::vector<ExternalFile> check_gltf_structure(std::string_view json, const std::string& source);
 
 }  // namespace papilio::io::detail

@@ -4,6 +4,7 @@
 // reads it: glTF and GLB (JSON nesting, node trees, version), Collada (XML
 // nesting, node trees through instance_node), FBX (record nesting, Model
 // trees), PLY (a header that ends). OBJ and STL have no hierarchy to check.
+// The files a glTF or OBJ names for assimp to open must be regular files.
 
 #include <filesystem>
 #include <string>

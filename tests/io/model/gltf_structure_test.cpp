@@ -1,6 +1,7 @@
 #include "io/model/gltf_structure.h"
 
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -88,6 +89,28 @@ TEST(GltfStructure, NotJsonOrNotVersion2IsRefused) {
                 .find("glTF asset.version is '1.0'; papilio reads glTF 2.0"),
             std::string::npos);
   EXPECT_NE(check(R"({"nodes":[]})").find("glTF asset.version is missing"), std::string::npos);
+}
+
+TEST(GltfStructure, TheBufferAndImageFilesItNamesAreReturnedButNotDataUris) {
+  const std::vector<ExternalFile> files = check_gltf_structure(
+      R"({"asset":{"version":"2.0"},"buffers":[{"uri":"data:application/octet-stream;base64,AA=="},)"
+      R"({"byteLength":4,"uri":"mesh.bin"}],"images":[{"uri":"wing%20left.png"}],)"
+      R"("extras":{"uri":"not a file"}})",
+      "model file f.gltf");
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].role, "buffer 1");
+  EXPECT_EQ(files[0].reference, "mesh.bin");
+  EXPECT_EQ(files[1].role, "image 0");
+  EXPECT_EQ(files[1].reference, "wing%20left.png");
+}
+
+TEST(GltfStructure, MoreFilesThanTheBoundAreRefusedWhileReading) {
+  std::string buffers = R"({"uri":"b.bin"})";
+  for (std::size_t i = 0; i < kMaxExternalFiles; ++i) buffers += R"(,{"uri":"b.bin"})";
+  const std::string message = check(R"({"asset":{"version":"2.0"},"buffers":[)" + buffers + "]}");
+  EXPECT_NE(message.find("model file f.gltf names more than 4096 buffer and image files"),
+            std::string::npos)
+      << message;
 }
 
 TEST(GltfStructure, AGlbChunkPaddedWithNulsPasses) {

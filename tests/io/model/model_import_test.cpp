@@ -1,5 +1,7 @@
 #include "io/model/model_import.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -245,6 +247,32 @@ TEST(ModelImport, APlyHeaderThatNeverEndsIsRefusedAtOnce) {
       input_error_of([] { load_model(seed_as_file("regression_ply_no_end_header")); });
   EXPECT_NE(message.find("its PLY header has no end_header line"), std::string::npos) << message;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+TEST(ModelImport, AFifoNamedAsABufferOrMaterialLibraryIsRefusedNotWaitedOn) {
+  // Issue 22: assimp opened these with a blocking read and waited for a writer for ever.
+  const auto dir = test::scratch_dir("fifo_model");
+  ASSERT_EQ(::mkfifo((dir / "mesh.bin").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((dir / "wing.mtl").c_str(), 0600), 0);
+  std::ofstream(dir / "wing.gltf")
+      << R"({"asset":{"version":"2.0"},"buffers":[{"uri":"mesh.bin","byteLength":36}]})";
+  std::ofstream(dir / "wing.obj") << "mtllib wing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "other.obj") << "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_NE(
+      input_error_of([&] { load_model(dir / "wing.gltf"); }).find("its buffer 0 names 'mesh.bin'"),
+      std::string::npos);
+  EXPECT_NE(input_error_of([&] {
+              load_model(dir / "wing.obj");
+            }).find("its material library names 'wing.mtl'"),
+            std::string::npos);
+  // A missing library makes assimp try <name>.mtl: a FIFO there is refused too.
+  std::filesystem::rename(dir / "wing.mtl", dir / "other.mtl");
+  EXPECT_NE(input_error_of([&] {
+              load_model(dir / "other.obj");
+            }).find("its material library (assimp's fallback) names 'other.mtl'"),
+            std::string::npos);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 
 TEST(ModelImport, AFaceWithoutVerticesIsRefusedNotAnAbortInAssimp) {
