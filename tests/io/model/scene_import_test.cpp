@@ -100,9 +100,10 @@ TEST(AbandonableCallDeathTest, AnExitWhileAnAbandonedWorkerRunsEndsWithTheStopSt
       ::testing::ExitedWithCode(143), "");
 }
 
-TEST(SceneImport, LoadModelOnAHangingImportEndsPromptlyOnAStop) {
+TEST(SceneImport, AHangingImportEndsPromptlyOnAStop) {
   // An OBJ whose material library is a FIFO nobody writes: assimp's open blocks for good,
   // as a hostile file's import may spin; the stop must still end the call within a second.
+  // (load_model refuses this FIFO before assimp runs; import_scene is the assimp call itself.)
   const StopReset reset;
   const auto dir = test::scratch_dir("hang");
   const auto fifo = dir / "hang.mtl";
@@ -113,7 +114,7 @@ TEST(SceneImport, LoadModelOnAHangingImportEndsPromptlyOnAStop) {
     request_stop(SIGTERM);
   });
   const auto start = Clock::now();
-  EXPECT_THROW(load_model(dir / "hang.obj"), Interrupted);
+  EXPECT_THROW(import_scene(dir / "hang.obj", 0, "model file"), Interrupted);
   const auto waited = Clock::now() - start;
   stopper.join();
   EXPECT_LT(waited, std::chrono::milliseconds(300 + 500));
