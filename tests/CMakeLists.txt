@@ -13,15 +13,22 @@ function(papilio_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-# papilio_add_test_folder(PREFIX [SOURCES helpers...] LIBS ...): every
-# *_test.cpp of the calling folder in PREFIX_tests, every *_gltest.cpp (a live
-# GL context, Magnum's *GLTest convention) in PREFIX_gltests with the gl label,
-# so a new test file always builds and `ctest -L gl` selects the GL ones.
-# SOURCES (test helpers, not tests) go into both.
+# papilio_add_test_folder(PREFIX [SOURCES helpers...] LIBS ... [SUBFOLDERS dirs...]):
+# every *_test.cpp of the calling folder in PREFIX_tests, every *_gltest.cpp (a
+# live GL context, Magnum's *GLTest convention) in PREFIX_gltests with the gl
+# label, so a new test file always builds and `ctest -L gl` selects the GL ones.
+# SOURCES (test helpers, not tests) go into both. SUBFOLDERS' tests join them:
+# tests of a library grouped in folders as its sources are.
 function(papilio_add_test_folder prefix)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  file(GLOB cpu_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-  file(GLOB gl_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_gltest.cpp)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;SUBFOLDERS" ${ARGN})
+  set(folders ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(sub IN LISTS T_SUBFOLDERS)
+    list(APPEND folders ${CMAKE_CURRENT_SOURCE_DIR}/${sub})
+  endforeach()
+  list(TRANSFORM folders APPEND /*_test.cpp OUTPUT_VARIABLE cpu_globs)
+  list(TRANSFORM folders APPEND /*_gltest.cpp OUTPUT_VARIABLE gl_globs)
+  file(GLOB cpu_tests CONFIGURE_DEPENDS ${cpu_globs})
+  file(GLOB gl_tests CONFIGURE_DEPENDS ${gl_globs})
   if(cpu_tests)
     papilio_add_test(${prefix}_tests SOURCES ${cpu_tests} ${T_SOURCES} LIBS ${T_LIBS}
                      LABELS ${T_LABELS})

@@ -3,7 +3,7 @@
 
 #include "cli/commands.h"
 #include "io/model/assimp_version.h"
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 
 namespace papilio::cli {
 

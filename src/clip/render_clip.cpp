@@ -30,8 +30,8 @@
 #include "io/frames/frame_writer.h"
 #include "io/video/video_format.h"
 #include "io/video/video_writer.h"
-#include "render/gl_context.h"
-#include "render/gl_memory.h"
+#include "render/frame/gl_memory.h"
+#include "render/gl/gl_context.h"
 #include "render/renderer.h"
 #include "scene/camera_rig.h"
 #include "scene/cast.h"
@@ -178,7 +178,7 @@ CheckedJob check_job(const RenderOptions& o) {
 }
 
 // The set's meshes and textures count in the GL memory check with the
-// render's own buffers (render/gl_memory.h).
+// render's own buffers (render/frame/gl_memory.h).
 void check_set_memory(const SceneSet& set, const render::RenderSettings& s) {
   if (set.pieces.empty()) return;
   const double buffers =

@@ -38,7 +38,12 @@ add_custom_command(
   COMMENT "Embedding shaders/ into the binary"
   VERBATIM)
 
-file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# render/ is grouped by what each file serves: gl/ (context, loader, objects,
+# programs), model/ (what is uploaded and instanced), frame/ (per-frame
+# values, targets, readback), passes/ (one file per pass), renderer.* on top.
+file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frame/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp)
 add_library(papilio_render STATIC ${render_sources} ${embedded_cpp})
 target_link_libraries(papilio_render
   PUBLIC papilio_scene glm::glm papilio_options

@@ -6,20 +6,20 @@
 
 #include <stdexcept>
 
-#include "render/data_pass.h"
-#include "render/environment_pass.h"
-#include "render/float_readback.h"
-#include "render/frame_bounds.h"
-#include "render/frame_constants.h"
-#include "render/gl_check.h"
-#include "render/gpu_model.h"
-#include "render/mesh_pass.h"
-#include "render/plant_pass.h"
-#include "render/readback.h"
-#include "render/render_targets.h"
-#include "render/self_shadow.h"
-#include "render/shadow_map.h"
-#include "render/trail_pass.h"
+#include "render/frame/float_readback.h"
+#include "render/frame/frame_bounds.h"
+#include "render/frame/frame_constants.h"
+#include "render/frame/readback.h"
+#include "render/frame/render_targets.h"
+#include "render/gl/gl_check.h"
+#include "render/model/gpu_model.h"
+#include "render/passes/data_pass.h"
+#include "render/passes/environment_pass.h"
+#include "render/passes/mesh_pass.h"
+#include "render/passes/plant_pass.h"
+#include "render/passes/self_shadow.h"
+#include "render/passes/shadow_map.h"
+#include "render/passes/trail_pass.h"
 
 namespace papilio::render {
 namespace {

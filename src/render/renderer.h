@@ -10,8 +10,8 @@
 
 #include "base/image.h"
 #include "base/linear_image.h"
-#include "render/data_pass_io.h"
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
+#include "render/passes/data_pass_io.h"
 #include "scene/draw_list.h"
 #include "scene/model.h"
 
@@ -25,10 +25,10 @@ struct RenderSettings {
   bool linear_output = false;
   // render_data() will be called at this many samples a pixel (1 without
   // mattes, msaa with them; 0: never): its targets count in the start-up
-  // checks (render/gl_memory.h), so a size too large fails there, not mid-run.
+  // checks (render/frame/gl_memory.h), so a size too large fails there, not mid-run.
   int data_pass_samples = 0;
   // Frames will show a crowd (FrameDrawList::far_stand_ins): make the meshes'
-  // far stand-ins at start-up (render/instances.h). Off, none is made.
+  // far stand-ins at start-up (render/model/instances.h). Off, none is made.
   bool far_stand_ins = false;
   // Only the model's first this many meshes get one (the cast's; a set's,
   // after them, is never small on screen); -1: all of them.

@@ -92,7 +92,7 @@ struct FrameDrawList {
   glm::vec3 shadow_focus_m{0.0f};  // centre of the shadow map's coverage
   float shadow_radius_m = 3.0f;
   // A crowd (a flock): meshes a few pixels across are drawn as their far
-  // stand-ins (render/instances.h). A lone butterfly keeps its whole mesh.
+  // stand-ins (render/model/instances.h). A lone butterfly keeps its whole mesh.
   bool far_stand_ins = false;
 };
 

@@ -154,7 +154,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "within +-1e5 m"},
         BadRender{"--frames 0 --size 16384x16384 --output {}/f_#.png",
                   "MB of GL buffers; at most 4096 MB"},
-        // Fits as PNG (3 GiB), not with the EXR float targets (render/gl_memory.h).
+        // Fits as PNG (3 GiB), not with the EXR float targets (render/frame/gl_memory.h).
         BadRender{"--frames 0 --size 8192x8192 --output {}/f_#.exr --set "
                   "\"render.passes=['beauty','cryptomatte']\"",
                   "8192x8192 at msaa 4 with EXR data passes needs about 14848 MB of GL buffers"},

@@ -10,7 +10,7 @@
 #include <iostream>
 
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

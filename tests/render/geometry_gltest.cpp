@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "render/renderer.h"
+#include "render/test_scenes.h"
 #include "support/alpha_coverage.h"
-#include "test_scenes.h"
 
 namespace papilio::render {
 namespace {

@@ -14,7 +14,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

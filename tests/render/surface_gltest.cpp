@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

@@ -11,7 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/image.h"
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 #include "scene/draw_list.h"
 #include "scene/model.h"
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "base/input_error.h"
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

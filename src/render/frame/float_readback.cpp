@@ -1,11 +1,11 @@
-#include "render/float_readback.h"
+#include "render/frame/float_readback.h"
 
 #include <algorithm>
 #include <cstddef>
 
 #include <glad/gl.h>
 
-#include "render/gl_check.h"
+#include "render/gl/gl_check.h"
 
 namespace papilio::render::detail {
 

@@ -1,4 +1,4 @@
-#include "render/frame_bounds.h"
+#include "render/frame/frame_bounds.h"
 
 #include <algorithm>
 #include <array>

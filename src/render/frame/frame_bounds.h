@@ -23,7 +23,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/frame_constants.h"
+#include "render/frame/frame_constants.h"
 #include "scene/draw_list.h"
 
 namespace papilio::render::detail {

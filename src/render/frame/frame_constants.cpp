@@ -1,4 +1,4 @@
-#include "render/frame_constants.h"
+#include "render/frame/frame_constants.h"
 
 #include <algorithm>
 #include <array>

@@ -4,7 +4,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/shader_program.h"
+#include "render/gl/shader_program.h"
 #include "scene/draw_list.h"
 
 namespace papilio::render::detail {

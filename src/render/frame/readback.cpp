@@ -1,4 +1,4 @@
-#include "render/readback.h"
+#include "render/frame/readback.h"
 
 #include <algorithm>
 #include <array>

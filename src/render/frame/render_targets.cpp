@@ -1,11 +1,11 @@
-#include "render/render_targets.h"
+#include "render/frame/render_targets.h"
 
 #include <algorithm>
 #include <string>
 
 #include "base/input_error.h"
-#include "render/gl_check.h"
-#include "render/gl_memory.h"
+#include "render/frame/gl_memory.h"
+#include "render/gl/gl_check.h"
 
 namespace papilio::render::detail {
 namespace {

@@ -10,7 +10,7 @@
 // the environment needs no MSAA (its checker is analytically filtered, its far
 // edge fades into the horizon colour).
 
-#include "render/gl_object.h"
+#include "render/gl/gl_object.h"
 
 namespace papilio::render::detail {
 

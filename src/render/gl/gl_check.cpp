@@ -1,4 +1,4 @@
-#include "render/gl_check.h"
+#include "render/gl/gl_check.h"
 
 #include <stdexcept>
 #include <string>

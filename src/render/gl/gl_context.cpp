@@ -1,11 +1,11 @@
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 
 #include <glad/gl.h>
 
 #include <string>
 
 #include "base/input_error.h"
-#include "render/gl_backends.h"
+#include "render/gl/gl_backends.h"
 
 namespace papilio::render {
 namespace {

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/gl_backends.h"
-#include "render/gl_context.h"
-#include "render/gl_loader.h"
+#include "render/gl/gl_backends.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/gl_loader.h"
 
 namespace papilio::render::detail {
 namespace {

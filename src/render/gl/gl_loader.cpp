@@ -1,4 +1,4 @@
-#include "render/gl_loader.h"
+#include "render/gl/gl_loader.h"
 
 #include <glad/gl.h>
 

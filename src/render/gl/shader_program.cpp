@@ -1,9 +1,9 @@
-#include "render/shader_program.h"
+#include "render/gl/shader_program.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "render/shader_sources.h"
+#include "render/gl/shader_sources.h"
 
 namespace papilio::render::detail {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/gl_object.h"
+#include "render/gl/gl_object.h"
 
 namespace papilio::render::detail {
 

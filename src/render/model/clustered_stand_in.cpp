@@ -1,4 +1,4 @@
-#include "render/clustered_stand_in.h"
+#include "render/model/clustered_stand_in.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "render/flat_stand_in.h"
+#include "render/model/flat_stand_in.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/gpu_model.h"
+#include "render/model/gpu_model.h"
 
 #include <cstddef>
 #include <optional>
@@ -6,9 +6,9 @@
 
 #include "base/input_error.h"
 #include "base/stop_request.h"
-#include "render/clustered_stand_in.h"
-#include "render/flat_stand_in.h"
-#include "render/gl_check.h"
+#include "render/gl/gl_check.h"
+#include "render/model/clustered_stand_in.h"
+#include "render/model/flat_stand_in.h"
 
 namespace papilio::render::detail {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/gl_object.h"
+#include "render/gl/gl_object.h"
 #include "scene/model.h"
 
 namespace papilio::render::detail {

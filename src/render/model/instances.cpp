@@ -1,4 +1,4 @@
-#include "render/instances.h"
+#include "render/model/instances.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -6,7 +6,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "render/frame_bounds.h"
+#include "render/frame/frame_bounds.h"
 
 namespace papilio::render::detail {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <glm/glm.hpp>
 
-#include "render/gl_object.h"
-#include "render/gpu_model.h"
+#include "render/gl/gl_object.h"
+#include "render/model/gpu_model.h"
 #include "scene/draw_list.h"
 
 namespace papilio::render::detail {

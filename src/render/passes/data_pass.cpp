@@ -1,9 +1,9 @@
-#include "render/data_pass.h"
+#include "render/passes/data_pass.h"
 
 #include <string>
 
-#include "render/float_readback.h"
-#include "render/gl_check.h"
+#include "render/frame/float_readback.h"
+#include "render/gl/gl_check.h"
 
 namespace papilio::render::detail {
 namespace {

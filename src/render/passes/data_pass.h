@@ -7,12 +7,12 @@
 // sample 0, Cryptomatte ranks from all samples (data_resolve.frag). The meadow's plants are in them
 // (as ground); the trail, a guide drawn over the picture, is not.
 
-#include "render/data_pass_io.h"
-#include "render/frame_constants.h"
-#include "render/gl_object.h"
-#include "render/gpu_model.h"
-#include "render/plant_pass.h"
-#include "render/shader_program.h"
+#include "render/frame/frame_constants.h"
+#include "render/gl/gl_object.h"
+#include "render/gl/shader_program.h"
+#include "render/model/gpu_model.h"
+#include "render/passes/data_pass_io.h"
+#include "render/passes/plant_pass.h"
 #include "scene/draw_list.h"
 
 namespace papilio::render::detail {

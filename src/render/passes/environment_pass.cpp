@@ -1,4 +1,4 @@
-#include "render/environment_pass.h"
+#include "render/passes/environment_pass.h"
 
 #include <stdexcept>
 #include <string>

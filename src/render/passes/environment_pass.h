@@ -6,10 +6,10 @@
 #include <array>
 #include <memory>
 
-#include "render/frame_bounds.h"
-#include "render/frame_constants.h"
-#include "render/shader_program.h"
-#include "render/shadow_map.h"
+#include "render/frame/frame_bounds.h"
+#include "render/frame/frame_constants.h"
+#include "render/gl/shader_program.h"
+#include "render/passes/shadow_map.h"
 
 namespace papilio::render::detail {
 

@@ -1,4 +1,4 @@
-#include "render/mesh_pass.h"
+#include "render/passes/mesh_pass.h"
 
 namespace papilio::render::detail {
 namespace {

@@ -2,11 +2,11 @@
 // Internal: draws the frame's items (model meshes) depth-only into the shadow
 // maps (the ground's and the model's own), and lit into the colour target.
 
-#include "render/frame_constants.h"
-#include "render/gpu_model.h"
-#include "render/instances.h"
-#include "render/self_shadow.h"
-#include "render/shader_program.h"
+#include "render/frame/frame_constants.h"
+#include "render/gl/shader_program.h"
+#include "render/model/gpu_model.h"
+#include "render/model/instances.h"
+#include "render/passes/self_shadow.h"
 
 namespace papilio::render::detail {
 

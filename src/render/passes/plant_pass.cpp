@@ -1,9 +1,9 @@
-#include "render/plant_pass.h"
+#include "render/passes/plant_pass.h"
 
 #include <cmath>
 #include <vector>
 
-#include "render/frame_bounds.h"
+#include "render/frame/frame_bounds.h"
 #include "scene/meadow_plants.h"
 
 namespace papilio::render::detail {

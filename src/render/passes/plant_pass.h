@@ -5,9 +5,9 @@
 
 #include <cstddef>
 
-#include "render/frame_constants.h"
-#include "render/gl_object.h"
-#include "render/shader_program.h"
+#include "render/frame/frame_constants.h"
+#include "render/gl/gl_object.h"
+#include "render/gl/shader_program.h"
 
 namespace papilio::render::detail {
 

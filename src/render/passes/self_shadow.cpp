@@ -1,4 +1,4 @@
-#include "render/self_shadow.h"
+#include "render/passes/self_shadow.h"
 
 #include <cmath>
 

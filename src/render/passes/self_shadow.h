@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/frame_bounds.h"
+#include "render/frame/frame_bounds.h"
 
 namespace papilio::render::detail {
 

@@ -1,8 +1,8 @@
-#include "render/shadow_map.h"
+#include "render/passes/shadow_map.h"
 
 #include <string>
 
-#include "render/gl_check.h"
+#include "render/gl/gl_check.h"
 
 namespace papilio::render::detail {
 

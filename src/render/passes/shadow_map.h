@@ -3,7 +3,7 @@
 // ground shader gets hardware bilinear PCF). One small map keeps llvmpipe fast, and
 // each frame clears and draws only the texels its casters can cover.
 
-#include "render/gl_object.h"
+#include "render/gl/gl_object.h"
 
 namespace papilio::render::detail {
 

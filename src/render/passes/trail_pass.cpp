@@ -1,4 +1,4 @@
-#include "render/trail_pass.h"
+#include "render/passes/trail_pass.h"
 
 namespace papilio::render::detail {
 

@@ -2,8 +2,8 @@
 // Internal: the flight-path trail, a polyline widened to width_px in a
 // geometry shader (core profile has no wide lines), alpha blended.
 
-#include "render/frame_constants.h"
-#include "render/shader_program.h"
+#include "render/frame/frame_constants.h"
+#include "render/gl/shader_program.h"
 
 namespace papilio::render::detail {
 

@@ -1,5 +1,5 @@
 // frame_bounds on plain boxes, no GL: the boxes follow from the projection by hand.
-#include "render/frame_bounds.h"
+#include "render/frame/frame_bounds.h"
 
 #include <gtest/gtest.h>
 

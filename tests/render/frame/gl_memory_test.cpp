@@ -1,6 +1,6 @@
-// The start-up estimate of GL memory (render/gl_memory.h): what each EXR
+// The start-up estimate of GL memory (render/frame/gl_memory.h): what each EXR
 // target adds, and the sizes it lets through or refuses.
-#include "render/gl_memory.h"
+#include "render/frame/gl_memory.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Instanced drawing (render/instances.h): a crowd's items become one group per
+// Instanced drawing (render/model/instances.h): a crowd's items become one group per
 // mesh (and winding and stand-in), the items outside a view are left out,
 // and what is left out changes no pixel.
 
@@ -8,11 +8,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/gl_context.h"
-#include "render/gpu_model.h"
-#include "render/instances.h"
+#include "render/gl/gl_context.h"
+#include "render/model/gpu_model.h"
+#include "render/model/instances.h"
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

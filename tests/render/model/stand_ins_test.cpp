@@ -1,5 +1,5 @@
-// The far stand-ins (render/flat_stand_in.h, render/clustered_stand_in.h) and
-// the instance culling and sizing (render/instances.h): CPU only.
+// The far stand-ins (render/model/flat_stand_in.h, render/model/clustered_stand_in.h) and
+// the instance culling and sizing (render/model/instances.h): CPU only.
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/clustered_stand_in.h"
-#include "render/flat_stand_in.h"
-#include "render/instances.h"
+#include "render/model/clustered_stand_in.h"
+#include "render/model/flat_stand_in.h"
+#include "render/model/instances.h"
 
 namespace papilio::render::detail {
 namespace {

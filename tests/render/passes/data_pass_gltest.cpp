@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 #include "render/renderer.h"
-#include "test_scenes.h"
+#include "render/test_scenes.h"
 
 namespace papilio::render {
 namespace {

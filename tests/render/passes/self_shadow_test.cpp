@@ -1,7 +1,7 @@
 // The sun's view fitted to the model (self_shadow.h): it holds every mesh,
 // its texels do not change size while the wings flap, and it refuses nothing
 // it cannot bound.
-#include "render/self_shadow.h"
+#include "render/passes/self_shadow.h"
 
 #include <cmath>
 #include <limits>
