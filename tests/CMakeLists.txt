@@ -1,15 +1,36 @@
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 include(GoogleTest)
+
+# What every test target is compiled with, so all can share one precompiled
+# header. GCC refuses it where a flag or macro differs, and OpenEXR's flags
+# bring -pthread (which defines _REENTRANT) to the tests that link it: every
+# test is compiled with -pthread.
+function(papilio_test_compile_settings name)
+  target_link_libraries(${name} PRIVATE papilio_options GTest::gtest Threads::Threads)
+  target_compile_options(${name} PRIVATE -pthread)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  target_compile_definitions(${name} PRIVATE
+    PAPILIO_SOURCE_DIR="${PAPILIO_SOURCE_DIR}"
+    PAPILIO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endfunction()
+
+# gtest and the standard headers every test file takes cost about 3 s of
+# parsing a file on this 2-core machine (more under ASan): parsed once here,
+# for all 120 test files (docs/testing.md "Build time").
+add_library(papilio_test_pch OBJECT pch_anchor.cpp)
+papilio_test_compile_settings(papilio_test_pch)
+target_precompile_headers(papilio_test_pch PRIVATE
+  <gtest/gtest.h> <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional> <map>
+  <memory> <optional> <sstream> <string> <string_view> <vector> <nlohmann/json.hpp>)
 
 # papilio_add_test(NAME SOURCES... LIBS ... [LABELS ...])
 function(papilio_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} papilio_options GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
-  target_compile_definitions(${name} PRIVATE
-    PAPILIO_SOURCE_DIR="${PAPILIO_SOURCE_DIR}"
-    PAPILIO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  papilio_test_compile_settings(${name})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_precompile_headers(${name} REUSE_FROM papilio_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 

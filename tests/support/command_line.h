@@ -48,7 +48,12 @@ inline CommandResult run_command(const std::string& command, bool merge_stderr =
 
 // The built papilio binary with these arguments.
 inline CommandResult run_papilio(const std::string& args) {
-  return run_command(std::string(PAPILIO_BINARY_DIR) + "/papilio " + args);
+  // Appended, not `std::string(...) + "..."`: GCC 12 misreads that temporary's
+  // bounds (-Warray-bounds) once inlined.
+  std::string command = PAPILIO_BINARY_DIR;
+  command += "/papilio ";
+  command += args;
+  return run_command(command);
 }
 
 // A file's bytes as text (empty when it cannot be read).
