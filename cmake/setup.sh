@@ -106,9 +106,12 @@ else
   ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
 
   # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its
-  # own build folder. The only suppression is Mesa's own context leak.
+  # own build folder. The only suppression is Mesa's own context leak. -O1
+  # -g1 (ASan's advice, and line tables for its reports) builds in about 60 %
+  # of -O2 -g's time: the instrumented -O2 build was half of CI.
   asan_dir="${build_dir}-asan"
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPILIO_SANITIZE=ON \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DPAPILIO_WERROR=ON -DPAPILIO_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build "$asan_dir" -j"$(nproc)"
   ln -sfn "$(realpath "$build_dir/npm")" "$asan_dir/npm"  # the validator, installed once
