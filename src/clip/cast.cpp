@@ -63,7 +63,7 @@ void check_cast_choice(const io::SceneConfig& scene) {
         " [[butterfly_instance]] tables: a scene has a [flock] or instances, not both");
 }
 
-CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
+CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound, const SceneSet* set) {
   CastSetup s;
   s.base = scene_flight_params(scene, bound);
   s.members = cast_members(scene, s.base, &s.scales, bound);
@@ -72,7 +72,7 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
   if (any_path(s.members)) {
     std::optional<BoundModel> loaded;
     const BoundModel& model = bound ? *bound : loaded.emplace(load_bound_model(scene));
-    s.world = scene_world(scene);
+    s.world = scene_world(scene, set);
     for (std::size_t k = 0; k < s.members.size(); ++k) {
       const scene::ModelBinding* binding = &model.binding;
       if (k < scene.instances.size() && !scene.instances[k].model_file.empty())
@@ -87,15 +87,16 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound) {
 
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
                                  const BoundModel* bound, std::optional<CastSetup>* cast,
-                                 bool quiet, bool allow_misses) {
+                                 bool quiet, bool allow_misses, const SceneSet* set) {
   if (cast) cast->reset();
   check_cast_choice(scene);
-  if (cast_count(scene) == 0) return flight_for(scene, controls_file, bound, quiet, allow_misses);
+  if (cast_count(scene) == 0)
+    return flight_for(scene, controls_file, bound, quiet, allow_misses, set);
   if (!controls_file.empty())
     throw InputError(cast_text(scene) +
                      ": --controls replays one butterfly's schedule; a flock is planned from "
                      "its [path] or cruises");
-  CastSetup setup = set_up_cast(scene, bound);
+  CastSetup setup = set_up_cast(scene, bound, set);
   setup.allow_misses = allow_misses;
   physics::FlightParams p = setup.base;
   p.simulation.duration_s = setup.end_s;

@@ -11,6 +11,7 @@
 
 #include "anim/bake.h"
 #include "clip/bound_model.h"
+#include "clip/scene_set.h"
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
 #include "plan/group_planner.h"
@@ -45,7 +46,9 @@ struct CastSetup {
   std::shared_ptr<const world::SolidWorld> world;
   std::vector<double> reach_m;  // each member's (clip::butterfly_reach_m), with a world
 };
-CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr);
+// `set` (when given): the scene's set, already loaded, for the world.
+CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr,
+                      const SceneSet* set = nullptr);
 
 // The flight the clip's frames are counted on: the one butterfly's, or a
 // flock's base, flying the scene's duration or until the latest member's path
@@ -55,7 +58,7 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nu
 physics::FlightModel clip_flight(const io::SceneConfig& scene, const std::string& controls_file,
                                  const BoundModel* bound = nullptr,
                                  std::optional<CastSetup>* cast = nullptr, bool quiet = true,
-                                 bool allow_misses = false);
+                                 bool allow_misses = false, const SceneSet* set = nullptr);
 
 // InputError when a flock would fly more than 1e10 RK4 steps in all, or keep
 // more than about 4 GB of baked poses (`poses_per_member` each).

@@ -121,14 +121,16 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   // The model first: wing_shape = "mesh" flies its measured wings, so the
   // flight reads them from the one load.
   clip.bound = load_bound_model(scene);
-  if (request.with_set) clip.set = load_scene_set(scene);
+  // The set once: planning, the cast's world and the contact check read this
+  // load, and a render draws it.
+  SceneSet set = load_scene_set(scene);
   std::optional<CastSetup> cast_setup;
   clip.flight = clip_flight(scene, request.controls_file, &clip.bound, &cast_setup, request.quiet,
-                            request.allow_misses);
+                            request.allow_misses, &set);
   // A planned flight is kept clear (clip/flight.h); a replay is the model's
   // flight as it is, said once when it meets the world.
   if (cast_count(scene) == 0 && (!request.controls_file.empty() || !scene.path)) {
-    const FlightContact contact = flight_contact(scene, clip.flight, &clip.bound);
+    const FlightContact contact = flight_contact(scene, clip.flight, &clip.bound, &set);
     if (!contact.text.empty()) std::cerr << "papilio: warning: " << contact.text << "\n";
   }
   const std::int64_t clip_count =
@@ -157,6 +159,7 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   if (request.next_frame) neighbours.push_back(1);
   scene::check_camera_views(clip.settings.camera, clip.cast.camera(), clip.settings.stroke_period_s,
                             clip.frames, neighbours);
+  if (request.with_set) clip.set = std::move(set);
   return clip;
 }
 

@@ -110,7 +110,8 @@ double butterfly_reach_m(const BoundModel& bound, const physics::FlightParams& f
   return butterfly_reach_m(bound.model, bound.binding, flight.butterfly.wing_length_m, 1.0);
 }
 
-PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound, bool quiet) {
+PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound, bool quiet,
+                                const SceneSet* set) {
   refuse_flock(scene);
   PlannedFlight p;
   std::optional<BoundModel> loaded;
@@ -118,7 +119,7 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
       bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
   p.flight = scene_flight_params(scene, &model);
   p.path = scene_path_spec(scene);
-  p.world = scene_world(scene);
+  p.world = scene_world(scene, set);
   p.reach_m = butterfly_reach_m(model, p.flight);
   const plan::Clearance clear{p.world.get(), p.reach_m, p.path.clearance_m};
   plan::check_point_clear(glm::dvec3(0.0), p.path.source + ": the start", clear);
@@ -144,11 +145,11 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
 }
 
 FlightContact flight_contact(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                             const BoundModel* bound) {
+                             const BoundModel* bound, const SceneSet* set) {
   std::optional<BoundModel> loaded;
   const BoundModel& model =
       bound ? *bound : loaded.emplace(load_model_file(scene, model_path(scene)));
-  const std::shared_ptr<const world::SolidWorld> world = scene_world(scene);
+  const std::shared_ptr<const world::SolidWorld> world = scene_world(scene, set);
   // Touching, not the planner's clearance: what the replay does is no choice of ours.
   const plan::Clearance clear{world.get(), butterfly_reach_m(model, flight.params), 0.0};
   FlightContact c;
@@ -158,10 +159,11 @@ FlightContact flight_contact(const io::SceneConfig& scene, const physics::Flight
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
-                                const BoundModel* bound, bool quiet, bool allow_misses) {
+                                const BoundModel* bound, bool quiet, bool allow_misses,
+                                const SceneSet* set) {
   refuse_flock(scene);
   if (controls_file.empty() && scene.path) {
-    const PlannedFlight planned = plan_scene_flight(scene, bound, quiet);
+    const PlannedFlight planned = plan_scene_flight(scene, bound, quiet, set);
     physics::FlightModel flight = physics::make_flight_model(planned.flight, planned.plan.schedule);
     if (!allow_misses) check_plan_misses(planned.path, planned.report);
     return flight;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "clip/bound_model.h"
+#include "clip/scene_set.h"
 #include "io/scene/scene_config.h"
 #include "physics/flight.h"
 #include "plan/clearance.h"
@@ -53,9 +54,10 @@ plan::PathSpec scene_path_spec(const io::SceneConfig& scene);
 // waypoint or guide key the butterfly cannot be at clear of the set and the
 // ground, and a planned flight that comes nearer to them than
 // path.clearance_m on any RK4 step, are InputErrors too (plan/clearance.h).
-// Progress of the search on stderr unless quiet.
+// Progress of the search on stderr unless quiet. `set` (when given) is the
+// scene's set, already loaded; otherwise it is read here.
 PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* bound = nullptr,
-                                bool quiet = true);
+                                bool quiet = true, const SceneSet* set = nullptr);
 
 // controls_file given: that schedule. Otherwise a scene with a [path] is planned
 // first, and a scene without one is the paper's flight. Otherwise the schedule, checked
@@ -64,7 +66,7 @@ PlannedFlight plan_scene_flight(const io::SceneConfig& scene, const BoundModel* 
 // than 5 cm is an InputError naming it, unless allow_misses.
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,
                                 const BoundModel* bound = nullptr, bool quiet = true,
-                                bool allow_misses = false);
+                                bool allow_misses = false, const SceneSet* set = nullptr);
 
 // Where a flight not planned here (--controls, or the paper's) first meets
 // the scene's set or ground (its extent touches a surface): it is still the
@@ -75,7 +77,7 @@ struct FlightContact {
   std::string text;
 };
 FlightContact flight_contact(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                             const BoundModel* bound = nullptr);
+                             const BoundModel* bound = nullptr, const SceneSet* set = nullptr);
 
 // InputError naming the first waypoint `report` has missed by more than 5 cm,
 // or, for a guide, the time the flight strays from it furthest, past 5 cm.
