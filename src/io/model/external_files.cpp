@@ -1,5 +1,7 @@
 #include "io/model/external_files.h"
 
+#include <vector>
+
 #include "base/input_error.h"
 
 namespace papilio::io::detail {
@@ -37,7 +39,10 @@ void check_external_files(const std::filesystem::path& folder, std::span<const E
                      std::to_string(kMaxExternalFiles));
   for (const ExternalFile& file : files) {
     // Both spellings: assimp's importers differ in whether they decode.
-    for (const std::string& name : {file.reference, percent_decoded(file.reference)}) {
+    std::vector<std::string> names = {file.reference};
+    if (std::string decoded = percent_decoded(file.reference); decoded != file.reference)
+      names.push_back(std::move(decoded));
+    for (const std::string& name : names) {
       const std::filesystem::path path = folder / name;
       std::error_code error;
       const auto status = std::filesystem::status(path, error);  // a stat: never blocks

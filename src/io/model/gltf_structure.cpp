@@ -1,6 +1,5 @@
 #include "io/model/gltf_structure.h"
 
-#include <cstring>
 #include <optional>
 #include <vector>
 
@@ -35,10 +34,13 @@ class GltfScan : public nlohmann::json_sax<nlohmann::json> {
   bool string(string_t& text) override {
     if (at({"asset", "version"})) version = text;
     if (const auto node = member_of_node("name")) name(*node) = text.substr(0, 64);
-    for (const char* table : {"buffers", "images"})
-      if (const auto index = uri_of(table); index && text.rfind("data:", 0) != 0) {
-        external.push_back(
-            {std::string(table, std::strlen(table) - 1) + " " + std::to_string(*index), text});
+    struct Table {
+      const char* key;
+      const char* role;
+    };
+    for (const Table table : {Table{"buffers", "buffer "}, Table{"images", "image "}})
+      if (const auto index = uri_of(table.key); index && text.rfind("data:", 0) != 0) {
+        external.push_back({table.role + std::to_string(*index), text});
         // One more than the bound is enough to refuse it.
         if (external.size() > kMaxExternalFiles) return false;
       }
