@@ -1,23 +1,33 @@
 // Lit, textured, alpha-cut, optionally double-sided material.
+//
+// SET_SURFACE and TEXTURED are #defines, one program a variant (mesh_pass.h):
+// llvmpipe runs both sides of a uniform's branch under a mask, so without
+// them the set would pay on every pixel for the wings' self-shadow, sheen and
+// translucency, and an untextured material for a texture fetch (the garden's
+// lit pass: 85 against 60 ms a frame).
 in vec3 v_normal;
 in vec2 v_uv;
 in vec3 v_world_m;
 flat in vec3 v_tint;  // the instance's, multiplies the material
 
 uniform vec4 u_base_color;     // linear RGB + alpha
-uniform bool u_use_texture;
+#if TEXTURED
 uniform sampler2D u_albedo;    // GL_SRGB8_ALPHA8: sampling returns linear
+#endif
 uniform float u_alpha_cutoff;
 uniform vec3 u_camera_m;
+#if !SET_SURFACE
 uniform float u_translucency;  // wing: sunlight through from behind
 uniform float u_sheen;         // wing: scales scattering at grazing view
 uniform float u_fuzz;          // body: hairs brightening the rim
-// The model's shadow on itself (self_shadow.h): wings onto the body.
+// The model's shadow on itself (self_shadow.h): wings onto the body. The set
+// has none: the sun's map holds the butterflies' shadow on it.
 uniform bool u_self_shadow;
 uniform mat4 u_world_to_self_uv;
 uniform sampler2DShadow u_self_shadow_map;
 uniform float u_self_texel_uv;
 uniform float u_self_offset_m;  // lookup pushed this far off the surface, sunwards
+#endif
 
 // The sun's map over the ground and the set (render/mesh_pass.h): for the
 // set every caster's depth, for a butterfly the set's alone.
@@ -47,6 +57,9 @@ float sun_visibility(vec3 n) {
   // Off the sheet on the sun's side, so a wing does not shadow its own far face.
   vec3 sunward = dot(n, u_sun_dir) >= 0.0 ? n : -n;
   float set = set_visibility(sunward);
+#if SET_SURFACE
+  return set;
+#else
   if (!u_self_shadow) return set;
   vec3 s = (u_world_to_self_uv * vec4(v_world_m + sunward * u_self_offset_m, 1.0)).xyz;
   // 4 bilinear compare taps = a smooth 3x3-texel PCF footprint, as on the ground.
@@ -56,12 +69,16 @@ float sun_visibility(vec3 n) {
   lit += texture(u_self_shadow_map, vec3(s.xy + vec2(-t, t), s.z));
   lit += texture(u_self_shadow_map, vec3(s.xy + vec2(t, t), s.z));
   return set * (0.25 * lit);
+#endif
 }
 
 // Beyond shade()'s Lambert and sky: n faces the viewer, v points to it.
 vec3 shade_surface(vec3 albedo, vec3 n, vec3 v) {
   float sun = sun_visibility(n);
   vec3 color = shade(albedo, n, sun);
+#if SET_SURFACE
+  return color;
+#else
   vec3 fill = u_ambient * mix(u_sky_horizon, u_sky_zenith, 0.5 + 0.5 * n.y);
   // Sun on the far side of a thin wing: its pattern shows through, tinted by itself.
   float behind = max(-dot(n, u_sun_dir), 0.0);
@@ -77,13 +94,16 @@ vec3 shade_surface(vec3 albedo, vec3 n, vec3 v) {
   float rim = pow(1.0 - abs(dot(n, v)), 2.0);
   color += u_fuzz * rim * albedo * (0.5 * sun * u_sun_radiance / 3.14159265 + fill);
   return color;
+#endif
 }
 
 out vec4 o_color;
 
 void main() {
   vec4 color = u_base_color;
-  if (u_use_texture) color *= texture(u_albedo, v_uv);
+#if TEXTURED
+  color *= texture(u_albedo, v_uv);
+#endif
   color.rgb *= v_tint;
   if (color.a < u_alpha_cutoff) discard;
   float len = length(v_normal);

@@ -4,7 +4,10 @@ namespace papilio::render::detail {
 namespace {
 constexpr int kAlbedoUnit = 0;
 constexpr int kSelfShadowUnit = 1;
+// The sun's map as the set receives it (every caster) and as a butterfly
+// does (the set's casters alone): each variant reads its own unit.
 constexpr int kSunShadowUnit = 2;
+constexpr int kSetOnlySunShadowUnit = 3;
 // Slope-scaled depth offset of the self-shadow map, in GL's polygon-offset
 // units (factor x depth slope + units x the smallest depth step).
 constexpr float kSelfOffsetFactor = 1.5f, kSelfOffsetUnits = 4.0f;
@@ -35,37 +38,45 @@ void bind_albedo(const GpuModel& model, const scene::Material& material) {
 }
 }  // namespace
 
+MeshPass::LitProgram::LitProgram(bool set_surface, bool textured)
+    : program("mesh", {{GL_VERTEX_SHADER, {"mesh.vert"}},
+                       {GL_FRAGMENT_SHADER,
+                        {"lighting.glsl", "mesh.frag"},
+                        std::string("#define SET_SURFACE ") + (set_surface ? "1" : "0") +
+                            "\n#define TEXTURED " + (textured ? "1" : "0") + "\n"}}),
+      lighting(program),
+      world_to_clip(program.uniform("u_world_to_clip")),
+      base_color(program.uniform("u_base_color")),
+      alpha_cutoff(program.uniform("u_alpha_cutoff")),
+      camera(program.uniform("u_camera_m")),
+      translucency(program.uniform("u_translucency")),
+      sheen(program.uniform("u_sheen")),
+      fuzz(program.uniform("u_fuzz")),
+      self_shadow(program.uniform("u_self_shadow")),
+      world_to_self_uv(program.uniform("u_world_to_self_uv")),
+      self_texel_uv(program.uniform("u_self_texel_uv")),
+      self_offset_m(program.uniform("u_self_offset_m")),
+      sun_shadow(program.uniform("u_sun_shadow")),
+      world_to_sun_uv(program.uniform("u_world_to_sun_uv")),
+      sun_texel_uv(program.uniform("u_sun_texel_uv")),
+      sun_offset_m(program.uniform("u_sun_offset_m")),
+      sun_region_uv(program.uniform("u_sun_region_uv")),
+      set_surface(set_surface),
+      textured(textured) {
+  program.use();
+  set_uniform(program.uniform("u_albedo"), kAlbedoUnit);
+  set_uniform(program.uniform("u_self_shadow_map"), kSelfShadowUnit);
+  set_uniform(program.uniform("u_sun_shadow_map"),
+              set_surface ? kSunShadowUnit : kSetOnlySunShadowUnit);
+}
+
 MeshPass::MeshPass()
-    : lit_("mesh", {{GL_VERTEX_SHADER, {"mesh.vert"}},
-                    {GL_FRAGMENT_SHADER, {"lighting.glsl", "mesh.frag"}}}),
-      lighting_(lit_),
-      world_to_clip_(lit_.uniform("u_world_to_clip")),
-      base_color_(lit_.uniform("u_base_color")),
-      use_texture_(lit_.uniform("u_use_texture")),
-      alpha_cutoff_(lit_.uniform("u_alpha_cutoff")),
-      camera_(lit_.uniform("u_camera_m")),
-      translucency_(lit_.uniform("u_translucency")),
-      sheen_(lit_.uniform("u_sheen")),
-      fuzz_(lit_.uniform("u_fuzz")),
-      self_shadow_(lit_.uniform("u_self_shadow")),
-      world_to_self_uv_(lit_.uniform("u_world_to_self_uv")),
-      self_texel_uv_(lit_.uniform("u_self_texel_uv")),
-      self_offset_m_(lit_.uniform("u_self_offset_m")),
-      sun_shadow_(lit_.uniform("u_sun_shadow")),
-      world_to_sun_uv_(lit_.uniform("u_world_to_sun_uv")),
-      sun_texel_uv_(lit_.uniform("u_sun_texel_uv")),
-      sun_offset_m_(lit_.uniform("u_sun_offset_m")),
-      sun_region_uv_(lit_.uniform("u_sun_region_uv")),
-      shadow_("shadow",
+    : shadow_("shadow",
               {{GL_VERTEX_SHADER, {"shadow.vert"}}, {GL_FRAGMENT_SHADER, {"shadow.frag"}}}),
       shadow_world_to_light_(shadow_.uniform("u_world_to_light_clip")),
       shadow_base_alpha_(shadow_.uniform("u_base_alpha")),
       shadow_use_texture_(shadow_.uniform("u_use_texture")),
       shadow_alpha_cutoff_(shadow_.uniform("u_alpha_cutoff")) {
-  lit_.use();
-  set_uniform(lit_.uniform("u_albedo"), kAlbedoUnit);
-  set_uniform(lit_.uniform("u_self_shadow_map"), kSelfShadowUnit);
-  set_uniform(lit_.uniform("u_sun_shadow_map"), kSunShadowUnit);
   shadow_.use();
   set_uniform(shadow_.uniform("u_albedo"), kAlbedoUnit);
   glUseProgram(0);
@@ -95,51 +106,64 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
+const MeshPass::LitProgram& MeshPass::use_lit_program(bool set_surface, bool textured) {
+  const std::size_t index = (set_surface ? 2u : 0u) + (textured ? 1u : 0u);
+  if (!lit_[index]) lit_[index].emplace(set_surface, textured);
+  const LitProgram& lit = *lit_[index];
+  lit.program.use();
+  if (!lit_set_this_frame_[index]) {
+    set_frame_uniforms(lit);
+    lit_set_this_frame_[index] = true;
+  }
+  return lit;
+}
+
+void MeshPass::set_frame_uniforms(const LitProgram& lit) const {
+  const LitFrame& f = lit_frame_;
+  lit.lighting.set(*f.frame, *f.constants);
+  set_uniform(lit.world_to_clip, f.constants->world_to_clip);
+  set_uniform(lit.camera, f.frame->camera.position_m);
+  set_uniform(lit.self_shadow, f.self_shadow != nullptr ? 1 : 0);
+  if (f.self_shadow != nullptr) {
+    set_uniform(lit.world_to_self_uv, f.self_shadow->view.world_to_uv);
+    set_uniform(lit.self_texel_uv, 1.0f / static_cast<float>(f.self_shadow->size_px));
+    set_uniform(lit.self_offset_m, kSelfNormalOffsetTexels * f.self_shadow->view.texel_m);
+  }
+  set_uniform(lit.sun_shadow, f.set_shadow != nullptr ? 1 : 0);
+  if (f.set_shadow != nullptr) {
+    set_uniform(lit.world_to_sun_uv, f.set_shadow->world_to_uv);
+    set_uniform(lit.sun_texel_uv, 1.0f / static_cast<float>(f.set_shadow->size_px));
+    set_uniform(lit.sun_offset_m, kSelfNormalOffsetTexels * f.set_shadow->texel_m);
+    set_uniform(lit.sun_region_uv, f.set_shadow->region_uv);
+  }
+}
+
 void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
                         const FrameConstants& constants, const SelfShadowMap* self_shadow,
                         const SetShadowMaps* set_shadow, int target_height_px) {
-  lit_.use();
-  lighting_.set(frame, constants);
+  lit_frame_ = {&frame, &constants, self_shadow, set_shadow};
+  lit_set_this_frame_ = {};
   if (self_shadow != nullptr) {
-    set_uniform(world_to_self_uv_, self_shadow->view.world_to_uv);
-    set_uniform(self_texel_uv_, 1.0f / static_cast<float>(self_shadow->size_px));
-    set_uniform(self_offset_m_, kSelfNormalOffsetTexels * self_shadow->view.texel_m);
     glActiveTexture(GL_TEXTURE0 + kSelfShadowUnit);
     glBindTexture(GL_TEXTURE_2D, self_shadow->depth_texture);
   }
-  set_uniform(sun_shadow_, 0);
   if (set_shadow != nullptr) {
-    set_uniform(world_to_sun_uv_, set_shadow->world_to_uv);
-    set_uniform(sun_texel_uv_, 1.0f / static_cast<float>(set_shadow->size_px));
-    set_uniform(sun_offset_m_, kSelfNormalOffsetTexels * set_shadow->texel_m);
-    set_uniform(sun_region_uv_, set_shadow->region_uv);
+    // The set receives every caster's shadow from the sun's map; a butterfly
+    // the set's, its own from the self map.
+    glActiveTexture(GL_TEXTURE0 + kSunShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, set_shadow->world);
+    glActiveTexture(GL_TEXTURE0 + kSetOnlySunShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, set_shadow->set_only);
   }
-  set_uniform(world_to_clip_, constants.world_to_clip);
-  set_uniform(camera_, frame.camera.position_m);
-  GLuint bound_sun_map = 0;
-  int bound_self = -1;
+  const LitProgram* bound = nullptr;
   for (const InstanceGroup& group :
        lit_instances_.fill(model, frame, constants.world_to_clip, target_height_px)) {
-    // The self map is the butterflies' alone: on the set it would darken
-    // their shadow twice (the sun's map has it).
-    const int self = self_shadow != nullptr && !group.set ? 1 : 0;
-    if (self != bound_self) {
-      set_uniform(self_shadow_, self);
-      bound_self = self;
-    }
-    if (set_shadow != nullptr) {
-      // The set receives every caster's shadow from the sun's map; a
-      // butterfly the set's, its own from the self map.
-      const GLuint map = group.set ? set_shadow->world : set_shadow->set_only;
-      if (map != bound_sun_map) {
-        set_uniform(sun_shadow_, 1);
-        glActiveTexture(GL_TEXTURE0 + kSunShadowUnit);
-        glBindTexture(GL_TEXTURE_2D, map);
-        bound_sun_map = map;
-      }
-    }
     const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
+    const bool textured = material.texture >= 0;
+    if (bound == nullptr || bound->set_surface != group.set || bound->textured != textured)
+      bound = &use_lit_program(group.set, textured);
+    const LitProgram& lit = *bound;
     if (material.double_sided) {
       glDisable(GL_CULL_FACE);
     } else {
@@ -148,13 +172,12 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     // A mirroring transform (say, one wing reflected from the other) flips the
     // winding, so front faces turn clockwise.
     glFrontFace(group.mirrored ? GL_CW : GL_CCW);
-    set_uniform(base_color_, material.base_color);
-    set_uniform(use_texture_, material.texture >= 0 ? 1 : 0);
-    set_uniform(alpha_cutoff_, material.alpha_cutoff);
+    set_uniform(lit.base_color, material.base_color);
+    set_uniform(lit.alpha_cutoff, material.alpha_cutoff);
     const SurfaceLook look = look_of(group.surface);
-    set_uniform(translucency_, look.translucency);
-    set_uniform(sheen_, look.sheen);
-    set_uniform(fuzz_, look.fuzz);
+    set_uniform(lit.translucency, look.translucency);
+    set_uniform(lit.sheen, look.sheen);
+    set_uniform(lit.fuzz, look.fuzz);
     bind_albedo(model, material);
     lit_instances_.draw(model, group);
   }

@@ -2,6 +2,9 @@
 // Internal: draws the frame's items (model meshes) depth-only into the shadow
 // maps (the ground's and the model's own), and lit into the colour target.
 
+#include <array>
+#include <optional>
+
 #include "render/frame/frame_constants.h"
 #include "render/gl/shader_program.h"
 #include "render/model/gpu_model.h"
@@ -48,14 +51,35 @@ class MeshPass {
                 const SetShadowMaps* set_shadow, int target_height_px);
 
  private:
-  ShaderProgram lit_;
-  LightingUniforms lighting_;
+  // mesh.frag in one variant: the set's surfaces or a butterfly's, with a
+  // texture or without (the file says why). Made on first use: most frames
+  // need one or two of the four.
+  struct LitProgram {
+    LitProgram(bool set_surface, bool textured);
+    ShaderProgram program;
+    LightingUniforms lighting;
+    GLint world_to_clip, base_color, alpha_cutoff, camera, translucency, sheen, fuzz, self_shadow,
+        world_to_self_uv, self_texel_uv, self_offset_m, sun_shadow, world_to_sun_uv, sun_texel_uv,
+        sun_offset_m, sun_region_uv;
+    bool set_surface, textured;
+  };
+  // Binds the variant, made if need be, its uniforms of the frame set on
+  // first use in the frame.
+  const LitProgram& use_lit_program(bool set_surface, bool textured);
+  void set_frame_uniforms(const LitProgram& lit) const;
+
+  std::array<std::optional<LitProgram>, 4> lit_;
+  std::array<bool, 4> lit_set_this_frame_{};
+  // What draw_lit's frame gives every variant.
+  struct LitFrame {
+    const scene::FrameDrawList* frame = nullptr;
+    const FrameConstants* constants = nullptr;
+    const SelfShadowMap* self_shadow = nullptr;
+    const SetShadowMaps* set_shadow = nullptr;
+  } lit_frame_;
   // One per pass: refilling the buffer a queued pass still reads would make
   // llvmpipe finish that pass first.
   InstanceBuffer shadow_instances_, lit_instances_;
-  GLint world_to_clip_, base_color_, use_texture_, alpha_cutoff_, camera_, translucency_, sheen_,
-      fuzz_, self_shadow_, world_to_self_uv_, self_texel_uv_, self_offset_m_, sun_shadow_,
-      world_to_sun_uv_, sun_texel_uv_, sun_offset_m_, sun_region_uv_;
   ShaderProgram shadow_;
   GLint shadow_world_to_light_, shadow_base_alpha_, shadow_use_texture_, shadow_alpha_cutoff_;
 };
