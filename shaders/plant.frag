@@ -20,5 +20,5 @@ void main() {
   vec3 half_planes = clamp(0.5 + v_edge_px, 0.0, 1.0);
   float coverage = max(half_planes.x + half_planes.y + half_planes.z - 2.0, 0.0);
   if (coverage <= 0.0) discard;
-  o_color = vec4(display(color), coverage);
+  o_color = vec4(display(color) * coverage, coverage);  // premultiplied (plant_pass.cpp)
 }

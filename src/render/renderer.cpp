@@ -226,19 +226,30 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     detail::check_gl("the model layer");
   }
 
+  // The environment at one sample per pixel, and the layer over it: the
+  // ground therefore never hides the model (the butterfly flies above it).
+  // With a set, whose layer covers much of the frame (every sample of more
+  // than half the garden's), the order turns: the layer first, then the
+  // plants and the environment beneath it, skipping the pixels it covers.
+  // Chosen by the clip (a set's frames all hold its items), not frame by
+  // frame; a frame without a set keeps the plain order, as blending the
+  // whole environment would cost it more than it saves.
+  const bool beneath = !transparent && constants.has_set;
+  const bool plants = !transparent && frame.environment.style == scene::EnvironmentStyle::meadow;
+  const detail::ShadowMap* ground_shadow = constants.shadows ? &r.shadow_map : nullptr;
   r.targets.bind_output_for_drawing();
-  if (transparent) {
+  if (transparent || beneath) {
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer, true);
+    if (plants) r.plants.draw(frame, constants, {width, height}, detail::PlantTarget::beneath);
+    if (beneath) r.environment.draw_background(frame, constants, bounds, ground_shadow, true);
   } else {
-    // Environment at one sample per pixel, then the layer over it. The ground
-    // therefore never hides the model: the butterfly flies above it.
-    r.environment.draw_background(frame, constants, bounds,
-                                  constants.shadows ? &r.shadow_map : nullptr);
-    if (frame.environment.style == scene::EnvironmentStyle::meadow)
-      r.plants.draw(frame, constants, {width, height});
+    r.environment.draw_background(frame, constants, bounds, ground_shadow, false);
+    if (plants) r.plants.draw(frame, constants, {width, height}, detail::PlantTarget::over);
+    r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer, false);
   }
-  r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer);
   detail::check_gl("the environment and composite passes");
   glBindVertexArray(0);
   glUseProgram(0);

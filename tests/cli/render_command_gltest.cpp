@@ -157,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Fits as PNG (3 GiB), not with the EXR float targets (render/frame/gl_memory.h).
         BadRender{"--frames 0 --size 8192x8192 --output {}/f_#.exr --set "
                   "\"render.passes=['beauty','cryptomatte']\"",
-                  "8192x8192 at msaa 4 with EXR data passes needs about 14848 MB of GL buffers"},
+                  "8192x8192 at msaa 4 with EXR data passes needs about 15104 MB of GL buffers"},
         BadRender{"--frames 0 --set environment.ground_height_m=1e300 --output {}/f_#.png",
                   "[-1e4, 1e4]"},
         BadRender{"--frames 0 --set environment.sun_intensity=1e300 --output {}/f_#.png",

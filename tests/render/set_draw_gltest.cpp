@@ -2,8 +2,8 @@
 // quad standing for the butterfly. Every answer comes from an analytic ray
 // cast in the test (slabs and planes), never from the renderer: where the box
 // covers the image, where its shadow falls on the ground, where the
-// butterfly's falls on the set and the set's on the butterfly, and that
-// style none draws no ground.
+// butterfly's falls on the set and the set's on the butterfly, that the
+// meadow goes beneath the set unchanged, and that style none draws no ground.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -257,6 +257,48 @@ TEST(SetDrawGLTest, TheButterflyShadowsTheSetAndTheSetTheButterfly) {
               on_butterfly.shadowed.size(), too_light);
   EXPECT_GT(on_butterfly.shadowed.size(), 100u);
   EXPECT_EQ(too_light, 0);
+}
+
+// With a set, the plants and the ground go beneath the composited layer
+// instead of before it (renderer.cpp): off the box the meadow must be what a
+// frame without the set draws, and on it no blade or ground may show.
+TEST(SetDrawGLTest, TheMeadowGoesBeneathTheSetAndIsUnchangedAroundIt) {
+  const scene::Model model = set_model();
+  scene::FrameDrawList bare = base_frame();
+  bare.environment.style = scene::EnvironmentStyle::meadow;
+  bare.environment.shadows = false;  // the box's shadow would change the ground
+  scene::FrameDrawList f = bare;
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  const Image with = draw(model, f), without = draw(model, bare);
+  const float px_m = 2.0f * std::tan(0.4f) / kHeight * 1.5f * 6.0f;  // 1.5 px at 6 m
+  int on_box = 0, not_red = 0, off_box = 0, off_by_more_than_2 = 0, largest = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const Ray r = pixel_ray(f, x, y);
+      if (hit_box(r.origin, r.dir, grown(kBox, -px_m))) {
+        ++on_box;
+        not_red += !reddish(pixel(with, x, y));
+      } else if (!hit_box(r.origin, r.dir, grown(kBox, px_m))) {
+        ++off_box;
+        int diff = 0;
+        for (int c = 0; c < 3; ++c)
+          diff = std::max(diff, std::abs(pixel(with, x, y)[c] - pixel(without, x, y)[c]));
+        largest = std::max(largest, diff);
+        off_by_more_than_2 += diff > 2;
+      }
+    }
+  std::printf(
+      "meadow beneath the set: %d pixels on the box (%d not red), %d off it "
+      "(%d off by more than 2, largest %d)\n",
+      on_box, not_red, off_box, off_by_more_than_2, largest);
+  EXPECT_GT(on_box, 3000);
+  EXPECT_EQ(not_red, 0);
+  EXPECT_GT(off_box, 40000);
+  // The golden images' tolerance (tests/golden/golden_image.h): blended
+  // under, front to back, the plants' overlapping edges round differently
+  // in a few pixels (measured: 54 of 52457 by more than 2, largest 4).
+  EXPECT_LE(largest, 8);
+  EXPECT_LE(off_by_more_than_2, off_box / 200);
 }
 
 TEST(SetDrawGLTest, StyleNoneDrawsTheSkyWhereTheGroundWouldBe) {

@@ -77,10 +77,9 @@ FrameConstants prepare_frame(const scene::FrameDrawList& frame, int mesh_count,
   c.ground =
       !frame.environment.transparent && frame.environment.style != scene::EnvironmentStyle::none;
   c.shadows = c.ground && frame.environment.shadows && !frame.items.empty();
-  c.set_shadows = frame.environment.shadows &&
-                  std::any_of(frame.items.begin(), frame.items.end(), [](const scene::DrawItem& i) {
-                    return i.part == scene::ModelPart::set;
-                  });
+  c.has_set = std::any_of(frame.items.begin(), frame.items.end(),
+                          [](const scene::DrawItem& i) { return i.part == scene::ModelPart::set; });
+  c.set_shadows = frame.environment.shadows && c.has_set;
   if (c.sun_map()) {
     c.world_to_light_clip = sun_world_to_clip(frame, c.sun_dir, shadow_map_size_px);
     const glm::mat4 to_uv = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) *

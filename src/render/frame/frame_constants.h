@@ -18,7 +18,8 @@ struct FrameConstants {
   glm::vec3 sun_radiance{0.0f};
   bool ground = false;       // the ground is drawn (not transparent, not style none)
   bool shadows = false;      // ground receives a shadow this frame
-  bool set_shadows = false;  // the frame has set items, which receive the sun's map too
+  bool has_set = false;      // the frame has set items (a set's clip has them in every frame)
+  bool set_shadows = false;  // ... and shadows: the set receives the sun's map too
   // The sun's map is drawn: something receives it.
   bool sun_map() const { return shadows || set_shadows; }
 };

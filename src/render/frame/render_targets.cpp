@@ -110,13 +110,18 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_c
                                               " samples, " + size + ")"
                                         : "single-sample model layer (" + size + ")");
 
-  // Colour only: the environment is ray cast per pixel and needs no depth.
+  // The environment is ray cast per pixel and needs no depth of its own; the
+  // output's depth holds the composite's mark of covered pixels, so what goes
+  // under the layer skips them.
   output_fbo_ = GlObject(GlKind::framebuffer);
   output_color_ = make_renderbuffer(0, color_format, width_px, height_px);
+  output_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             output_color_.id());
-  check_framebuffer(GL_FRAMEBUFFER, "output colour (" + size + ")");
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            output_depth_.id());
+  check_framebuffer(GL_FRAMEBUFFER, "output colour and depth (" + size + ")");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   check_gl("creating the render targets");

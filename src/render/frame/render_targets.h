@@ -4,8 +4,9 @@
 // The model layer (meshes + trail) is drawn into its own FBO (GL_SRGB8_ALPHA8
 // + depth) cleared to alpha 0: a multisampled texture when msaa > 1, else a
 // plain texture. The environment (ground, sky) is drawn at one sample per
-// pixel into the output FBO (colour only) and the layer is composited over it,
-// its samples averaged in the composite shader (no resolve blit). Why: on
+// pixel into the output FBO (colour, and a depth the composite marks) and the
+// layer is composited with it, its samples averaged in the composite shader
+// (no resolve blit). Why: on
 // llvmpipe, multisampled rasterisation costs about 4x per covered pixel, and
 // the environment needs no MSAA (its checker is analytically filtered, its far
 // edge fades into the horizon colour).
@@ -38,7 +39,7 @@ class RenderTargets {
   int height_px_;
   int samples_ = 0;
   GlObject layer_fbo_, layer_texture_, layer_depth_;
-  GlObject output_fbo_, output_color_;
+  GlObject output_fbo_, output_color_, output_depth_;
 };
 
 }  // namespace papilio::render::detail

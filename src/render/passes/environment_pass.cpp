@@ -90,7 +90,7 @@ const EnvironmentPass::StylePrograms& EnvironmentPass::programs(
 
 void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
                                       const FrameConstants& constants, const FrameBounds& bounds,
-                                      const ShadowMap* shadow_map) const {
+                                      const ShadowMap* shadow_map, bool beneath) const {
   const StylePrograms& p = programs(frame.environment.style);
   const auto draw_in = [this](const std::vector<PixelBox>& boxes) {
     glBindVertexArray(empty_vertex_array_.id());
@@ -99,8 +99,17 @@ void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
       draw_fullscreen_triangle();
     }
   };
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
+  if (beneath) {
+    // The quad's depth, 0.5, passes where the composite left 1 (uncovered).
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+  }
   glEnable(GL_SCISSOR_TEST);
   const std::vector<PixelBox> sky_boxes = box_minus(bounds.screen, bounds.ground);
   if (!sky_boxes.empty()) {
@@ -131,11 +140,13 @@ void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
     }
   }
   glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
 }
 
-void EnvironmentPass::composite_layer(GLuint layer_texture, int samples,
-                                      const PixelBox& box) const {
+void EnvironmentPass::composite_layer(GLuint layer_texture, int samples, const PixelBox& box,
+                                      bool mark_covered) const {
   if (box.empty()) return;
   const GLenum target = samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
   if (samples > 0) {
@@ -146,9 +157,17 @@ void EnvironmentPass::composite_layer(GLuint layer_texture, int samples,
   }
   glActiveTexture(GL_TEXTURE0 + kLayerUnit);
   glBindTexture(target, layer_texture);
-  glDisable(GL_DEPTH_TEST);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (mark_covered) {
+    // Every pixel of the box written, colour and depth.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  } else {
+    glDisable(GL_DEPTH_TEST);  // and so no depth is written
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
   glEnable(GL_SCISSOR_TEST);
   glScissor(box.x0, box.y0, box.width(), box.height());
   glBindVertexArray(empty_vertex_array_.id());
@@ -156,6 +175,7 @@ void EnvironmentPass::composite_layer(GLuint layer_texture, int samples,
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glBindTexture(target, 0);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the environment behind the model layer (ground with the sun's
-// shadow, sky), and the composite of the model layer over what is drawn.
+// shadow, sky), and the composite of the model layer into the output.
 // Ground and sky are not drawn in transparent mode; the composite always is.
 
 #include <array>
@@ -28,11 +28,17 @@ class EnvironmentPass {
   //    something casts a shadow;
   //  - elsewhere in bounds.ground, the unshadowed ground.
   // Each pixel gets what the one-pass shader gave: the boxes are conservative.
+  // `beneath`: under what the target holds (premultiplied, "under"), and not
+  // where composite_layer marked it covered; else written over every pixel.
   void draw_background(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                       const FrameBounds& bounds, const ShadowMap* shadow_map) const;
-  // Blends the model layer (premultiplied) over what is drawn, inside `box`.
-  // `samples` > 0: the layer is a GL_TEXTURE_2D_MULTISAMPLE averaged here.
-  void composite_layer(GLuint layer_texture, int samples, const PixelBox& box) const;
+                       const FrameBounds& bounds, const ShadowMap* shadow_map, bool beneath) const;
+  // The model layer (premultiplied) into the bound output inside `box`:
+  // blended over what is drawn, or (`mark_covered`) written with its depth,
+  // 0 where every sample is covered and 1 elsewhere, for the environment to
+  // go beneath. `samples` > 0: the layer is a GL_TEXTURE_2D_MULTISAMPLE
+  // averaged here.
+  void composite_layer(GLuint layer_texture, int samples, const PixelBox& box,
+                       bool mark_covered) const;
 
  private:
   struct GroundUniforms {

@@ -1,5 +1,6 @@
 #include "render/passes/plant_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -79,8 +80,13 @@ PlantPass::PlantPass()
       vertex_array_(GlKind::vertex_array),
       model_(GlKind::buffer),
       instances_(GlKind::buffer) {
-  const std::vector<PlantVertex> model = plant_model();
-  model_vertices_ = static_cast<GLsizei>(model.size());
+  // The model, then its triangles in the opposite order: drawn front to back
+  // beneath, a plant's blades then stack as they do drawn over.
+  const std::vector<PlantVertex> forward = plant_model();
+  model_vertices_ = static_cast<GLsizei>(forward.size());
+  std::vector<PlantVertex> model = forward;
+  for (std::size_t t = forward.size() / 3; t-- > 0;)
+    model.insert(model.end(), forward.begin() + 3 * t, forward.begin() + 3 * t + 3);
   glBindVertexArray(vertex_array_.id());
   glBindBuffer(GL_ARRAY_BUFFER, model_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(model.size() * sizeof(PlantVertex)),
@@ -113,7 +119,8 @@ PlantPass::PlantPass()
 }
 
 GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
-                                    const FrameConstants& constants, glm::ivec2 viewport_px) {
+                                    const FrameConstants& constants, glm::ivec2 viewport_px,
+                                    bool front_to_back) {
   const scene::Environment& env = frame.environment;
   const glm::vec2 camera_xz(frame.camera.position_m.x, frame.camera.position_m.z);
   std::vector<PlantInstance> instances;
@@ -134,6 +141,7 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
     instances.push_back({{p.position_xz_m.x, p.position_xz_m.y, p.turn_rad, p.height_m},
                          {p.color_linear, p.kind == scene::PlantKind::flower ? 1.0f : 0.0f}});
   }
+  if (front_to_back) std::reverse(instances.begin(), instances.end());
   if (!instances.empty())
     upload_dynamic(instances_, instances.data(), instances.size() * sizeof(PlantInstance),
                    capacity_bytes_);
@@ -143,7 +151,7 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
 void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
                           glm::ivec2 viewport_px, const glm::mat4& previous_world_to_clip,
                           const glm::mat4& next_world_to_clip, float matte_id) {
-  const GLsizei count = upload_instances(frame, constants, viewport_px);
+  const GLsizei count = upload_instances(frame, constants, viewport_px, false);
   if (count == 0) return;
   data_.use();
   const DataUniforms& u = data_uniforms_;
@@ -162,9 +170,10 @@ void PlantPass::draw_data(const scene::FrameDrawList& frame, const FrameConstant
 }
 
 void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                     glm::ivec2 viewport_px) {
+                     glm::ivec2 viewport_px, PlantTarget target) {
   const scene::Environment& env = frame.environment;
-  const GLsizei count = upload_instances(frame, constants, viewport_px);
+  const GLsizei count =
+      upload_instances(frame, constants, viewport_px, target == PlantTarget::beneath);
   if (count == 0) return;
   program_.use();
   lighting_.set(frame, constants);
@@ -173,15 +182,27 @@ void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
   set_uniform(camera_, frame.camera.position_m);
   set_uniform(viewport_, glm::vec2(viewport_px));
   glDisable(GL_CULL_FACE);
-  // Edges blend by their pixel coverage (plant.frag), over the ground and the
-  // farther plants already drawn: the instances come back to front.
+  // Edges blend by their pixel coverage (plant.frag, premultiplied), over
+  // the farther plants (back to front) or under the nearer (front to back).
   glEnable(GL_BLEND);
-  // The frame's alpha stays as the ground left it (opaque).
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  if (target == PlantTarget::over) {
+    // The frame's alpha stays as the ground left it (opaque).
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDisable(GL_DEPTH_TEST);
+  } else {
+    // A plant's depth passes where the composite left 1 (uncovered).
+    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_FALSE);
+  }
   glBindVertexArray(vertex_array_.id());
-  glDrawArraysInstanced(GL_TRIANGLES, 0, model_vertices_, count);
+  glDrawArraysInstanced(GL_TRIANGLES, target == PlantTarget::over ? 0 : model_vertices_,
+                        model_vertices_, count);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
 }
 
 }  // namespace papilio::render::detail

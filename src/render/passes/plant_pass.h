@@ -1,7 +1,9 @@
 #pragma once
 // Internal: the meadow's grass tufts and flowers (scene/meadow_plants.h), one
-// instanced draw over the ground, back to front, before the model layer is
-// composited (they stand on the ground, below the butterfly).
+// instanced draw over the ground, under the model layer (they stand on the
+// ground, below the butterfly): drawn over the ground before the layer's
+// composite, or, with a set, beneath the composited layer before the ground
+// goes beneath both (renderer.cpp).
 
 #include <cstddef>
 
@@ -11,11 +13,16 @@
 
 namespace papilio::render::detail {
 
+// How the plants go into the output: back to front over the opaque ground,
+// or front to back beneath what it holds (premultiplied, "under"), not where
+// the composite marked it covered (environment_pass.h).
+enum class PlantTarget { over, beneath };
+
 class PlantPass {
  public:
   PlantPass();
   void draw(const scene::FrameDrawList& frame, const FrameConstants& constants,
-            glm::ivec2 viewport_px);
+            glm::ivec2 viewport_px, PlantTarget target);
   // Into the bound data target (data_pass.h): distance, motion, matte id.
   void draw_data(const scene::FrameDrawList& frame, const FrameConstants& constants,
                  glm::ivec2 viewport_px, const glm::mat4& previous_world_to_clip,
@@ -23,9 +30,9 @@ class PlantPass {
 
  private:
   // The plants round this frame's camera that may show in the view into the
-  // instance buffer; their count.
+  // instance buffer, farthest first or (`front_to_back`) last; their count.
   GLsizei upload_instances(const scene::FrameDrawList& frame, const FrameConstants& constants,
-                           glm::ivec2 viewport_px);
+                           glm::ivec2 viewport_px, bool front_to_back);
 
   ShaderProgram program_;
   ShaderProgram data_;
@@ -36,7 +43,7 @@ class PlantPass {
         matte_id;
   } data_uniforms_;
   GlObject vertex_array_, model_, instances_;
-  GLsizei model_vertices_ = 0;
+  GLsizei model_vertices_ = 0;  // a plant's, forwards; then again backwards
   std::size_t capacity_bytes_ = 0;
 };
 

@@ -13,7 +13,7 @@ TEST(GlMemory, EachTargetAddsItsBytesPerSampleAndPixel) {
   const double exr = gl_buffer_bytes({1280, 720, 4, true, 0});
   const double depth = gl_buffer_bytes({1280, 720, 4, true, 1});
   const double all = gl_buffer_bytes({1280, 720, 4, true, 4});
-  EXPECT_DOUBLE_EQ(png, pixels * 4 * 12);
+  EXPECT_DOUBLE_EQ(png, pixels * (4 * 12 + 4));         // and the output's depth
   EXPECT_DOUBLE_EQ(exr - png, pixels * (4 * 4 + 8));    // half-float layer and output
   EXPECT_DOUBLE_EQ(depth - exr, pixels * (20 + 80));    // one sample's words + depth, 5 targets
   EXPECT_DOUBLE_EQ(all - exr, pixels * (4 * 20 + 80));  // the mattes at every sample
@@ -23,7 +23,7 @@ TEST(GlMemory, EachTargetAddsItsBytesPerSampleAndPixel) {
 }
 
 TEST(GlMemory, AnExrTooLargeForThePngLimitIsCaught) {
-  // 8192x8192 at 4x: 3 GiB as PNG, passes; as EXR with every pass, 14.5 GiB.
+  // 8192x8192 at 4x: 3.25 GiB as PNG, passes; as EXR with every pass, 14.5 GiB.
   EXPECT_LT(gl_buffer_bytes({8192, 8192, 4, false, 0}), kMaxGlBufferBytes);
   EXPECT_GT(gl_buffer_bytes({8192, 8192, 4, true, 0}), kMaxGlBufferBytes);
   EXPECT_GT(gl_buffer_bytes({8192, 8192, 4, true, 4}), kMaxGlBufferBytes);
