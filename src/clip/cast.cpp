@@ -235,6 +235,43 @@ void share_clock(std::vector<plan::GroupMember>& members, const std::vector<bool
     }
 }
 
+// The members flying the scene's shared path on one clock (each the path
+// shifted by its start), as one body for routing: the path shifted to their
+// mean offset, and the ball about it that holds every member's reach.
+struct SharedRoute {
+  std::vector<std::size_t> members;
+  std::vector<glm::dvec3> offsets_m;  // each member's path from `path`
+  plan::PathSpec path;
+  glm::dvec3 start_m{0.0};
+  double reach_m = 0;
+};
+
+SharedRoute share_route(const std::vector<plan::GroupMember>& members, const CastSetup& setup) {
+  SharedRoute r;
+  if (!setup.world) return r;
+  for (std::size_t k = 0; k < members.size(); ++k)
+    if (members[k].path && members[k].clock == 0 && members[k].path->guide.empty() &&
+        !members[k].path->waypoints.empty())
+      r.members.push_back(k);
+  if (r.members.empty()) return r;
+  const plan::PathSpec& first = *members[r.members[0]].path;
+  glm::dvec3 mean(0.0);
+  for (std::size_t k : r.members) {
+    r.offsets_m.push_back(members[k].path->waypoints[0].position_m - first.waypoints[0].position_m);
+    mean += r.offsets_m.back();
+  }
+  mean /= static_cast<double>(r.members.size());
+  for (std::size_t i = 0; i < r.members.size(); ++i) {
+    r.offsets_m[i] -= mean;
+    r.reach_m = std::max(r.reach_m, glm::length(r.offsets_m[i]) + setup.reach_m[r.members[i]]);
+  }
+  r.path = shifted(first, mean);
+  r.path.source =
+      first.source + ", as its " + std::to_string(r.members.size()) + " members fly it together";
+  r.start_m = plan::body_position_m(members[r.members[0]].start) + mean;
+  return r;
+}
+
 }  // namespace
 
 std::vector<plan::GroupMember> cast_members(const io::SceneConfig& scene,
@@ -342,7 +379,7 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
     // A member on a path of its own is routed round the set as one butterfly
     // is (plan/route.h), again with a wider margin while its flight still
     // comes too near (separation may have bent it). Members sharing a path's
-    // clock fly one path shifted, so theirs is not bent member by member.
+    // clock fly one path shifted, so theirs is routed once for them all.
     const std::vector<double> margins_m = {0.03, 0.06, 0.12};
     std::vector<std::size_t> margin(members.size(), 0);
     std::vector<std::optional<plan::PathSpec>> users(members.size());
@@ -350,6 +387,24 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
       return setup.world && members[k].path && members[k].clock < 0 &&
              members[k].path->guide.empty();
     };
+    SharedRoute shared = share_route(members, setup);
+    std::size_t shared_margin = 0;
+    auto route_shared = [&] {
+      plan::PathSpec routed =
+          plan::route_path(shared.path, shared.start_m,
+                           {setup.world.get(), shared.reach_m, shared.path.clearance_m},
+                           margins_m[shared_margin])
+              .path;
+      for (std::size_t i = 0; i < shared.members.size(); ++i) {
+        const std::string source = members[shared.members[i]].path->source;
+        members[shared.members[i]].path = shifted(routed, shared.offsets_m[i]);
+        members[shared.members[i]].path->source = source;
+      }
+    };
+    auto shared_routed = [&](std::size_t k) {
+      return std::find(shared.members.begin(), shared.members.end(), k) != shared.members.end();
+    };
+    if (!shared.members.empty()) route_shared();
     auto route = [&](std::size_t k) {
       plan::PathSpec named = *users[k];
       named.source = "'" + members[k].name + "': " + named.source;
@@ -381,6 +436,19 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
             margin[k] = margins_m.size() - 1;
           }
         }
+      if (!shared.members.empty() && shared_margin + 1 < margins_m.size() &&
+          std::any_of(shared.members.begin(), shared.members.end(),
+                      [&](std::size_t k) { return planned.contacts[k].has_value(); })) {
+        ++shared_margin;
+        const std::vector<plan::GroupMember> narrower = members;
+        try {
+          route_shared();
+          again = true;
+        } catch (const InputError&) {
+          members = narrower;
+          shared_margin = margins_m.size() - 1;
+        }
+      }
       if (again) planned = plan::plan_group(members, group);
     }
     // A member that gave way has no report: it leaves its path on purpose.
@@ -395,10 +463,10 @@ CastFlights fly_cast(const io::SceneConfig& scene, const std::optional<CastSetup
         throw InputError(
             "'" + members[k].name + "': " + members[k].path->source + ": the planned flight " +
             plan::contact_text(*planned.contacts[k], clearance_of(k)) +
-            (routable(k) ? "; no route the tracker could hold was found: move its waypoints, or "
-                           "add some, so the path passes further from it"
-                         : "; a path several members share (or a guide) is not bent round a "
-                           "set: move its waypoints, or add some, so it passes clear"));
+            (routable(k) || shared_routed(k)
+                 ? "; no route the tracker could hold was found: move its waypoints, or "
+                   "add some, so the path passes further from it"
+                 : "; a guide is not bent round a set: move its keys so it passes clear"));
   } else {
     for (const plan::GroupMember& m : members)
       cast.flights.push_back(physics::make_flight_model(m.params));

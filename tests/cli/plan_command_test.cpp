@@ -309,16 +309,15 @@ TEST(PlanCommand, AWaypointInsideTheSetNearItOrBelowTheGroundIsExitTwo) {
   EXPECT_EQ(guided.exit_code, 2) << guided.err;
   EXPECT_NE(guided.err.find("the guide at t = "), std::string::npos) << guided.err;
   EXPECT_NE(guided.err.find("'wall'"), std::string::npos) << guided.err;
-  // A flock on the path through it, and an instance on a waypoint inside it,
-  // are held to the set too, by name.
+  // A flock on the path through it flies round it, its path routed once for
+  // all its members (Cast.MembersOnTheScenesSharedPath... measures that); an
+  // instance on a waypoint inside it is held to the set by name.
   const std::string set_and_path =
       "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\nposition_m = [0.0, 0.0, 6.0]\n";
   std::ofstream(dir / "flock.toml") << set_and_path << "[flock]\ncount = 3\n";
   const CommandResult flock =
       run_papilio("simulate --summary --scene " + (dir / "flock.toml").string());
-  EXPECT_EQ(flock.exit_code, 2) << flock.err;
-  EXPECT_NE(flock.err.find("'flock_0000': "), std::string::npos) << flock.err;
-  EXPECT_NE(flock.err.find("of 'wall' at t = "), std::string::npos) << flock.err;
+  EXPECT_EQ(flock.exit_code, 0) << flock.err;
   std::ofstream(dir / "instance.toml")
       << "[set]\nfile = \"wall.obj\"\n[[path.waypoint]]\nposition_m = [0.0, 0.0, 3.0]\n"
       << "[[butterfly_instance]]\nname = \"red\"\npath = \"scene\"\n";

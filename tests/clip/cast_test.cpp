@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -46,15 +47,12 @@ TEST(Cast, EachMemberReachesAsItsOwnModelAndWingsDo) {
   EXPECT_GT(s.reach_m[2], s.reach_m[0] + 0.025);  // 3 cm longer wings
 }
 
-// An instance on a path of its own through a wall is routed round it as one
-// butterfly is; every RK4 step of its flight measured against the wall's box
-// here, and its waypoint still met. Its neighbour, clear, flies straight.
-TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
-  const auto dir = test::scratch_dir("cast_routed");
-  const glm::dvec3 lo(-1.0, -1.0, 2.9), hi(1.0, 0.6, 3.1);
+// A wall 2 m wide and 1.6 m tall across z = 3 m, 20 cm thick, as the set.
+const glm::dvec3 kWallLo(-1.0, -1.0, 2.9), kWallHi(1.0, 0.6, 3.1);
+void write_wall(const std::filesystem::path& file) {
   scene::Model wall;
   wall.materials.push_back({});
-  world::SolidMesh solid = test::box_mesh("wall", lo, hi);
+  world::SolidMesh solid = test::box_mesh("wall", kWallLo, kWallHi);
   scene::Mesh mesh;
   for (const glm::vec3& p : solid.positions_m) mesh.vertices.push_back({p});
   mesh.indices = solid.indices;
@@ -63,7 +61,34 @@ TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
   node.name = "wall";
   node.meshes = {0};
   wall.nodes.push_back(node);
-  io::write_gltf(wall, dir / "wall.glb", io::GltfFormat::glb);
+  io::write_gltf(wall, file, io::GltfFormat::glb);
+}
+
+struct Measured {
+  double clearance_m = 1e9;  // least, from the extent to the wall's box or the ground
+  double goal_miss_m = 1e9;
+  std::optional<glm::dvec3> crossing;  // where it passes z = 3 m
+};
+Measured measure(const CastFlights& flown, std::size_t k, const glm::dvec3& goal) {
+  const double reach_m = 0.0577;
+  Measured m;
+  const glm::dvec3 start = plan::body_position_m(flown.members[k].start);
+  physics::run_flight(flown.flights[k], [&](std::int64_t, double, const physics::State& x) {
+    const glm::dvec3 p = start + plan::body_position_m(x);
+    m.clearance_m =
+        std::min({m.clearance_m, test::box_distance(p, kWallLo, kWallHi) - reach_m, p.y + 1.0});
+    m.goal_miss_m = std::min(m.goal_miss_m, glm::distance(p, goal));
+    if (!m.crossing && p.z >= 3.0) m.crossing = p;
+  });
+  return m;
+}
+
+// An instance on a path of its own through a wall is routed round it as one
+// butterfly is; every RK4 step of its flight measured against the wall's box
+// here, and its waypoint still met. Its neighbour, clear, flies straight.
+TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
+  const auto dir = test::scratch_dir("cast_routed");
+  write_wall(dir / "wall.glb");
   io::SceneConfig scene = io::parse_scene(
       "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n"
       "[[butterfly_instance]]\nname = \"red\"\n[butterfly_instance.path]\n"
@@ -77,26 +102,49 @@ TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
   ASSERT_EQ(flown.flights.size(), 2u);
   const double reach_m = 0.0577, clearance_m = 0.01;
   for (std::size_t k = 0; k < 2; ++k) {
-    double closest_m = 1e9, end_miss_m = 1e9;
-    const glm::dvec3 start = plan::body_position_m(flown.members[k].start);
-    const glm::dvec3 goal(3.0 * static_cast<double>(k), 0.0, 6.0);
-    std::optional<glm::dvec3> crossing;
-    physics::run_flight(flown.flights[k], [&](std::int64_t, double, const physics::State& x) {
-      const glm::dvec3 p = start + plan::body_position_m(x);
-      closest_m = std::min({closest_m, test::box_distance(p, lo, hi), p.y + 1.0});
-      end_miss_m = std::min(end_miss_m, glm::distance(p, goal));
-      if (!crossing && p.z >= 3.0) crossing = p;
-    });
-    ASSERT_TRUE(crossing) << flown.members[k].name;
+    const Measured m = measure(flown, k, glm::dvec3(3.0 * static_cast<double>(k), 0.0, 6.0));
+    ASSERT_TRUE(m.crossing) << flown.members[k].name;
     std::printf("%s: closest %.4f m, waypoint missed by %.4f m, passes z = 3 at (%.2f, %.2f)\n",
-                flown.members[k].name.c_str(), closest_m - reach_m, end_miss_m, crossing->x,
-                crossing->y);
-    EXPECT_GE(closest_m - reach_m, clearance_m - 1e-4) << flown.members[k].name;
-    EXPECT_LT(end_miss_m, 0.05) << flown.members[k].name;
+                flown.members[k].name.c_str(), m.clearance_m, m.goal_miss_m, m.crossing->x,
+                m.crossing->y);
+    EXPECT_GE(m.clearance_m, clearance_m - 1e-4) << flown.members[k].name;
+    EXPECT_LT(m.goal_miss_m, 0.05) << flown.members[k].name;
     if (k == 0) {  // round the wall's end or over its top, with room for the wings
-      EXPECT_TRUE(std::fabs(crossing->x) > 1.0 + reach_m || crossing->y > 0.6 + reach_m);
+      EXPECT_TRUE(std::fabs(m.crossing->x) > 1.0 + reach_m || m.crossing->y > 0.6 + reach_m);
     }
   }
+}
+
+// Two instances on the scene's shared path, 40 cm apart, and the wall in
+// their way: the path is routed once for both, so each shifted copy passes
+// clear on every RK4 step, each meets its own shifted waypoint, and they
+// cross the wall's plane still side by side.
+TEST(Cast, MembersOnTheScenesSharedPathAreRoutedRoundTheSetTogether) {
+  const auto dir = test::scratch_dir("cast_shared_routed");
+  write_wall(dir / "wall.glb");
+  io::SceneConfig scene = io::parse_scene(
+      "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n"
+      "[[path.waypoint]]\nposition_m = [0.0, 0.0, 6.0]\n"
+      "[[butterfly_instance]]\nname = \"red\"\npath = \"scene\"\n"
+      "[[butterfly_instance]]\nname = \"blue\"\npath = \"scene\"\nstart_m = [0.4, 0.0, 0.0]\n",
+      "test.toml");
+  scene.source_dir = dir.string();
+  const CastFlights flown = fly_cast(scene);
+  ASSERT_EQ(flown.flights.size(), 2u);
+  std::optional<glm::dvec3> crossings[2];
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Measured m = measure(flown, k, glm::dvec3(0.4 * static_cast<double>(k), 0.0, 6.0));
+    ASSERT_TRUE(m.crossing) << flown.members[k].name;
+    std::printf("%s: closest %.4f m, waypoint missed by %.4f m, passes z = 3 at (%.2f, %.2f)\n",
+                flown.members[k].name.c_str(), m.clearance_m, m.goal_miss_m, m.crossing->x,
+                m.crossing->y);
+    EXPECT_GE(m.clearance_m, 0.01 - 1e-4) << flown.members[k].name;
+    EXPECT_LT(m.goal_miss_m, 0.05) << flown.members[k].name;
+    crossings[k] = m.crossing;
+  }
+  // One route, shifted: blue passes 40 cm to red's side, within 5 cm.
+  EXPECT_NEAR(crossings[1]->x - crossings[0]->x, 0.4, 0.05);
+  EXPECT_NEAR(crossings[1]->y - crossings[0]->y, 0.0, 0.05);
 }
 
 }  // namespace
