@@ -94,6 +94,9 @@ else
     exit 1
   fi
   echo "papilio setup: ${#sources[@]} C++ files formatted as .clang-format says" >&2
+  # Each step's start in seconds since this script began, for docs/testing.md's timings.
+  step() { echo "papilio setup: [${SECONDS} s] $*" >&2; }
+  step "the release build ($build_dir)"
   cmake --build "$build_dir" -j"$(nproc)"
   # The Khronos glTF validator for the export tests, into the build folder.
   if [[ ! -f "$build_dir/npm/node_modules/gltf-validator/package.json" ]]; then
@@ -103,6 +106,7 @@ else
       exit 1
     fi
   fi
+  step "the release suite"
   ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
 
   # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its
@@ -113,15 +117,16 @@ else
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPILIO_SANITIZE=ON \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DPAPILIO_WERROR=ON -DPAPILIO_BUILD_BENCHMARKS=OFF >/dev/null
+  step "the ASan + UBSan build ($asan_dir)"
   cmake --build "$asan_dir" -j"$(nproc)"
   ln -sfn "$(realpath "$build_dir/npm")" "$asan_dir/npm"  # the validator, installed once
-  echo "papilio setup: the test suite under ASan + UBSan ($asan_dir)" >&2
+  step "the test suite under ASan + UBSan"
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$asan_dir" --output-on-failure -j"$(nproc)"
 
-  # Fuzzing: each libFuzzer target (clang, with ASan + UBSan) from the
-  # committed corpus, about 10 s each. A fixed seed and run count make the
+  # Fuzzing: each libFuzzer target (clang, with ASan + UBSan, built at -O1
+  # -g1 as the sanitizer build is) from the committed corpus, about 10 s each. A fixed seed and run count make the
   # run repeatable (CI cannot fail by chance); PAPILIO_FUZZ_SECONDS=N explores
   # for N s per target with fresh randomness instead. A finding fails the run
   # and is kept in $fuzz_dir/findings, to be added to tests/fuzz/corpus with
@@ -130,12 +135,15 @@ else
   fuzz_plan=("scene_file 25000" "set_override 10000" "frame_list 500000" "frame_pattern 800000"
              "model_import 8000" "guide_csv 300000" "control_file 300000")
   CC=clang CXX=clang++ cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPILIO_FUZZ=ON \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DPAPILIO_SANITIZE=ON -DPAPILIO_BUILD_BENCHMARKS=OFF >/dev/null
+  step "the fuzz build ($fuzz_dir)"
   fuzz_targets=()
   for entry in "${fuzz_plan[@]}"; do fuzz_targets+=("papilio_fuzz_${entry%% *}"); done
   cmake --build "$fuzz_dir" -j"$(nproc)" --target "${fuzz_targets[@]}"
   rm -rf "$fuzz_dir/corpus" "$fuzz_dir/findings"
   mkdir -p "$fuzz_dir/findings"
+  step "fuzzing ${#fuzz_plan[@]} targets"
   for entry in "${fuzz_plan[@]}"; do
     target=${entry%% *} runs=${entry##* }
     budget=(-seed=1 -runs="$runs")
@@ -151,4 +159,5 @@ else
     echo "papilio setup: fuzzed $target: $(grep -E '^stat::number_of_executed_units' "$fuzz_dir/$target.log" | grep -oE '[0-9]+$') inputs, nothing found" >&2
   done
   echo "fuzz: ${#fuzz_plan[@]} passed, 0 failed"
+  step "done"
 fi
