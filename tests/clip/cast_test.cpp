@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -83,36 +84,47 @@ Measured measure(const CastFlights& flown, std::size_t k, const glm::dvec3& goal
   return m;
 }
 
+// The cast of `scene_text` (its [set] the wall, as wall.glb beside it), flown.
+CastFlights fly_by_the_wall(const std::string& scene_text, const char* scratch) {
+  const auto dir = test::scratch_dir(scratch);
+  write_wall(dir / "wall.glb");
+  io::SceneConfig scene = io::parse_scene(
+      "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n" + scene_text,
+      "test.toml");
+  scene.source_dir = dir.string();
+  return fly_cast(scene);
+}
+
+// Member k at least the 1 cm clearance from the wall and the ground on every
+// RK4 step, and within 5 cm of `goal`; where it crosses z = 3 m.
+glm::dvec3 expect_clear_and_met(const CastFlights& flown, std::size_t k, const glm::dvec3& goal) {
+  const Measured m = measure(flown, k, goal);
+  EXPECT_TRUE(m.crossing) << flown.members[k].name;
+  const glm::dvec3 crossing = m.crossing.value_or(glm::dvec3(1e9));
+  std::printf("%s: closest %.4f m, waypoint missed by %.4f m, passes z = 3 at (%.2f, %.2f)\n",
+              flown.members[k].name.c_str(), m.clearance_m, m.goal_miss_m, crossing.x, crossing.y);
+  EXPECT_GE(m.clearance_m, 0.01 - 1e-4) << flown.members[k].name;
+  EXPECT_LT(m.goal_miss_m, 0.05) << flown.members[k].name;
+  return crossing;
+}
+
 // An instance on a path of its own through a wall is routed round it as one
 // butterfly is; every RK4 step of its flight measured against the wall's box
 // here, and its waypoint still met. Its neighbour, clear, flies straight.
 TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
-  const auto dir = test::scratch_dir("cast_routed");
-  write_wall(dir / "wall.glb");
-  io::SceneConfig scene = io::parse_scene(
-      "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n"
+  const CastFlights flown = fly_by_the_wall(
       "[[butterfly_instance]]\nname = \"red\"\n[butterfly_instance.path]\n"
       "[[butterfly_instance.path.waypoint]]\nposition_m = [0.0, 0.0, 6.0]\n"
       "[[butterfly_instance]]\nname = \"blue\"\nstart_m = [3.0, 0.0, 0.0]\n"
       "[butterfly_instance.path]\n"
       "[[butterfly_instance.path.waypoint]]\nposition_m = [3.0, 0.0, 6.0]\n",
-      "test.toml");
-  scene.source_dir = dir.string();
-  const CastFlights flown = fly_cast(scene);
+      "cast_routed");
   ASSERT_EQ(flown.flights.size(), 2u);
-  const double reach_m = 0.0577, clearance_m = 0.01;
-  for (std::size_t k = 0; k < 2; ++k) {
-    const Measured m = measure(flown, k, glm::dvec3(3.0 * static_cast<double>(k), 0.0, 6.0));
-    ASSERT_TRUE(m.crossing) << flown.members[k].name;
-    std::printf("%s: closest %.4f m, waypoint missed by %.4f m, passes z = 3 at (%.2f, %.2f)\n",
-                flown.members[k].name.c_str(), m.clearance_m, m.goal_miss_m, m.crossing->x,
-                m.crossing->y);
-    EXPECT_GE(m.clearance_m, clearance_m - 1e-4) << flown.members[k].name;
-    EXPECT_LT(m.goal_miss_m, 0.05) << flown.members[k].name;
-    if (k == 0) {  // round the wall's end or over its top, with room for the wings
-      EXPECT_TRUE(std::fabs(m.crossing->x) > 1.0 + reach_m || m.crossing->y > 0.6 + reach_m);
-    }
-  }
+  const glm::dvec3 red = expect_clear_and_met(flown, 0, {0.0, 0.0, 6.0});
+  expect_clear_and_met(flown, 1, {3.0, 0.0, 6.0});
+  // Round the wall's end or over its top, with room for the wings.
+  const double reach_m = 0.0577;
+  EXPECT_TRUE(std::fabs(red.x) > 1.0 + reach_m || red.y > 0.6 + reach_m);
 }
 
 // Two instances on the scene's shared path, 40 cm apart, and the wall in
@@ -120,31 +132,17 @@ TEST(Cast, AnInstanceOnItsOwnPathIsRoutedRoundTheSet) {
 // clear on every RK4 step, each meets its own shifted waypoint, and they
 // cross the wall's plane still side by side.
 TEST(Cast, MembersOnTheScenesSharedPathAreRoutedRoundTheSetTogether) {
-  const auto dir = test::scratch_dir("cast_shared_routed");
-  write_wall(dir / "wall.glb");
-  io::SceneConfig scene = io::parse_scene(
-      "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n"
+  const CastFlights flown = fly_by_the_wall(
       "[[path.waypoint]]\nposition_m = [0.0, 0.0, 6.0]\n"
       "[[butterfly_instance]]\nname = \"red\"\npath = \"scene\"\n"
       "[[butterfly_instance]]\nname = \"blue\"\npath = \"scene\"\nstart_m = [0.4, 0.0, 0.0]\n",
-      "test.toml");
-  scene.source_dir = dir.string();
-  const CastFlights flown = fly_cast(scene);
+      "cast_shared_routed");
   ASSERT_EQ(flown.flights.size(), 2u);
-  std::optional<glm::dvec3> crossings[2];
-  for (std::size_t k = 0; k < 2; ++k) {
-    const Measured m = measure(flown, k, glm::dvec3(0.4 * static_cast<double>(k), 0.0, 6.0));
-    ASSERT_TRUE(m.crossing) << flown.members[k].name;
-    std::printf("%s: closest %.4f m, waypoint missed by %.4f m, passes z = 3 at (%.2f, %.2f)\n",
-                flown.members[k].name.c_str(), m.clearance_m, m.goal_miss_m, m.crossing->x,
-                m.crossing->y);
-    EXPECT_GE(m.clearance_m, 0.01 - 1e-4) << flown.members[k].name;
-    EXPECT_LT(m.goal_miss_m, 0.05) << flown.members[k].name;
-    crossings[k] = m.crossing;
-  }
+  const glm::dvec3 red = expect_clear_and_met(flown, 0, {0.0, 0.0, 6.0});
+  const glm::dvec3 blue = expect_clear_and_met(flown, 1, {0.4, 0.0, 6.0});
   // One route, shifted: blue passes 40 cm to red's side, within 5 cm.
-  EXPECT_NEAR(crossings[1]->x - crossings[0]->x, 0.4, 0.05);
-  EXPECT_NEAR(crossings[1]->y - crossings[0]->y, 0.0, 0.05);
+  EXPECT_NEAR(blue.x - red.x, 0.4, 0.05);
+  EXPECT_NEAR(blue.y - red.y, 0.0, 0.05);
 }
 
 }  // namespace
