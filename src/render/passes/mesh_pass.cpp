@@ -1,5 +1,7 @@
 #include "render/passes/mesh_pass.h"
 
+#include <utility>
+
 namespace papilio::render::detail {
 namespace {
 constexpr int kAlbedoUnit = 0;
@@ -30,6 +32,11 @@ SurfaceLook look_of(scene::Surface s) {
       break;
   }
   return {};
+}
+
+// lit_'s index of a variant.
+std::size_t variant_index(bool set_surface, bool textured) {
+  return (set_surface ? 2u : 0u) + (textured ? 1u : 0u);
 }
 
 void bind_albedo(const GpuModel& model, const scene::Material& material) {
@@ -106,43 +113,35 @@ void MeshPass::draw_shadow_casters(const GpuModel& model, const scene::FrameDraw
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-const MeshPass::LitProgram& MeshPass::use_lit_program(bool set_surface, bool textured) {
-  const std::size_t index = (set_surface ? 2u : 0u) + (textured ? 1u : 0u);
-  if (!lit_[index]) lit_[index].emplace(set_surface, textured);
-  const LitProgram& lit = *lit_[index];
-  lit.program.use();
-  if (!lit_set_this_frame_[index]) {
-    set_frame_uniforms(lit);
-    lit_set_this_frame_[index] = true;
-  }
-  return lit;
-}
-
-void MeshPass::set_frame_uniforms(const LitProgram& lit) const {
-  const LitFrame& f = lit_frame_;
-  lit.lighting.set(*f.frame, *f.constants);
-  set_uniform(lit.world_to_clip, f.constants->world_to_clip);
-  set_uniform(lit.camera, f.frame->camera.position_m);
-  set_uniform(lit.self_shadow, f.self_shadow != nullptr ? 1 : 0);
-  if (f.self_shadow != nullptr) {
-    set_uniform(lit.world_to_self_uv, f.self_shadow->view.world_to_uv);
-    set_uniform(lit.self_texel_uv, 1.0f / static_cast<float>(f.self_shadow->size_px));
-    set_uniform(lit.self_offset_m, kSelfNormalOffsetTexels * f.self_shadow->view.texel_m);
-  }
-  set_uniform(lit.sun_shadow, f.set_shadow != nullptr ? 1 : 0);
-  if (f.set_shadow != nullptr) {
-    set_uniform(lit.world_to_sun_uv, f.set_shadow->world_to_uv);
-    set_uniform(lit.sun_texel_uv, 1.0f / static_cast<float>(f.set_shadow->size_px));
-    set_uniform(lit.sun_offset_m, kSelfNormalOffsetTexels * f.set_shadow->texel_m);
-    set_uniform(lit.sun_region_uv, f.set_shadow->region_uv);
-  }
+const MeshPass::LitProgram& MeshPass::lit_program(bool set_surface, bool textured) {
+  std::optional<LitProgram>& lit = lit_[variant_index(set_surface, textured)];
+  if (!lit) lit.emplace(set_surface, textured);
+  return *lit;
 }
 
 void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame,
                         const FrameConstants& constants, const SelfShadowMap* self_shadow,
                         const SetShadowMaps* set_shadow, int target_height_px) {
-  lit_frame_ = {&frame, &constants, self_shadow, set_shadow};
-  lit_set_this_frame_ = {};
+  // A variant's uniforms of the frame, set when the frame first uses it.
+  std::array<bool, 4> set_up{};
+  const auto set_frame_uniforms = [&](const LitProgram& lit) {
+    lit.lighting.set(frame, constants);
+    set_uniform(lit.world_to_clip, constants.world_to_clip);
+    set_uniform(lit.camera, frame.camera.position_m);
+    set_uniform(lit.self_shadow, self_shadow != nullptr ? 1 : 0);
+    if (self_shadow != nullptr) {
+      set_uniform(lit.world_to_self_uv, self_shadow->view.world_to_uv);
+      set_uniform(lit.self_texel_uv, 1.0f / static_cast<float>(self_shadow->size_px));
+      set_uniform(lit.self_offset_m, kSelfNormalOffsetTexels * self_shadow->view.texel_m);
+    }
+    set_uniform(lit.sun_shadow, set_shadow != nullptr ? 1 : 0);
+    if (set_shadow != nullptr) {
+      set_uniform(lit.world_to_sun_uv, set_shadow->world_to_uv);
+      set_uniform(lit.sun_texel_uv, 1.0f / static_cast<float>(set_shadow->size_px));
+      set_uniform(lit.sun_offset_m, kSelfNormalOffsetTexels * set_shadow->texel_m);
+      set_uniform(lit.sun_region_uv, set_shadow->region_uv);
+    }
+  };
   if (self_shadow != nullptr) {
     glActiveTexture(GL_TEXTURE0 + kSelfShadowUnit);
     glBindTexture(GL_TEXTURE_2D, self_shadow->depth_texture);
@@ -161,8 +160,12 @@ void MeshPass::draw_lit(const GpuModel& model, const scene::FrameDrawList& frame
     const GpuMesh& mesh = InstanceBuffer::mesh_of(model, group);
     const scene::Material& material = model.material(mesh.material);
     const bool textured = material.texture >= 0;
-    if (bound == nullptr || bound->set_surface != group.set || bound->textured != textured)
-      bound = &use_lit_program(group.set, textured);
+    if (bound == nullptr || bound->set_surface != group.set || bound->textured != textured) {
+      bound = &lit_program(group.set, textured);
+      bound->program.use();
+      if (!std::exchange(set_up[variant_index(group.set, textured)], true))
+        set_frame_uniforms(*bound);
+    }
     const LitProgram& lit = *bound;
     if (material.double_sided) {
       glDisable(GL_CULL_FACE);

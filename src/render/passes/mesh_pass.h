@@ -63,20 +63,10 @@ class MeshPass {
         sun_offset_m, sun_region_uv;
     bool set_surface, textured;
   };
-  // Binds the variant, made if need be, its uniforms of the frame set on
-  // first use in the frame.
-  const LitProgram& use_lit_program(bool set_surface, bool textured);
-  void set_frame_uniforms(const LitProgram& lit) const;
+  // The variant, made if need be.
+  const LitProgram& lit_program(bool set_surface, bool textured);
 
   std::array<std::optional<LitProgram>, 4> lit_;
-  std::array<bool, 4> lit_set_this_frame_{};
-  // What draw_lit's frame gives every variant.
-  struct LitFrame {
-    const scene::FrameDrawList* frame = nullptr;
-    const FrameConstants* constants = nullptr;
-    const SelfShadowMap* self_shadow = nullptr;
-    const SetShadowMaps* set_shadow = nullptr;
-  } lit_frame_;
   // One per pass: refilling the buffer a queued pass still reads would make
   // llvmpipe finish that pass first.
   InstanceBuffer shadow_instances_, lit_instances_;
