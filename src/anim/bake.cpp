@@ -104,7 +104,8 @@ TargetsByStep schedule_samples(const physics::FlightModel& m, const BakeOptions&
 // One run of the physics fills every target, the trail's path and the
 // positions at the beat windows' ends.
 StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o,
-                             const TargetsByStep& targets, const State& start, Track& track) {
+                             const TargetsByStep& targets, const State& start,
+                             const physics::StateObserver& also, Track& track) {
   const double h = m.params.simulation.time_step_s;
   StepPositions s;
   for (const auto& [step, target] : targets) {
@@ -121,6 +122,7 @@ StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o
   glm::dvec3 previous(0.0), prefix(0.0);
   std::size_t next = 0;  // the next of s.steps to record
   auto sample = [&](std::int64_t i, double t_step, const State& x) {
+    if (also) also(t_step, x);
     const glm::dvec3 position{x.x_m, x.y_m, x.z_m};
     prefix = i == 0 ? glm::dvec3(0.0) : prefix + 0.5 * h * (previous + position);
     previous = position;
@@ -156,7 +158,8 @@ void add_beat_mean(const physics::FlightModel& m, const StepPositions& s, Pose& 
 
 }  // namespace
 
-Track bake_track(const physics::FlightModel& m, const BakeOptions& o, const State& start) {
+Track bake_track(const physics::FlightModel& m, const BakeOptions& o, const State& start,
+                 const physics::StateObserver& also) {
   // Stage 1: check the range. fps and time_scale are preconditions: the
   // scene's keys (render.fps, render.time_scale) are checked where they are read.
   if (!(o.fps > 0) || !std::isfinite(o.fps))
@@ -183,7 +186,7 @@ Track bake_track(const physics::FlightModel& m, const BakeOptions& o, const Stat
   const TargetsByStep targets = schedule_samples(m, o, track);
 
   // Stage 3: one physics run fills them.
-  const StepPositions positions = run_and_sample(m, o, targets, start, track);
+  const StepPositions positions = run_and_sample(m, o, targets, start, also, track);
 
   // Stage 4: the stroke-period means the cameras follow.
   for (Pose& p : track.poses) add_beat_mean(m, positions, p);

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "anim/track.h"
+#include "physics/simulation.h"
 
 namespace papilio::anim {
 
@@ -24,8 +25,10 @@ struct BakeOptions {
 std::int64_t frame_count(const physics::FlightModel& m, double fps, double time_scale);
 
 // `start`: where the run begins (a flock's member starts scattered).
+// `also` rides along the run, at every RK4 step.
 Track bake_track(const physics::FlightModel& m, const BakeOptions& options,
-                 const physics::State& start = physics::State{});
+                 const physics::State& start = physics::State{},
+                 const physics::StateObserver& also = {});
 
 // φ as rendered: the physics' φ, or its mean over a window centred on t.
 double rendered_pitch_rad(const physics::FlightModel& m, double t_s, double smoothing_s);

@@ -11,6 +11,7 @@
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
 #include "clip/cast.h"
+#include "clip/cruiser_watch.h"
 #include "clip/flight.h"
 #include "clip/progress.h"
 #include "io/export/trajectory_file.h"
@@ -42,6 +43,20 @@ void plot_flight(const physics::FlightModel& model, const std::filesystem::path&
                  plot);
 }
 
+// A replay's or a cruiser's first touch of the set or the ground: null when none.
+void add_contact(nlohmann::ordered_json& j, const std::optional<plan::SurfaceContact>& contact) {
+  j["first_contact_s"] = nullptr;
+  if (!contact) return;
+  j["first_contact_s"] = contact->t_s;
+  j["first_contact_surface"] = contact->surface;
+  const glm::dvec3 p = contact->point_m;
+  j["first_contact_point_m"] = {p.x, p.y, p.z};
+}
+
+void warn_of_touch(const std::string& text) {
+  if (!text.empty()) std::cerr << "papilio: warning: " << text << "\n";
+}
+
 // [flock]: every member made, trimmed for level flight and flown (physics/flock.h).
 int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quiet) {
   if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
@@ -53,7 +68,14 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quie
       physics::make_flock(clip::scene_flight_params(config), config.flock);
   clip::PhaseProgress trims("trim", "butterflies", quiet);
   const physics::FlockTrim trim = physics::trim_flock(members, config.flock, 0, trims.callback());
-  const std::vector<physics::FlightSummary> runs = physics::summarize_flock(members);
+  clip::CruiserWatch cruisers(clip::set_up_cast(config));
+  std::vector<physics::StateObserver> watches(members.size());
+  for (std::size_t k = 0; k < members.size(); ++k) watches[k] = cruisers.observer(k);
+  const std::vector<physics::FlightSummary> runs =
+      physics::summarize_flock(members, 0, [&](std::size_t k, double t, const physics::State& x) {
+        if (watches[k]) watches[k](t, x);
+      });
+  warn_of_touch(cruisers.text());
   double slowest = 1e300, fastest = -1e300, mean = 0, worst_climb = 0;
   for (const physics::FlightSummary& r : runs) {
     slowest = std::min(slowest, r.mean_forward_speed_m_s);
@@ -77,6 +99,7 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                               {"start_m", {m.start.x_m, m.start.y_m, m.start.z_m}},
                               {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
                               {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
+      add_contact(j["members"].back(), cruisers.contact(k));
     }
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -101,10 +124,13 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                          clip::clip_flight(config, "", nullptr, &setup, quiet, o.allow_misses)
                              .params.simulation.duration_s);
   const clip::CastFlights cast = clip::fly_cast(config, setup, quiet);
+  clip::CruiserWatch cruisers(*setup);
   std::vector<physics::FlightSummary> runs(cast.flights.size());
   physics::parallel_for(runs.size(), 0, [&](std::size_t k) {
-    runs[k] = physics::summarize_flight(cast.flights[k], cast.members[k].start);
+    runs[k] =
+        physics::summarize_flight(cast.flights[k], cast.members[k].start, cruisers.observer(k));
   });
+  warn_of_touch(cruisers.text());
   const bool checked = !std::isnan(cast.closest_m);
   if (o.summary) {
     nlohmann::ordered_json j;
@@ -123,6 +149,7 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                               {"end_m", {end.x_m, end.y_m, end.z_m}},
                               {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
                               {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
+      add_contact(j["members"].back(), cruisers.contact(k));
     }
     if (checked) {
       j["separation_m"] = config.flock.separation_m;
@@ -185,16 +212,10 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   if (!o.out.empty() && !common.quiet)
     std::cerr << "papilio: wrote " << samples_written << " samples to " << o.out << "\n";
   const clip::FlightContact contact = clip::flight_contact(config, model);
-  if (!contact.text.empty()) std::cerr << "papilio: warning: " << contact.text << "\n";
+  warn_of_touch(contact.text);
   if (o.summary) {
     nlohmann::ordered_json j = summary_json(s);
-    j["first_contact_s"] = nullptr;
-    if (contact.contact) {
-      j["first_contact_s"] = contact.contact->t_s;
-      j["first_contact_surface"] = contact.contact->surface;
-      const glm::dvec3 p = contact.contact->point_m;
-      j["first_contact_point_m"] = {p.x, p.y, p.z};
-    }
+    add_contact(j, contact.contact);
     std::cout << j.dump(2) << "\n";
   } else if (o.out.empty()) {
     std::cout << "simulated " << s.final_t_s << " s in " << s.steps << " RK4 steps\n"

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "base/input_error.h"
 #include "base/number_text.h"
 #include "base/stop_request.h"
+#include "clip/cruiser_watch.h"
 #include "clip/flight.h"
 #include "clip/progress.h"
 #include "clip/scene_set.h"
@@ -69,7 +71,8 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound, con
   s.members = cast_members(scene, s.base, &s.scales, bound);
   // Every member flies until the latest path's end (each planned flight settles after it).
   s.end_s = plan::group_end_s(s.members, s.base.simulation.duration_s);
-  if (any_path(s.members)) {
+  // Members on a path are routed and planned clear of it; cruisers are watched (cruiser_watch.h).
+  {
     std::optional<BoundModel> loaded;
     const BoundModel& model = bound ? *bound : loaded.emplace(load_bound_model(scene));
     s.world = scene_world(scene, set);
@@ -484,7 +487,11 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
       options.first_frame);
   check_flock_size(scene, frames * (1.0 + std::max(0, options.motion_blur_samples)),
                    flight.params.simulation.duration_s);
-  const CastFlights flown = fly_cast(scene, setup, quiet);
+  std::optional<CastSetup> made;
+  if (!setup) made = set_up_cast(scene);
+  const std::optional<CastSetup>& set_up = setup ? setup : made;
+  const CastFlights flown = fly_cast(scene, set_up, quiet);
+  CruiserWatch cruisers(*set_up);
   std::vector<scene::CastMember> cast(flown.members.size());
   PhaseProgress baking("bake", "butterflies", quiet);
   const ProgressCallback progress = baking.callback();
@@ -492,13 +499,17 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
   physics::parallel_for(cast.size(), 0, [&](std::size_t k) {
     scene::CastMember& m = cast[k];
     m.name = flown.members[k].name;
-    m.track = anim::bake_track(flown.flights[k], options, flown.members[k].start);
+    m.track =
+        anim::bake_track(flown.flights[k], options, flown.members[k].start, cruisers.observer(k));
     m.track.path_m = {};  // a flock draws no trail
     m.scale = flown.scales[k];
     if (scene.instances.empty())
       m.tint = scene::flock_tint(scene.flock.seed, k, scene.flock_tint_variation);
     if (progress) progress(++baked, static_cast<std::int64_t>(cast.size()));
   });
+  // As a replay's (clip/clip.cpp): the model's flight, said once.
+  if (const std::string touch = cruisers.text(); !touch.empty())
+    std::cerr << "papilio: warning: " << touch << "\n";
   return scene::flock_cast(std::move(cast));
 }
 

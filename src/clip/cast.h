@@ -41,10 +41,10 @@ struct CastSetup {
   std::vector<double> scales;  // each member's size
   double end_s = 0;            // plan::group_end_s(members, the scene's duration)
   bool allow_misses = false;   // a planned member may miss its waypoints (fly_cast)
-  // With a member on a path: the set and the ground it is kept clear of, and
-  // how far each member reaches: its own model's and wings', at its size.
+  // The set and the ground every member is kept clear of, and how far each
+  // member reaches: its own model's and wings', at its size.
   std::shared_ptr<const world::SolidWorld> world;
-  std::vector<double> reach_m;  // each member's (clip::butterfly_reach_m), with a world
+  std::vector<double> reach_m;  // each member's (clip::butterfly_reach_m)
 };
 // `set` (when given): the scene's set, already loaded, for the world.
 CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound = nullptr,

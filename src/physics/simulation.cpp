@@ -82,10 +82,16 @@ std::vector<TrajectorySample> record_flight(const FlightModel& m, std::int64_t s
   return record_and_summarize_flight(m, stride, start).samples;
 }
 
-FlightSummary summarize_flight(const FlightModel& m, const State& start) {
+FlightSummary summarize_flight(const FlightModel& m, const State& start,
+                               const StateObserver& also) {
   SummaryBuilder summary(m);
   const State end = run_flight(
-      m, [&summary](std::int64_t i, double t, const State& x) { summary.observe(i, t, x); }, start);
+      m,
+      [&](std::int64_t i, double t, const State& x) {
+        summary.observe(i, t, x);
+        if (also) also(t, x);
+      },
+      start);
   return summary.finish(end);
 }
 

@@ -2,6 +2,7 @@
 // Running a whole flight: a fixed number of RK4 steps from rest (MODEL.md §6).
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -87,7 +88,12 @@ struct FlightSummary {
   std::int64_t steps = 0;
 };
 
-FlightSummary summarize_flight(const FlightModel& m, const State& start = State{});
+// What rides along a run made for something else (a watch on the body):
+// called at every step, the initial state included.
+using StateObserver = std::function<void(double t_s, const State& x)>;
+
+FlightSummary summarize_flight(const FlightModel& m, const State& start = State{},
+                               const StateObserver& also = {});
 
 // One run gives both the recorded steps and the summary.
 struct RecordedFlight {

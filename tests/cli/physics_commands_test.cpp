@@ -266,6 +266,37 @@ TEST(SimulateCommand, AFlockOnTheDefaultSceneFliesLevelEachAtItsOwnSize) {
   EXPECT_EQ(run_papilio("simulate --summary --set flock.count=12").out, r.out);
 }
 
+// A cruiser is the model's flight for its parameters, as the paper's is: one
+// whose reach touches the ground is reported, each member on its own, and
+// warned of once, not refused. From rest each sinks: with the ground 20 cm
+// below the starts every one touches; 1 km below, none does.
+TEST(SimulateCommand, AFlocksCruisersThatTouchTheGroundAreEachReported) {
+  const std::string flock =
+      "simulate --summary --set flock.count=3 --set flock.scatter_m=[0.3,0.1,0.3] "
+      "--set environment.ground_height_m=";
+  const CommandResult low = run_papilio(flock + "-0.2");
+  ASSERT_EQ(low.exit_code, 0) << low.err;
+  const auto j = nlohmann::json::parse(low.out);
+  ASSERT_EQ(j["members"].size(), 3u);
+  for (const auto& m : j["members"]) {
+    ASSERT_FALSE(m["first_contact_s"].is_null()) << m.dump();
+    EXPECT_GT(m["first_contact_s"].get<double>(), 0.0);
+    EXPECT_LT(m["first_contact_s"].get<double>(), 1.0);
+    EXPECT_EQ(m["first_contact_surface"], "ground");
+    EXPECT_NEAR(m["first_contact_point_m"][1].get<double>(), -0.2, 1e-6);
+  }
+  const std::size_t warning = low.err.find("papilio: warning: 'flock_");
+  EXPECT_NE(warning, std::string::npos) << low.err;
+  EXPECT_NE(low.err.find("2 other cruisers touch"), std::string::npos) << low.err;
+  EXPECT_EQ(low.err.find("papilio: warning:", warning + 1), std::string::npos) << low.err;
+
+  const CommandResult deep = run_papilio(flock + "-1000");
+  ASSERT_EQ(deep.exit_code, 0) << deep.err;
+  for (const auto& m : nlohmann::json::parse(deep.out)["members"])
+    EXPECT_TRUE(m["first_contact_s"].is_null()) << m.dump();
+  EXPECT_EQ(deep.err.find("warning:"), std::string::npos) << deep.err;
+}
+
 // plan takes one butterfly so far: a flock on a scene with a path is refused.
 TEST(PlanCommand, AFlockIsRefusedNamingFlockCount) {
   const fs::path scene = scratch("flock_path/scene.toml");

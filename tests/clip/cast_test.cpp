@@ -18,6 +18,7 @@
 #include "physics/simulation.h"
 #include "plan/body_position.h"
 #include "support/box_mesh.h"
+#include "support/box_set.h"
 #include "support/model_test_util.h"
 
 namespace papilio::clip {
@@ -50,20 +51,6 @@ TEST(Cast, EachMemberReachesAsItsOwnModelAndWingsDo) {
 
 // A wall 2 m wide and 1.6 m tall across z = 3 m, 20 cm thick, as the set.
 const glm::dvec3 kWallLo(-1.0, -1.0, 2.9), kWallHi(1.0, 0.6, 3.1);
-void write_wall(const std::filesystem::path& file) {
-  scene::Model wall;
-  wall.materials.push_back({});
-  world::SolidMesh solid = test::box_mesh("wall", kWallLo, kWallHi);
-  scene::Mesh mesh;
-  for (const glm::vec3& p : solid.positions_m) mesh.vertices.push_back({p});
-  mesh.indices = solid.indices;
-  wall.meshes.push_back(mesh);
-  scene::ModelNode node;
-  node.name = "wall";
-  node.meshes = {0};
-  wall.nodes.push_back(node);
-  io::write_gltf(wall, file, io::GltfFormat::glb);
-}
 
 struct Measured {
   double clearance_m = 1e9;  // least, from the extent to the wall's box or the ground
@@ -87,7 +74,7 @@ Measured measure(const CastFlights& flown, std::size_t k, const glm::dvec3& goal
 // The cast of `scene_text` (its [set] the wall, as wall.glb beside it), flown.
 CastFlights fly_by_the_wall(const std::string& scene_text, const char* scratch) {
   const auto dir = test::scratch_dir(scratch);
-  write_wall(dir / "wall.glb");
+  test::write_box_set(dir / "wall.glb", "wall", kWallLo, kWallHi);
   io::SceneConfig scene = io::parse_scene(
       "[environment]\nground_height_m = -1.0\n[set]\nfile = \"wall.glb\"\n" + scene_text,
       "test.toml");
