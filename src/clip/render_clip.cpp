@@ -19,6 +19,7 @@
 #include "clip/cast.h"
 #include "clip/clip.h"
 #include "clip/exr_frame.h"
+#include "clip/meadow_footprint.h"
 #include "clip/progress.h"
 #include "io/file/file_names.h"
 #include "io/file/output_file.h"
@@ -206,6 +207,9 @@ scene::Model drawn_model(const Clip& clip) {
 // past that its texels would blur the butterfly's own).
 void add_set(scene::FrameSettings& frame, const Clip& clip) {
   frame.set_items = set_draw_items(clip.set, static_cast<int>(clip.bound.model.meshes.size()));
+  if (frame.environment.style == scene::EnvironmentStyle::meadow)
+    frame.environment.bare_cells = std::make_shared<const scene::BareCells>(meadow_bare_cells(
+        clip.set.solids, frame.environment.ground_height_m, frame.environment.seed));
   const double diagonal_m = glm::length(clip.set.max_m - clip.set.min_m);
   frame.shadow_radius_m =
       static_cast<float>(std::max<double>(frame.shadow_radius_m, std::min(diagonal_m, 12.0)));

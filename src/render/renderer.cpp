@@ -240,15 +240,20 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
   r.targets.bind_output_for_drawing();
   if (transparent || beneath) {
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClearDepth(1.0);
+    glClearDepth(0.0);  // uncovered, as the composite marks it (environment_pass.h)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer, true);
+    glClearDepth(1.0);
+    r.environment.composite_layer(r.targets.layer_texture(), r.targets.layer_depth_texture(),
+                                  r.targets.samples(), layer, true);
     if (plants) r.plants.draw(frame, constants, {width, height}, detail::PlantTarget::beneath);
     if (beneath) r.environment.draw_background(frame, constants, bounds, ground_shadow, true);
+    // A plant in front of the set (or a butterfly), over what covers it.
+    if (plants) r.plants.draw(frame, constants, {width, height}, detail::PlantTarget::in_front);
   } else {
     r.environment.draw_background(frame, constants, bounds, ground_shadow, false);
     if (plants) r.plants.draw(frame, constants, {width, height}, detail::PlantTarget::over);
-    r.environment.composite_layer(r.targets.layer_texture(), r.targets.samples(), layer, false);
+    r.environment.composite_layer(r.targets.layer_texture(), r.targets.layer_depth_texture(),
+                                  r.targets.samples(), layer, false);
   }
   detail::check_gl("the environment and composite passes");
   glBindVertexArray(0);

@@ -4,9 +4,12 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "scene/meadow_plants.h"
 
 namespace papilio::scene {
 
@@ -48,6 +51,8 @@ struct Environment {
   glm::vec3 ground_linear_b{0.30f, 0.46f, 0.16f};
   float ground_height_m = -4.0f;  // y of the ground plane
   float ground_tile_m = 1.0f;     // checker size, shows motion
+  // meadow: where no plant grows, as the set stands there (none: everywhere grows).
+  std::shared_ptr<const BareCells> bare_cells;
 };
 
 // What a mesh is on the butterfly, for its shading: wings are thin scales

@@ -6,6 +6,7 @@
 // in one frame is there in the next.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -23,10 +24,25 @@ struct Plant {
 };
 
 inline constexpr float kPlantCellM = 0.35f;
-inline constexpr float kPlantRadiusM = 12.0f;  // drawn around the camera; haze beyond
+inline constexpr float kPlantRadiusM = 12.0f;   // drawn around the camera; haze beyond
+inline constexpr float kTallestPlantM = 0.32f;  // a flower's most
+
+// Cell (cx, cz) spans [cx, cx + 1) x [cz, cz + 1) times kPlantCellM in x and z.
+std::uint64_t plant_cell_key(int cx, int cz);
+
+// The plant that grows in a cell, if any.
+std::optional<Plant> plant_in_cell(int cx, int cz, std::uint32_t seed);
+
+// Cells where nothing grows, as the set stands over them (clip/meadow_footprint.h):
+// sorted plant_cell_key()s.
+struct BareCells {
+  std::vector<std::uint64_t> keys;
+  bool has(int cx, int cz) const;
+};
 
 // Plants of every cell whose centre lies within radius_m of centre_xz_m,
-// farthest first (they are drawn back to front).
-std::vector<Plant> plants_near(glm::vec2 centre_xz_m, float radius_m, std::uint32_t seed);
+// farthest first (they are drawn back to front), none in `bare`'s cells.
+std::vector<Plant> plants_near(glm::vec2 centre_xz_m, float radius_m, std::uint32_t seed,
+                               const BareCells* bare = nullptr);
 
 }  // namespace papilio::scene

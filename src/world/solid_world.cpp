@@ -164,6 +164,38 @@ NearestSurface SolidWorld::nearest(const glm::dvec3& p, double within_m) const {
   return n;
 }
 
+namespace {
+
+RTCRayHit ray_hit(const glm::dvec3& p, const glm::dvec3& dir, float tnear, float tfar) {
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(p.x);
+  rh.ray.org_y = static_cast<float>(p.y);
+  rh.ray.org_z = static_cast<float>(p.z);
+  rh.ray.dir_x = static_cast<float>(dir.x);
+  rh.ray.dir_y = static_cast<float>(dir.y);
+  rh.ray.dir_z = static_cast<float>(dir.z);
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = tfar;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.flags = 0;
+  rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+std::optional<double> SolidWorld::set_above_m(const glm::dvec3& p, double up_to_m) const {
+  if (meshes_.empty()) return std::nullopt;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = ray_hit(p, {0.0, 1.0, 0.0}, 0.0f, static_cast<float>(up_to_m));
+  rtcIntersect1(embree_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return rh.ray.tfar;
+}
+
 std::string SolidWorld::inside_of(const glm::dvec3& p) const {
   if (p.y < ground_height_m_) return "ground";
   if (meshes_.empty()) return "";
@@ -179,20 +211,7 @@ std::string SolidWorld::inside_of(const glm::dvec3& p) const {
       const glm::dvec3 dir = axis * sign;
       float from = 0;
       for (int crossings = 0; crossings < kMaxCrossings; ++crossings) {
-        RTCRayHit rh;
-        rh.ray.org_x = static_cast<float>(p.x);
-        rh.ray.org_y = static_cast<float>(p.y);
-        rh.ray.org_z = static_cast<float>(p.z);
-        rh.ray.dir_x = static_cast<float>(dir.x);
-        rh.ray.dir_y = static_cast<float>(dir.y);
-        rh.ray.dir_z = static_cast<float>(dir.z);
-        rh.ray.tnear = from;
-        rh.ray.tfar = std::numeric_limits<float>::infinity();
-        rh.ray.mask = 0xFFFFFFFFu;
-        rh.ray.flags = 0;
-        rh.ray.time = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCRayHit rh = ray_hit(p, dir, from, std::numeric_limits<float>::infinity());
         rtcIntersect1(embree_->scene, &context, &rh);
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
           ended = true;

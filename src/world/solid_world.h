@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ class SolidWorld {
   bool inside(const glm::dvec3& p) const;
   // The mesh `p` is inside ("ground" below it); empty when free.
   std::string inside_of(const glm::dvec3& p) const;
+
+  // How far straight up from `p` the first of the set's surfaces lies, within
+  // `up_to_m` (the ground is not counted); none when nothing is there.
+  std::optional<double> set_above_m(const glm::dvec3& p, double up_to_m) const;
 
   double ground_height_m() const { return ground_height_m_; }
   std::size_t triangle_count() const { return triangles_; }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -15,6 +16,7 @@
 
 #include "render/renderer.h"
 #include "render/test_scenes.h"
+#include "scene/meadow_plants.h"
 
 namespace papilio::render {
 namespace {
@@ -260,45 +262,97 @@ TEST(SetDrawGLTest, TheButterflyShadowsTheSetAndTheSetTheButterfly) {
 }
 
 // With a set, the plants and the ground go beneath the composited layer
-// instead of before it (renderer.cpp): off the box the meadow must be what a
-// frame without the set draws, and on it no blade or ground may show.
-TEST(SetDrawGLTest, TheMeadowGoesBeneathTheSetAndIsUnchangedAroundIt) {
-  const scene::Model model = set_model();
-  scene::FrameDrawList bare = base_frame();
-  bare.environment.style = scene::EnvironmentStyle::meadow;
-  bare.environment.shadows = false;  // the box's shadow would change the ground
+// instead of before it, and plants in front of it over it (renderer.cpp).
+// Off the box the meadow must be what a frame without the set draws. On it,
+// a pixel that no plant standing nearer than the box could reach (each
+// plant's bounds, as plant_pass culls by, ray cast here) must be the box's;
+// where a plant does show, it is the plant the frame without the set draws.
+struct MeadowAndBox {
+  int on_box = 0, not_red_unreachable = 0, plant_shown = 0, plant_as_without = 0;
+  int off_box = 0, off_by_more_than_2 = 0, largest = 0;
+};
+MeadowAndBox meadow_and_box(const scene::FrameDrawList& bare, const Box& box) {
+  scene::Model model = set_model();
+  model.meshes[0] = box_mesh(box, 0);
   scene::FrameDrawList f = bare;
   f.items.push_back(set_item(0, glm::mat4(1.0f)));
   const Image with = draw(model, f), without = draw(model, bare);
+  const glm::vec2 camera_xz(f.camera.position_m.x, f.camera.position_m.z);
+  std::vector<Box> plants;
+  for (const scene::Plant& p :
+       scene::plants_near(camera_xz, scene::kPlantRadiusM, f.environment.seed)) {
+    const float h = p.height_m;
+    const glm::vec3 foot(p.position_xz_m.x, f.environment.ground_height_m, p.position_xz_m.y);
+    plants.push_back({foot - glm::vec3(0.5f * h, 0.0f, 0.5f * h),
+                      foot + glm::vec3(0.5f * h, 1.1f * h, 0.5f * h)});
+  }
   const float px_m = 2.0f * std::tan(0.4f) / kHeight * 1.5f * 6.0f;  // 1.5 px at 6 m
-  int on_box = 0, not_red = 0, off_box = 0, off_by_more_than_2 = 0, largest = 0;
+  MeadowAndBox m;
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) {
       const Ray r = pixel_ray(f, x, y);
-      if (hit_box(r.origin, r.dir, grown(kBox, -px_m))) {
-        ++on_box;
-        not_red += !reddish(pixel(with, x, y));
-      } else if (!hit_box(r.origin, r.dir, grown(kBox, px_m))) {
-        ++off_box;
-        int diff = 0;
-        for (int c = 0; c < 3; ++c)
-          diff = std::max(diff, std::abs(pixel(with, x, y)[c] - pixel(without, x, y)[c]));
-        largest = std::max(largest, diff);
-        off_by_more_than_2 += diff > 2;
+      int diff = 0;
+      for (int c = 0; c < 3; ++c)
+        diff = std::max(diff, std::abs(pixel(with, x, y)[c] - pixel(without, x, y)[c]));
+      if (const std::optional<float> t = hit_box(r.origin, r.dir, grown(box, -px_m))) {
+        ++m.on_box;
+        bool reachable = false;
+        for (const Box& plant : plants)
+          if (const std::optional<float> tp = hit_box(r.origin, r.dir, grown(plant, px_m)))
+            reachable = reachable || *tp < *t;
+        if (reddish(pixel(with, x, y))) continue;
+        m.not_red_unreachable += !reachable;
+        ++m.plant_shown;
+        m.plant_as_without += diff <= 8;
+      } else if (!hit_box(r.origin, r.dir, grown(box, px_m))) {
+        ++m.off_box;
+        m.largest = std::max(m.largest, diff);
+        m.off_by_more_than_2 += diff > 2;
       }
     }
   std::printf(
-      "meadow beneath the set: %d pixels on the box (%d not red), %d off it "
-      "(%d off by more than 2, largest %d)\n",
-      on_box, not_red, off_box, off_by_more_than_2, largest);
-  EXPECT_GT(on_box, 3000);
-  EXPECT_EQ(not_red, 0);
-  EXPECT_GT(off_box, 40000);
+      "meadow and set: %d pixels on the box (%d show a plant, %d as without the set; %d not red "
+      "where no plant reaches), %d off it (%d off by more than 2, largest %d)\n",
+      m.on_box, m.plant_shown, m.plant_as_without, m.not_red_unreachable, m.off_box,
+      m.off_by_more_than_2, m.largest);
+  return m;
+}
+
+scene::FrameDrawList meadow_frame() {
+  scene::FrameDrawList f = base_frame();
+  f.environment.style = scene::EnvironmentStyle::meadow;
+  f.environment.shadows = false;  // the box's shadow would change the ground
+  return f;
+}
+
+TEST(SetDrawGLTest, TheMeadowGoesBeneathTheSetAndIsUnchangedAroundIt) {
+  const MeadowAndBox m = meadow_and_box(meadow_frame(), kBox);
+  EXPECT_GT(m.on_box, 3000);
+  EXPECT_EQ(m.not_red_unreachable, 0);
+  EXPECT_GT(m.off_box, 40000);
   // The golden images' tolerance (tests/golden/golden_image.h): blended
   // under, front to back, the plants' overlapping edges round differently
   // in a few pixels (measured: 54 of 52457 by more than 2, largest 4).
-  EXPECT_LE(largest, 8);
-  EXPECT_LE(off_by_more_than_2, off_box / 200);
+  EXPECT_LE(m.largest, 8);
+  EXPECT_LE(m.off_by_more_than_2, m.off_box / 200);
+}
+
+// Seen low across the meadow, a wall 3 m off stands behind many plants: they
+// are drawn over it, as they are over the ground without it, and none of
+// those behind it shows.
+TEST(SetDrawGLTest, PlantsInFrontOfTheSetAreDrawnOverIt) {
+  scene::FrameDrawList f = meadow_frame();
+  f.camera.position_m = {0.0f, 0.2f, -3.0f};
+  f.camera.view = glm::lookAt(f.camera.position_m, glm::vec3(0.0f, 0.35f, 0.0f), {0, 1, 0});
+  const Box wall{{-3.0f, 0.0f, 0.0f}, {3.0f, 1.5f, 0.2f}};
+  const MeadowAndBox m = meadow_and_box(f, wall);
+  EXPECT_GT(m.on_box, 20000);
+  EXPECT_EQ(m.not_red_unreachable, 0);
+  EXPECT_GT(m.plant_shown, 1000);
+  // A blade is a pixel or two wide here, so most of its pixels are edges,
+  // blended over red rather than over the ground (measured: 594 of 1920
+  // within 8); its inner pixels are the same as without the set.
+  EXPECT_GT(m.plant_as_without, m.plant_shown / 4);
 }
 
 TEST(SetDrawGLTest, StyleNoneDrawsTheSkyWhereTheGroundWouldBe) {

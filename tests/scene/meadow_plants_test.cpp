@@ -3,7 +3,9 @@
 // to front.
 #include "scene/meadow_plants.h"
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -51,6 +53,27 @@ TEST(MeadowPlants, DensityKindsSeedAndOrder) {
               glm::length(plants[i].position_xz_m - centre));
   EXPECT_NE(by_cell(plants_near(centre, 10.0f, 8)).begin()->second.position_xz_m,
             by_cell(plants).begin()->second.position_xz_m);
+}
+
+// A bare cell grows nothing; every other keeps the plant it had, the one
+// plant_in_cell gives it; and no plant is taller than kTallestPlantM.
+TEST(MeadowPlants, BareCellsGrowNothingAndTheRestAreUnchanged) {
+  const auto all = by_cell(plants_near({0.0f, 0.0f}, 4.0f, 7));
+  BareCells bare;
+  for (const auto& [cell, plant] : all)
+    if ((cell.first + cell.second) % 3 == 0)
+      bare.keys.push_back(plant_cell_key(cell.first, cell.second));
+  std::sort(bare.keys.begin(), bare.keys.end());
+  ASSERT_GT(bare.keys.size(), 50u);
+  const auto kept = by_cell(plants_near({0.0f, 0.0f}, 4.0f, 7, &bare));
+  EXPECT_EQ(kept.size() + bare.keys.size(), all.size());
+  for (const auto& [cell, plant] : all) {
+    const std::optional<Plant> own = plant_in_cell(cell.first, cell.second, 7);
+    ASSERT_TRUE(own);
+    EXPECT_EQ(own->position_xz_m, plant.position_xz_m);
+    EXPECT_LE(plant.height_m, kTallestPlantM);
+    EXPECT_EQ(bare.has(cell.first, cell.second), !kept.count(cell));
+  }
 }
 
 }  // namespace

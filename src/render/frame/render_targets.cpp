@@ -27,9 +27,10 @@ void validate(int width_px, int height_px, int msaa, bool float_color, int data_
                      std::to_string(max_px) +
                      " px (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS, GL_MAX_TEXTURE_SIZE)");
   }
-  // The layer is a multisampled colour texture beside a depth renderbuffer.
+  // The layer is a multisampled colour texture beside a multisampled depth texture.
   const GLint max_samples =
-      std::min(get_gl_int(GL_MAX_SAMPLES), get_gl_int(GL_MAX_COLOR_TEXTURE_SAMPLES));
+      std::min({get_gl_int(GL_MAX_SAMPLES), get_gl_int(GL_MAX_COLOR_TEXTURE_SAMPLES),
+                get_gl_int(GL_MAX_DEPTH_TEXTURE_SAMPLES)});
   if (msaa < 0 || msaa > max_samples) {
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
                      "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
@@ -79,6 +80,7 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_c
 
   layer_fbo_ = GlObject(GlKind::framebuffer);
   layer_texture_ = GlObject(GlKind::texture);
+  layer_depth_ = GlObject(GlKind::texture);
   if (requested > 0) {
     // A multisampled texture, not a renderbuffer: the composite pass reads
     // its samples directly, so no resolve blit and no resolved copy.
@@ -87,10 +89,16 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_c
                             GL_TRUE);
     glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &samples_);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    layer_depth_ = make_renderbuffer(requested, GL_DEPTH_COMPONENT24, width_px, height_px);
+    // Its depth too, which the composite reads with a set (environment_pass.h).
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, layer_depth_.id());
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, requested, GL_DEPTH_COMPONENT24, width_px,
+                            height_px, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
                            layer_texture_.id(), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE,
+                           layer_depth_.id(), 0);
   } else {
     glBindTexture(GL_TEXTURE_2D, layer_texture_.id());
     glTexImage2D(GL_TEXTURE_2D, 0, color_format, width_px, height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -98,13 +106,18 @@ RenderTargets::RenderTargets(int width_px, int height_px, int msaa, bool float_c
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_2D, 0);
-    layer_depth_ = make_renderbuffer(0, GL_DEPTH_COMPONENT24, width_px, height_px);
+    glBindTexture(GL_TEXTURE_2D, layer_depth_.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, width_px, height_px, 0, GL_DEPTH_COMPONENT,
+                 GL_UNSIGNED_INT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_.id());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_texture_.id(),
                            0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, layer_depth_.id(),
+                           0);
   }
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                            layer_depth_.id());
   check_framebuffer(GL_FRAMEBUFFER, requested > 0
                                         ? "multisampled model layer (" + std::to_string(requested) +
                                               " samples, " + size + ")"

@@ -28,6 +28,7 @@ class RenderTargets {
   void bind_layer_for_drawing() const;
   // GL_TEXTURE_2D_MULTISAMPLE when samples() > 0, else GL_TEXTURE_2D.
   GLuint layer_texture() const { return layer_texture_.id(); }
+  GLuint layer_depth_texture() const { return layer_depth_.id(); }  // as multisampled as the layer
 
   void bind_output_for_drawing() const;
   void bind_output_for_reading() const;

@@ -8,6 +8,7 @@ namespace papilio::render::detail {
 namespace {
 constexpr int kShadowUnit = 1;
 constexpr int kLayerUnit = 2;
+constexpr int kLayerDepthUnit = 3;
 
 void draw_fullscreen_triangle() { glDrawArrays(GL_TRIANGLES, 0, 3); }
 }  // namespace
@@ -66,18 +67,22 @@ EnvironmentPass::StylePrograms::StylePrograms(scene::EnvironmentStyle style)
   glUseProgram(0);
 }
 
-EnvironmentPass::EnvironmentPass()
-    : empty_vertex_array_(GlKind::vertex_array),
-      composite_("composite", {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
-                               {GL_FRAGMENT_SHADER, {"composite.frag"}}}),
-      composite_ms_("composite (multisampled)", {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
-                                                 {GL_FRAGMENT_SHADER, {"composite_ms.frag"}}}),
-      composite_ms_samples_(composite_ms_.uniform("u_samples")) {
-  composite_.use();
-  set_uniform(composite_.uniform("u_layer"), kLayerUnit);
-  composite_ms_.use();
-  set_uniform(composite_ms_.uniform("u_layer"), kLayerUnit);
+EnvironmentPass::CompositeProgram::CompositeProgram(bool multisampled, bool mark_covered)
+    : program(multisampled ? "composite (multisampled)" : "composite",
+              {{GL_VERTEX_SHADER, {"fullscreen.vert"}},
+               {GL_FRAGMENT_SHADER,
+                {multisampled ? "composite_ms.frag" : "composite.frag"},
+                std::string("#define MARK_COVERED ") + (mark_covered ? "1" : "0") + "\n"}}),
+      samples(multisampled ? program.uniform("u_samples") : -1) {
+  program.use();
+  set_uniform(program.uniform("u_layer"), kLayerUnit);
+  if (mark_covered) set_uniform(program.uniform("u_layer_depth"), kLayerDepthUnit);
   glUseProgram(0);
+}
+
+EnvironmentPass::EnvironmentPass() : empty_vertex_array_(GlKind::vertex_array) {
+  for (const bool multisampled : {false, true})
+    for (const bool mark : {false, true}) composites_.emplace_back(multisampled, mark);
 }
 
 const EnvironmentPass::StylePrograms& EnvironmentPass::programs(
@@ -100,9 +105,10 @@ void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
     }
   };
   if (beneath) {
-    // The quad's depth, 0.5, passes where the composite left 1 (uncovered).
+    // The quad, at depth 0.25 here, passes where the composite left 0 (uncovered).
+    glDepthRange(0.0, 0.5);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
@@ -139,25 +145,26 @@ void EnvironmentPass::draw_background(const scene::FrameDrawList& frame,
       glBindTexture(GL_TEXTURE_2D, 0);
     }
   }
+  glDepthRange(0.0, 1.0);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
 }
 
-void EnvironmentPass::composite_layer(GLuint layer_texture, int samples, const PixelBox& box,
-                                      bool mark_covered) const {
+void EnvironmentPass::composite_layer(GLuint layer_texture, GLuint layer_depth_texture, int samples,
+                                      const PixelBox& box, bool mark_covered) const {
   if (box.empty()) return;
   const GLenum target = samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-  if (samples > 0) {
-    composite_ms_.use();
-    set_uniform(composite_ms_samples_, samples);
-  } else {
-    composite_.use();
-  }
+  const CompositeProgram& c = composites_[2 * (samples > 0) + mark_covered];
+  c.program.use();
+  if (samples > 0) set_uniform(c.samples, samples);
   glActiveTexture(GL_TEXTURE0 + kLayerUnit);
   glBindTexture(target, layer_texture);
   if (mark_covered) {
+    glActiveTexture(GL_TEXTURE0 + kLayerDepthUnit);
+    glBindTexture(target, layer_depth_texture);
     // Every pixel of the box written, colour and depth.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);
@@ -176,6 +183,10 @@ void EnvironmentPass::composite_layer(GLuint layer_texture, int samples, const P
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  if (mark_covered) {
+    glBindTexture(target, 0);
+    glActiveTexture(GL_TEXTURE0 + kLayerUnit);
+  }
   glBindTexture(target, 0);
 }
 

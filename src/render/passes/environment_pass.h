@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "render/frame/frame_bounds.h"
 #include "render/frame/frame_constants.h"
@@ -29,16 +30,19 @@ class EnvironmentPass {
   //  - elsewhere in bounds.ground, the unshadowed ground.
   // Each pixel gets what the one-pass shader gave: the boxes are conservative.
   // `beneath`: under what the target holds (premultiplied, "under"), and not
-  // where composite_layer marked it covered; else written over every pixel.
+  // where composite_layer marked it covered (its quad's depth, 0.25, passes
+  // GL_GREATER where the mark is 0); else written over every pixel.
   void draw_background(const scene::FrameDrawList& frame, const FrameConstants& constants,
                        const FrameBounds& bounds, const ShadowMap* shadow_map, bool beneath) const;
   // The model layer (premultiplied) into the bound output inside `box`:
-  // blended over what is drawn, or (`mark_covered`) written with its depth,
-  // 0 where every sample is covered and 1 elsewhere, for the environment to
-  // go beneath. `samples` > 0: the layer is a GL_TEXTURE_2D_MULTISAMPLE
-  // averaged here.
-  void composite_layer(GLuint layer_texture, int samples, const PixelBox& box,
-                       bool mark_covered) const;
+  // blended over what is drawn, or (`mark_covered`) written with a depth
+  // that marks where every sample is covered: there 0.5 + the farthest
+  // sample's depth / 2 (in [0.5, 1]), elsewhere 0, for the environment and
+  // plants to go beneath, and plants in front to be drawn over
+  // (plant_pass.h). `samples` > 0: the layer and its depth are
+  // GL_TEXTURE_2D_MULTISAMPLE, averaged here.
+  void composite_layer(GLuint layer_texture, GLuint layer_depth_texture, int samples,
+                       const PixelBox& box, bool mark_covered) const;
 
  private:
   struct GroundUniforms {
@@ -65,9 +69,13 @@ class EnvironmentPass {
   GlObject empty_vertex_array_;  // core profile needs a VAO bound even without attributes
   mutable std::array<std::unique_ptr<StylePrograms>, 4> styles_;
 
-  ShaderProgram composite_;
-  ShaderProgram composite_ms_;
-  GLint composite_ms_samples_;
+  // The composite's programs, [2 * multisampled + mark_covered].
+  struct CompositeProgram {
+    CompositeProgram(bool multisampled, bool mark_covered);
+    ShaderProgram program;
+    GLint samples;
+  };
+  std::vector<CompositeProgram> composites_;
 };
 
 }  // namespace papilio::render::detail

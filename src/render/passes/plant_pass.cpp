@@ -124,7 +124,8 @@ GLsizei PlantPass::upload_instances(const scene::FrameDrawList& frame,
   const scene::Environment& env = frame.environment;
   const glm::vec2 camera_xz(frame.camera.position_m.x, frame.camera.position_m.z);
   std::vector<PlantInstance> instances;
-  for (const scene::Plant& p : scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed)) {
+  for (const scene::Plant& p :
+       scene::plants_near(camera_xz, scene::kPlantRadiusM, env.seed, env.bare_cells.get())) {
     // Off-screen plants cost llvmpipe their vertices and geometry shader on
     // one thread before clipping drops them. The box holds either shape
     // (plant_model: within 0.35 h of the stem, up to 1.02 h). plant.geom moves
@@ -185,23 +186,32 @@ void PlantPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
   // Edges blend by their pixel coverage (plant.frag, premultiplied), over
   // the farther plants (back to front) or under the nearer (front to back).
   glEnable(GL_BLEND);
-  if (target == PlantTarget::over) {
-    // The frame's alpha stays as the ground left it (opaque).
-    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    glDisable(GL_DEPTH_TEST);
-  } else {
-    // A plant's depth passes where the composite left 1 (uncovered).
+  if (target == PlantTarget::beneath) {
     glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthRange(0.25, 0.5);
+    glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
+  } else {
+    // The frame's alpha stays as the ground or the layer left it (opaque).
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (target == PlantTarget::over) {
+      glDisable(GL_DEPTH_TEST);
+    } else {
+      glEnable(GL_DEPTH_TEST);
+      glDepthRange(0.5, 1.0);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_FALSE);
+    }
   }
   glBindVertexArray(vertex_array_.id());
-  glDrawArraysInstanced(GL_TRIANGLES, target == PlantTarget::over ? 0 : model_vertices_,
+  glDrawArraysInstanced(GL_TRIANGLES, target == PlantTarget::beneath ? model_vertices_ : 0,
                         model_vertices_, count);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
+  glDepthRange(0.0, 1.0);
   glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
 }
 

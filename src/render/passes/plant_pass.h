@@ -2,8 +2,9 @@
 // Internal: the meadow's grass tufts and flowers (scene/meadow_plants.h), one
 // instanced draw over the ground, under the model layer (they stand on the
 // ground, below the butterfly): drawn over the ground before the layer's
-// composite, or, with a set, beneath the composited layer before the ground
-// goes beneath both (renderer.cpp).
+// composite, or, with a set, twice after it (renderer.cpp): beneath the
+// layer where it does not cover every sample, then over it where it does and
+// the plant stands in front of it.
 
 #include <cstddef>
 
@@ -13,10 +14,14 @@
 
 namespace papilio::render::detail {
 
-// How the plants go into the output: back to front over the opaque ground,
-// or front to back beneath what it holds (premultiplied, "under"), not where
-// the composite marked it covered (environment_pass.h).
-enum class PlantTarget { over, beneath };
+// How the plants go into the output: back to front over the opaque ground
+// (`over`); front to back beneath what it holds (premultiplied, "under"),
+// not where the composite marked it covered (`beneath`); or back to front
+// over the layer, only where it marked it covered and only in front of its
+// farthest sample (`in_front`). The mark (environment_pass.h) is 0 or
+// 0.5 + depth / 2; so `beneath` draws at depths in [0.25, 0.5] that pass
+// GL_GREATER over 0 alone, and `in_front` at 0.5 + depth / 2, GL_LESS.
+enum class PlantTarget { over, beneath, in_front };
 
 class PlantPass {
  public:
