@@ -4,12 +4,13 @@
 
 namespace papilio::clip {
 
-CruiserWatch::CruiserWatch(const CastSetup& setup) : watches_(setup.members.size()) {
-  if (!setup.world) return;
+CruiserWatch::CruiserWatch(const CastSetup& setup)
+    : world_(setup.world), watches_(setup.members.size()) {
+  if (!world_) return;
   for (std::size_t k = 0; k < setup.members.size(); ++k) {
     names_.push_back(setup.members[k].name);
     // Touching, not the planner's clearance, as for a replay (clip/flight.h).
-    clearances_.push_back({setup.world.get(), setup.reach_m[k], 0.0});
+    clearances_.push_back({world_.get(), setup.reach_m[k], 0.0});
     if (!setup.members[k].path) watches_[k].emplace(clearances_.back());
   }
 }

@@ -6,6 +6,7 @@
 // command makes anyway (the bake's, simulate's), so it costs no flight.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,12 +14,14 @@
 #include "clip/cast.h"
 #include "physics/simulation.h"
 #include "plan/clearance.h"
+#include "world/solid_world.h"
 
 namespace papilio::clip {
 
 class CruiserWatch {
  public:
-  // Every member of `setup` with no path, watched for touching the world.
+  // Every member of `setup` with no path, watched for touching the world
+  // (kept alive here: `setup` may be a temporary).
   explicit CruiserWatch(const CastSetup& setup);
 
   // What rides along member k's run; empty when k is not watched. Calls for
@@ -33,6 +36,7 @@ class CruiserWatch {
   std::string text() const;
 
  private:
+  std::shared_ptr<const world::SolidWorld> world_;  // held: the watches point into it
   std::vector<std::string> names_;
   std::vector<plan::Clearance> clearances_;
   std::vector<std::optional<plan::ContactWatch>> watches_;

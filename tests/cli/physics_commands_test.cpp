@@ -292,8 +292,8 @@ TEST(SimulateCommand, AFlocksCruisersThatTouchTheGroundAreEachReported) {
 
   const CommandResult deep = run_papilio(flock + "-1000");
   ASSERT_EQ(deep.exit_code, 0) << deep.err;
-  for (const auto& m : nlohmann::json::parse(deep.out)["members"])
-    EXPECT_TRUE(m["first_contact_s"].is_null()) << m.dump();
+  const auto none = nlohmann::json::parse(deep.out);
+  for (const auto& m : none["members"]) EXPECT_TRUE(m["first_contact_s"].is_null()) << m.dump();
   EXPECT_EQ(deep.err.find("warning:"), std::string::npos) << deep.err;
 }
 
