@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <optional>
 
 #include <glad/gl.h>
@@ -188,9 +189,13 @@ void Renderer::draw(const scene::FrameDrawList& frame) {
     detail::check_gl("the shadow pass");
   }
   // The model's shadow on itself: wanted with or without a ground. Not for a
-  // crowd: one map over a whole flock would give each wing a texel or two.
+  // crowd: one map over a whole flock would give each wing a texel or two;
+  // nor when no butterfly is in view (a set's frame may show it alone).
   std::optional<detail::SelfShadowMap> self_shadow;
-  if (frame.environment.shadows && !frame.far_stand_ins && !bounds.layer.empty()) {
+  const bool cast_in_view = std::any_of(cast.begin(), cast.end(), [&](const auto& box) {
+    return detail::box_may_show(box, constants.world_to_clip, width, height, 1.0f);
+  });
+  if (frame.environment.shadows && !frame.far_stand_ins && !bounds.layer.empty() && cast_in_view) {
     if (const auto view = detail::fit_self_shadow(cast, constants.sun_dir, kSelfShadowMapSizePx)) {
       glDisable(GL_FRAMEBUFFER_SRGB);
       r.self_shadow_map.begin(0, 0, kSelfShadowMapSizePx, kSelfShadowMapSizePx);
