@@ -454,10 +454,13 @@ RenderResult render_clip(const RenderOptions& o) {
                                         job.clip.cast.flock,
                                         static_cast<int>(job.clip.bound.model.meshes.size())};
   check_set_memory(job.clip.set, settings);
-  const scene::Model set_and_cast = drawn_model(job.clip);
   if (!job.clip.set.pieces.empty()) add_set(frame, job.clip);
-  render::Renderer renderer(
-      *context, job.clip.set.pieces.empty() ? job.clip.bound.model : set_and_cast, settings);
+  // The merged copy lives only while it is uploaded (a 1M-triangle set's is 44 MB).
+  render::Renderer renderer = [&] {
+    const scene::Model set_and_cast = drawn_model(job.clip);
+    return render::Renderer(
+        *context, job.clip.set.pieces.empty() ? job.clip.bound.model : set_and_cast, settings);
+  }();
   io::prepare_output_folder(job.pattern.folder());
 
   // Stage 2: frame claims (declared first, so they outlive the encode pool
