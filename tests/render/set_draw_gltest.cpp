@@ -271,12 +271,8 @@ struct MeadowAndBox {
   int on_box = 0, not_red_unreachable = 0, plant_shown = 0, plant_as_without = 0;
   int off_box = 0, off_by_more_than_2 = 0, largest = 0;
 };
-MeadowAndBox meadow_and_box(const scene::FrameDrawList& bare, const Box& box) {
-  scene::Model model = set_model();
-  model.meshes[0] = box_mesh(box, 0);
-  scene::FrameDrawList f = bare;
-  f.items.push_back(set_item(0, glm::mat4(1.0f)));
-  const Image with = draw(model, f), without = draw(model, bare);
+// Each plant's bounds round the frame's camera, as plant_pass culls by.
+std::vector<Box> plant_bounds(const scene::FrameDrawList& f) {
   const glm::vec2 camera_xz(f.camera.position_m.x, f.camera.position_m.z);
   std::vector<Box> plants;
   for (const scene::Plant& p :
@@ -286,6 +282,24 @@ MeadowAndBox meadow_and_box(const scene::FrameDrawList& bare, const Box& box) {
     plants.push_back({foot - glm::vec3(0.5f * h, 0.0f, 0.5f * h),
                       foot + glm::vec3(0.5f * h, 1.1f * h, 0.5f * h)});
   }
+  return plants;
+}
+
+// Whether some plant's bounds, grown by `by_m`, lie along `r` nearer than `t`.
+bool a_plant_nearer(const std::vector<Box>& plants, const Ray& r, float t, float by_m) {
+  for (const Box& plant : plants)
+    if (const std::optional<float> tp = hit_box(r.origin, r.dir, grown(plant, by_m)))
+      if (*tp < t) return true;
+  return false;
+}
+
+MeadowAndBox meadow_and_box(const scene::FrameDrawList& bare, const Box& box) {
+  scene::Model model = set_model();
+  model.meshes[0] = box_mesh(box, 0);
+  scene::FrameDrawList f = bare;
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  const Image with = draw(model, f), without = draw(model, bare);
+  const std::vector<Box> plants = plant_bounds(f);
   const float px_m = 2.0f * std::tan(0.4f) / kHeight * 1.5f * 6.0f;  // 1.5 px at 6 m
   MeadowAndBox m;
   for (int y = 0; y < kHeight; ++y)
@@ -296,10 +310,7 @@ MeadowAndBox meadow_and_box(const scene::FrameDrawList& bare, const Box& box) {
         diff = std::max(diff, std::abs(pixel(with, x, y)[c] - pixel(without, x, y)[c]));
       if (const std::optional<float> t = hit_box(r.origin, r.dir, grown(box, -px_m))) {
         ++m.on_box;
-        bool reachable = false;
-        for (const Box& plant : plants)
-          if (const std::optional<float> tp = hit_box(r.origin, r.dir, grown(plant, px_m)))
-            reachable = reachable || *tp < *t;
+        const bool reachable = a_plant_nearer(plants, r, *t, px_m);
         if (reddish(pixel(with, x, y))) continue;
         m.not_red_unreachable += !reachable;
         ++m.plant_shown;
@@ -353,6 +364,47 @@ TEST(SetDrawGLTest, PlantsInFrontOfTheSetAreDrawnOverIt) {
   // blended over red rather than over the ground (measured: 594 of 1920
   // within 8); its inner pixels are the same as without the set.
   EXPECT_GT(m.plant_as_without, m.plant_shown / 4);
+}
+
+// A trail low across the meadow, between the camera and a wall of the set:
+// the plants behind it must not cover it (its depth marks its pixels), only
+// those that could stand nearer, from each plant's bounds ray cast here. Its
+// pixels are those the same frame over the plain checker ground shows wholly
+// in its colour.
+TEST(SetDrawGLTest, PlantsBehindTheTrailDoNotCoverIt) {
+  scene::FrameDrawList f = meadow_frame();
+  f.camera.position_m = {0.0f, 0.2f, -3.0f};
+  f.camera.view = glm::lookAt(f.camera.position_m, glm::vec3(0.0f, 0.35f, 0.0f), {0, 1, 0});
+  const float trail_z = -1.5f;
+  f.trail.points_m = {{-2.0f, 0.12f, trail_z}, {2.0f, 0.12f, trail_z}};
+  f.trail.color_linear = {0.0f, 0.0f, 1.0f, 1.0f};
+  f.trail.width_px = 3.0f;
+  scene::Model model = set_model();
+  model.meshes[0] = box_mesh({{-3.0f, 0.0f, 0.0f}, {3.0f, 1.5f, 0.2f}}, 0);
+  f.items.push_back(set_item(0, glm::mat4(1.0f)));
+  scene::FrameDrawList plain = f;
+  plain.environment.style = scene::EnvironmentStyle::checker;
+  const Image with = draw(model, f), trail = draw(model, plain);
+  const std::vector<Box> plants = plant_bounds(f);
+  const float px_m = 2.0f * std::tan(0.4f) / kHeight * 1.5f * 1.5f;  // 1.5 px at 1.5 m
+  // The trail's own colour: a pixel it covers whole (its edges blend).
+  auto blue = [](const std::uint8_t* p) { return p[0] < 8 && p[1] < 8 && p[2] > 240; };
+  int on_trail = 0, covered_from_behind = 0, covered_from_in_front = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      if (!blue(pixel(trail, x, y))) continue;
+      ++on_trail;
+      if (blue(pixel(with, x, y))) continue;
+      const Ray r = pixel_ray(f, x, y);
+      const float t = (trail_z - r.origin.z) / r.dir.z;
+      ++(a_plant_nearer(plants, r, t, px_m) ? covered_from_in_front : covered_from_behind);
+    }
+  std::printf(
+      "the trail over the meadow: %d pixels, %d covered by a plant in front, %d by one "
+      "behind\n",
+      on_trail, covered_from_in_front, covered_from_behind);
+  EXPECT_GT(on_trail, 500);
+  EXPECT_EQ(covered_from_behind, 0);
 }
 
 TEST(SetDrawGLTest, StyleNoneDrawsTheSkyWhereTheGroundWouldBe) {

@@ -20,7 +20,9 @@ namespace papilio::render::detail {
 // over the layer, only where it marked it covered and only in front of its
 // farthest sample (`in_front`). The mark (environment_pass.h) is 0 or
 // 0.5 + depth / 2; so `beneath` draws at depths in [0.25, 0.5] that pass
-// GL_GREATER over 0 alone, and `in_front` at 0.5 + depth / 2, GL_LESS.
+// GL_GREATER over 0 alone, and `in_front` at 0.5 + depth / 2, GL_LESS. A
+// pixel the layer covers only in part (a silhouette's edge) is marked 0: a
+// plant in front of it goes beneath there, so the edge shows across it.
 enum class PlantTarget { over, beneath, in_front };
 
 class PlantPass {

@@ -36,10 +36,11 @@ void TrailPass::draw(const scene::FrameDrawList& frame, const FrameConstants& co
   // output keeps coverage in alpha (un-premultiplied after readback).
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
+  // Its depth written, the last thing in the layer: with a set, the
+  // composite marks the trail's pixels by it, so that only plants nearer
+  // than the trail are drawn over it (plant_pass.h).
   glBindVertexArray(vertex_array_.id());
   glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(points.size()));
-  glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 }
 
