@@ -149,7 +149,8 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
                               {"end_m", {end.x_m, end.y_m, end.z_m}},
                               {"mean_forward_speed_m_s", runs[k].mean_forward_speed_m_s},
                               {"mean_climb_rate_m_s", runs[k].mean_climb_rate_m_s}});
-      add_contact(j["members"].back(), cruisers.contact(k));
+      if (!m.path)
+        add_contact(j["members"].back(), cruisers.contact(k));  // the planner keeps the rest clear
     }
     if (checked) {
       j["separation_m"] = config.flock.separation_m;

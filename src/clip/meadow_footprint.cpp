@@ -11,6 +11,7 @@ scene::BareCells meadow_bare_cells(const std::vector<world::SolidMesh>& set, dou
   const double cell_m = scene::kPlantCellM;
   std::unordered_set<std::uint64_t> asked;
   std::vector<std::pair<int, int>> cells;
+  double walked = 0;  // cells under the triangles' bounds, overlaps counted each time
   std::vector<world::SolidMesh> low;  // the triangles a plant may reach
   for (const world::SolidMesh& mesh : set) {
     world::SolidMesh kept;
@@ -25,10 +26,11 @@ scene::BareCells meadow_bare_cells(const std::vector<world::SolidMesh>& set, dou
       if (lo.y > ground_m + scene::kTallestPlantM) continue;
       const double x0 = std::floor(lo.x / cell_m), x1 = std::floor(hi.x / cell_m);
       const double z0 = std::floor(lo.z / cell_m), z1 = std::floor(hi.z / cell_m);
-      // Bounded before the cells are walked: a vast triangle is left alone.
-      if ((x1 - x0 + 1) * (z1 - z0 + 1) + static_cast<double>(cells.size()) >
-          static_cast<double>(kMaxFootprintCells))
-        continue;
+      // Bounded before the cells are walked: a vast triangle is left alone,
+      // and the walk stops once it has visited kMaxFootprintCells in all.
+      const double area = (x1 - x0 + 1) * (z1 - z0 + 1);
+      if (walked + area > static_cast<double>(kMaxFootprintCells)) continue;
+      walked += area;
       for (int cx = static_cast<int>(x0); cx <= static_cast<int>(x1); ++cx)
         for (int cz = static_cast<int>(z0); cz <= static_cast<int>(z1); ++cz)
           if (asked.insert(scene::plant_cell_key(cx, cz)).second) cells.emplace_back(cx, cz);

@@ -2,7 +2,9 @@
 // Where the set stands on the meadow (docs/set.md#the-meadow-round-the-set):
 // the cells whose plant would grow up into the set (a bed, a stone, a
 // fence's foot), so that plants, drawn in depth among the set's meshes, do
-// not pierce it. Grass still grows under what stands higher than it.
+// not grow through it. One vertical ray at the stem: a blade leaning out
+// (up to 0.35 of the plant's height) may still touch a stone beside it.
+// Grass still grows under what stands higher than it.
 
 #include <cstddef>
 #include <cstdint>
@@ -13,8 +15,9 @@
 
 namespace papilio::clip {
 
-// At most this many cells are tested (about 0.5 km² of the set's low
-// triangles' footprint); past that, the rest grow as before.
+// At most this many cells are walked under the low triangles' bounds
+// (about 0.5 km² of footprint, overlaps counted each time); past that, the
+// rest grow as before.
 inline constexpr std::size_t kMaxFootprintCells = std::size_t{1} << 22;
 
 // A cell is bare when a surface of `set` (placed, in the world) lies

@@ -25,7 +25,7 @@ struct Plant {
 
 inline constexpr float kPlantCellM = 0.35f;
 inline constexpr float kPlantRadiusM = 12.0f;   // drawn around the camera; haze beyond
-inline constexpr float kTallestPlantM = 0.32f;  // a flower's most
+inline constexpr float kTallestPlantM = 0.32f;  // the largest height_m (a flower's)
 
 // Cell (cx, cz) spans [cx, cx + 1) x [cz, cz + 1) times kPlantCellM in x and z.
 std::uint64_t plant_cell_key(int cx, int cz);

@@ -293,7 +293,8 @@ TEST(SimulateCommand, AFlocksCruisersThatTouchTheGroundAreEachReported) {
   const CommandResult deep = run_papilio(flock + "-1000");
   ASSERT_EQ(deep.exit_code, 0) << deep.err;
   const auto none = nlohmann::json::parse(deep.out);
-  for (const auto& m : none["members"]) EXPECT_TRUE(m["first_contact_s"].is_null()) << m.dump();
+  ASSERT_EQ(none.at("members").size(), 3u);
+  for (const auto& m : none.at("members")) EXPECT_TRUE(m["first_contact_s"].is_null()) << m.dump();
   EXPECT_EQ(deep.err.find("warning:"), std::string::npos) << deep.err;
 }
 

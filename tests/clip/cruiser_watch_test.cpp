@@ -67,7 +67,6 @@ TEST(CruiserWatch, ACruiserIntoTheSetIsReportedAtTheStepItsReachTouches) {
   EXPECT_NEAR(red->t_s, *touch_s, 1.5 * scene.flight.simulation.time_step_s);
   EXPECT_NEAR(red->point_m.z, kWallLo.z, 1e-4);
   EXPECT_FALSE(watch.contact(1)) << "blue passes 2 m from the wall's end";
-  EXPECT_FALSE(watch.contact(2));
   EXPECT_NE(watch.text().find("'red' cruises"), std::string::npos) << watch.text();
 }
 

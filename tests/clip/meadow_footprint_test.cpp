@@ -14,10 +14,11 @@ namespace {
 constexpr double kGroundM = -0.75;
 constexpr std::uint32_t kSeed = 3;
 
-TEST(MeadowFootprint, ThePlantsUnderABedOnTheGroundAreBareAndNoOthers) {
-  // 2 m by 1.5 m, 2 mm thick, on the ground: the garden's bed.
-  const glm::dvec3 lo(-1.0, kGroundM, 0.5), hi(1.0, kGroundM + 0.002, 2.0);
-  const scene::BareCells bare = meadow_bare_cells({test::box_mesh("bed", lo, hi)}, kGroundM, kSeed);
+// Every cell near a box on the ground is bare exactly when its plant's foot
+// lies under the box (every plant is taller than the boxes here, 10 cm at
+// least); at least `at_least` of them are.
+void expect_bare_under(const glm::dvec3& lo, const glm::dvec3& hi, int at_least) {
+  const scene::BareCells bare = meadow_bare_cells({test::box_mesh("box", lo, hi)}, kGroundM, kSeed);
   int under = 0;
   for (int cx = -10; cx <= 10; ++cx)
     for (int cz = -5; cz <= 10; ++cz) {
@@ -27,8 +28,15 @@ TEST(MeadowFootprint, ThePlantsUnderABedOnTheGroundAreBareAndNoOthers) {
       under += foot_under;
       EXPECT_EQ(bare.has(cx, cz), foot_under) << cx << ", " << cz;
     }
-  EXPECT_GT(under, 10);
+  EXPECT_GE(under, at_least);
   EXPECT_EQ(bare.keys.size(), static_cast<std::size_t>(under));
+}
+
+TEST(MeadowFootprint, ThePlantsUnderABedOnTheGroundAreBareAndNoOthers) {
+  // 2 m by 1.5 m, 2 mm thick, on the ground: the garden's bed.
+  expect_bare_under({-1.0, kGroundM, 0.5}, {1.0, kGroundM + 0.002, 2.0}, 10);
+  // A stone 5 cm high: all the plants under it.
+  expect_bare_under({-0.5, kGroundM, 0.5}, {0.5, kGroundM + 0.05, 1.5}, 3);
 }
 
 TEST(MeadowFootprint, ABoardAboveTheTallestPlantBaresNone) {
@@ -36,11 +44,6 @@ TEST(MeadowFootprint, ABoardAboveTheTallestPlantBaresNone) {
   const scene::BareCells bare = meadow_bare_cells(
       {test::box_mesh("bench", {-1.0, above, 0.5}, {1.0, above + 0.05, 2.0})}, kGroundM, kSeed);
   EXPECT_TRUE(bare.keys.empty());
-  // A stone 5 cm high bares the plants under it taller than 5 cm: all of them.
-  const scene::BareCells stone = meadow_bare_cells(
-      {test::box_mesh("stone", {-0.5, kGroundM, 0.5}, {0.5, kGroundM + 0.05, 1.5})}, kGroundM,
-      kSeed);
-  EXPECT_FALSE(stone.keys.empty());
 }
 
 }  // namespace

@@ -33,7 +33,9 @@ void validate(int width_px, int height_px, int msaa, bool float_color, int data_
                 get_gl_int(GL_MAX_DEPTH_TEXTURE_SAMPLES)});
   if (msaa < 0 || msaa > max_samples) {
     throw InputError("msaa " + std::to_string(msaa) + " is not allowed; use 0 or 1 for none, or " +
-                     "up to " + std::to_string(max_samples) + " samples (GL_MAX_SAMPLES)");
+                     "up to " + std::to_string(max_samples) +
+                     " samples (GL_MAX_SAMPLES, GL_MAX_COLOR_TEXTURE_SAMPLES and "
+                     "GL_MAX_DEPTH_TEXTURE_SAMPLES)");
   }
   // The mattes' samples are integer words: their own GL limit, and the resolve's.
   if (data_pass_samples > 1) {
