@@ -348,15 +348,19 @@ TEST(SetDrawGLTest, TheMeadowGoesBeneathTheSetAndIsUnchangedAroundIt) {
   EXPECT_LE(m.off_by_more_than_2, m.off_box / 200);
 }
 
-// Seen low across the meadow, a wall 3 m off stands behind many plants: they
-// are drawn over it, as they are over the ground without it, and none of
-// those behind it shows.
-TEST(SetDrawGLTest, PlantsInFrontOfTheSetAreDrawnOverIt) {
+// The meadow seen low, 20 cm over the ground, towards a wall 3 m off.
+const Box kWall{{-3.0f, 0.0f, 0.0f}, {3.0f, 1.5f, 0.2f}};
+scene::FrameDrawList low_meadow_frame() {
   scene::FrameDrawList f = meadow_frame();
   f.camera.position_m = {0.0f, 0.2f, -3.0f};
   f.camera.view = glm::lookAt(f.camera.position_m, glm::vec3(0.0f, 0.35f, 0.0f), {0, 1, 0});
-  const Box wall{{-3.0f, 0.0f, 0.0f}, {3.0f, 1.5f, 0.2f}};
-  const MeadowAndBox m = meadow_and_box(f, wall);
+  return f;
+}
+
+// The wall stands behind many plants: they are drawn over it, as they are
+// over the ground without it, and none of those behind it shows.
+TEST(SetDrawGLTest, PlantsInFrontOfTheSetAreDrawnOverIt) {
+  const MeadowAndBox m = meadow_and_box(low_meadow_frame(), kWall);
   EXPECT_GT(m.on_box, 20000);
   EXPECT_EQ(m.not_red_unreachable, 0);
   EXPECT_GT(m.plant_shown, 1000);
@@ -372,15 +376,13 @@ TEST(SetDrawGLTest, PlantsInFrontOfTheSetAreDrawnOverIt) {
 // pixels are those the same frame over the plain checker ground shows wholly
 // in its colour.
 TEST(SetDrawGLTest, PlantsBehindTheTrailDoNotCoverIt) {
-  scene::FrameDrawList f = meadow_frame();
-  f.camera.position_m = {0.0f, 0.2f, -3.0f};
-  f.camera.view = glm::lookAt(f.camera.position_m, glm::vec3(0.0f, 0.35f, 0.0f), {0, 1, 0});
+  scene::FrameDrawList f = low_meadow_frame();
   const float trail_z = -1.5f;
   f.trail.points_m = {{-2.0f, 0.12f, trail_z}, {2.0f, 0.12f, trail_z}};
   f.trail.color_linear = {0.0f, 0.0f, 1.0f, 1.0f};
   f.trail.width_px = 3.0f;
   scene::Model model = set_model();
-  model.meshes[0] = box_mesh({{-3.0f, 0.0f, 0.0f}, {3.0f, 1.5f, 0.2f}}, 0);
+  model.meshes[0] = box_mesh(kWall, 0);
   f.items.push_back(set_item(0, glm::mat4(1.0f)));
   scene::FrameDrawList plain = f;
   plain.environment.style = scene::EnvironmentStyle::checker;
