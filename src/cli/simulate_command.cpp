@@ -53,10 +53,6 @@ void add_contact(nlohmann::ordered_json& j, const std::optional<plan::SurfaceCon
   j["first_contact_point_m"] = {p.x, p.y, p.z};
 }
 
-void warn_of_touch(const std::string& text) {
-  if (!text.empty()) std::cerr << "papilio: warning: " << text << "\n";
-}
-
 // [flock]: every member made, trimmed for level flight and flown (physics/flock.h).
 int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quiet) {
   if (!o.controls.empty() || !o.out.empty() || !o.plot.empty())
@@ -71,11 +67,8 @@ int run_flock(const io::SceneConfig& config, const SimulateOptions& o, bool quie
   clip::CruiserWatch cruisers(clip::set_up_cast(config));
   std::vector<physics::StateObserver> watches(members.size());
   for (std::size_t k = 0; k < members.size(); ++k) watches[k] = cruisers.observer(k);
-  const std::vector<physics::FlightSummary> runs =
-      physics::summarize_flock(members, 0, [&](std::size_t k, double t, const physics::State& x) {
-        if (watches[k]) watches[k](t, x);
-      });
-  warn_of_touch(cruisers.text());
+  const std::vector<physics::FlightSummary> runs = physics::summarize_flock(members, 0, watches);
+  clip::warn_of_contact(cruisers.text());
   double slowest = 1e300, fastest = -1e300, mean = 0, worst_climb = 0;
   for (const physics::FlightSummary& r : runs) {
     slowest = std::min(slowest, r.mean_forward_speed_m_s);
@@ -130,7 +123,7 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
     runs[k] =
         physics::summarize_flight(cast.flights[k], cast.members[k].start, cruisers.observer(k));
   });
-  warn_of_touch(cruisers.text());
+  clip::warn_of_contact(cruisers.text());
   const bool checked = !std::isnan(cast.closest_m);
   if (o.summary) {
     nlohmann::ordered_json j;
@@ -213,7 +206,7 @@ int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   if (!o.out.empty() && !common.quiet)
     std::cerr << "papilio: wrote " << samples_written << " samples to " << o.out << "\n";
   const clip::FlightContact contact = clip::flight_contact(config, model);
-  warn_of_touch(contact.text);
+  clip::warn_of_contact(contact.text);
   if (o.summary) {
     nlohmann::ordered_json j = summary_json(s);
     add_contact(j, contact.contact);

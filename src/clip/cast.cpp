@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -72,18 +71,16 @@ CastSetup set_up_cast(const io::SceneConfig& scene, const BoundModel* bound, con
   // Every member flies until the latest path's end (each planned flight settles after it).
   s.end_s = plan::group_end_s(s.members, s.base.simulation.duration_s);
   // Members on a path are routed and planned clear of it; cruisers are watched (cruiser_watch.h).
-  {
-    std::optional<BoundModel> loaded;
-    const BoundModel& model = bound ? *bound : loaded.emplace(load_bound_model(scene));
-    s.world = scene_world(scene, set);
-    for (std::size_t k = 0; k < s.members.size(); ++k) {
-      const scene::ModelBinding* binding = &model.binding;
-      if (k < scene.instances.size() && !scene.instances[k].model_file.empty())
-        if (const auto* own = model.own_binding(instance_model_path(scene, scene.instances[k])))
-          binding = own;
-      s.reach_m.push_back(butterfly_reach_m(
-          model.model, *binding, s.members[k].params.butterfly.wing_length_m, s.scales[k]));
-    }
+  std::optional<BoundModel> loaded;
+  const BoundModel& model = bound ? *bound : loaded.emplace(load_bound_model(scene));
+  s.world = scene_world(scene, set);
+  for (std::size_t k = 0; k < s.members.size(); ++k) {
+    const scene::ModelBinding* binding = &model.binding;
+    if (k < scene.instances.size() && !scene.instances[k].model_file.empty())
+      if (const auto* own = model.own_binding(instance_model_path(scene, scene.instances[k])))
+        binding = own;
+    s.reach_m.push_back(butterfly_reach_m(
+        model.model, *binding, s.members[k].params.butterfly.wing_length_m, s.scales[k]));
   }
   return s;
 }
@@ -507,9 +504,7 @@ scene::Cast bake_cast(const io::SceneConfig& scene, const physics::FlightModel& 
       m.tint = scene::flock_tint(scene.flock.seed, k, scene.flock_tint_variation);
     if (progress) progress(++baked, static_cast<std::int64_t>(cast.size()));
   });
-  // As a replay's (clip/clip.cpp): the model's flight, said once.
-  if (const std::string touch = cruisers.text(); !touch.empty())
-    std::cerr << "papilio: warning: " << touch << "\n";
+  warn_of_contact(cruisers.text());  // as a replay's: the model's flight, said once
   return scene::flock_cast(std::move(cast));
 }
 

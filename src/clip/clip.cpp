@@ -131,7 +131,7 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   // flight as it is, said once when it meets the world.
   if (cast_count(scene) == 0 && (!request.controls_file.empty() || !scene.path)) {
     const FlightContact contact = flight_contact(scene, clip.flight, &clip.bound, &set);
-    if (!contact.text.empty()) std::cerr << "papilio: warning: " << contact.text << "\n";
+    warn_of_contact(contact.text);
   }
   const std::int64_t clip_count =
       anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);

@@ -1,5 +1,7 @@
 #include "clip/flight.h"
 
+#include <iostream>
+
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -156,6 +158,10 @@ FlightContact flight_contact(const io::SceneConfig& scene, const physics::Flight
   c.contact = plan::first_contact(flight, {}, clear);
   if (c.contact) c.text = "the flight " + plan::contact_text(*c.contact, clear);
   return c;
+}
+
+void warn_of_contact(const std::string& text) {
+  if (!text.empty()) std::cerr << "papilio: warning: " << text << "\n";
 }
 
 physics::FlightModel flight_for(const io::SceneConfig& scene, const std::string& controls_file,

@@ -79,6 +79,9 @@ struct FlightContact {
 FlightContact flight_contact(const io::SceneConfig& scene, const physics::FlightModel& flight,
                              const BoundModel* bound = nullptr, const SceneSet* set = nullptr);
 
+// "papilio: warning: " and a contact's text on stderr; nothing for an empty text.
+void warn_of_contact(const std::string& text);
+
 // InputError naming the first waypoint `report` has missed by more than 5 cm,
 // or, for a guide, the time the flight strays from it furthest, past 5 cm.
 // `who` (a flock member's or instance's name, when given) leads the message.

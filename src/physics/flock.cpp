@@ -177,13 +177,13 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
 }
 
 std::vector<FlightSummary> summarize_flock(const std::vector<FlockMember>& members,
-                                           unsigned threads, const MemberObserver& also) {
+                                           unsigned threads,
+                                           const std::vector<StateObserver>& also) {
   std::vector<FlightSummary> out(members.size());
   parallel_for(members.size(), threads, [&](std::size_t k) {
     const FlockMember& m = members[k];
-    StateObserver member;
-    if (also) member = [&also, k](double t, const State& x) { also(k, t, x); };
-    out[k] = summarize_flight(make_flight_model(m.params), m.start, member);
+    out[k] = summarize_flight(make_flight_model(m.params), m.start,
+                              k < also.size() ? also[k] : StateObserver{});
   });
   return out;
 }

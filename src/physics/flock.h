@@ -7,7 +7,6 @@
 // start scattered about the scene's, and its own φ_up for level flight.
 
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <vector>
 
@@ -72,10 +71,10 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& flock
                      unsigned threads = 0, const ProgressCallback& progress = {});
 
 // Every member's run, member k's summary at k. Each run depends only on its
-// member, so the result is the same for any thread count. `also(k, t, x)`
-// rides along member k's run (from several threads, each k on one).
-using MemberObserver = std::function<void(std::size_t k, double t_s, const State& x)>;
+// member, so the result is the same for any thread count. `also[k]` (when
+// there is one and it is set) rides along member k's run.
 std::vector<FlightSummary> summarize_flock(const std::vector<FlockMember>& members,
-                                           unsigned threads = 0, const MemberObserver& also = {});
+                                           unsigned threads = 0,
+                                           const std::vector<StateObserver>& also = {});
 
 }  // namespace papilio::physics
