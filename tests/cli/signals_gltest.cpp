@@ -19,63 +19,16 @@
 #include "support/command_line.h"
 #include "support/decoded_video.h"
 #include "support/read_exr.h"
+#include "support/signalled_run.h"
 
 namespace papilio::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Stopped {
-  int exit_code = -1;
-  double seconds_to_exit = 0;
-};
-
-// Whether process `pid` has a handler for `signal_number` (/proc's SigCgt mask).
-bool catches(pid_t pid, int signal_number) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("SigCgt:", 0) == 0) {
-      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
-      return (mask >> (signal_number - 1)) & 1u;
-    }
-  return false;
-}
-
-// Starts papilio with `args` in `dir`, waits until `ready` (polled; 60 s at
-// most), sends `signal_number` and times the exit.
-Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
-                       const std::function<bool()>& ready) {
-  const std::string binary = std::string(PAPILIO_BINARY_DIR) + "/papilio";
-  std::vector<char*> argv{const_cast<char*>(binary.c_str())};
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    ::execv(binary.c_str(), argv.data());
-    ::_exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  // Ready, and past its start-up: the stop handler is installed (a signal
-  // before that ends a process that has written nothing, but not with 130/143;
-  // on a loaded machine loading the libraries alone can take 100 ms).
-  while ((!ready() || !catches(pid, signal_number)) && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  const auto sent = std::chrono::steady_clock::now();
-  ::kill(pid, signal_number);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  Stopped s;
-  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  s.seconds_to_exit =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  return s;
-}
-
 // Ready after `delay`.
-Stopped run_and_signal(const fs::path& dir, const std::vector<std::string>& args, int signal_number,
-                       std::chrono::milliseconds delay) {
+Stopped run_and_signal_after(const fs::path& dir, const std::vector<std::string>& args,
+                             int signal_number, std::chrono::milliseconds delay) {
   const auto at = std::chrono::steady_clock::now() + delay;
   return run_and_signal(dir, args, signal_number,
                         [at] { return std::chrono::steady_clock::now() >= at; });
@@ -121,9 +74,9 @@ TEST(SignalsGLTest, SigtermStopsTheRenderWithExit143) {
 TEST(SignalsGLTest, SighupStopsARenderLikeSigtermWithExit129) {
   expect_render_stops("sighup", SIGHUP, 129);
   const fs::path video_dir = fresh_folder("signals", "sighup_video");
-  const Stopped v =
-      run_and_signal(video_dir, {"render", "--quiet", "--size", "320x180", "--output", "h.mp4"},
-                     SIGHUP, std::chrono::milliseconds(1500));
+  const Stopped v = run_and_signal_after(
+      video_dir, {"render", "--quiet", "--size", "320x180", "--output", "h.mp4"}, SIGHUP,
+      std::chrono::milliseconds(1500));
   EXPECT_EQ(v.exit_code, 129);
   for (const auto& e : fs::directory_iterator(video_dir))
     EXPECT_EQ(e.path().filename().string(), "h.mp4") << "left behind";
@@ -139,9 +92,9 @@ std::vector<std::string> names_in(const fs::path& dir) {
 TEST(SignalsGLTest, HugeMotionBlurStopsWithinAFrame) {
   const fs::path dir = fresh_folder("signals", "blur");
   // 64 sub-frames at 1280x720: a frame takes seconds, so the stop is seen inside it.
-  const Stopped s =
-      run_and_signal(dir, {"render", "--quiet", "--motion-blur", "64", "--output", "f_####.png"},
-                     SIGTERM, std::chrono::milliseconds(1500));
+  const Stopped s = run_and_signal_after(
+      dir, {"render", "--quiet", "--motion-blur", "64", "--output", "f_####.png"}, SIGTERM,
+      std::chrono::milliseconds(1500));
   EXPECT_EQ(s.exit_code, 143);
   EXPECT_LT(s.seconds_to_exit, 2.0) << "one sub-frame is a few tens of ms";
   for (const std::string& name : names_in(dir))
@@ -151,7 +104,7 @@ TEST(SignalsGLTest, HugeMotionBlurStopsWithinAFrame) {
 TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
   const fs::path dir = fresh_folder("signals", "simulate");
   // 20,000 s of flight: 2.4e8 steps, about 20 s of computing.
-  const Stopped s = run_and_signal(
+  const Stopped s = run_and_signal_after(
       dir,
       {"simulate", "--set", "simulation.duration_s=20000", "--stride", "100", "--out", "long.csv"},
       SIGINT, std::chrono::milliseconds(500));
@@ -163,8 +116,8 @@ TEST(SignalsGLTest, ALongSimulationStopsAndLeavesNoFile) {
 TEST(SignalsGLTest, AFlockStopsOnEveryThreadWithinASecond) {
   const fs::path dir = fresh_folder("signals", "flock");
   // 10,000 butterflies: a minute and more of computing on two cores.
-  const Stopped s = run_and_signal(dir, {"simulate", "--set", "flock.count=10000"}, SIGTERM,
-                                   std::chrono::milliseconds(1500));
+  const Stopped s = run_and_signal_after(dir, {"simulate", "--set", "flock.count=10000"}, SIGTERM,
+                                         std::chrono::milliseconds(1500));
   EXPECT_EQ(s.exit_code, 143);
   EXPECT_LT(s.seconds_to_exit, 1.0) << "each thread checks every 4096 steps (~0.3 ms)";
 }
@@ -175,11 +128,11 @@ TEST(SignalsGLTest, AFlocksRenderStopsWhileBakingAndWhileDrawing) {
   const fs::path dir = fresh_folder("signals", "flock_render");
   // Baking 300 members over 4 s takes about 1.5 s; then 241 frames to draw.
   for (const int delay_ms : {500, 4000}) {
-    const Stopped s =
-        run_and_signal(dir,
-                       {"render", "--set", "flock.count=300", "--set", "simulation.duration_s=4",
-                        "--size", "320x180", "--output", "f_#.png"},
-                       SIGTERM, std::chrono::milliseconds(delay_ms));
+    const Stopped s = run_and_signal_after(
+        dir,
+        {"render", "--set", "flock.count=300", "--set", "simulation.duration_s=4", "--size",
+         "320x180", "--output", "f_#.png"},
+        SIGTERM, std::chrono::milliseconds(delay_ms));
     EXPECT_EQ(s.exit_code, 143) << delay_ms << " ms";
     EXPECT_LT(s.seconds_to_exit, 1.0) << delay_ms << " ms";
     for (const std::string& name : names_in(dir)) {
@@ -194,7 +147,7 @@ TEST(SignalsGLTest, AFlocksRenderStopsWhileBakingAndWhileDrawing) {
 TEST(SignalsGLTest, AGroupPlanStopsWithinASecond) {
   const fs::path dir = fresh_folder("signals", "group_plan");
   for (const int delay_ms : {700, 5000}) {
-    const Stopped s = run_and_signal(
+    const Stopped s = run_and_signal_after(
         dir,
         {"render", "--scene", PAPILIO_SOURCE_DIR "/docs/scenes/flock_path.toml", "--set",
          "flock.count=200", "--set", "flock.separation_m=0.12", "--set",
@@ -211,9 +164,9 @@ TEST(SignalsGLTest, ABigExportStopsAndLeavesNoStagingFolder) {
   // The largest export allowed, 200,000 keys (about a second and a half in all), stopped at
   // several points, including inside assimp's export, which cannot be stopped midway.
   for (const int delay_ms : {100, 500, 800}) {
-    const Stopped s =
-        run_and_signal(dir, {"export", "--format", "glb", "--fps", "9999", "--out", "big.glb"},
-                       SIGTERM, std::chrono::milliseconds(delay_ms));
+    const Stopped s = run_and_signal_after(
+        dir, {"export", "--format", "glb", "--fps", "9999", "--out", "big.glb"}, SIGTERM,
+        std::chrono::milliseconds(delay_ms));
     EXPECT_EQ(s.exit_code, 143) << delay_ms << " ms";
     // Liveness, not a benchmark: about half a second inside assimp at worst (measured 0.55 s).
     EXPECT_LT(s.seconds_to_exit, 2.0) << delay_ms << " ms";
