@@ -1,5 +1,7 @@
 # papilio as an Open Job Description job (the open format of AWS Deadline
 # Cloud): one task per chunk of frames, each rendered into a shared folder.
+# Each task reports on stdout as the spec reads it (openjd_status, and
+# openjd_progress as its frames reach the disk).
 #   openjd-cli run docs/farm/papilio_render.openjd.yaml -p Output=/shared/shot/frame_####.png
 specificationVersion: 'jobtemplate-2023-09'
 name: papilio render
@@ -47,5 +49,6 @@ steps:
             first={{Task.Param.ChunkStart}}
             end=$((first + {{Param.ChunkSize}} - 1))
             if ((end > {{Param.LastFrame}})); then end={{Param.LastFrame}}; fi
-            exec "{{Param.Papilio}}" render --quiet --no-overwrite --frames "$first-$end" \
+            exec "{{Param.Papilio}}" render --quiet --progress openjd --no-overwrite \
+              --frames "$first-$end" \
               --output "{{Param.Output}}" {{Param.RenderArgs}}

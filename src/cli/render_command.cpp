@@ -1,9 +1,11 @@
 // papilio render: a scene's clip as PNG or EXR frames, or one video file.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <regex>
 
 #include "base/input_error.h"
+#include "base/stop_request.h"
 #include "cli/app.h"
 #include "cli/commands.h"
 #include "cli/scene_options.h"
@@ -18,6 +20,7 @@ struct RenderCommandOptions {
   std::string controls;
   std::string frames, size, gl = "osmesa";
   std::string sidecar;  // "", "frame" or "clip"
+  std::string progress = "human";
   bool sidecar_given = false;
   bool frames_given = false;
   unsigned threads = 0;
@@ -51,6 +54,7 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   if (o.frames_given) job.frames = o.frames;  // "" is an error, not the whole clip
   job.gl_backend = o.gl;
   job.quiet = common.quiet;
+  job.progress = clip::parse_progress_format(o.progress);
   job.encode_threads = o.threads;
   job.sidecar = sidecar_mode(o);
   job.no_overwrite = o.no_overwrite;
@@ -62,7 +66,22 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
         "--sidecar clip writes one file for the whole run, so it cannot be shared with "
         "--no-overwrite or --placeholders; use --sidecar frame (one JSON beside each PNG)");
   }
-  const clip::RenderResult r = clip::render_clip(job);
+  const clip::RenderResult r = [&] {
+    try {
+      return clip::render_clip(job);
+    } catch (const Interrupted&) {
+      throw;  // a stop, not a failure
+    } catch (const std::exception& e) {
+      // The runtime marks the task failed with this line; the error itself
+      // still goes to stderr with its exit code (app.cpp).
+      if (job.progress == clip::ProgressFormat::openjd) {
+        std::string line = e.what();
+        std::replace(line.begin(), line.end(), '\n', ' ');
+        std::cout << "openjd_fail: " << line << std::endl;
+      }
+      throw;
+    }
+  }();
   if (r.interrupted) {
     std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
     return exit_code_for_stop();
@@ -108,6 +127,9 @@ void register_render(CLI::App& app, CommandAction& action) {
   c->add_flag(
       "--placeholders", o->placeholders,
       "Claim each frame with an empty file while rendering it, so processes can share a folder");
+  c->add_option("--progress", o->progress,
+                "human (default: a line on stderr), openjd (openjd_progress and openjd_status "
+                "lines on stdout) or json (an object a finished frame on stdout)");
   c->add_option("--sidecar", o->sidecar,
                 "Camera, pose and physics JSON: frame (one per PNG, default) or clip (one file)")
       ->expected(0, 1);

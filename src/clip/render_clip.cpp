@@ -218,11 +218,18 @@ void add_set(scene::FrameSettings& frame, const Clip& clip) {
 // Where finished frames go: the PNG encode pool, or one video's encoder.
 class FrameOutput {
  public:
-  FrameOutput(const CheckedJob& job, const io::RenderConfig& rc, unsigned encode_threads) {
+  FrameOutput(const CheckedJob& job, const io::RenderConfig& rc, unsigned encode_threads,
+              FrameProgress& progress) {
     if (job.video) {
-      video_.emplace(video_path(job.pattern, job.clip.frames), *job.video, video_options(rc));
+      io::VideoWriterOptions v = video_options(rc);
+      // A video takes every frame asked, in order: the k-th encoded is frames[k].
+      v.on_encoded = [&progress, &frames = job.clip.frames, encoded = std::size_t{0}]() mutable {
+        progress.written(frames[std::min(encoded++, frames.size() - 1)]);
+      };
+      video_.emplace(video_path(job.pattern, job.clip.frames), *job.video, std::move(v));
     } else {
       io::FrameWriterOptions o;
+      o.on_written = [&progress](std::int64_t frame) { progress.written(frame); };
       o.with_alpha = rc.transparent;
       o.encode_threads = encode_threads;
       // An EXR frame with every pass is ~75 MB at 720p: one waiting per
@@ -435,6 +442,8 @@ RenderResult render_clip(const RenderOptions& o) {
 
   // Stage 1: check every input, and the GL limits (size, samples, memory)
   // by building the renderer; only then make the output folder.
+  FrameProgress progress(o.progress, o.quiet);
+  progress.status("preparing the clip (the flight, its bake, the cameras)");
   const CheckedJob job = check_job(o);
   const anim::Track& track = job.clip.cast.camera();
   scene::FrameSettings frame = job.clip.settings;
@@ -467,8 +476,8 @@ RenderResult render_clip(const RenderOptions& o) {
   // whose writes replace them), and the encode pool.
   io::FrameClaims claims(o.no_overwrite, o.placeholders);
   ExrFramePool exr_buffers;  // its buffers outlive the writer that holds them
-  FrameOutput writer(job, rc, o.encode_threads);
-  ProgressReporter progress(static_cast<std::int64_t>(job.clip.frames.size()), "render", o.quiet);
+  FrameOutput writer(job, rc, o.encode_threads, progress);
+  progress.start(static_cast<std::int64_t>(job.clip.frames.size()));
 
   RenderResult result;
   result.gl_renderer = context->renderer();
@@ -476,7 +485,6 @@ RenderResult render_clip(const RenderOptions& o) {
 
   // Stage 3: draw each frame (and its sidecar) and hand it to the encoders.
   std::vector<io::FrameSidecar> clip_sidecars;
-  std::int64_t done = 0;
   for (const std::int64_t f : job.clip.frames) {
     if (stop_requested()) {
       writer.cancel();
@@ -484,7 +492,7 @@ RenderResult render_clip(const RenderOptions& o) {
       break;
     }
     if (!job.video && !claims.take(job.pattern.path_for(f))) {
-      progress.update(static_cast<std::size_t>(++done));
+      progress.skipped(f);
       continue;
     }
     const auto i = static_cast<std::size_t>(f - track.first_frame);
@@ -529,7 +537,7 @@ RenderResult render_clip(const RenderOptions& o) {
       writer.submit(f, render_frame(renderer, job.clip.bound, job.clip.cast, i, draw, frame),
                     std::move(sidecar_text), std::move(sidecar_path));
     }
-    progress.update(static_cast<std::size_t>(++done));
+    progress.submitted();
   }
 
   // Stage 4: wait for the encoders (after a stop, for the frames already being
@@ -541,6 +549,8 @@ RenderResult render_clip(const RenderOptions& o) {
       io::write_json_atomically(io::clip_sidecar_path_for(job.pattern),
                                 io::clip_sidecar_json(clip_sidecars, rc.fps, rc.time_scale));
     progress.finish(static_cast<std::int64_t>(claims.skipped()));
+  } else {
+    progress.interrupted();
   }
   result.frames_written = writer.frames_written();
   result.bytes_written = writer.bytes_written();

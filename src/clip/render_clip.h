@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "clip/frame_progress.h"
 #include "io/scene/scene_config.h"
 
 namespace papilio::clip {
@@ -22,10 +23,11 @@ struct RenderOptions {
   std::optional<std::string> frames;  // a --frames list ("0,30,300-310:2"); empty: the whole clip
   std::string gl_backend = "osmesa";
   bool quiet = false;
-  bool allow_misses = false;    // a planned [path] may miss its waypoints
-  unsigned encode_threads = 0;  // 0: one per core
-  bool no_overwrite = false;    // skip frames whose file exists (io/frames/frame_claims.h)
-  bool placeholders = false;    // claim each frame with an empty file while rendering it
+  ProgressFormat progress = ProgressFormat::human;  // --progress: how the frames' progress is told
+  bool allow_misses = false;                        // a planned [path] may miss its waypoints
+  unsigned encode_threads = 0;                      // 0: one per core
+  bool no_overwrite = false;  // skip frames whose file exists (io/frames/frame_claims.h)
+  bool placeholders = false;  // claim each frame with an empty file while rendering it
   SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
 };
 

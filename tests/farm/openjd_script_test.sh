@@ -36,10 +36,22 @@ for start in 0 31 62 93; do  # ChunkStarts 0-120:31
   task=${task//'{{Param.Output}}'/$dir/farm/f_####.png}
   task=${task//'{{Param.RenderArgs}}'/$args}
   if [[ "$task" == *'{{'* ]]; then echo "FAIL: unsubstituted parameter in: $task"; exit 1; fi
-  bash -c "$task" || { echo "FAIL: the task for chunk $start failed"; exit 1; }
+  bash -c "$task" > "$dir/task_$start.out" || { echo "FAIL: the task for chunk $start failed"; exit 1; }
+  # What the runtime reads: status lines, then the percent, ending whole.
+  want=31; ((start == 93)) && want=28  # 93-120
+  grep -q "^openjd_status: rendering $want frames\$" "$dir/task_$start.out" ||
+    { echo "FAIL: chunk $start printed no openjd_status"; cat "$dir/task_$start.out"; exit 1; }
+  last=$(grep '^openjd_progress: ' "$dir/task_$start.out" | tail -n 1)
+  n=$(grep -c '^openjd_progress: ' "$dir/task_$start.out")
+  if [[ "$last" != "openjd_progress: 100.00" || $n -ne $((want + 1)) ]]; then
+    echo "FAIL: chunk $start: $n progress lines ending '$last'"; exit 1
+  fi
+  if grep -v -q '^openjd_' "$dir/task_$start.out"; then
+    echo "FAIL: chunk $start printed more than OpenJD lines on stdout"; exit 1
+  fi
 done
 frames=$(ls "$dir/farm" | wc -l)
 if [[ $frames -ne 121 ]]; then echo "FAIL: $frames frames, expected 121"; exit 1; fi
 diff -r "$dir/reference" "$dir/farm" >/dev/null || { echo "FAIL: chunks differ from one process"; exit 1; }
-echo "openjd task script: 4 chunks, 121 frames, byte-identical to one process"
+echo "openjd task script: 4 chunks, 121 frames, byte-identical to one process, openjd_progress to 100"
 echo "1 passed, 0 failed"

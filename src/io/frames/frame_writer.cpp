@@ -24,11 +24,12 @@ FrameWriter::FrameWriter(FramePattern pattern, FrameWriterOptions options)
       with_alpha_(options.with_alpha),
       capacity_(options.queue_capacity == 0 ? 2 * std::size_t{thread_count(options.encode_threads)}
                                             : options.queue_capacity),
-      write_file_(options.write_file
-                      ? std::move(options.write_file)
-                      : [](const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
-                          write_file_atomically(path, bytes);
-                        }) {
+      write_file_(
+          options.write_file
+              ? std::move(options.write_file)
+              : [](const std::filesystem::path& path,
+                   std::span<const std::uint8_t> bytes) { write_file_atomically(path, bytes); }),
+      on_written_(std::move(options.on_written)) {
   const unsigned threads = thread_count(options.encode_threads);
   workers_.reserve(threads);
   try {
@@ -147,6 +148,7 @@ void FrameWriter::write_job(Job& job) {
   if (!job.sidecar_text.empty()) write_file_atomically(job.sidecar_path, job.sidecar_text);
   bytes_written_.fetch_add(png.size());
   frames_written_.fetch_add(1);
+  if (on_written_) on_written_(job.frame_number);
 }
 
 }  // namespace papilio::io

@@ -36,6 +36,9 @@ struct FrameWriterOptions {
   // Where encoded bytes go; empty means write_file_atomically. Tests put a
   // probe here. Called concurrently from the worker threads.
   std::function<void(const std::filesystem::path&, std::span<const std::uint8_t>)> write_file;
+  // Hears of each frame once its file (and sidecar) is on disk; called from
+  // the worker threads.
+  std::function<void(std::int64_t frame_number)> on_written;
 };
 
 class FrameWriter {
@@ -98,6 +101,7 @@ class FrameWriter {
   const std::size_t capacity_;
   const std::function<void(const std::filesystem::path&, std::span<const std::uint8_t>)>
       write_file_;
+  const std::function<void(std::int64_t)> on_written_;
 
   mutable std::mutex mutex_;
   std::condition_variable not_empty_;

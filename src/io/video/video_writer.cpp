@@ -298,6 +298,7 @@ void VideoWriter::run() {
     try {
       bytes_written_ += encoder_->encode(image);
       ++frames_written_;
+      if (encoder_->options.on_encoded) encoder_->options.on_encoded();
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();

@@ -20,6 +20,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -34,6 +35,9 @@ struct VideoWriterOptions {
   double fps = 60;                  // the container's frame rate
   int crf = 18;                     // H.264 / VP9 constant quality (0..51 / 0..63)
   std::size_t queue_capacity = 3;   // images waiting for the encoder
+  // Hears of each frame once it is encoded into the file, from the encode
+  // thread; a stopped clip is finalized with those frames.
+  std::function<void()> on_encoded;
 };
 
 // InputError (before anything is written) for what the format cannot carry:
