@@ -138,7 +138,11 @@ StepPositions run_and_sample(const physics::FlightModel& m, const BakeOptions& o
       *it->second.pose = pose_at(m, it->second.t_s, at, o.pitch_smoothing_s);
     }
   };
-  physics::run_flight(m, sample, start);
+  // Flown only as far as the last pose asked needs: a pose, its beat window
+  // and the trail up to it all lie at or before its step, and the steps
+  // flown are the same as in the whole run's (a farm's first chunk need not
+  // fly the clip to its end).
+  physics::run_flight(m, sample, start, targets.empty() ? 0 : targets.rbegin()->first);
   return s;
 }
 

@@ -25,7 +25,8 @@ struct BakeOptions {
 std::int64_t frame_count(const physics::FlightModel& m, double fps, double time_scale);
 
 // `start`: where the run begins (a flock's member starts scattered).
-// `also` rides along the run, at every RK4 step.
+// The run is flown as far as the last frame asked needs (its shutter
+// included), no further. `also` rides along it, at every RK4 step flown.
 Track bake_track(const physics::FlightModel& m, const BakeOptions& options,
                  const physics::State& start = physics::State{},
                  const physics::StateObserver& also = {});

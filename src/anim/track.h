@@ -34,8 +34,9 @@ struct Track {
   // Motion blur: shutter_samples[i] holds the sub-frame poses of frame i
   // (empty when blur is off).
   std::vector<std::vector<Pose>> shutter_samples;
-  // The body's whole path at a fixed interval (for trails), independent of the
-  // frame range so any shard of a clip sees the same path.
+  // The body's path at a fixed interval (for trails) from the start to the
+  // last frame baked: the trail draws it up to each frame's instant, so any
+  // shard of a clip sees the same path at its frames.
   double path_interval_s = 1.0 / 120.0;
   std::vector<glm::dvec3> path_m;
 };

@@ -1,6 +1,7 @@
 #pragma once
 // Running a whole flight: a fixed number of RK4 steps from rest (MODEL.md §6).
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -28,8 +29,10 @@ std::int64_t step_count(const SimulationParams& s);
 // The loop of run_flight in the state type Integrated (State, or PlanarState
 // for a planar flight); the observer always sees a State.
 template <typename Integrated, typename Observer>
-State run_flight_as(const FlightModel& m, Observer&& observer, const State& start = State{}) {
-  const std::int64_t n = step_count(m.params.simulation);
+State run_flight_as(const FlightModel& m, Observer&& observer, const State& start = State{},
+                    std::int64_t last_step = -1) {
+  const std::int64_t whole = step_count(m.params.simulation);
+  const std::int64_t n = last_step < 0 ? whole : std::min(last_step, whole);
   const double h = m.params.simulation.time_step_s;
   Integrated x{};
   if constexpr (std::is_same_v<Integrated, State>)
@@ -60,11 +63,13 @@ State run_flight_as(const FlightModel& m, Observer&& observer, const State& star
 }
 
 // Calls observer(step_index, t_s, state) for the initial state (by default
-// rest at the origin) and after each step.
+// rest at the origin) and after each step, up to `last_step` (-1: the whole
+// run). The steps flown are the same whether the run goes on or not.
 template <typename Observer>
-State run_flight(const FlightModel& m, Observer&& observer, const State& start = State{}) {
-  if (is_planar(m, start)) return run_flight_as<PlanarState>(m, observer, start);
-  return run_flight_as<State>(m, observer, start);
+State run_flight(const FlightModel& m, Observer&& observer, const State& start = State{},
+                 std::int64_t last_step = -1) {
+  if (is_planar(m, start)) return run_flight_as<PlanarState>(m, observer, start, last_step);
+  return run_flight_as<State>(m, observer, start, last_step);
 }
 
 struct TrajectorySample {

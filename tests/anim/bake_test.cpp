@@ -143,13 +143,40 @@ TEST(Bake, BadRatesArePreconditionsAndBadRangesInputErrors) {
   EXPECT_THROW(bake_track(m, {.fps = 60, .first_frame = 0, .last_frame = 121}), InputError);
 }
 
-TEST(Bake, PathCoversTheWholeRunWhateverTheRange) {
+// The trail draws the path up to each frame's instant, so a bake flies (and
+// keeps the path) as far as its last frame: any range sees the same path up
+// to its frames, the same as the whole run's.
+TEST(Bake, PathIsTheWholeRunsUpToTheLastFrameWhateverTheRange) {
   const auto m = short_flight();
+  const Track whole = bake_track(m, {.fps = 60});
   const Track a = bake_track(m, {.fps = 60, .first_frame = 0, .last_frame = 10});
   const Track b = bake_track(m, {.fps = 60, .first_frame = 100, .last_frame = 110});
-  ASSERT_EQ(a.path_m.size(), b.path_m.size());
-  EXPECT_EQ(a.path_m.back().z, b.path_m.back().z);
-  EXPECT_EQ(a.path_m.size(), 241u);  // 2 s at 1/120 s, both ends
+  EXPECT_EQ(whole.path_m.size(), 241u);  // 2 s at 1/120 s, both ends
+  EXPECT_EQ(a.path_m.size(), 21u);       // to frame 10: 1/6 s
+  EXPECT_EQ(b.path_m.size(), 221u);      // to frame 110
+  for (std::size_t i = 0; i < b.path_m.size(); ++i) {
+    ASSERT_EQ(b.path_m[i], whole.path_m[i]) << i;
+    if (i < a.path_m.size()) {
+      ASSERT_EQ(a.path_m[i], whole.path_m[i]) << i;
+    }
+  }
+}
+
+// Flown only as far as the last frame asked needs, and the poses are the
+// whole run's to the bit.
+TEST(Bake, AnEarlyRangeFliesOnlyToItsLastFrame) {
+  const auto m = short_flight();
+  std::int64_t steps_seen = 0;
+  const Track early = bake_track(m, {.fps = 60, .first_frame = 0, .last_frame = 10}, {},
+                                 [&](double, const physics::State&) { ++steps_seen; });
+  // Frame 10 is at 1/6 s: step 2000 of 24000 at 1/12000 s, the start included.
+  EXPECT_EQ(steps_seen, 2001);
+  const Track whole = bake_track(m, {.fps = 60});
+  for (std::size_t i = 0; i < early.poses.size(); ++i) {
+    EXPECT_EQ(early.poses[i].state.z_m, whole.poses[i].state.z_m) << i;
+    EXPECT_EQ(early.poses[i].state.vy_m_s, whole.poses[i].state.vy_m_s) << i;
+    EXPECT_EQ(early.poses[i].beat_mean_position_m, whole.poses[i].beat_mean_position_m) << i;
+  }
 }
 
 // The probe's case: one frame of an hour's flight took 2.1 GB, two vectors
