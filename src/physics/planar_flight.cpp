@@ -3,7 +3,7 @@
 namespace papilio::physics {
 
 bool is_planar(const FlightModel& m, const State& start) {
-  if (start.x_m != 0.0 || start.vx_m_s != 0.0 || start.heading_rad != 0.0) return false;
+  if (start.vx_m_s != 0.0 || start.heading_rad != 0.0) return false;
   if (m.moving_air) return false;  // wind may push it out of the plane; flight.h handles it
   for (const ControlTrig& c : m.controls)
     if (c.bank_rad != 0.0) return false;

@@ -25,8 +25,10 @@ inline PlanarState operator*(const PlanarState& a, double s) {
 inline State to_state(const PlanarState& p) { return {p.y_m, p.z_m, p.vy_m_s, p.vz_m_s}; }
 inline PlanarState to_planar(const State& s) { return {s.y_m, s.z_m, s.vy_m_s, s.vz_m_s}; }
 
-// True when every control has zero bank, the air is still and the start is in
-// the y-z plane with ψ = 0.
+// True when every control has zero bank, the air is still and the start is at
+// rest sideways with ψ = 0: the flight stays in the plane x = start.x, and
+// the 3D step's (y, z, v_y, v_z) are the planar step's to the bit (x enters
+// them only through the wind).
 bool is_planar(const FlightModel& m, const State& start);
 
 inline PlanarState derivative(const FlightModel& m, const StrokeKinematics& k,

@@ -39,11 +39,15 @@ State run_flight_as(const FlightModel& m, Observer&& observer, const State& star
     x = start;
   else
     x = to_planar(start);
-  auto as_state = [](const Integrated& s) {
-    if constexpr (std::is_same_v<Integrated, State>)
+  // A planar flight keeps the start's x (is_planar: nothing moves it).
+  auto as_state = [x_m = start.x_m](const Integrated& s) {
+    if constexpr (std::is_same_v<Integrated, State>) {
       return s;
-    else
-      return to_state(s);
+    } else {
+      State full = to_state(s);
+      full.x_m = x_m;
+      return full;
+    }
   };
   observer(std::int64_t{0}, 0.0, as_state(x));
   // t from the index, not by accumulation, so step k is at exactly k h; the end

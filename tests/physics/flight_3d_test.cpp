@@ -19,11 +19,14 @@ struct Sample {
 };
 
 template <typename Integrated>
-std::vector<Sample> run_as(const FlightModel& m) {
+std::vector<Sample> run_as(const FlightModel& m, const State& start = {}) {
   std::vector<Sample> out;
-  run_flight_as<Integrated>(m, [&](std::int64_t i, double t, const State& x) {
-    if (i % 97 == 0) out.push_back({t, x});
-  });
+  run_flight_as<Integrated>(
+      m,
+      [&](std::int64_t i, double t, const State& x) {
+        if (i % 97 == 0) out.push_back({t, x});
+      },
+      start);
   return out;
 }
 
@@ -46,6 +49,33 @@ TEST(Flight3d, ReducesToThePlanarFlightBitForBit) {
     ASSERT_EQ(s.x.x_m, 0.0);
     ASSERT_EQ(s.x.heading_rad, 0.0);
   }
+}
+
+// A flock member starts scattered sideways, at rest: it flies in the plane
+// x = its start's, and run_flight takes the planar step for it, which is the
+// 3D step's to the bit with x held.
+TEST(Flight3d, AStartOffThePlaneFliesThePlanarStepsWithItsXHeld) {
+  FlightParams p = paper_defaults();
+  p.simulation.duration_s = 2.0;
+  const FlightModel m = make_flight_model(p);
+  const State start{0.2, -0.1, 0.0, 0.0, 0.37};  // y, z, vy, vz, x
+  const auto general = run_as<State>(m, start);
+  std::vector<Sample> chosen;
+  run_flight(
+      m,
+      [&](std::int64_t i, double t, const State& x) {
+        if (i % 97 == 0) chosen.push_back({t, x});
+      },
+      start);
+  expect_same_planar_bits(general, chosen);
+  for (std::size_t i = 0; i < general.size(); ++i) {
+    ASSERT_EQ(general[i].x.x_m, 0.37);
+    ASSERT_EQ(chosen[i].x.x_m, 0.37);
+    ASSERT_EQ(general[i].x.vx_m_s, 0.0);
+    ASSERT_EQ(general[i].x.heading_rad, 0.0);
+  }
+  EXPECT_TRUE(is_planar(m, start));
+  EXPECT_FALSE(is_planar(m, State{0.0, 0.0, 0.0, 0.0, 0.37, 0.1}));  // moving sideways
 }
 
 TEST(Flight3d, ThePapersScheduleReplaysTheFlightBitForBit) {
