@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "physics/aerodynamics.h"
@@ -19,6 +20,7 @@
 #include "physics/params.h"
 #include "physics/rk4.h"
 #include "physics/stroke.h"
+#include "physics/stroke_table.h"
 
 namespace papilio::physics {
 
@@ -56,6 +58,9 @@ struct FlightModel {
   std::vector<ControlTrig> controls;
   bool scheduled = false;
   bool moving_air = false;  // params.air.wind is not still: velocities are taken relative to it
+  // The stroke's sines and cosines computed once for many runs of one
+  // butterfly (stroke_table.h); used where it fits the run, else ignored.
+  std::shared_ptr<const StrokeTable> stroke_table;
 };
 
 // The paper's flight: φ_up on upstrokes, φ_down on downstrokes, no bank.
@@ -84,6 +89,19 @@ inline StrokeKinematics kinematics_at(const FlightModel& m, double t) {
   k.stroke = stroke_at(m.params.stroke, t);
   k.cos_theta = std::cos(k.stroke.theta_rad);
   k.control = &controls_at(m, t, k.stroke.omega_rad_s > 0.0);
+  k.stroke.phi_rad = k.control->phi_rad;
+  k.stroke.bank_rad = k.control->bank_rad;
+  return k;
+}
+
+// kinematics_at from a stroke table's point for time t: the same numbers.
+inline StrokeKinematics kinematics_from(const FlightModel& m, double t, const StrokePoint& p) {
+  StrokeKinematics k;
+  k.t_s = t;
+  k.stroke.theta_rad = p.theta_rad;
+  k.stroke.omega_rad_s = p.omega_rad_s;
+  k.cos_theta = p.cos_theta;
+  k.control = &controls_at(m, t, p.omega_rad_s > 0.0);
   k.stroke.phi_rad = k.control->phi_rad;
   k.stroke.bank_rad = k.control->bank_rad;
   return k;

@@ -161,13 +161,7 @@ FlockTrim trim_flock(std::vector<FlockMember>& members, const FlockParams& f, un
                       q1 = std::min(q + 1, freqs.size() - 1);
     const double guess = (1 - fs) * ((1 - fq) * phi_at(s, q) + fq * phi_at(s, q1)) +
                          fs * ((1 - fq) * phi_at(s1, q) + fq * phi_at(s1, q1));
-    // Coarser only while a beat keeps 100 steps, and only by whole steps.
-    FlightParams coarse = m.params;
-    const double h10 = 10 * coarse.simulation.time_step_s;
-    const double steps = coarse.simulation.duration_s / h10;
-    if (std::abs(steps - std::round(steps)) < 1e-9 &&
-        1.0 / (coarse.stroke.frequency_hz * h10) >= 100.0)
-      coarse.simulation.time_step_s = h10;
+    const FlightParams coarse = coarser_step(m.params).value_or(m.params);
     // From the member's own start: turbulence differs from place to place.
     m.params.stroke.phi_up_rad = deg_to_rad(secant_phi_up_deg(coarse, m.start, guess));
     if (progress) progress(++trimmed, static_cast<std::int64_t>(members.size()));

@@ -52,12 +52,21 @@ State run_flight_as(const FlightModel& m, Observer&& observer, const State& star
   observer(std::int64_t{0}, 0.0, as_state(x));
   // t from the index, not by accumulation, so step k is at exactly k h; the end
   // of one step is the start of the next, so its stroke is computed once.
-  StrokeKinematics at_start = kinematics_at(m, 0.0);
+  const StrokeTable* table = m.stroke_table && stroke_table_fits(*m.stroke_table, m.params, n)
+                                 ? m.stroke_table.get()
+                                 : nullptr;
+  StrokeKinematics at_start =
+      table ? kinematics_from(m, 0.0, table->at_step[0]) : kinematics_at(m, 0.0);
   for (std::int64_t i = 0; i < n; ++i) {
     if ((i & 0xFFF) == 0) throw_if_stop_requested();  // every 4096 steps: ~0.3 ms
     const double t = static_cast<double>(i) * h;
-    const StrokeKinematics at_end = kinematics_at(m, static_cast<double>(i + 1) * h);
-    x = step_with(m, at_start, kinematics_at(m, t + 0.5 * h), at_end, h, x);
+    const double t_end = static_cast<double>(i + 1) * h;
+    const auto k = static_cast<std::size_t>(i);
+    const StrokeKinematics at_end =
+        table ? kinematics_from(m, t_end, table->at_step[k + 1]) : kinematics_at(m, t_end);
+    const StrokeKinematics at_mid =
+        table ? kinematics_from(m, t + 0.5 * h, table->at_mid[k]) : kinematics_at(m, t + 0.5 * h);
+    x = step_with(m, at_start, at_mid, at_end, h, x);
     at_start = at_end;
     const State full = as_state(x);
     if (!is_finite(full)) throw NonFiniteStateError(i + 1, static_cast<double>(i + 1) * h);

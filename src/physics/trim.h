@@ -16,6 +16,10 @@ struct TrimOptions {
   double phi_max_deg = 45.0;
   double scan_step_deg = 1.0;   // coarse scan that brackets the root
   double tolerance_deg = 1e-4;  // width of the final bracket
+  // Scan with runs at a 10x coarser step where one is allowed (coarser_step),
+  // confirming the bracket with runs at the scene's own: the same bracket,
+  // and so the same result, at a fraction of the runs. false: every run fine.
+  bool coarse_scan = true;
 };
 
 struct TrimResult {
@@ -31,6 +35,11 @@ struct TrimResult {
 double level_flight_residual_m_s(const FlightParams& p, double phi_up_deg);
 
 TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& options = {});
+
+// `p` with a 10x coarser time step, where that step still divides the run
+// into whole steps and keeps 100 a beat; none otherwise. For searches whose
+// runs only need a sign or a slope, not the flight itself.
+std::optional<FlightParams> coarser_step(const FlightParams& p);
 
 // One secant step (0.25° apart) on the mean climb rate of `p` flown from
 // `start`, from guess_deg, clamped to the key's ±90°: a trim's φ_up where

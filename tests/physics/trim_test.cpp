@@ -39,6 +39,49 @@ TEST(Trim, ReportsWhenNoAngleInRangeLevelsTheFlight) {
   EXPECT_NE(r.message.find("descending"), std::string::npos) << r.message;
 }
 
+// The scan at a 10x coarser step only finds the bracket, which runs at the
+// scene's own step confirm: the trim is the all-fine search's to the bit,
+// for the paper's butterfly and a flock's corners, in fewer runs' worth of
+// steps. (A coarse run is a tenth of a fine one.)
+TEST(Trim, TheCoarseScanGivesTheFineSearchsAngleToTheBit) {
+  struct Case {
+    double mass_factor, frequency_hz;
+  };
+  for (const Case c : {Case{1.0, 10.0}, Case{0.9 * 0.9 * 0.9, 9.5}, Case{1.1 * 1.1 * 1.1, 10.5},
+                       Case{1.3, 10.0}}) {
+    FlightParams p = paper_defaults();
+    p.butterfly.mass_kg *= c.mass_factor;
+    p.stroke.frequency_hz = c.frequency_hz;
+    TrimOptions fine;
+    fine.coarse_scan = false;
+    const TrimResult all_fine = trim_phi_up(p, fine);
+    const TrimResult scanned = trim_phi_up(p);
+    ASSERT_TRUE(all_fine.found) << all_fine.message;
+    ASSERT_TRUE(scanned.found) << scanned.message;
+    EXPECT_EQ(scanned.phi_up_deg, all_fine.phi_up_deg) << c.mass_factor << ", " << c.frequency_hz;
+    EXPECT_EQ(scanned.residual_climb_rate_m_s, all_fine.residual_climb_rate_m_s);
+    EXPECT_EQ(scanned.mean_forward_speed_m_s, all_fine.mean_forward_speed_m_s);
+    // Each scan point but the bracket's two is a tenth of a run.
+    const int scan_points = static_cast<int>(std::floor(all_fine.phi_up_deg)) + 2;
+    const double fine_runs_worth = 0.1 * scan_points + (scanned.simulations - scan_points);
+    EXPECT_LT(fine_runs_worth, 0.6 * all_fine.simulations)
+        << scanned.simulations << " runs against " << all_fine.simulations;
+  }
+}
+
+TEST(Trim, AScanThatFindsNoLevelFlightSaysSoWithTheFineRunsNumbers) {
+  FlightParams p = paper_defaults();
+  p.butterfly.mass_kg = 5e-3;  // far too heavy: no φ_up in [0, 45] levels it
+  TrimOptions fine;
+  fine.coarse_scan = false;
+  const TrimResult all_fine = trim_phi_up(p, fine);
+  const TrimResult scanned = trim_phi_up(p);
+  ASSERT_FALSE(all_fine.found);
+  EXPECT_FALSE(scanned.found);
+  EXPECT_EQ(scanned.message, all_fine.message);
+  EXPECT_EQ(scanned.phi_up_deg, all_fine.phi_up_deg);
+}
+
 TEST(NonFiniteRun, StopsWithTheStepWhereItHappened) {
   FlightParams p = paper_defaults();
   p.butterfly.mass_kg = 1e-300;  // accelerations overflow within a few steps
