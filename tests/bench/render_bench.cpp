@@ -66,6 +66,7 @@ struct Figures {
   long long frames = 0;
   double mean_png_kb = 0;  // bytes written per frame
   double total_mb = 0;     // all bytes written
+  double seconds = 0;      // render_clip's wall time: prepare, plan, trims, bake, draw, write
 };
 
 double vm_hwm_mib() {
@@ -122,6 +123,7 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
   f.mean_png_kb = static_cast<double>(r.bytes_written) / 1024.0 /
                   static_cast<double>(std::max<long long>(1, r.frames_written));
   f.total_mb = static_cast<double>(r.bytes_written) / (1024.0 * 1024.0);
+  f.seconds = r.seconds;
   f.ok = r.frames_written > 0 && !r.interrupted;
   fs::remove_all(dir);
   return f;
@@ -197,6 +199,30 @@ Summary measure(const Case& c, int reps, const std::string& gl, unsigned encode_
   return s;
 }
 
+// Issue 25's latency: the wall time until frame 0 is on disk, from the call
+// (scene read, flock made and trimmed, baked as far as frame 0 needs);
+// target_s 0: a row for scale.
+void print_first_frame_row(const std::string& label, const Case& c, int reps, const std::string& gl,
+                           unsigned encode_threads, double target_s) {
+  std::vector<double> seconds, peak;
+  for (int i = 0; i < reps; ++i) {
+    const Figures f = run_in_child(c, gl, encode_threads);
+    if (!f.ok) throw std::runtime_error("a render run failed");
+    seconds.push_back(f.seconds);
+    peak.push_back(f.peak_mb);
+  }
+  const double s = median(seconds);
+  const std::string verdict =
+      target_s <= 0  ? "for scale"
+      : s < target_s ? "target < " + std::to_string(target_s).substr(0, 4) + " s: meets target"
+                     : "target < " + std::to_string(target_s).substr(0, 4) + " s: ABOVE TARGET";
+  std::printf(
+      "%-16s frame 0 of a %g s clip x%d  %7.2f s (min %7.2f max %7.2f)  peak %7.1f MB  %s\n",
+      label.c_str(), c.duration_s, reps, s, *std::min_element(seconds.begin(), seconds.end()),
+      *std::max_element(seconds.begin(), seconds.end()), median(peak), verdict.c_str());
+  std::fflush(stdout);
+}
+
 // Memory: under `peak_cap_mb` at any clip length (the long-clip rows repeat
 // a short row over 5x the frames, so the two peaks show it stays flat).
 void print_row(const std::string& label, const Case& c, int reps, const Summary& s,
@@ -221,6 +247,7 @@ int main(int argc, char** argv) {
   bool run_long = true;
   bool run_flocks = true, flocks_only = false;
   bool run_sets = true, sets_only = false;
+  bool first_frame_only = false, ten_thousand = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -250,10 +277,14 @@ int main(int argc, char** argv) {
       sets_only = true;
     else if (a == "--no-sets")
       run_sets = false;
+    else if (a == "--first-frame-only")
+      first_frame_only = true;
+    else if (a == "--ten-thousand")
+      ten_thousand = true;
     else {
       std::cerr << "usage: papilio_render_bench [--reps N] [--frames A-B] [--long-frames A-B] "
                    "[--gl osmesa|egl] [--encode-threads N] [--no-long] [--no-flocks|--flocks-only] "
-                   "[--no-sets|--sets-only]\n";
+                   "[--no-sets|--sets-only] [--first-frame-only [--ten-thousand]]\n";
       return 2;
     }
   }
@@ -267,6 +298,21 @@ int main(int argc, char** argv) {
       sysconf(_SC_NPROCESSORS_ONLN), reps);
   std::fflush(stdout);
   try {
+    if (first_frame_only) {
+      // Issue 25: a farm task or a preview waits this long for its first
+      // frame. The flock's whole 20 s clip is what its trims look at.
+      Case one{1280, 720, 4, "0"};
+      print_first_frame_row("one butterfly", one, reps, gl, encode_threads, 0.0);
+      Case flock200 = one;
+      flock200.flock = 200;
+      print_first_frame_row("flock 200", flock200, reps, gl, encode_threads, 2.0);
+      if (ten_thousand) {
+        Case flock10k = one;
+        flock10k.flock = 10000;
+        print_first_frame_row("flock 10000", flock10k, 1, gl, encode_threads, 20.0);
+      }
+      return 0;
+    }
     if (run_sets || sets_only) {
       // Issue 23's sets: the shipped garden's worked scene (its 21 s path
       // planned through the set, then drawn at 60 fps: the first 4 s), and
