@@ -150,7 +150,8 @@ TEST(RenderProgressGLTest, AnInterruptedOpenjdRunsLastPercentIsWhatIsOnDisk) {
   const std::vector<double> percents = openjd_percents(r.lines);
   ASSERT_FALSE(percents.empty());
   const std::size_t total = 1201;  // the default clip: 20 s at 60 fps, frames 0-1200
-  EXPECT_NEAR(percents.back() * total / 100.0, static_cast<double>(r.on_disk.size()), 0.01);
+  // Printed to 0.01 %: within half of that of the share on disk.
+  EXPECT_NEAR(percents.back(), 100.0 * static_cast<double>(r.on_disk.size()) / total, 0.005 + 1e-9);
   EXPECT_EQ(r.lines.back(), "openjd_status: interrupted: " + std::to_string(r.on_disk.size()) +
                                 " frames written, 0 skipped, of 1201");
 }
