@@ -3,6 +3,6 @@
 # only model/, export/ and guide/ see assimp, only scene/ sees toml++.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-foreach(part file image scene frames model export controls guide wind video exr plot)
+foreach(part file image scene frames model export controls guide wind video exr plot cache)
   add_subdirectory(${part})
 endforeach()

@@ -1,0 +1,1 @@
+papilio_add_test_folder(papilio_io_cache LIBS papilio_io_cache)
