@@ -27,6 +27,7 @@ namespace {
 struct ExportCommandOptions {
   SceneOptions scene;
   std::string controls;
+  std::string cache;
   std::string format, out;
   std::optional<std::string> frames;  // given: checked, even when empty
   bool allow_misses = false;
@@ -128,6 +129,9 @@ int run_export(const ExportCommandOptions& o, const CommonOptions& common) {
   // own poses, no motion-blur sub-samples.
   clip::ClipRequest request;
   request.controls_file = o.controls;
+  request.cache_file = o.cache;
+  request.source_scene_file = o.scene.scene_file;
+  request.source_overrides = source_overrides(o.scene);
   request.frames = o.frames;
   request.one_range = true;
   request.motion_blur = false;
@@ -195,6 +199,7 @@ void register_export(CLI::App& app, CommandAction& action) {
       "export", "Export the flight as animation for DCC tools (glTF, FBX, Nuke .chan)");
   add_scene_options(*c, o->scene);
   add_controls_option(*c, o->controls);
+  add_cache_option(*c, o->cache);
   add_allow_misses_flag(*c, o->allow_misses);
   c->add_option("--format", o->format,
                 "glb, gltf, fbx or chan (default: from the --out extension)");

@@ -18,6 +18,7 @@ namespace {
 struct RenderCommandOptions {
   SceneOptions scene;
   std::string controls;
+  std::string cache;
   std::string frames, size, gl = "osmesa";
   std::string sidecar;  // "", "frame" or "clip"
   std::string progress = "human";
@@ -51,6 +52,9 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
   clip::RenderOptions job;
   job.scene = load_scene(o.scene);
   job.controls_file = o.controls;
+  job.cache_file = o.cache;
+  job.source_scene_file = o.scene.scene_file;
+  job.source_overrides = source_overrides(o.scene);
   if (o.frames_given) job.frames = o.frames;  // "" is an error, not the whole clip
   job.gl_backend = o.gl;
   job.quiet = common.quiet;
@@ -98,6 +102,7 @@ void register_render(CLI::App& app, CommandAction& action) {
   SceneOptions& s = o->scene;
   add_scene_options(*c, s);
   add_controls_option(*c, o->controls);
+  add_cache_option(*c, o->cache);
   add_allow_misses_flag(*c, o->allow_misses);
   add_key_option(
       *c, s, "--output", "render.output",

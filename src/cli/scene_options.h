@@ -51,6 +51,20 @@ inline CLI::Option* add_key_flag(CLI::App& command, SceneOptions& o, const std::
       help);
 }
 
+// The scene as the command line gave it, for a flight cache's identity
+// (clip/cast_cache.h): the file, then every --set and flag as key=value.
+inline std::vector<std::string> source_overrides(const SceneOptions& o) {
+  std::vector<std::string> all = o.overrides;
+  for (const io::SceneOverride& f : o.flags) all.push_back(f.key + "=" + f.value);
+  return all;
+}
+
+inline CLI::Option* add_cache_option(CLI::App& command, std::string& cache_file) {
+  return command.add_option("--cache", cache_file,
+                            "Take the planned and flown cast from this flight cache (made by "
+                            "`papilio simulate --cache`): nothing is planned or flown");
+}
+
 inline CLI::Option* add_controls_option(CLI::App& command, std::string& controls_file) {
   return command.add_option("--controls", controls_file,
                             "Replay a control schedule (CSV from `papilio plan`, "

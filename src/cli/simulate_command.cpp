@@ -11,9 +11,12 @@
 #include "cli/json_output.h"
 #include "cli/scene_options.h"
 #include "clip/cast.h"
+#include "clip/cast_cache.h"
+#include "clip/clip.h"
 #include "clip/cruiser_watch.h"
 #include "clip/flight.h"
 #include "clip/progress.h"
+#include "io/cache/flight_cache.h"
 #include "io/export/trajectory_file.h"
 #include "io/file/file_names.h"
 #include "io/file/output_file.h"
@@ -31,9 +34,36 @@ struct SimulateOptions {
   std::string out;
   bool summary = false;
   std::int64_t stride = 1;
-  std::string plot;  // --plot FILE.png|svg: Fig. 4
+  std::string plot;   // --plot FILE.png|svg: Fig. 4
+  std::string cache;  // --cache FILE: the clip's cast for render and export
   bool allow_misses = false;
 };
+
+// --cache: the whole clip's cast planned, flown and baked once, for render
+// and export to read (clip/cast_cache.h, docs/farm.md).
+int write_cache(const io::SceneConfig& config, const SimulateOptions& o, bool quiet) {
+  if (!o.out.empty() || !o.plot.empty() || o.summary)
+    throw InputError("--cache " + o.cache +
+                     " writes the flight cache alone; give --out, --plot or --summary in a run "
+                     "of their own");
+  io::check_output_file(o.cache, "--cache");
+  // Every file it names is read now, before the long work.
+  std::vector<std::string> identity = clip::cache_identity(
+      config, {o.scene.scene_file, source_overrides(o.scene)}, o.controls, o.allow_misses);
+  clip::ClipRequest request;
+  request.controls_file = o.controls;
+  request.quiet = quiet;
+  request.allow_misses = o.allow_misses;
+  const clip::Clip clip = clip::prepare_clip(config, request);
+  const io::FlightCache cache = clip::make_flight_cache(clip, std::move(identity));
+  io::write_flight_cache(cache, o.cache);
+  if (!quiet)
+    std::cerr << "papilio: wrote the flight cache " << o.cache << ": " << cache.members.size()
+              << (cache.members.size() == 1 ? " butterfly" : " butterflies") << ", frames 0-"
+              << clip.frames.back() << ", " << std::filesystem::file_size(o.cache) / (1 << 20)
+              << " MiB\n";
+  return 0;
+}
 
 // The paper's Fig. 4 of this flight: about 20,000 samples at most, evenly spaced.
 void plot_flight(const physics::FlightModel& model, const std::filesystem::path& plot) {
@@ -173,6 +203,7 @@ int run_group(const io::SceneConfig& config, const SimulateOptions& o, bool quie
 int run_simulate(const SimulateOptions& o, const CommonOptions& common) {
   const io::SceneConfig config = load_scene(o.scene);
   clip::check_cast_choice(config);
+  if (!o.cache.empty()) return write_cache(config, o, common.quiet);
   if (!config.instances.empty() ||
       (config.flock.count > 0 && (config.path || config.flock.separation_m > 0)))
     return run_group(config, o, common.quiet);
@@ -233,6 +264,9 @@ void register_simulate(CLI::App& app, CommandAction& action) {
   c->add_option("--out", o->out, "Write the trajectory to a .csv or .json file");
   c->add_flag("--summary", o->summary, "Print a JSON summary to stdout");
   c->add_option("--plot", o->plot, "Draw the paper's Fig. 4 (y against z) into a .png or .svg");
+  c->add_option("--cache", o->cache,
+                "Write the clip's planned and flown cast to this flight cache, for render and "
+                "export --cache (docs/farm.md)");
   c->add_option("--stride", o->stride, "Write every Nth RK4 step to --out (default 1: all)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
   c->callback([o, &action] {

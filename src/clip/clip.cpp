@@ -6,6 +6,7 @@
 
 #include "base/input_error.h"
 #include "clip/cast.h"
+#include "clip/cast_cache.h"
 #include "clip/flight.h"
 #include "io/model/camera_import.h"
 #include "io/scene/scene_file.h"
@@ -117,6 +118,15 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
 }
 
 Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
+  if (!request.cache_file.empty()) {
+    const io::FlightCache cache = io::read_flight_cache(request.cache_file);
+    check_cache_identity(
+        cache.identity,
+        cache_identity(scene, {request.source_scene_file, request.source_overrides},
+                       request.controls_file, request.allow_misses),
+        request.cache_file);
+    return clip_from_cache(scene, request, cache);
+  }
   Clip clip;
   // The model first: wing_shape = "mesh" flies its measured wings, so the
   // flight reads them from the one load.

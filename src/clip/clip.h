@@ -5,6 +5,7 @@
 // camera's frame settings.
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -57,6 +58,11 @@ struct ClipRequest {
   bool quiet = true;                  // false: each long phase's progress on stderr
   bool allow_misses = false;          // a planned [path] may miss a waypoint by more than 5 cm
   bool with_set = false;              // render: the [set] read to be drawn (Clip::set)
+  // A flight cache to take the cast from (clip/cast_cache.h), checked
+  // against this run's scene as `source` gave it: nothing planned or flown.
+  std::filesystem::path cache_file;
+  std::vector<std::string> source_overrides;      // SceneSource::overrides
+  std::string source_scene_file;                  // SceneSource::scene_file
   std::function<void(const ClipOutline&)> check;  // may be empty
 };
 

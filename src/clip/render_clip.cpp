@@ -174,6 +174,9 @@ CheckedJob check_job(const RenderOptions& o) {
     check_flock_frames(sc, outline.bound, outline.frames.size(), o.sidecar == SidecarMode::clip);
   };
   request.with_set = true;
+  request.cache_file = o.cache_file;
+  request.source_scene_file = o.source_scene_file;
+  request.source_overrides = o.source_overrides;
   Clip clip = prepare_clip(sc, request);
   return {std::move(clip), std::move(pattern), std::move(video), exr};
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "clip/frame_progress.h"
 #include "io/scene/scene_config.h"
@@ -29,6 +30,11 @@ struct RenderOptions {
   bool no_overwrite = false;  // skip frames whose file exists (io/frames/frame_claims.h)
   bool placeholders = false;  // claim each frame with an empty file while rendering it
   SidecarMode sidecar = SidecarMode::none;  // JSON camera/pose metadata beside the frames
+  // --cache: the cast from this flight cache (clip/cast_cache.h), checked
+  // against the scene as the command line gave it.
+  std::filesystem::path cache_file;
+  std::string source_scene_file;
+  std::vector<std::string> source_overrides;
 };
 
 struct RenderResult {
