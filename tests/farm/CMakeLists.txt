@@ -7,5 +7,8 @@ add_test(NAME SlurmFarm
 add_test(NAME OpenJobDescriptionScript
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openjd_script_test.sh $<TARGET_FILE:papilio>
           ${PROJECT_BINARY_DIR}/test_scratch/openjd)
-set_tests_properties(SlurmFarm OpenJobDescriptionScript PROPERTIES
+add_test(NAME OpenJobDescriptionCachedScript
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openjd_cached_script_test.sh $<TARGET_FILE:papilio>
+          ${PROJECT_BINARY_DIR}/test_scratch/openjd_cached)
+set_tests_properties(SlurmFarm OpenJobDescriptionScript OpenJobDescriptionCachedScript PROPERTIES
   LABELS "farm;gl" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -33,6 +33,20 @@ if [[ $frames -ne 121 ]]; then echo "FAIL: $frames frames, expected 121"; exit 1
 if ! diff -r "$dir/reference" "$dir/farm" >/dev/null; then echo "FAIL: the array job's frames differ from one process's"; exit 1; fi
 echo "slurm array job: 4 tasks, 121 frames, byte-identical to one process"
 
+# The two-step job of docs/farm.md: one task writes the flight cache, the
+# array waits for it (afterok) and reads it; the frames are the same bytes.
+scene_args="--set render.width_px=96 --set render.height_px=54 --set simulation.duration_s=2"
+cache_job=$(sbatch --parsable -c 1 --output="$dir/cache.log" \
+  --export=ALL,PAPILIO="$papilio",CACHE="$dir/flight.papilio-cache",PAPILIO_ARGS="$scene_args" \
+  "$here/../../docs/farm/flight_cache.sbatch") || exit 1
+sbatch --wait --dependency=afterok:"$cache_job" --array=0-3 -c 1 --output="$dir/cached_%a.log" \
+  --export=ALL,PAPILIO="$papilio",OUTPUT="$dir/cached/f_####.png",CHUNK=31,LAST_FRAME=120,CACHE="$dir/flight.papilio-cache",PAPILIO_ARGS="$scene_args" \
+  "$here/../../docs/farm/render_array.sbatch" || {
+  echo "FAIL: the cached array job failed"; cat "$dir"/cache.log "$dir"/cached_*.log; exit 1; }
+if [[ ! -s "$dir/flight.papilio-cache" ]]; then echo "FAIL: no flight cache"; exit 1; fi
+if ! diff -r "$dir/reference" "$dir/cached" >/dev/null; then echo "FAIL: the cached array's frames differ from one process's"; exit 1; fi
+echo "slurm cache then array (afterok): 121 frames, byte-identical to one process"
+
 # scancel sends SIGTERM: the running tasks stop between sub-frames and leave
 # only whole frames, no temporary file and no placeholder.
 job=$(sbatch --parsable --array=0-1 -c 1 --output="$dir/cancel_%a.log" \
@@ -54,4 +68,4 @@ if [[ $(grep -l "interrupted by SIGTERM" "$dir"/cancel_*.log | wc -l) -ne 2 ]]; 
   echo "FAIL: the tasks did not report the stop"; cat "$dir"/cancel_*.log; exit 1
 fi
 echo "scancel: both tasks stopped on SIGTERM, nothing left behind"
-echo "2 passed, 0 failed"
+echo "3 passed, 0 failed"
