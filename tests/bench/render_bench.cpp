@@ -35,8 +35,10 @@
 #include <string>
 #include <vector>
 
+#include "clip/cast_cache.h"
 #include "clip/render_clip.h"
 #include "generated_sets.h"
+#include "io/cache/flight_cache.h"
 #include "io/export/gltf_writer.h"
 #include "io/scene/scene_file.h"
 
@@ -56,6 +58,7 @@ struct Case {
   std::string scene_file = {};  // a scene of its own (its fps, path and set), or the default
   std::string set_file = {};    // a [set] file for the default scene, set.offset_m below
   glm::dvec3 set_offset_m{0.0};
+  std::string cache_file = {};  // a flight cache to take the cast from (made for `flock`)
 };
 
 struct Figures {
@@ -86,6 +89,28 @@ double process_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// The overrides a cache for case `c` is made and checked with (the bench
+// sets the scene's keys directly; the cache's identity hears them so).
+std::vector<std::string> cache_overrides(const Case& c) {
+  char duration[64];
+  std::snprintf(duration, sizeof duration, "simulation.duration_s=%.17g", c.duration_s);
+  return {"flock.count=" + std::to_string(c.flock), duration};
+}
+
+// The cast of case `c`'s whole clip into `file` (simulate --cache); MiB written.
+double make_cache(const Case& c, const fs::path& file) {
+  papilio::io::SceneConfig scene = papilio::io::load_scene(std::nullopt);
+  scene.flock.count = c.flock;
+  scene.flight.simulation.duration_s = c.duration_s;
+  const std::vector<std::string> overrides = cache_overrides(c);
+  std::vector<std::string> identity =
+      papilio::clip::cache_identity(scene, {"", overrides}, "", false);
+  const papilio::clip::Clip clip = papilio::clip::prepare_clip(scene, {});
+  papilio::io::write_flight_cache(papilio::clip::make_flight_cache(clip, std::move(identity)),
+                                  file);
+  return static_cast<double>(fs::file_size(file)) / (1 << 20);
+}
+
 // Runs in the child process.
 Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) {
   const fs::path dir =
@@ -108,6 +133,10 @@ Figures run_once(const Case& c, const std::string& gl, unsigned encode_threads) 
         .beauty = true, .depth = true, .motion = true, .cryptomatte = true, .given = true};
   job.scene.flock.count = c.flock;
   if (c.scene_file.empty()) job.scene.flight.simulation.duration_s = c.duration_s;
+  if (!c.cache_file.empty()) {
+    job.cache_file = c.cache_file;
+    job.source_overrides = cache_overrides(c);
+  }
   job.frames = c.frames;
   job.gl_backend = gl;
   job.quiet = true;
@@ -306,6 +335,18 @@ int main(int argc, char** argv) {
       Case flock200 = one;
       flock200.flock = 200;
       print_first_frame_row("flock 200", flock200, reps, gl, encode_threads, 2.0);
+      // From a flight cache of its whole 20 s clip: read, nothing flown.
+      const fs::path cache = fs::temp_directory_path() /
+                             ("papilio_render_bench_" + std::to_string(getpid()) + ".cache");
+      const double cache_mib = make_cache(flock200, cache);
+      std::printf(
+          "flock 200 cache  20 s at 60 fps: %.1f MiB (target at most 50 MB = %.1f MiB): %s\n",
+          cache_mib, 50e6 / (1 << 20),
+          cache_mib * (1 << 20) <= 50e6 ? "meets target" : "ABOVE TARGET");
+      Case cached = flock200;
+      cached.cache_file = cache.string();
+      print_first_frame_row("flock 200 cached", cached, reps, gl, encode_threads, 0.5);
+      fs::remove(cache);
       if (ten_thousand) {
         Case flock10k = one;
         flock10k.flock = 10000;
