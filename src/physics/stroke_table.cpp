@@ -18,6 +18,7 @@ StrokePoint point_at(const StrokeParams& s, double t_s) {
 }  // namespace
 
 std::shared_ptr<const StrokeTable> make_stroke_table(const FlightParams& p) {
+  if (step_count(p.simulation) > kMaxStrokeTableSteps) return nullptr;
   auto table = std::make_shared<StrokeTable>();
   table->stroke = p.stroke;
   table->time_step_s = p.simulation.time_step_s;

@@ -25,7 +25,12 @@ struct StrokeTable {
   std::vector<StrokePoint> at_mid;   // t = i h + h / 2, i in [0, steps)
 };
 
-// For p's stroke, step and duration: 48 bytes a step (11.5 MB for the paper's 20 s).
+// Runs longer than this get no table (null): 48 bytes a step, 96 MB here,
+// against 11.5 MB for the paper's 20 s; a search of a longer run computes
+// its stroke as it goes, in constant memory.
+inline constexpr std::int64_t kMaxStrokeTableSteps = 2'000'000;
+
+// For p's stroke, step and duration; null past kMaxStrokeTableSteps.
 std::shared_ptr<const StrokeTable> make_stroke_table(const FlightParams& p);
 
 // Whether `table` holds p's stroke at p's step for `steps` steps.

@@ -41,15 +41,19 @@ namespace {
 
 // The first scan step [a, b] from phi_min upward over which the climb rate
 // changes sign (or is zero at b). With `coarse`, the scan's runs use it and
-// the bracket's ends are then run at p's own step: a bracket they confirm is
-// the fine scan's, since away from a root (the scan is 1° apart, the climb
-// rate moves tens of cm/s a degree) the coarse step's error cannot flip a
-// sign; any doubt, and the scan is run again fine.
+// the bracket's ends are then run at p's own step. Where the bracket they
+// confirm holds the fine scan's first sign change, the result is the fine
+// search's: so wherever the coarse step's error cannot flip the sign of an
+// earlier scan point, i.e. none lies within that error of a root (the points
+// are 1° apart, the climb rate moves about 1 m/s a degree, and the coarse
+// step's error measured under 1 µm/s for the paper's butterfly at 5-20°).
+// A bracket the fine runs do not confirm, and the scan is run again fine.
 struct Bracket {
   bool found = false;
   double a = 0, fa = 0, b = 0, fb = 0;
   FlightSummary sa, sb;
   double best_phi = 0, best_abs = 0;  // the scan's nearest to level, for the message
+  int points = 0;                     // the scan's points, as the all-fine scan counts runs
 };
 
 Bracket scan_for_sign_change(const FlightParams& p, const std::optional<FlightParams>& coarse,
@@ -61,8 +65,10 @@ Bracket scan_for_sign_change(const FlightParams& p, const std::optional<FlightPa
     ++simulations;
     return summary_at(p, phi, fine_table);
   };
+  int points = 0;
   auto run_scan = [&](double phi) {
     ++simulations;
+    ++points;
     return coarse ? summary_at(*coarse, phi, coarse_table) : summary_at(p, phi, fine_table);
   };
   Bracket k;
@@ -83,6 +89,7 @@ Bracket scan_for_sign_change(const FlightParams& p, const std::optional<FlightPa
     }
     a = b, sa = sb;
   }
+  k.points = points;
   if (!changed) {
     k.a = a, k.fa = sa.mean_climb_rate_m_s, k.b = b, k.fb = sb.mean_climb_rate_m_s;
     return k;
@@ -123,8 +130,12 @@ TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& o) {
   FlightSummary sa = k.sa, sb = k.sb;
   // The last run's summary, kept so the bracket's ends need no second run.
   FlightSummary last;
+  // The all-fine search stopped after 200 runs, its scan's included: the
+  // same bound, counted the same way, whatever the scan cost here.
+  int search_runs = k.points;
   auto residual = [&](double phi) {
     ++r.simulations;
+    ++search_runs;
     last = summary_at(p, phi, table);
     return last.mean_climb_rate_m_s;
   };
@@ -142,7 +153,7 @@ TrimResult trim_phi_up(const FlightParams& p, const TrimOptions& o) {
       if (side == +1) fb *= 0.5;
       side = +1;
     }
-    if (r.simulations > 200) break;
+    if (search_runs > 200) break;
   }
   const bool pick_a = std::abs(fa) < std::abs(fb);
   const double phi = pick_a ? a : b;
