@@ -8,4 +8,5 @@ target_link_libraries(papilio_clip PUBLIC papilio_render papilio_io_scene papili
   papilio_io_guide papilio_io_wind papilio_io_file papilio_plan papilio_scene papilio_anim
   papilio_world papilio_physics papilio_options)
 target_compile_definitions(papilio_clip PRIVATE
-  PAPILIO_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/assets/butterfly.glb")
+  PAPILIO_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/assets/butterfly.glb"
+  PAPILIO_VERSION="${PROJECT_VERSION}")

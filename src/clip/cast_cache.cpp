@@ -91,13 +91,19 @@ bool look_only_key(const std::string& key) {
 std::vector<std::string> cache_identity(const io::SceneConfig& scene, const SceneSource& source,
                                         const std::string& controls_file, bool allow_misses) {
   std::vector<std::string> lines;
+  // A cache holds the poses this build flies: another build may fly others.
+  lines.push_back(std::string("papilio ") + PAPILIO_VERSION);
   lines.push_back("scene " + (source.scene_file.empty()
-                                  ? std::string("(the default scene)")
+                                  ? std::string("default")
                                   : digest_of_file(source.scene_file, "the scene")));
   for (const std::string& o : source.overrides) {
     const std::string key = trimmed(o.substr(0, o.find('=')));
     if (look_only_key(key) || timing_keys().count(key)) continue;
-    lines.push_back("set " + o);
+    // One line each, whatever a value holds.
+    std::string line = "set " + o;
+    for (std::size_t at = 0; (at = line.find('\n', at)) != std::string::npos; at += 2)
+      line.replace(at, 1, "\\n");
+    lines.push_back(line);
   }
   lines.push_back("model " + digest_of_file(model_path(scene), "the model"));
   for (const io::ButterflyInstance& b : scene.instances)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <string_view>
@@ -18,6 +19,17 @@ static_assert(std::endian::native == std::endian::little,
 
 constexpr std::string_view kMagic = "papilio flight cache\n";
 constexpr std::string_view kEnd = "end\n";
+
+// FNV-1a, 64 bits, of the body (header to the last pose): a flipped bit in
+// a copy is caught, not drawn.
+std::uint64_t body_checksum(const std::uint8_t* data, std::size_t n) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= data[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 constexpr std::size_t kPoseDoubles = 21;
 constexpr std::uint64_t kMaxPoses = 1'000'002;         // a clip's frames and two neighbours
 constexpr std::uint32_t kMaxShutterSamples = 64;       // render.motion_blur_samples' bound
@@ -76,6 +88,7 @@ class ByteReader {
            std::to_string(data_.size() - at_) + " bytes left");
   }
   std::size_t left() const { return data_.size() - at_; }
+  std::size_t at() const { return at_; }
   [[noreturn]] void fail(const std::string& why) const {
     throw InputError(file_.string() + ": not a usable papilio flight cache: " + why +
                      " (remake it with `papilio simulate --cache`)");
@@ -143,6 +156,7 @@ void write_flight_cache(const FlightCache& cache, const std::filesystem::path& f
   ByteWriter w;
   w.bytes(kMagic.data(), kMagic.size());
   w.number(cache.version);
+  const std::size_t body = w.data().size();
   std::string header;
   for (const std::string& line : cache.identity) header += line + "\n";
   w.text(header);
@@ -165,6 +179,7 @@ void write_flight_cache(const FlightCache& cache, const std::filesystem::path& f
       for (const anim::Pose& p : frame) write_pose(w, p);
     for (const glm::dvec3& q : t.path_m) w.number(q.x), w.number(q.y), w.number(q.z);
   }
+  w.number(body_checksum(w.data().data() + body, w.data().size() - body));
   w.bytes(kEnd.data(), kEnd.size());
   write_file_atomically(file, w.data());
 }
@@ -175,23 +190,35 @@ FlightCache read_flight_cache(const std::filesystem::path& file) {
     throw InputError(file.string() +
                      ": cannot read the flight cache (missing, or not readable); make one with "
                      "`papilio simulate --scene S --cache FILE`");
+  // The magic before the rest is read: a video given by mistake is refused
+  // from its first bytes, not read whole.
+  constexpr std::size_t kLead = kMagic.size() + sizeof(std::uint32_t);
   in.seekg(0, std::ios::end);
   const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
   in.seekg(0, std::ios::beg);
-  std::vector<std::uint8_t> data(size);
-  if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(size)))
+  std::vector<std::uint8_t> data(std::min(size, kLead));
+  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
+  {
+    ByteReader lead(data, file);
+    if (data.size() < kMagic.size()) lead.fail("too short to be one");
+    std::string magic(kMagic.size(), '\0');
+    lead.bytes(magic.data(), magic.size());
+    if (magic != kMagic) lead.fail("it does not start as one");
+  }
+  data.resize(size);
+  if (size > kLead && !in.read(reinterpret_cast<char*>(data.data() + kLead),
+                               static_cast<std::streamsize>(size - kLead)))
     throw InputError(file.string() + ": cannot read the flight cache's " + std::to_string(size) +
                      " bytes");
   ByteReader r(data, file);
   std::string magic(kMagic.size(), '\0');
-  if (data.size() < kMagic.size()) r.fail("too short to be one");
   r.bytes(magic.data(), magic.size());
-  if (magic != kMagic) r.fail("it does not start as one");
   FlightCache cache;
   cache.version = r.number<std::uint32_t>();
   if (cache.version != kFlightCacheVersion)
     r.fail("format version " + std::to_string(cache.version) + "; this papilio reads version " +
            std::to_string(kFlightCacheVersion));
+  const std::size_t body = r.at();
   const std::string header = r.text(kMaxCacheHeaderBytes, "a header");
   for (std::size_t start = 0; start < header.size();) {
     const std::size_t end = header.find('\n', start);
@@ -225,6 +252,17 @@ FlightCache read_flight_cache(const std::filesystem::path& file) {
       r.fail(std::to_string(shutter) + " shutter samples a frame (at most " +
              std::to_string(kMaxShutterSamples) + ")");
     if (path_points > kMaxPathPoints) r.fail(std::to_string(path_points) + " path points");
+    if (!(t.fps > 0) || !std::isfinite(t.fps) || !(t.time_scale > 0) ||
+        !std::isfinite(t.time_scale) || t.first_frame < 0 || !(t.path_interval_s > 0) ||
+        !std::isfinite(t.path_interval_s) || !std::isfinite(m.scale))
+      r.fail("butterfly " + std::to_string(k) + "'s rates or sizes are not finite and positive");
+    if (!cache.members.empty() &&
+        (poses != cache.members.front().track.poses.size() ||
+         shutter != (cache.members.front().track.shutter_samples.empty()
+                         ? 0
+                         : cache.members.front().track.shutter_samples.front().size()) ||
+         t.first_frame != cache.members.front().track.first_frame))
+      r.fail("butterfly " + std::to_string(k) + " holds other frames than the first");
     r.need_items(poses * (1 + std::uint64_t{shutter}), flight_cache_pose_bytes(), "poses");
     t.poses.reserve(static_cast<std::size_t>(poses));
     for (std::uint64_t i = 0; i < poses; ++i) t.poses.push_back(read_pose(r));
@@ -243,6 +281,10 @@ FlightCache read_flight_cache(const std::filesystem::path& file) {
     }
     cache.members.push_back(std::move(m));
   }
+  const std::size_t body_end = r.at();
+  const auto checksum = r.number<std::uint64_t>();
+  if (checksum != body_checksum(data.data() + body, body_end - body))
+    r.fail("its checksum does not match its contents (damaged in a copy?)");
   std::string end(kEnd.size(), '\0');
   r.bytes(end.data(), end.size());
   if (end != kEnd) r.fail("it does not end as one");

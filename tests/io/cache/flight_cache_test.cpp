@@ -165,6 +165,27 @@ TEST(FlightCache, ATruncatedCacheIsRefusedWhereverItIsCut) {
       << error_reading(cut);
 }
 
+TEST(FlightCache, AFlippedBitOrButterfliesOfOtherFramesAreRefused) {
+  const fs::path file = scratch("flipped.cache");
+  write_flight_cache(sample_cache(), file);
+  std::vector<char> bytes = bytes_of(file);
+  bytes[bytes.size() / 2] ^= 0x10;  // inside a pose
+  write_bytes(file, bytes);
+  EXPECT_NE(error_reading(file).find("checksum does not match"), std::string::npos)
+      << error_reading(file);
+  FlightCache uneven = sample_cache();
+  uneven.members.back().track.poses.pop_back();
+  write_flight_cache(uneven, file);
+  EXPECT_NE(error_reading(file).find("butterfly 1 holds other frames than the first"),
+            std::string::npos)
+      << error_reading(file);
+  FlightCache zero_rate = sample_cache();
+  zero_rate.members.front().track.path_interval_s = 0;
+  write_flight_cache(zero_rate, file);
+  EXPECT_NE(error_reading(file).find("not finite and positive"), std::string::npos)
+      << error_reading(file);
+}
+
 TEST(FlightCache, AnotherVersionOrAnotherFileIsRefusedByName) {
   const fs::path file = scratch("version.cache");
   FlightCache c = sample_cache();
