@@ -38,6 +38,8 @@ void install_stop_handlers() {
   ::sigaction(SIGHUP, &action, nullptr);
 }
 
+}  // namespace
+
 const char* signal_name(int signal_number) {
   switch (signal_number) {
     case SIGTERM:
@@ -48,8 +50,6 @@ const char* signal_name(int signal_number) {
       return "SIGINT";
   }
 }
-
-}  // namespace
 
 int exit_code_for_stop() {
   switch (stop_signal()) {

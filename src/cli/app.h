@@ -15,6 +15,9 @@ inline constexpr int kExitHangUp = 129;       // 128 + SIGHUP
 // 128 + the signal that asked to stop (kExitInterrupted, kExitTerminated or kExitHangUp).
 int exit_code_for_stop();
 
+// "SIGINT", "SIGTERM" or "SIGHUP": what stopped the run, for messages.
+const char* signal_name(int signal_number);
+
 int run_cli(int argc, char** argv);
 
 }  // namespace papilio::cli

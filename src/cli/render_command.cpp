@@ -70,27 +70,31 @@ int run_render(RenderCommandOptions o, const CommonOptions& common) {
         "--sidecar clip writes one file for the whole run, so it cannot be shared with "
         "--no-overwrite or --placeholders; use --sidecar frame (one JSON beside each PNG)");
   }
-  const clip::RenderResult r = [&] {
-    try {
-      return clip::render_clip(job);
-    } catch (const Interrupted&) {
-      throw;  // a stop, not a failure
-    } catch (const std::exception& e) {
-      // The runtime marks the task failed with this line; the error itself
-      // still goes to stderr with its exit code (app.cpp).
-      if (job.progress == clip::ProgressFormat::openjd) {
-        std::string line = e.what();
-        std::replace(line.begin(), line.end(), '\n', ' ');
-        std::cout << "openjd_fail: " << line << std::endl;
-      }
-      throw;
-    }
-  }();
+  const clip::RenderResult r = clip::render_clip(job);
   if (r.interrupted) {
-    std::cerr << "papilio: interrupted after " << r.frames_written << " frames\n";
+    std::cerr << "papilio: interrupted by " << signal_name(stop_signal()) << " after "
+              << r.frames_written << " frames\n";
     return exit_code_for_stop();
   }
   return kExitOk;
+}
+
+// With --progress openjd, any error of the run (the scene, the options, the
+// render) is also an openjd_fail line, which marks the task failed; the
+// error itself still goes to stderr with its exit code (app.cpp).
+int run_render_telling_openjd(const RenderCommandOptions& o, const CommonOptions& common) {
+  try {
+    return run_render(o, common);
+  } catch (const Interrupted&) {
+    throw;  // a stop, not a failure
+  } catch (const std::exception& e) {
+    if (o.progress == "openjd") {
+      std::string line = e.what();
+      std::replace(line.begin(), line.end(), '\n', ' ');
+      std::cout << "openjd_fail: " << line << std::endl;
+    }
+    throw;
+  }
 }
 
 }  // namespace
@@ -141,7 +145,7 @@ void register_render(CLI::App& app, CommandAction& action) {
   c->callback([o, c, &action] {
     o->sidecar_given = c->count("--sidecar") > 0;
     o->frames_given = c->count("--frames") > 0;
-    action = [o](const CommonOptions& common) { return run_render(*o, common); };
+    action = [o](const CommonOptions& common) { return run_render_telling_openjd(*o, common); };
   });
 }
 

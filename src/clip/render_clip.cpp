@@ -516,29 +516,29 @@ RenderResult render_clip(const RenderOptions& o) {
         clip_sidecars.push_back(std::move(side));
       }
     }
-    if (job.exr) {
-      const io::ExrCompression compression =
-          rc.exr_dwaa ? io::ExrCompression::dwaa : io::ExrCompression::zip;
-      std::shared_ptr<const ExrFrameData> data =
-          render_exr_frame(exr_buffers, renderer, o, job, i, draw, frame);
-      writer.submit_encoded(
-          f, [data, compression] { return encode_exr_frame(*data, compression); },
-          std::move(sidecar_text), std::move(sidecar_path));
-    } else if (job.video) {
-      Image image;
-      try {
-        image = render_frame(renderer, job.clip.bound, job.clip.cast, i, draw, frame);
-      } catch (const Interrupted&) {
-        // Stopped inside a frame's sub-frames: the clip so far is still
-        // finalized (below), as a stop between frames leaves it.
-        writer.cancel();
-        result.interrupted = true;
-        break;
+    // A stop inside a frame's sub-frames (motion blur, depth of field) ends
+    // the run as a stop between frames does: what is written stays, a
+    // video is finalized with its frames so far, and the progress says so.
+    try {
+      if (job.exr) {
+        const io::ExrCompression compression =
+            rc.exr_dwaa ? io::ExrCompression::dwaa : io::ExrCompression::zip;
+        std::shared_ptr<const ExrFrameData> data =
+            render_exr_frame(exr_buffers, renderer, o, job, i, draw, frame);
+        writer.submit_encoded(
+            f, [data, compression] { return encode_exr_frame(*data, compression); },
+            std::move(sidecar_text), std::move(sidecar_path));
+      } else {
+        Image image = render_frame(renderer, job.clip.bound, job.clip.cast, i, draw, frame);
+        if (job.video)
+          writer.submit(f, std::move(image), {}, {});
+        else
+          writer.submit(f, std::move(image), std::move(sidecar_text), std::move(sidecar_path));
       }
-      writer.submit(f, std::move(image), {}, {});
-    } else {
-      writer.submit(f, render_frame(renderer, job.clip.bound, job.clip.cast, i, draw, frame),
-                    std::move(sidecar_text), std::move(sidecar_path));
+    } catch (const Interrupted&) {
+      writer.cancel();
+      result.interrupted = true;
+      break;
     }
     progress.submitted();
   }

@@ -115,16 +115,19 @@ struct StoppedRender {
   std::set<std::string> on_disk;
 };
 
-StoppedRender render_then_stop(const std::string& name, const std::string& format) {
+StoppedRender render_then_stop(const std::string& name, const std::string& format,
+                               std::vector<std::string> more = {}, std::size_t lines_before = 6) {
   const fs::path dir = fresh_folder("progress", name);
   const fs::path frames = dir / "frames";
   fs::create_directories(frames);
   const fs::path out = dir / "stdout.txt";
   StoppedRender r;
+  std::vector<std::string> args = {"render", "--quiet", "--progress", format,
+                                   "--size", "160x90",  "--output",   "f_####.png"};
+  args.insert(args.end(), more.begin(), more.end());
   r.stopped = run_and_signal(
-      frames,
-      {"render", "--quiet", "--progress", format, "--size", "160x90", "--output", "f_####.png"},
-      SIGINT, [&out] { return lines_of(file_text(out)).size() >= 6; }, out);
+      frames, args, SIGINT,
+      [&out, lines_before] { return lines_of(file_text(out)).size() >= lines_before; }, out);
   r.lines = lines_of(file_text(out));
   r.on_disk = files_in(frames);
   return r;
@@ -154,6 +157,27 @@ TEST(RenderProgressGLTest, AnInterruptedOpenjdRunsLastPercentIsWhatIsOnDisk) {
   EXPECT_NEAR(percents.back(), 100.0 * static_cast<double>(r.on_disk.size()) / total, 0.005 + 1e-9);
   EXPECT_EQ(r.lines.back(), "openjd_status: interrupted: " + std::to_string(r.on_disk.size()) +
                                 " frames written, 0 skipped, of 1201");
+}
+
+// Stopped inside a frame's 64 sub-frames, not between frames: the same
+// last lines.
+TEST(RenderProgressGLTest, AStopInsideAFramesSubFramesStillEndsWithItsStatus) {
+  const StoppedRender r =
+      render_then_stop("openjd_stopped_in_frame", "openjd", {"--motion-blur", "64"}, 4);
+  EXPECT_EQ(r.stopped.exit_code, 130);
+  const std::vector<double> percents = openjd_percents(r.lines);
+  ASSERT_FALSE(percents.empty());
+  EXPECT_NEAR(percents.back(), 100.0 * static_cast<double>(r.on_disk.size()) / 1201.0,
+              0.005 + 1e-9);
+  EXPECT_EQ(r.lines.back(), "openjd_status: interrupted: " + std::to_string(r.on_disk.size()) +
+                                " frames written, 0 skipped, of 1201");
+}
+
+TEST(RenderProgressGLTest, ABadSceneKeyIsAnOpenjdFailLineToo) {
+  const CommandResult r = run_papilio("render --progress openjd --set flock.count=-3");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out.rfind("openjd_fail: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("flock.count"), std::string::npos) << r.out;
 }
 
 }  // namespace

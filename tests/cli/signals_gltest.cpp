@@ -258,7 +258,8 @@ TEST(SignalsGLTest, AStoppedRenderLeavesNoSidecarWithoutItsFrameAndCountsWhatIsO
   }
   std::ifstream in(log);
   const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(err.find("interrupted after " + std::to_string(pngs) + " frames"), std::string::npos)
+  EXPECT_NE(err.find("interrupted by SIGINT after " + std::to_string(pngs) + " frames"),
+            std::string::npos)
       << err << " (" << pngs << " PNGs on disk)";
 }
 
