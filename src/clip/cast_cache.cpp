@@ -10,10 +10,8 @@
 #include "clip/bound_model.h"
 #include "clip/cast.h"
 #include "clip/flight.h"
-#include "clip/frame_range.h"
 #include "clip/scene_set.h"
 #include "io/file/number_text.h"
-#include "scene/camera_rig.h"
 
 namespace papilio::clip {
 
@@ -216,26 +214,9 @@ Clip clip_from_cache(const io::SceneConfig& scene, const ClipRequest& request,
   const anim::Track& cached = cache.members.front().track;
   // The cache holds the whole clip, frame 0 on.
   const auto count = static_cast<std::int64_t>(cached.poses.size());
-  if (request.one_range) {
-    if (request.frames && (request.frames->find(',') != std::string::npos ||
-                           request.frames->find(':') != std::string::npos))
-      throw InputError("--frames " + *request.frames +
-                       ": an export keys every frame of one range; give A-B (no list, no step)");
-    const FrameRange range =
-        request.frames ? parse_frame_range(*request.frames) : whole_clip(0, count);
-    check_within_clip(range, 0, count);
-    clip.frames = range.frames();
-  } else {
-    clip.frames = request.frames ? frames_in_clip(parse_frame_list(*request.frames), 0, count)
-                                 : whole_clip(0, count).frames();
-  }
+  clip.frames = frames_asked(request, count);
   if (request.check) request.check({clip.flight, clip.frames, clip.bound});
-  const std::int64_t first = request.previous_frame && clip.frames.front() > 0
-                                 ? clip.frames.front() - 1
-                                 : clip.frames.front();
-  const std::int64_t last = request.next_frame && clip.frames.back() + 1 < count
-                                ? clip.frames.back() + 1
-                                : clip.frames.back();
+  const auto [first, last] = baked_span(request, clip.frames, count);
   std::vector<scene::CastMember> members;
   for (const io::FlightCacheMember& m : cache.members) {
     if (m.track.first_frame != 0 || static_cast<std::int64_t>(m.track.poses.size()) != count)
@@ -250,14 +231,7 @@ Clip clip_from_cache(const io::SceneConfig& scene, const ClipRequest& request,
   }
   clip.cast = cache.flock ? scene::flock_cast(std::move(members))
                           : scene::single_cast(std::move(members.front().track));
-  bind_own_models(scene, clip.bound, clip.cast);
-  clip.settings = frame_settings(scene, clip.bound);
-  std::vector<int> neighbours;
-  if (request.previous_frame) neighbours.push_back(-1);
-  if (request.next_frame) neighbours.push_back(1);
-  scene::check_camera_views(clip.settings.camera, clip.cast.camera(), clip.settings.stroke_period_s,
-                            clip.frames, neighbours);
-  if (request.with_set) clip.set = load_scene_set(scene);
+  finish_clip(scene, request, request.with_set ? load_scene_set(scene) : SceneSet{}, clip);
   return clip;
 }
 

@@ -33,17 +33,15 @@ std::int64_t clip_frame_count(const io::SceneConfig& scene, const physics::Fligh
 
 }  // namespace
 
-std::vector<std::int64_t> clip_frames(const io::SceneConfig& scene,
-                                      const physics::FlightModel& flight,
-                                      const std::optional<std::string>& frames) {
-  const std::int64_t count = clip_frame_count(scene, flight);
+namespace {
+
+std::vector<std::int64_t> frames_in_count(const std::optional<std::string>& frames,
+                                          std::int64_t count) {
   if (!frames) return whole_clip(0, count).frames();
   return frames_in_clip(parse_frame_list(*frames), 0, count);
 }
 
-FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
-                            const std::optional<std::string>& frames) {
-  const std::int64_t count = clip_frame_count(scene, flight);
+FrameRange range_in_count(const std::optional<std::string>& frames, std::int64_t count) {
   if (frames &&
       (frames->find(',') != std::string::npos || frames->find(':') != std::string::npos)) {
     throw InputError("--frames " + *frames +
@@ -52,6 +50,48 @@ FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightM
   const FrameRange range = frames ? parse_frame_range(*frames) : whole_clip(0, count);
   check_within_clip(range, 0, count);
   return range;
+}
+
+}  // namespace
+
+std::vector<std::int64_t> clip_frames(const io::SceneConfig& scene,
+                                      const physics::FlightModel& flight,
+                                      const std::optional<std::string>& frames) {
+  return frames_in_count(frames, clip_frame_count(scene, flight));
+}
+
+FrameRange clip_frame_range(const io::SceneConfig& scene, const physics::FlightModel& flight,
+                            const std::optional<std::string>& frames) {
+  return range_in_count(frames, clip_frame_count(scene, flight));
+}
+
+std::vector<std::int64_t> frames_asked(const ClipRequest& request, std::int64_t count) {
+  return request.one_range ? range_in_count(request.frames, count).frames()
+                           : frames_in_count(request.frames, count);
+}
+
+std::pair<std::int64_t, std::int64_t> baked_span(const ClipRequest& request,
+                                                 const std::vector<std::int64_t>& frames,
+                                                 std::int64_t count) {
+  const std::int64_t first =
+      request.previous_frame && frames.front() > 0 ? frames.front() - 1 : frames.front();
+  const std::int64_t last =
+      request.next_frame && frames.back() + 1 < count ? frames.back() + 1 : frames.back();
+  return {first, last};
+}
+
+void finish_clip(const io::SceneConfig& scene, const ClipRequest& request, SceneSet set,
+                 Clip& clip) {
+  bind_own_models(scene, clip.bound, clip.cast);
+  clip.settings = frame_settings(scene, clip.bound);
+  // The neighbours baked for the motion passes are checked as such, and
+  // frames between those of a sparse --frames list not at all.
+  std::vector<int> neighbours;
+  if (request.previous_frame) neighbours.push_back(-1);
+  if (request.next_frame) neighbours.push_back(1);
+  scene::check_camera_views(clip.settings.camera, clip.cast.camera(), clip.settings.stroke_period_s,
+                            clip.frames, neighbours);
+  if (request.with_set) clip.set = std::move(set);
 }
 
 anim::BakeOptions bake_options(const io::RenderConfig& rc, std::int64_t first, std::int64_t last) {
@@ -145,31 +185,14 @@ Clip prepare_clip(const io::SceneConfig& scene, const ClipRequest& request) {
   }
   const std::int64_t clip_count =
       anim::frame_count(clip.flight, scene.render.fps, scene.render.time_scale);
-  if (request.one_range)
-    clip.frames = clip_frame_range(scene, clip.flight, request.frames).frames();
-  else
-    clip.frames = clip_frames(scene, clip.flight, request.frames);
+  clip.frames = request.one_range ? clip_frame_range(scene, clip.flight, request.frames).frames()
+                                  : clip_frames(scene, clip.flight, request.frames);
   if (request.check) request.check({clip.flight, clip.frames, clip.bound});
-
-  const std::int64_t first = request.previous_frame && clip.frames.front() > 0
-                                 ? clip.frames.front() - 1
-                                 : clip.frames.front();
-  const std::int64_t last = request.next_frame && clip.frames.back() + 1 < clip_count
-                                ? clip.frames.back() + 1
-                                : clip.frames.back();
+  const auto [first, last] = baked_span(request, clip.frames, clip_count);
   anim::BakeOptions bake = bake_options(scene.render, first, last);
   if (!request.motion_blur) bake.motion_blur_samples = 0;
   clip.cast = bake_cast(scene, clip.flight, bake, cast_setup, request.quiet);
-  bind_own_models(scene, clip.bound, clip.cast);
-  clip.settings = frame_settings(scene, clip.bound);
-  // The neighbours baked for the motion passes are checked as such, and
-  // frames between those of a sparse --frames list not at all.
-  std::vector<int> neighbours;
-  if (request.previous_frame) neighbours.push_back(-1);
-  if (request.next_frame) neighbours.push_back(1);
-  scene::check_camera_views(clip.settings.camera, clip.cast.camera(), clip.settings.stroke_period_s,
-                            clip.frames, neighbours);
-  if (request.with_set) clip.set = std::move(set);
+  finish_clip(scene, request, std::move(set), clip);
   return clip;
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "anim/bake.h"
@@ -76,6 +77,22 @@ struct Clip {
   scene::FrameSettings settings;  // frame_settings(): a camera file is read once
   SceneSet set;                   // request.with_set: the scene's [set] (none: no pieces)
 };
+
+// The frames a request asks of a clip of `count` frames: one A-B range (an
+// export's) or a list, checked against the clip.
+std::vector<std::int64_t> frames_asked(const ClipRequest& request, std::int64_t count);
+
+// The frames baked: the span of those asked, and the neighbours the request
+// asks for where the clip has them.
+std::pair<std::int64_t, std::int64_t> baked_span(const ClipRequest& request,
+                                                 const std::vector<std::int64_t>& frames,
+                                                 std::int64_t count);
+
+// A clip whose cast is baked: its own models bound, the frame settings, the
+// camera checked on every frame it will be aimed at, and the set kept when
+// the request wants it drawn.
+void finish_clip(const io::SceneConfig& scene, const ClipRequest& request, SceneSet set,
+                 Clip& clip);
 
 // The model, then the flight (planned, replayed or a flock's), the frames
 // checked against it, request.check, the cast baked and the camera checked
