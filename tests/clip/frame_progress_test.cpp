@@ -11,17 +11,14 @@
 
 #include "base/input_error.h"
 
+#include "support/fake_clock.h"
+
 namespace papilio::clip {
 namespace {
 
 using namespace std::chrono_literals;
 
-struct FakeClock {
-  ProgressReporter::TimePoint now{};
-  ProgressReporter::Clock function() {
-    return [this] { return now; };
-  }
-};
+using testing::FakeClock;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;

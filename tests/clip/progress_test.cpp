@@ -6,18 +6,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/fake_clock.h"
+
 namespace papilio::clip {
 namespace {
 
 using namespace std::chrono_literals;
 
-// A clock the test moves by hand.
-struct FakeClock {
-  ProgressReporter::TimePoint now{};
-  ProgressReporter::Clock function() {
-    return [this] { return now; };
-  }
-};
+using testing::FakeClock;
 
 std::size_t count_of(const std::string& text, char c) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), c));
