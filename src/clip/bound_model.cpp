@@ -17,15 +17,12 @@ constexpr std::size_t kMaxInstanceModelFiles = 64;
 
 std::filesystem::path model_path(const io::SceneConfig& scene) {
   if (scene.model.file.empty()) return PAPILIO_DEFAULT_MODEL;
-  std::filesystem::path p = scene.model.file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  return p;
+  return io::beside_scene(scene, scene.model.file);
 }
 
 std::filesystem::path instance_model_path(const io::SceneConfig& scene,
                                           const io::ButterflyInstance& instance) {
-  std::filesystem::path p = instance.model_file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
+  std::filesystem::path p = io::beside_scene(scene, instance.model_file);
   // One spelling per file: ./a.glb, a.glb and an absolute path are one model.
   std::error_code ignored;
   const std::filesystem::path canonical = std::filesystem::weakly_canonical(p, ignored);

@@ -11,51 +11,44 @@
 #include "clip/cast.h"
 #include "clip/flight.h"
 #include "clip/scene_set.h"
+#include "io/file/digest.h"
 #include "io/file/number_text.h"
 
 namespace papilio::clip {
 
 namespace {
 
-// FNV-1a, 64 bits: a digest that tells a changed file from the same one
-// (not a defence against a forged one).
+// A file's digest (io/file/digest.h), as hex.
 std::string digest_of_file(const std::filesystem::path& file, const std::string& what) {
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError(what + " " + file.string() +
                      ": cannot be read to check the flight cache against it");
-  std::uint64_t h = 14695981039346656037ull;
-  std::array<char, 1 << 16> buffer;
+  io::Fnv1a64 digest;
+  std::array<std::uint8_t, 1 << 16> buffer;
   while (in) {
-    in.read(buffer.data(), buffer.size());
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
-      h *= 1099511628211ull;
-    }
+    in.read(reinterpret_cast<char*>(buffer.data()), buffer.size());
+    digest.add({buffer.data(), static_cast<std::size_t>(in.gcount())});
   }
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest.value()));
   return text;
-}
-
-std::filesystem::path beside_scene(const io::SceneConfig& scene, const std::string& file) {
-  std::filesystem::path p = file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  return p;
-}
-
-// The keys whose values the poses' timing depends on: compared by value.
-const std::set<std::string>& timing_keys() {
-  static const std::set<std::string> keys = {"render.fps", "render.time_scale",
-                                             "render.motion_blur_samples",
-                                             "render.shutter_fraction", "render.pitch_smoothing_s"};
-  return keys;
 }
 
 std::string number(double v) {
   std::string s;
   io::append_number(s, v);
   return s;
+}
+
+// The keys the poses' times depend on, and their values: compared by value,
+// not as the overrides that set them.
+std::vector<std::pair<std::string, std::string>> timing_values(const io::RenderConfig& rc) {
+  return {{"render.fps", number(rc.fps)},
+          {"render.time_scale", number(rc.time_scale)},
+          {"render.motion_blur_samples", std::to_string(rc.motion_blur_samples)},
+          {"render.shutter_fraction", number(rc.shutter_fraction)},
+          {"render.pitch_smoothing_s", number(rc.pitch_smoothing_s)}};
 }
 
 std::string trimmed(std::string s) {
@@ -94,9 +87,12 @@ std::vector<std::string> cache_identity(const io::SceneConfig& scene, const Scen
   lines.push_back("scene " + (source.scene_file.empty()
                                   ? std::string("default")
                                   : digest_of_file(source.scene_file, "the scene")));
+  const auto timing = timing_values(scene.render);
   for (const std::string& o : source.overrides) {
     const std::string key = trimmed(o.substr(0, o.find('=')));
-    if (look_only_key(key) || timing_keys().count(key)) continue;
+    const bool timed =
+        std::any_of(timing.begin(), timing.end(), [&](const auto& t) { return t.first == key; });
+    if (look_only_key(key) || timed) continue;
     // One line each, whatever a value holds.
     std::string line = "set " + o;
     for (std::size_t at = 0; (at = line.find('\n', at)) != std::string::npos; at += 2)
@@ -112,17 +108,12 @@ std::vector<std::string> cache_identity(const io::SceneConfig& scene, const Scen
     lines.push_back("set_file " + digest_of_file(set_path(scene), "the set"));
   if (!scene.path_guide_file.empty())
     lines.push_back("guide " +
-                    digest_of_file(beside_scene(scene, scene.path_guide_file), "the guide"));
+                    digest_of_file(io::beside_scene(scene, scene.path_guide_file), "the guide"));
   if (!scene.wind_file.empty())
-    lines.push_back("wind " + digest_of_file(beside_scene(scene, scene.wind_file), "the wind"));
+    lines.push_back("wind " + digest_of_file(io::beside_scene(scene, scene.wind_file), "the wind"));
   if (!controls_file.empty())
     lines.push_back("controls " + digest_of_file(controls_file, "the control schedule"));
-  const io::RenderConfig& rc = scene.render;
-  lines.push_back("render.fps " + number(rc.fps));
-  lines.push_back("render.time_scale " + number(rc.time_scale));
-  lines.push_back("render.motion_blur_samples " + std::to_string(rc.motion_blur_samples));
-  lines.push_back("render.shutter_fraction " + number(rc.shutter_fraction));
-  lines.push_back("render.pitch_smoothing_s " + number(rc.pitch_smoothing_s));
+  for (const auto& [key, value] : timing) lines.push_back(key + " " + value);
   lines.push_back(std::string("allow_misses ") + (allow_misses ? "yes" : "no"));
   return lines;
 }

@@ -112,9 +112,8 @@ scene::FrameSettings frame_settings(const io::SceneConfig& sc, const BoundModel&
   if (frame.camera.mode == scene::CameraMode::file) {
     if (sc.camera_file.empty())
       throw InputError("camera.mode = \"file\" needs camera.file, a .glb or .gltf with a camera");
-    std::filesystem::path file = sc.camera_file;
-    if (file.is_relative() && !sc.source_dir.empty()) file = sc.source_dir / file;
-    frame.camera.file_keys = io::read_camera_file(file, sc.camera_node);
+    frame.camera.file_keys =
+        io::read_camera_file(io::beside_scene(sc, sc.camera_file), sc.camera_node);
     // The file's times are its clip's; the poses' are the physics'.
     for (scene::CameraKey& k : frame.camera.file_keys) k.t_s /= sc.render.time_scale;
     // What export writes as the camera's one field of view.

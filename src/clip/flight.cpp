@@ -74,9 +74,7 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene, const Bo
     p.butterfly.wing_length_m = p.butterfly.planform.span_m;
   }
   if (!scene.wind_file.empty()) {
-    std::filesystem::path file = scene.wind_file;
-    if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;
-    p.air.wind.series = io::read_wind_csv(file);
+    p.air.wind.series = io::read_wind_csv(io::beside_scene(scene, scene.wind_file));
   }
   return p;
 }
@@ -84,8 +82,7 @@ physics::FlightParams scene_flight_params(const io::SceneConfig& scene, const Bo
 plan::PathSpec scene_path_spec(const io::SceneConfig& scene) {
   plan::PathSpec path = scene.path.value();
   if (!scene.path_guide_file.empty()) {
-    std::filesystem::path file = scene.path_guide_file;
-    if (file.is_relative() && !scene.source_dir.empty()) file = scene.source_dir / file;
+    const std::filesystem::path file = io::beside_scene(scene, scene.path_guide_file);
     path.guide = io::read_guide(file, scene.path_guide_node);
     path.source = file.string();
     if (!scene.path_guide_node.empty()) path.source += " node '" + scene.path_guide_node + "'";

@@ -110,9 +110,7 @@ void keep_only_pieces(SceneSet& s) {
 
 std::filesystem::path set_path(const io::SceneConfig& scene) {
   if (scene.set.file.empty()) return {};
-  std::filesystem::path p = scene.set.file;
-  if (p.is_relative() && !scene.source_dir.empty()) p = std::filesystem::path(scene.source_dir) / p;
-  return p;
+  return io::beside_scene(scene, scene.set.file);
 }
 
 SceneSet load_scene_set(const io::SceneConfig& scene) {

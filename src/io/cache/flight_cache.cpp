@@ -9,6 +9,7 @@
 
 #include "base/input_error.h"
 #include "io/file/atomic_file.h"
+#include "io/file/digest.h"
 
 namespace papilio::io {
 
@@ -20,16 +21,14 @@ static_assert(std::endian::native == std::endian::little,
 constexpr std::string_view kMagic = "papilio flight cache\n";
 constexpr std::string_view kEnd = "end\n";
 
-// FNV-1a, 64 bits, of the body (header to the last pose): a flipped bit in
-// a copy is caught, not drawn.
+// The digest of the body (header to the last pose): a flipped bit in a copy
+// is caught, not drawn.
 std::uint64_t body_checksum(const std::uint8_t* data, std::size_t n) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= data[i];
-    h *= 1099511628211ull;
-  }
-  return h;
+  Fnv1a64 digest;
+  digest.add({data, n});
+  return digest.value();
 }
+
 constexpr std::size_t kPoseDoubles = 21;
 constexpr std::uint64_t kMaxPoses = 1'000'002;         // a clip's frames and two neighbours
 constexpr std::uint32_t kMaxShutterSamples = 64;       // render.motion_blur_samples' bound
@@ -86,6 +85,10 @@ class ByteReader {
     if (count > (data_.size() - at_) / size)
       fail("truncated: " + std::to_string(count) + " " + what + " do not fit in the " +
            std::to_string(data_.size() - at_) + " bytes left");
+  }
+  void skip(std::size_t n) {
+    need(n);
+    at_ += n;
   }
   std::size_t left() const { return data_.size() - at_; }
   std::size_t at() const { return at_; }
@@ -211,8 +214,7 @@ FlightCache read_flight_cache(const std::filesystem::path& file) {
     throw InputError(file.string() + ": cannot read the flight cache's " + std::to_string(size) +
                      " bytes");
   ByteReader r(data, file);
-  std::string magic(kMagic.size(), '\0');
-  r.bytes(magic.data(), magic.size());
+  r.skip(kMagic.size());  // checked above
   FlightCache cache;
   cache.version = r.number<std::uint32_t>();
   if (cache.version != kFlightCacheVersion)

@@ -1,6 +1,7 @@
 #pragma once
 // Everything a scene file sets (DESIGN.md "Scene file"), as plain structs.
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,5 +100,13 @@ struct SceneConfig {
   SetConfig set;
   std::string source_dir;  // folder of the scene file, for relative paths
 };
+
+// A file the scene names, as the scene's own folder resolves a relative one.
+inline std::filesystem::path beside_scene(const SceneConfig& scene,
+                                          const std::filesystem::path& file) {
+  if (file.is_relative() && !scene.source_dir.empty())
+    return std::filesystem::path(scene.source_dir) / file;
+  return file;
+}
 
 }  // namespace papilio::io
